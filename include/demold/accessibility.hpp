@@ -1,0 +1,137 @@
+// Face classification along a parting direction (paper §3): orientation
+// (Table 1), accessibility along ±d by ray bundles, and a preliminary mold
+// element. Plain C++ on PartData; Embree is reached only through RayScene.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demold/part.hpp"
+
+namespace demold {
+
+class RayScene;
+
+/// Table 1 of the paper.
+enum class Orientation {
+  kPositive,
+  kNegative,
+  kPerpendicular,
+  kDual,
+  kUnknown  ///< the face could not be sampled (no triangles): null
+};
+/// §3: what translating the face to infinity along its direction meets.
+enum class Access {
+  kFullyAccessible,
+  kFullyInaccessible,
+  kPartiallyAccessible,
+  kUnknown  ///< the face could not be sampled (no triangles): null
+};
+/// §3.2.4, for partially accessible positive and negative faces.
+enum class Boundary {
+  kNone,
+  kOuterBoundaryInaccessible,
+  kPartialOuterBoundaryAccessible
+};
+/// Which mold element forms the face (preliminary: features refine it).
+enum class Element {
+  kCavity,
+  kCore,
+  kCoreCavity,
+  kSideCore,
+  kAdditional,
+  kUnknown  ///< the face could not be sampled: null
+};
+
+const char* orientation_name(Orientation o);
+const char* access_name(Access a);
+const char* boundary_name(Boundary b);  ///< "" for kNone
+const char* element_name(Element e);
+
+/// Parameters of classify_accessibility. Lengths are relative to the part.
+struct AccessParams {
+  /// |n·d| <= sin(band) is perpendicular. Degrees. Default 0.5.
+  double perpendicular_band_deg = 0.5;
+  /// Positive or negative samples with |n·d| below sin(this) make the face
+  /// ambiguous ("near_perpendicular"). Degrees. Default 3.
+  double near_perpendicular_deg = 3.0;
+  /// Ray origins start this many tessellation deflections off the exact
+  /// surface along its normal, so that chordal error cannot hide the origin
+  /// under its own facets. Default 2.
+  double origin_offset_deflections = 2.0;
+  /// Perpendicular faces are probed from points this far outside them (the
+  /// ray version of the paper's offset body, §3.3), as a fraction of the
+  /// part's diagonal; at least 3 deflections. Default 1e-3.
+  double perpendicular_offset_relative = 1e-3;
+  /// Hits closer than this many deflections are within the tessellation
+  /// error: where such a hit decides that a sample is blocked, the face is
+  /// marked ambiguous ("near_hit"). Default 4.
+  double near_hit_deflections = 4.0;
+  /// Hits on triangles within this angle of the ray are grazing
+  /// ("grazing_hit"). Degrees. Default 2.
+  double grazing_deg = 2.0;
+  /// A partial face with fewer samples than this on its minority side is
+  /// ambiguous ("few_samples"). Default 3.
+  int min_partial_samples = 3;
+};
+
+/// One single-orientation region of a face (a dual face has several).
+struct RegionAccess {
+  Orientation orientation = Orientation::kPositive;
+  double area = 0;  ///< mm^2
+  std::vector<uint32_t> triangles;
+  Access access = Access::kUnknown;
+  Boundary boundary = Boundary::kNone;
+  double accessible_fraction = 0;  ///< by area, 0..1
+  /// Perpendicular regions: fraction of area free along +d and along -d.
+  double free_plus_fraction = 0, free_minus_fraction = 0;
+  Element element = Element::kSideCore;
+  int samples = 0, wire_samples = 0;
+};
+
+/// The classification of one face.
+struct FaceAccess {
+  FaceId id = 0;
+  SurfaceType surface = SurfaceType::kOther;
+  double area = 0;
+  Orientation orientation = Orientation::kPositive;
+  Access access = Access::kUnknown;
+  /// 1 or 2 when fully inaccessible, else 0. Type 1: the sweep of the face
+  /// is cut off by the part (Bswept − O has several bodies, Eq. 2).
+  int inaccessible_type = 0;
+  Boundary boundary = Boundary::kNone;
+  double accessible_fraction = 0;  ///< by area, 0..1
+  Element element = Element::kSideCore;
+  std::string source = "rays";
+  bool ambiguous = false;
+  std::vector<std::string> ambiguity;  ///< reasons, each once
+  /// Faces first hit by the rays of blocked samples, ascending. A hit on an
+  /// edge shared by two faces may carry either id.
+  std::vector<FaceId> occluders;
+  std::vector<RegionAccess> regions;   ///< one unless dual
+  int samples = 0, wire_samples = 0;
+};
+
+/// Everything classify_accessibility produces for one solid.
+struct AccessResult {
+  Vec3 direction;  ///< unit
+  std::vector<FaceAccess> faces;  ///< faces[i].id == i + 1
+  size_t ray_count = 0;
+  double rays_ms = 0;      ///< tracing
+  double classify_ms = 0;  ///< regions, rays set-up, interpretation
+};
+
+/// Splits each face into regions of one orientation (connected triangle sets
+/// bounded by the silhouette) using the exact normals at triangle centroids.
+/// Returns, per face, its regions with `orientation`, `triangles`, `area`.
+std::vector<std::vector<RegionAccess>> split_regions(
+    const PartData& part, const Vec3& direction, const AccessParams& params);
+
+/// Classifies every face of `part` along the unit `direction`. `scene` must
+/// be built from `part.mesh`. Precondition: direction is unit length.
+AccessResult classify_accessibility(const PartData& part,
+                                    const RayScene& scene,
+                                    const Vec3& direction,
+                                    const AccessParams& params = {});
+
+}  // namespace demold

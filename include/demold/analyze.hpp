@@ -1,0 +1,81 @@
+// demold's top-level API: analyze one file along one parting direction.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "demold/accessibility.hpp"
+#include "demold/brep.hpp"
+#include "demold/rays.hpp"
+
+namespace demold {
+
+/// Parses a parting direction: "x,y,z" (any non-zero finite vector, made
+/// unit) or an axis shorthand "+x", "-y", "z". Throws
+/// Error(kInvalidDirection) for zero, NaN, infinite or unparsable input.
+Vec3 parse_direction(const std::string& text);
+
+struct AnalyzeParams {
+  LoadParams load;
+  SceneParams scene;
+  AccessParams access;
+};
+
+/// Wall-clock milliseconds of each stage, summed over solids.
+struct StageTimings {
+  double read = 0, heal = 0, tessellate = 0, sample = 0, graph = 0, bvh = 0,
+         rays = 0, classify = 0, total = 0;
+};
+
+/// Counts and shares that summarise one solid.
+struct SolidSummary {
+  int faces = 0;
+  int positive = 0, negative = 0, perpendicular = 0, dual = 0;
+  int fully_accessible = 0, partially_accessible = 0, fully_inaccessible = 0,
+      unknown = 0;
+  int cavity = 0, core = 0, core_cavity = 0, side_core = 0;
+  int ambiguous = 0;
+  double area = 0;
+  /// Area of faces that need a side core, over the solid's area.
+  double side_core_area_share = 0;
+  /// Inaccessible area (by the accessible fractions), over the solid's area.
+  double undercut_area_share = 0;
+};
+
+struct SolidReport {
+  PartData part;
+  AccessResult access;
+  SolidSummary summary;
+  StageTimings timings;  ///< this solid's bvh, rays, classify
+};
+
+struct AnalysisReport {
+  std::string input;
+  std::string format;
+  Vec3 direction;
+  std::string mode = "fast";
+  AnalyzeParams params;
+  std::vector<SolidReport> solids;
+  std::vector<SolidError> solid_errors;
+  std::vector<std::string> warnings;
+  StageTimings timings;
+};
+
+SolidSummary summarize(const AccessResult& access);
+
+/// Reads `path` and classifies every face of every solid along `direction`
+/// (unit). Throws demold::Error for bad input.
+AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
+                            const AnalyzeParams& params = {});
+
+/// Classifies an already prepared solid (tests, datasets, benchmarks).
+SolidReport analyze_solid(PartData part, const Vec3& direction,
+                          const AnalyzeParams& params = {});
+
+/// The JSON report ("demold.report/1", README "JSON report").
+std::string report_json(const AnalysisReport& report, int indent = 2);
+/// The readable table and summary printed by `demold analyze`.
+void print_report_table(std::ostream& out, const AnalysisReport& report);
+
+}  // namespace demold

@@ -1,0 +1,48 @@
+// Errors that reach the user: each kind has its own process exit code.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace demold {
+
+/// Process exit codes of the `demold` executable. Stable: scripts rely on
+/// them.
+enum class ExitCode : int {
+  kOk = 0,
+  kInternal = 1,          ///< a bug or an unexpected exception
+  kBadOption = 2,         ///< command line could not be parsed
+  kUnreadableFile = 3,    ///< missing, unreadable or unparsable file
+  kNoSolid = 4,           ///< the file holds no solid and none could be made
+  kInvalidShape = 5,      ///< the solid fails the validity check after healing
+  kInvalidDirection = 6,  ///< zero, NaN or unparsable parting direction
+  kTimeout = 7,           ///< a time budget ran out
+};
+
+/// Short machine name of an exit code ("no_solid", ...), used in reports.
+inline const char* exit_code_name(ExitCode code) {
+  switch (code) {
+    case ExitCode::kOk: return "ok";
+    case ExitCode::kInternal: return "internal_error";
+    case ExitCode::kBadOption: return "bad_option";
+    case ExitCode::kUnreadableFile: return "unreadable_file";
+    case ExitCode::kNoSolid: return "no_solid";
+    case ExitCode::kInvalidShape: return "invalid_shape";
+    case ExitCode::kInvalidDirection: return "invalid_direction";
+    case ExitCode::kTimeout: return "timeout";
+  }
+  return "internal_error";
+}
+
+/// The one exception type demold throws for bad input.
+class Error : public std::runtime_error {
+ public:
+  Error(ExitCode code, const std::string& message)
+      : std::runtime_error(message), code_(code) {}
+  ExitCode code() const { return code_; }
+
+ private:
+  ExitCode code_;
+};
+
+}  // namespace demold

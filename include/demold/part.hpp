@@ -1,0 +1,167 @@
+// Plain data describing one solid after loading and tessellation: the tagged
+// mesh, per-face samples with exact normals, and the face adjacency graph.
+// Produced by the brep layer, consumed by rays and recognition. No OCCT types.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "demold/geometry.hpp"
+
+namespace demold {
+
+/// 1-based index of a face in TopExp::MapShapes(solid, TopAbs_FACE) order.
+/// 0 means "no face". The same id is used in meshes, reports and tests.
+using FaceId = int32_t;
+/// 1-based index of an edge in TopExp::MapShapes(solid, TopAbs_EDGE) order.
+using EdgeId = int32_t;
+/// 1-based index of a vertex in TopExp::MapShapes(solid, TopAbs_VERTEX) order.
+using VertexId = int32_t;
+
+enum class SurfaceType {
+  kPlane,
+  kCylinder,
+  kCone,
+  kSphere,
+  kTorus,
+  kBezier,
+  kBSpline,
+  kRevolution,
+  kExtrusion,
+  kOffset,
+  kOther
+};
+/// "plane", "cylinder", ... as written in reports.
+inline const char* surface_type_name(SurfaceType t) {
+  switch (t) {
+    case SurfaceType::kPlane: return "plane";
+    case SurfaceType::kCylinder: return "cylinder";
+    case SurfaceType::kCone: return "cone";
+    case SurfaceType::kSphere: return "sphere";
+    case SurfaceType::kTorus: return "torus";
+    case SurfaceType::kBezier: return "bezier";
+    case SurfaceType::kBSpline: return "bspline";
+    case SurfaceType::kRevolution: return "revolution";
+    case SurfaceType::kExtrusion: return "extrusion";
+    case SurfaceType::kOffset: return "offset";
+    case SurfaceType::kOther: break;
+  }
+  return "other";
+}
+
+/// Triangle soup of a solid where every triangle carries its B-rep face id.
+/// Triangles are wound so that their geometric normal points out of the
+/// material.
+struct TaggedMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  std::vector<FaceId> triangle_face;  ///< one per triangle
+
+  size_t triangle_count() const { return triangles.size(); }
+  /// Unit outward normal of triangle `t` (zero for a degenerate one).
+  Vec3 triangle_normal(size_t t) const {
+    const auto& tr = triangles[t];
+    return normalized(cross(vertices[tr[1]] - vertices[tr[0]],
+                            vertices[tr[2]] - vertices[tr[0]]));
+  }
+  double triangle_area(size_t t) const {
+    const auto& tr = triangles[t];
+    return 0.5 * norm(cross(vertices[tr[1]] - vertices[tr[0]],
+                            vertices[tr[2]] - vertices[tr[0]]));
+  }
+  Vec3 triangle_centroid(size_t t) const {
+    const auto& tr = triangles[t];
+    return (vertices[tr[0]] + vertices[tr[1]] + vertices[tr[2]]) / 3.0;
+  }
+};
+
+/// A point on a face where accessibility is probed.
+struct FaceSample {
+  Vec3 point;   ///< on the exact surface
+  Vec3 normal;  ///< unit outward normal of the exact surface at `point`
+  uint32_t triangle = 0;  ///< mesh triangle the sample lies in (same face)
+  double weight = 0;      ///< area it stands for, mm^2 (0 for wire samples)
+  bool on_outer_wire = false;  ///< sampled (just inside) the outer wire
+};
+
+/// What the brep layer knows about one face.
+struct FaceData {
+  FaceId id = 0;
+  SurfaceType surface = SurfaceType::kOther;
+  double area = 0;  ///< exact area, mm^2
+  BBox bbox;
+  std::vector<uint32_t> triangles;   ///< indices into TaggedMesh::triangles
+  std::vector<Vec3> triangle_normals;  ///< exact normal at each triangle's
+                                       ///< centroid (parallel to `triangles`)
+  std::vector<FaceSample> samples;   ///< interior samples, then wire samples
+};
+
+/// Table 2 of the paper: the dihedral angle on the material side.
+enum class Convexity { kConvex, kConcave, kTangent };
+inline const char* convexity_name(Convexity c) {
+  switch (c) {
+    case Convexity::kConvex: return "convex";
+    case Convexity::kConcave: return "concave";
+    case Convexity::kTangent: break;
+  }
+  return "tangent";
+}
+
+/// An edge of the solid shared by two faces.
+struct GraphEdge {
+  EdgeId id = 0;
+  FaceId face_a = 0, face_b = 0;  ///< face_a < face_b
+  VertexId v1 = 0, v2 = 0;        ///< end vertices (equal for a closed edge)
+  Convexity convexity = Convexity::kTangent;
+  double angle_deg = 180;  ///< material-side dihedral angle, degrees
+};
+
+/// Attributed face adjacency graph (Analysis Situs style): nodes are faces,
+/// arcs are shared edges with their convexity.
+struct FaceGraph {
+  int32_t face_count = 0;
+  std::vector<GraphEdge> edges;
+  /// For each face id (index 0 unused), the indices into `edges` touching it.
+  std::vector<std::vector<uint32_t>> incident;
+
+  /// Face ids adjacent to `f` (each once, ascending).
+  std::vector<FaceId> neighbours(FaceId f) const {
+    std::vector<FaceId> out;
+    if (f <= 0 || static_cast<size_t>(f) >= incident.size()) return out;
+    for (uint32_t e : incident[f]) {
+      const GraphEdge& g = edges[e];
+      out.push_back(g.face_a == f ? g.face_b : g.face_a);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  bool adjacent(FaceId a, FaceId b) const {
+    if (a <= 0 || static_cast<size_t>(a) >= incident.size()) return false;
+    for (uint32_t e : incident[a]) {
+      const GraphEdge& g = edges[e];
+      if ((g.face_a == a && g.face_b == b) || (g.face_a == b && g.face_b == a))
+        return true;
+    }
+    return false;
+  }
+};
+
+/// One solid, ready for accessibility analysis.
+struct PartData {
+  int32_t solid_index = 0;  ///< 1-based index of the solid in the file
+  BBox bbox;
+  double deflection = 0;  ///< linear deflection actually used, mm
+  TaggedMesh mesh;
+  std::vector<FaceData> faces;  ///< faces[i].id == i + 1
+  FaceGraph graph;
+  std::vector<std::string> warnings;  ///< healing and meshing warnings
+
+  double size() const { return bbox.diagonal(); }
+  const FaceData& face(FaceId id) const { return faces.at(id - 1); }
+};
+
+}  // namespace demold
