@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The test command (README): installs what is needed, builds, runs every test.
+# Tests that use ../shared/datasets/real skip cleanly when it is absent.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/build.sh"
+build="${DEMOLD_BUILD_DIR:-$root/build}"
+cd "$build"
+ctest --output-on-failure -j"$(nproc)" --timeout 600

@@ -1,0 +1,19 @@
+# src/: classification, reports and the CLI, in plain C++ on the data types.
+add_library(demold_core STATIC
+  analyze.cpp
+  classify_accessibility.cpp
+  inaccessible_type.cpp
+  names.cpp
+  parse_direction.cpp
+  report.cpp
+  split_regions.cpp)
+target_include_directories(demold_core PUBLIC ${PROJECT_SOURCE_DIR}/include
+                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demold_core PUBLIC demold_brep demold_rays
+                                  PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
+
+add_executable(demold main.cpp)
+target_link_libraries(demold PRIVATE demold_core CLI11::CLI11)
+target_compile_options(demold PRIVATE ${DEMOLD_WARNINGS})
+install(TARGETS demold RUNTIME DESTINATION bin)

@@ -1,0 +1,388 @@
+// Accessibility of every face along ±d by ray bundles (paper §3, with rays in
+// place of the swept-body booleans). See README "Classes" for the meaning of
+// every result and AccessParams for the tolerances.
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "demold/accessibility.hpp"
+#include "demold/rays.hpp"
+#include "inaccessible_type.hpp"
+
+namespace demold {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(
+             std::chrono::steady_clock::now() - t)
+      .count();
+}
+
+// One ray's provenance. Perpendicular samples cast two rays, +d then -d,
+// stored next to each other.
+struct Probe {
+  uint32_t face;    // index into part.faces
+  uint32_t sample;  // index into FaceData::samples, or synthetic (see below)
+  int32_t region;
+  bool wire;
+  double weight;
+};
+
+// What one hit says beyond "blocked".
+struct HitDoubts {
+  bool near = false, grazing = false, inside = false;
+};
+
+// Per region tallies while rays are interpreted.
+struct Tally {
+  double weight = 0, free_weight = 0, free_plus_weight = 0,
+         free_minus_weight = 0;
+  int interior = 0, interior_free = 0, wire = 0, wire_free = 0;
+  int plus_free = 0, minus_free = 0, probes = 0;
+  int near_perpendicular = 0;
+  int skipped_across_silhouette = 0;
+};
+
+void add_reason(FaceAccess& f, const std::string& why) {
+  if (std::find(f.ambiguity.begin(), f.ambiguity.end(), why) ==
+      f.ambiguity.end())
+    f.ambiguity.push_back(why);
+  f.ambiguous = true;
+}
+
+Element region_element(const RegionAccess& r, const Tally& t) {
+  if (r.access != Access::kFullyAccessible) return Element::kSideCore;
+  switch (r.orientation) {
+    case Orientation::kPositive: return Element::kCavity;
+    case Orientation::kNegative: return Element::kCore;
+    default: break;
+  }
+  const bool all_plus = t.plus_free == t.probes;
+  const bool all_minus = t.minus_free == t.probes;
+  if (all_plus && !all_minus) return Element::kCavity;
+  if (all_minus && !all_plus) return Element::kCore;
+  // Free both ways, or split between the halves: molded by both.
+  return Element::kCoreCavity;
+}
+
+}  // namespace
+
+AccessResult classify_accessibility(const PartData& part,
+                                    const RayScene& scene,
+                                    const Vec3& direction,
+                                    const AccessParams& params) {
+  const auto start = std::chrono::steady_clock::now();
+  AccessResult result;
+  const Vec3 d = normalized(direction);
+  result.direction = d;
+
+  const double size = part.size() > 0 ? part.size() : 1.0;
+  const double deflection = part.deflection > 0 ? part.deflection : 1e-3 * size;
+  const double offset =
+      std::max(params.origin_offset_deflections * deflection, 1e-7 * size);
+  const double perp_offset = std::max(
+      3.0 * deflection, params.perpendicular_offset_relative * size);
+  const double near_hit = params.near_hit_deflections * deflection;
+  const double sin_band =
+      std::sin(params.perpendicular_band_deg * M_PI / 180.0);
+  const double sin_near =
+      std::sin(params.near_perpendicular_deg * M_PI / 180.0);
+  const double sin_grazing = std::sin(params.grazing_deg * M_PI / 180.0);
+
+  std::vector<std::vector<RegionAccess>> regions =
+      split_regions(part, d, params);
+  std::vector<int32_t> region_of_triangle(part.mesh.triangle_count(), -1);
+  for (const auto& face_regions : regions)
+    for (size_t r = 0; r < face_regions.size(); ++r)
+      for (uint32_t t : face_regions[r].triangles)
+        region_of_triangle[t] = static_cast<int32_t>(r);
+
+  // Samples for regions the face's samples missed (a thin sliver of a dual
+  // face past its silhouette): the centroids of their largest triangles.
+  // Indexed after the face's own samples.
+  std::vector<std::vector<FaceSample>> extra(part.faces.size());
+  for (size_t fi = 0; fi < part.faces.size(); ++fi) {
+    std::vector<int> count(regions[fi].size(), 0);
+    for (const FaceSample& s : part.faces[fi].samples)
+      if (s.triangle < region_of_triangle.size() &&
+          region_of_triangle[s.triangle] >= 0 && !s.on_outer_wire)
+        ++count[region_of_triangle[s.triangle]];
+    const FaceData& face = part.faces[fi];
+    for (size_t r = 0; r < regions[fi].size(); ++r) {
+      constexpr int kMinRegionSamples = 3;
+      if (count[r] >= kMinRegionSamples) continue;
+      std::vector<uint32_t> tris = regions[fi][r].triangles;
+      std::sort(tris.begin(), tris.end(), [&](uint32_t a, uint32_t b) {
+        return part.mesh.triangle_area(a) > part.mesh.triangle_area(b);
+      });
+      const double mesh_area_scale =
+          regions[fi][r].area > 0 ? 1.0 : 0.0;  // weight below
+      for (size_t k = 0; k < tris.size() && k < kMinRegionSamples; ++k) {
+        FaceSample s;
+        s.point = part.mesh.triangle_centroid(tris[k]);
+        const auto it =
+            std::find(face.triangles.begin(), face.triangles.end(), tris[k]);
+        const size_t local = static_cast<size_t>(it - face.triangles.begin());
+        s.normal = local < face.triangle_normals.size()
+                       ? face.triangle_normals[local]
+                       : part.mesh.triangle_normal(tris[k]);
+        s.triangle = tris[k];
+        s.weight = mesh_area_scale * regions[fi][r].area /
+                   std::min<size_t>(tris.size(), kMinRegionSamples);
+        extra[fi].push_back(s);
+      }
+    }
+  }
+
+  auto sample_at = [&](uint32_t fi, uint32_t si) -> const FaceSample& {
+    const auto& own = part.faces[fi].samples;
+    return si < own.size() ? own[si] : extra[fi][si - own.size()];
+  };
+
+  // Build the ray bundles.
+  std::vector<Ray> rays;
+  std::vector<Probe> probes;
+  std::vector<std::vector<Tally>> tallies(part.faces.size());
+  // Ray origins per face and region: the columns of the type test.
+  std::vector<std::vector<std::vector<SweepColumn>>> columns(
+      part.faces.size());
+  for (uint32_t fi = 0; fi < part.faces.size(); ++fi) {
+    tallies[fi].resize(regions[fi].size());
+    columns[fi].resize(regions[fi].size());
+    const uint32_t n = static_cast<uint32_t>(part.faces[fi].samples.size() +
+                                             extra[fi].size());
+    for (uint32_t si = 0; si < n; ++si) {
+      const FaceSample& s = sample_at(fi, si);
+      if (s.triangle >= region_of_triangle.size()) continue;
+      const int32_t r = region_of_triangle[s.triangle];
+      if (r < 0) continue;
+      const Orientation o = regions[fi][r].orientation;
+      const double c = dot(s.normal, d);
+      // A sample whose own normal lies across the silhouette from its
+      // triangle's label belongs to the next region: probing it along this
+      // region's direction would see its own surface curve back.
+      if ((o == Orientation::kPositive && c <= sin_band) ||
+          (o == Orientation::kNegative && c >= -sin_band)) {
+        ++tallies[fi][r].skipped_across_silhouette;
+        continue;
+      }
+      if (o != Orientation::kPerpendicular && std::abs(c) < sin_near)
+        ++tallies[fi][r].near_perpendicular;
+      const Probe p{fi, si, r, s.on_outer_wire, s.weight};
+      if (o == Orientation::kPerpendicular) {
+        const Vec3 origin = s.point + s.normal * perp_offset;
+        columns[fi][r].push_back({origin});
+        rays.push_back(Ray{origin, d});
+        probes.push_back(p);
+        rays.push_back(Ray{origin, -d});
+        probes.push_back(p);
+      } else {
+        const Vec3 dir = o == Orientation::kPositive ? d : -d;
+        const Vec3 origin = s.point + s.normal * offset;
+        columns[fi][r].push_back({origin});
+        rays.push_back(Ray{origin, dir});
+        probes.push_back(p);
+      }
+    }
+  }
+
+  const auto trace_start = std::chrono::steady_clock::now();
+  std::vector<RayHit> hits;
+  scene.intersect(rays, hits);
+  result.rays_ms = ms_since(trace_start);
+  result.ray_count = rays.size();
+
+  result.faces.resize(part.faces.size());
+  // First-hit faces per face: what the report lists as occluders.
+  std::vector<std::set<FaceId>> occluders(part.faces.size());
+
+  auto doubts_of = [&](const RayHit& h, const Vec3& dir) {
+    HitDoubts doubt;
+    if (!h.hit()) return doubt;
+    const double cn = dot(part.mesh.triangle_normal(h.triangle), dir);
+    doubt.near = h.t < near_hit;
+    doubt.grazing = std::abs(cn) < sin_grazing;
+    doubt.inside = cn > sin_grazing;  // left through a facet's back
+    return doubt;
+  };
+  auto note = [&](FaceAccess& f, const HitDoubts& doubt) {
+    if (doubt.near) add_reason(f, "near_hit");
+    if (doubt.grazing) add_reason(f, "grazing_hit");
+    if (doubt.inside) add_reason(f, "inside_hit");
+  };
+  auto record_occluder = [&](uint32_t fi, const RayHit& h) {
+    if (h.hit()) occluders[fi].insert(h.face);
+  };
+
+  for (size_t i = 0; i < probes.size(); ++i) {
+    const Probe& p = probes[i];
+    FaceAccess& fa = result.faces[p.face];
+    Tally& t = tallies[p.face][p.region];
+    const Orientation o = regions[p.face][p.region].orientation;
+    bool free_sample;
+    if (o == Orientation::kPerpendicular) {
+      const RayHit& up = hits[i];
+      const RayHit& down = hits[i + 1];
+      ++i;
+      const bool free_up = !up.hit(), free_down = !down.hit();
+      free_sample = free_up || free_down;
+      t.plus_free += free_up;
+      t.minus_free += free_down;
+      ++t.probes;
+      if (!p.wire) {
+        t.free_plus_weight += free_up ? p.weight : 0;
+        t.free_minus_weight += free_down ? p.weight : 0;
+      }
+      if (!free_sample) {
+        note(fa, doubts_of(up, d));
+        note(fa, doubts_of(down, -d));
+        record_occluder(p.face, up);
+        record_occluder(p.face, down);
+      }
+    } else {
+      const RayHit& h = hits[i];
+      free_sample = !h.hit();
+      ++t.probes;
+      if (!free_sample) {
+        note(fa, doubts_of(h, o == Orientation::kPositive ? d : -d));
+        record_occluder(p.face, h);
+      }
+    }
+    if (p.wire) {
+      ++t.wire;
+      t.wire_free += free_sample;
+    } else {
+      ++t.interior;
+      t.interior_free += free_sample;
+      t.weight += p.weight;
+      t.free_weight += free_sample ? p.weight : 0;
+    }
+  }
+
+  for (size_t fi = 0; fi < part.faces.size(); ++fi) {
+    const FaceData& face = part.faces[fi];
+    FaceAccess& fa = result.faces[fi];
+    fa.id = face.id;
+    fa.surface = face.surface;
+    fa.area = face.area;
+    std::vector<RegionAccess>& rs = regions[fi];
+    if (rs.empty()) {
+      // Meshing failed (a sliver face, mostly): nothing to probe. Reported
+      // as null and left to the exact path.
+      fa.orientation = Orientation::kUnknown;
+      fa.access = Access::kUnknown;
+      fa.element = Element::kUnknown;
+      add_reason(fa, "no_samples");
+      continue;
+    }
+    double weight = 0, free_weight = 0;
+    int nonperp_wire = 0, nonperp_wire_free = 0;
+    int n_full = 0, n_none = 0, n_known = 0;
+    std::set<Orientation> orientations;
+    std::set<Element> elements;
+    for (size_t r = 0; r < rs.size(); ++r) {
+      RegionAccess& reg = rs[r];
+      const Tally& t = tallies[fi][r];
+      orientations.insert(reg.orientation);
+      reg.samples = t.interior;
+      reg.wire_samples = t.wire;
+      const int total = t.interior + t.wire;
+      const int total_free = t.interior_free + t.wire_free;
+      if (total == 0) {
+        reg.access = Access::kUnknown;
+        reg.element = Element::kSideCore;
+        add_reason(fa, "no_samples");
+        continue;
+      }
+      ++n_known;
+      if (total_free == total) {
+        reg.access = Access::kFullyAccessible;
+        ++n_full;
+      } else if (total_free == 0) {
+        reg.access = Access::kFullyInaccessible;
+        ++n_none;
+      } else {
+        reg.access = Access::kPartiallyAccessible;
+        if (std::min(total_free, total - total_free) <
+            params.min_partial_samples)
+          add_reason(fa, "few_samples");
+      }
+      reg.accessible_fraction =
+          t.weight > 0 ? t.free_weight / t.weight
+                       : static_cast<double>(total_free) / total;
+      if (reg.orientation == Orientation::kPerpendicular && t.weight > 0) {
+        reg.free_plus_fraction = t.free_plus_weight / t.weight;
+        reg.free_minus_fraction = t.free_minus_weight / t.weight;
+      }
+      if (reg.access == Access::kPartiallyAccessible &&
+          reg.orientation != Orientation::kPerpendicular) {
+        if (t.wire == 0) {
+          add_reason(fa, "no_wire_samples");
+        } else {
+          reg.boundary = t.wire_free == 0
+                             ? Boundary::kOuterBoundaryInaccessible
+                             : Boundary::kPartialOuterBoundaryAccessible;
+        }
+      }
+      if (reg.orientation != Orientation::kPerpendicular) {
+        nonperp_wire += t.wire;
+        nonperp_wire_free += t.wire_free;
+        if (2 * t.near_perpendicular >= t.probes && t.probes > 0)
+          add_reason(fa, "near_perpendicular");
+      }
+      reg.element = region_element(reg, t);
+      elements.insert(reg.element);
+      weight += t.weight;
+      free_weight += t.free_weight;
+      fa.samples += t.interior;
+      fa.wire_samples += t.wire;
+    }
+
+    fa.orientation = orientations.size() == 1 ? *orientations.begin()
+                                              : Orientation::kDual;
+    if (n_known == 0) {
+      fa.access = Access::kUnknown;
+    } else if (n_full == n_known) {
+      fa.access = Access::kFullyAccessible;
+    } else if (n_none == n_known) {
+      fa.access = Access::kFullyInaccessible;
+    } else {
+      fa.access = Access::kPartiallyAccessible;
+    }
+    fa.accessible_fraction =
+        weight > 0 ? free_weight / weight
+                   : (fa.access == Access::kFullyAccessible ? 1.0 : 0.0);
+    if (fa.access == Access::kPartiallyAccessible && nonperp_wire > 0 &&
+        fa.orientation != Orientation::kPerpendicular)
+      fa.boundary = nonperp_wire_free == 0
+                        ? Boundary::kOuterBoundaryInaccessible
+                        : Boundary::kPartialOuterBoundaryAccessible;
+    if (elements.count(Element::kSideCore) || elements.empty())
+      fa.element = Element::kSideCore;
+    else if (elements.size() == 1)
+      fa.element = *elements.begin();
+    else
+      fa.element = Element::kCoreCavity;
+
+    fa.occluders.assign(occluders[fi].begin(), occluders[fi].end());
+    if (fa.access == Access::kFullyInaccessible) {
+      // Type 1 only if every region's sweep is cut off by the part.
+      fa.inaccessible_type = 1;
+      for (size_t r = 0; r < rs.size(); ++r) {
+        if (columns[fi][r].empty()) continue;
+        SweepParams sp;
+        sp.direction = rs[r].orientation == Orientation::kNegative ? -d : d;
+        sp.two_sided = rs[r].orientation == Orientation::kPerpendicular;
+        sp.step = 1e-5 * size;
+        sp.overlap = deflection;
+        if (inaccessible_type(scene, part.mesh, columns[fi][r], sp) == 2)
+          fa.inaccessible_type = 2;
+      }
+    }
+    fa.regions = std::move(rs);
+  }
+  result.classify_ms = ms_since(start) - result.rays_ms;
+  return result;
+}
+
+}  // namespace demold

@@ -1,0 +1,40 @@
+// Type 1 or type 2 of a fully inaccessible face (paper §3.2.2, Eq. 2), by
+// rays: Bswept − O splits into several bodies exactly when the free space
+// next to the face cannot reach the far end of the sweep.
+#pragma once
+
+#include <vector>
+
+#include "demold/part.hpp"
+
+namespace demold {
+
+class RayScene;
+
+/// One column of the swept body: a ray origin just off the face.
+struct SweepColumn {
+  Vec3 origin;
+};
+
+/// Parameters of inaccessible_type (lengths in mm, set from the part).
+struct SweepParams {
+  Vec3 direction;  ///< unit sweep direction (+d or −d)
+  /// Perpendicular faces are swept both ways (the paper's Bcombined, Eq. 4).
+  bool two_sided = false;
+  double step = 1e-5;    ///< how far past a hit the next ray starts, mm
+  double overlap = 1e-4;  ///< free intervals must overlap this much, mm
+  int max_layers = 32;    ///< hits followed along one column
+  int neighbours = 8;     ///< lateral links per column
+  int max_columns = 1500;  ///< columns used (evenly thinned beyond this)
+};
+
+/// Returns 1 if the free space touching the face is cut off from the end of
+/// the sweep (Bswept − O has several bodies: one connected obstacle shadows
+/// the face), else 2. Traces the columns through every layer of material
+/// and links free intervals of neighbouring columns (nearest in the plane
+/// across the sweep) where they overlap.
+int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
+                      const std::vector<SweepColumn>& columns,
+                      const SweepParams& params);
+
+}  // namespace demold

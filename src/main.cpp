@@ -1,0 +1,147 @@
+// The demold command line.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "demold/analyze.hpp"
+#include "demold/error.hpp"
+
+namespace {
+
+using demold::Error;
+using demold::ExitCode;
+
+int fail(ExitCode code, const std::string& message) {
+  std::cerr << "demold: error: " << demold::exit_code_name(code) << ": "
+            << message << std::endl;
+  return static_cast<int>(code);
+}
+
+// Ends the process with kTimeout when the budget runs out. OCCT readers and
+// meshers cannot be interrupted from outside, so a clean exit is the only
+// reliable stop; batch runs use worker processes for the same reason.
+class Watchdog {
+ public:
+  explicit Watchdog(double seconds) {
+    if (seconds <= 0) return;
+    thread_ = std::thread([this, seconds] {
+      std::unique_lock<std::mutex> lock(mutex_);
+      if (!cv_.wait_for(lock, std::chrono::duration<double>(seconds),
+                        [this] { return done_; })) {
+        std::fprintf(stderr,
+                     "demold: error: timeout: analysis exceeded %.3g s\n",
+                     seconds);
+        std::fflush(stderr);
+        std::_Exit(static_cast<int>(ExitCode::kTimeout));
+      }
+    });
+  }
+  ~Watchdog() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool done_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "demold: which faces of a part the core and cavity of a two-piece mold "
+      "can form along a parting direction, and which need side cores."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "demold 0.1.0");
+
+  demold::AnalyzeParams params;
+  std::string part_path, direction_text, json_path;
+  double timeout_s = 0;
+  bool quiet = false, no_heal = false;
+  CLI::App* analyze =
+      app.add_subcommand("analyze", "classify every face of a part along ±d");
+  analyze->add_option("part", part_path, "STEP, IGES or BREP file")
+      ->required();
+  analyze
+      ->add_option("-d,--direction", direction_text,
+                   "parting direction: x,y,z or +x, -y, z ...")
+      ->required();
+  analyze->add_option("--json", json_path,
+                      "write the JSON report to FILE ('-' for stdout)");
+  analyze
+      ->add_option("--deflection", params.load.relative_deflection,
+                   "tessellation deflection relative to the part's diagonal")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  analyze
+      ->add_option("--samples", params.load.samples_per_solid,
+                   "interior ray samples per solid, spread by area")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  analyze
+      ->add_option("--band", params.access.perpendicular_band_deg,
+                   "half-width of the perpendicular band, degrees")
+      ->check(CLI::Range(0.0, 45.0))
+      ->capture_default_str();
+  analyze->add_flag("--allow-invalid", params.load.allow_invalid,
+                    "analyze solids that fail the validity check");
+  analyze->add_flag("--no-heal", no_heal, "skip ShapeFix healing");
+  analyze
+      ->add_option("--timeout", timeout_s,
+                   "give up after this many seconds (exit code 7)")
+      ->check(CLI::NonNegativeNumber);
+  analyze->add_flag("-q,--quiet", quiet, "print no table");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return fail(ExitCode::kBadOption, e.what());
+  }
+  params.load.heal = !no_heal;
+
+  try {
+    Watchdog watchdog(timeout_s);
+    const demold::Vec3 d = demold::parse_direction(direction_text);
+    const demold::AnalysisReport report =
+        demold::analyze_file(part_path, d, params);
+    const bool json_to_stdout = json_path == "-";
+    if (!quiet && !json_to_stdout) demold::print_report_table(std::cout, report);
+    if (!json_path.empty()) {
+      const std::string text = demold::report_json(report);
+      if (json_to_stdout) {
+        std::cout << text << std::endl;
+      } else {
+        std::ofstream out(json_path);
+        out << text << "\n";
+        if (!out)
+          return fail(ExitCode::kBadOption,
+                      "cannot write JSON report to '" + json_path + "'");
+      }
+    }
+    if (report.solids.empty())
+      return fail(ExitCode::kInvalidShape, "no solid could be analyzed");
+    return 0;
+  } catch (const Error& e) {
+    return fail(e.code(), e.what());
+  } catch (const std::exception& e) {
+    return fail(ExitCode::kInternal, e.what());
+  }
+}

@@ -1,0 +1,194 @@
+// The JSON report (schema "demold.report/1") and the readable table.
+#include <iomanip>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "demold/analyze.hpp"
+
+namespace demold {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// Rounds for readability without losing what a tolerance compares.
+double round_to(double v, double unit) { return std::round(v / unit) * unit; }
+
+json access_json(Access a) {
+  return a == Access::kUnknown ? json(nullptr) : json(access_name(a));
+}
+
+json timings_json(const StageTimings& t) {
+  return {{"read", t.read},         {"heal", t.heal},
+          {"tessellate", t.tessellate}, {"sample", t.sample},
+          {"graph", t.graph},       {"bvh", t.bvh},
+          {"rays", t.rays},         {"classify", t.classify},
+          {"total", t.total}};
+}
+
+json face_json(const FaceAccess& f) {
+  json j = {
+      {"id", f.id},
+      {"surface", surface_type_name(f.surface)},
+      {"area", f.area},
+      {"orientation", f.orientation == Orientation::kUnknown
+                          ? json(nullptr)
+                          : json(orientation_name(f.orientation))},
+      {"access", access_json(f.access)},
+      {"inaccessible_type",
+       f.inaccessible_type ? json(f.inaccessible_type) : json(nullptr)},
+      {"boundary", f.boundary == Boundary::kNone ? json(nullptr)
+                                                 : json(boundary_name(f.boundary))},
+      {"accessible_fraction", round_to(f.accessible_fraction, 1e-6)},
+      {"element", f.element == Element::kUnknown ? json(nullptr)
+                                                 : json(element_name(f.element))},
+      {"source", f.source},
+      {"ambiguous", f.ambiguous},
+      {"ambiguity", f.ambiguity},
+      {"occluders", f.occluders},
+      {"samples", f.samples},
+      {"wire_samples", f.wire_samples},
+  };
+  json regions = json::array();
+  if (f.regions.size() > 1 || f.orientation == Orientation::kDual) {
+    for (const RegionAccess& r : f.regions) {
+      json jr = {{"orientation", orientation_name(r.orientation)},
+                 {"area", r.area},
+                 {"access", access_json(r.access)},
+                 {"accessible_fraction", round_to(r.accessible_fraction, 1e-6)},
+                 {"element", element_name(r.element)},
+                 {"samples", r.samples}};
+      if (r.boundary != Boundary::kNone)
+        jr["boundary"] = boundary_name(r.boundary);
+      regions.push_back(jr);
+    }
+  }
+  j["regions"] = regions;
+  return j;
+}
+
+json summary_json(const SolidSummary& s) {
+  return {{"faces", s.faces},
+          {"orientation",
+           {{"positive", s.positive},
+            {"negative", s.negative},
+            {"perpendicular", s.perpendicular},
+            {"dual", s.dual}}},
+          {"access",
+           {{"fully_accessible", s.fully_accessible},
+            {"partially_accessible", s.partially_accessible},
+            {"fully_inaccessible", s.fully_inaccessible},
+            {"unknown", s.unknown}}},
+          {"element",
+           {{"cavity", s.cavity},
+            {"core", s.core},
+            {"core_cavity", s.core_cavity},
+            {"side_core", s.side_core}}},
+          {"ambiguous", s.ambiguous},
+          {"area", s.area},
+          {"side_core_area_share", s.side_core_area_share},
+          {"undercut_area_share", s.undercut_area_share}};
+}
+
+}  // namespace
+
+std::string report_json(const AnalysisReport& r, int indent) {
+  json j;
+  j["schema"] = "demold.report/1";
+  j["input"] = r.input;
+  j["format"] = r.format;
+  j["direction"] = vec(r.direction);
+  j["mode"] = r.mode;
+  j["parameters"] = {
+      {"relative_deflection", r.params.load.relative_deflection},
+      {"samples_per_solid", r.params.load.samples_per_solid},
+      {"perpendicular_band_deg", r.params.access.perpendicular_band_deg}};
+  j["warnings"] = r.warnings;
+  json solids = json::array();
+  for (const SolidReport& s : r.solids) {
+    json js;
+    js["index"] = s.part.solid_index;
+    js["bbox"] = {{"min", vec(s.part.bbox.lo)}, {"max", vec(s.part.bbox.hi)}};
+    js["deflection"] = s.part.deflection;
+    js["triangles"] = s.part.mesh.triangle_count();
+    js["rays"] = s.access.ray_count;
+    js["warnings"] = s.part.warnings;
+    js["summary"] = summary_json(s.summary);
+    json faces = json::array();
+    for (const FaceAccess& f : s.access.faces) faces.push_back(face_json(f));
+    js["faces"] = faces;
+    js["timings_ms"] = timings_json(s.timings);
+    solids.push_back(js);
+  }
+  j["solids"] = solids;
+  json errors = json::array();
+  for (const SolidError& e : r.solid_errors)
+    errors.push_back({{"index", e.solid_index},
+                      {"error", exit_code_name(e.code)},
+                      {"message", e.message}});
+  j["solid_errors"] = errors;
+  j["timings_ms"] = timings_json(r.timings);
+  return j.dump(indent);
+}
+
+void print_report_table(std::ostream& out, const AnalysisReport& r) {
+  out << "demold: " << r.input << "  direction (" << r.direction.x << ", "
+      << r.direction.y << ", " << r.direction.z << ")  mode " << r.mode
+      << "\n";
+  for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
+  for (const SolidError& e : r.solid_errors)
+    out << "solid " << e.solid_index << ": " << exit_code_name(e.code) << ": "
+        << e.message << "\n";
+  for (const SolidReport& s : r.solids) {
+    out << "\nsolid " << s.part.solid_index << ": " << s.access.faces.size()
+        << " faces, " << s.part.mesh.triangle_count() << " triangles, "
+        << s.access.ray_count << " rays\n";
+    for (const std::string& w : s.part.warnings) out << "  warning: " << w << "\n";
+    out << std::left << std::setw(6) << "face" << std::setw(11) << "surface"
+        << std::right << std::setw(12) << "area mm2" << "  " << std::left
+        << std::setw(14) << "orientation" << std::setw(36) << "access"
+        << std::right << std::setw(7) << "free" << "  " << std::left
+        << std::setw(12) << "element" << "ambiguous\n";
+    for (const FaceAccess& f : s.access.faces) {
+      std::string access = access_name(f.access);
+      if (f.inaccessible_type) access += " t" + std::to_string(f.inaccessible_type);
+      if (f.boundary == Boundary::kOuterBoundaryInaccessible) access += " OBI";
+      if (f.boundary == Boundary::kPartialOuterBoundaryAccessible)
+        access += " POBA";
+      std::string why;
+      for (const std::string& a : f.ambiguity) why += (why.empty() ? "" : ",") + a;
+      std::ostringstream area;
+      area << std::fixed << std::setprecision(2) << f.area;
+      std::ostringstream frac;
+      frac << std::fixed << std::setprecision(3) << f.accessible_fraction;
+      out << std::left << std::setw(6) << f.id << std::setw(11)
+          << surface_type_name(f.surface) << std::right << std::setw(12)
+          << area.str() << "  " << std::left << std::setw(14)
+          << orientation_name(f.orientation) << std::setw(36) << access
+          << std::right << std::setw(7) << frac.str() << "  " << std::left
+          << std::setw(12) << element_name(f.element) << why << "\n";
+    }
+    const SolidSummary& m = s.summary;
+    out << "summary: " << m.faces << " faces | positive " << m.positive
+        << ", negative " << m.negative << ", perpendicular " << m.perpendicular
+        << ", dual " << m.dual << " | fully accessible " << m.fully_accessible
+        << ", partially " << m.partially_accessible << ", fully inaccessible "
+        << m.fully_inaccessible << " | cavity " << m.cavity << ", core "
+        << m.core << ", core/cavity " << m.core_cavity << ", side core "
+        << m.side_core << " | ambiguous " << m.ambiguous << "\n";
+    out << std::fixed << std::setprecision(1)
+        << "side-core area share " << 100.0 * m.side_core_area_share
+        << "%, undercut area share " << 100.0 * m.undercut_area_share << "%\n"
+        << std::defaultfloat;
+  }
+  const StageTimings& t = r.timings;
+  out << std::fixed << std::setprecision(1) << "\ntimings ms: read " << t.read
+      << ", heal " << t.heal << ", tessellate " << t.tessellate << ", sample "
+      << t.sample << ", graph " << t.graph << ", bvh " << t.bvh << ", rays "
+      << t.rays << ", classify " << t.classify << ", total " << t.total << "\n"
+      << std::defaultfloat;
+}
+
+}  // namespace demold

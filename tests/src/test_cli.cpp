@@ -1,0 +1,169 @@
+// `demold analyze` end to end, as a user runs it: exit codes for each kind of
+// bad input, machine-clean JSON on stdout, and the parts datasets/ makes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int code = -1;  // exit status, or 128 + signal
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CliRun run(const std::string& args) {
+  static int counter = 0;
+  const fs::path dir = fs::temp_directory_path();
+  const fs::path out = dir / ("demold_cli_" + std::to_string(getpid()) + "_" +
+                              std::to_string(counter) + ".out");
+  const fs::path err = dir / ("demold_cli_" + std::to_string(getpid()) + "_" +
+                              std::to_string(counter++) + ".err");
+  const std::string cmd = std::string(DEMOLD_EXE) + " " + args + " >" +
+                          out.string() + " 2>" + err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() /
+           ("demold_cli_parts_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+    const std::string cmd = std::string(DEMOLD_DATASETS_EXE) + " " +
+                            dir_.string() + " 2>/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    std::ifstream cat(dir_ / "catalogue.tsv");
+    std::string line;
+    std::getline(cat, line);  // header
+    while (std::getline(cat, line)) {
+      std::istringstream row(line);
+      std::string file, direction, name;
+      std::getline(row, file, '\t');
+      std::getline(row, direction, '\t');
+      std::getline(row, name, '\t');
+      parts_.push_back({file, direction});
+    }
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static std::string part(size_t i) { return (dir_ / parts_.at(i).first).string(); }
+
+  static fs::path dir_;
+  static std::vector<std::pair<std::string, std::string>> parts_;
+};
+fs::path Cli::dir_;
+std::vector<std::pair<std::string, std::string>> Cli::parts_;
+
+TEST_F(Cli, AnalyzesEveryBundledPartWithCleanJsonOnStdout) {
+  ASSERT_GE(parts_.size(), 8u);
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const CliRun r = run("analyze " + part(i) + " --direction " +
+                      parts_[i].second + " --json -");
+    ASSERT_EQ(r.code, 0) << parts_[i].first << ": " << r.err;
+    // Nothing but the JSON document on stdout (OCCT's messenger silenced).
+    nlohmann::json j;
+    ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << r.out.substr(0, 300);
+    EXPECT_EQ(j["schema"], "demold.report/1");
+    ASSERT_EQ(j["solids"].size(), 1u) << parts_[i].first;
+    for (const auto& f : j["solids"][0]["faces"]) {
+      EXPECT_FALSE(f["access"].is_null()) << parts_[i].first << " face " << f["id"];
+      EXPECT_TRUE(f["element"].is_string());
+    }
+  }
+}
+
+TEST_F(Cli, WritesTheTableAndAJsonFile) {
+  const fs::path json = dir_ / "report.json";
+  const CliRun r = run("analyze " + part(0) + " -d " + parts_[0].second +
+                    " --json " + json.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("summary:"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("timings ms:"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  EXPECT_EQ(j["input"], part(0));
+}
+
+TEST_F(Cli, EachKindOfBadInputHasItsExitCode) {
+  EXPECT_EQ(run("analyze /nonexistent/part.step -d +z").code, 3);
+  const CliRun zero = run("analyze " + part(0) + " -d 0,0,0");
+  EXPECT_EQ(zero.code, 6);
+  EXPECT_NE(zero.err.find("invalid_direction"), std::string::npos) << zero.err;
+  EXPECT_EQ(run("analyze " + part(0) + " -d nan,0,1").code, 6);
+  EXPECT_EQ(run("analyze " + part(0) + " -d up").code, 6);
+  EXPECT_EQ(run("analyze " + part(0) + " -d +z --samples -3").code, 2);
+  EXPECT_EQ(run("analyze " + part(0) + " -d +z --no-such-flag").code, 2);
+  EXPECT_EQ(run("analyze " + part(0)).code, 2);  // direction is required
+  EXPECT_EQ(run("").code, 2);                   // no subcommand
+  EXPECT_EQ(run("analyze " + part(0) + " -d +z --timeout 0.0001").code, 7);
+}
+
+TEST_F(Cli, BrokenFilesGetAnErrorNotACrash) {
+  const fs::path junk = dir_ / "junk";
+  fs::create_directories(junk);
+  std::mt19937 rng(3);
+  {
+    std::ofstream(junk / "header_only.step")
+        << "ISO-10303-21;\nHEADER;\nENDSEC;\nDATA;\n#1=GARBAGE(;\nENDSEC;\n";
+    std::ofstream bytes(junk / "noise.stp", std::ios::binary);
+    for (int i = 0; i < 8192; ++i) bytes.put(static_cast<char>(rng()));
+    std::ofstream(junk / "empty.step");
+    std::ofstream(junk / "empty.iges");
+    std::ofstream(junk / "empty.brep");
+    std::ofstream(junk / "part.txt") << "not a part";
+    fs::create_directories(junk / "folder.step");
+    // A real part cut in half.
+    const std::string whole = slurp(part(0));
+    std::ofstream(junk / "truncated.step") << whole.substr(0, whole.size() / 2);
+  }
+  for (const auto& entry : fs::directory_iterator(junk)) {
+    const CliRun r = run("analyze " + entry.path().string() + " -d +z");
+    EXPECT_TRUE(r.code == 3 || r.code == 4 || r.code == 5)
+        << entry.path() << " exit " << r.code << ": " << r.err;
+    // One line, naming the error.
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.rfind("demold: error: ", 0), 0u) << r.err;
+  }
+}
+
+TEST(CliRealParts, NaturallyBrokenPartsGetTheirErrors) {
+  const fs::path real = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real";
+  if (!fs::exists(real / "MANIFEST.tsv")) GTEST_SKIP() << "no " << real;
+  // No roots to transfer: no solid.
+  const CliRun roots = run("analyze " + (real / "occt/bug29241.stp").string() + " -d +z");
+  EXPECT_TRUE(roots.code == 3 || roots.code == 4) << roots.err;
+  // Fails BRepCheck even after healing, unless the user allows it.
+  const std::string trj7 = (real / "occt/trj7_b1-ec-214.stp").string();
+  EXPECT_EQ(run("analyze " + trj7 + " -d +z -q").code, 5);
+  EXPECT_EQ(run("analyze " + trj7 + " -d +z -q --allow-invalid").code, 0);
+  // Surfaces only: no solid, unless sewing closes them into one.
+  const CliRun bearing = run("analyze " + (real / "occt/bearing.iges").string() + " -d +z -q");
+  EXPECT_TRUE(bearing.code == 4 || bearing.code == 0) << bearing.err;
+  const CliRun screw = run("analyze " + (real / "occt/screw.step").string() + " -d -x --json -");
+  ASSERT_EQ(screw.code, 0) << screw.err;
+  EXPECT_EQ(nlohmann::json::parse(screw.out)["solids"][0]["faces"].size(), 10u);
+}
+
+}  // namespace

@@ -1,0 +1,102 @@
+// Every valid part of ../shared/datasets/real analyzes along ±x, ±y, ±z with
+// every face classified, and the invariants of the classes hold. Skips when
+// ../shared is absent.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "demold/analyze.hpp"
+
+namespace demold {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RealPart {
+  std::string file;
+  int solids = 0;
+};
+
+// Parts the manifest says OCCT 7.6 reads as valid solids.
+std::vector<RealPart> valid_parts(const fs::path& dir) {
+  std::vector<RealPart> out;
+  std::ifstream in(dir / "MANIFEST.tsv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, '\t');) cols.push_back(c);
+    if (cols.size() < 7) continue;
+    const std::string& reading = cols[6];
+    const auto solids_at = reading.find("solids=");
+    if (solids_at == std::string::npos ||
+        reading.find("valid=1") == std::string::npos)
+      continue;
+    const int solids = std::stoi(reading.substr(solids_at + 7));
+    if (solids > 0) out.push_back({cols[0], solids});
+  }
+  return out;
+}
+
+Element swapped(Element e) {
+  return e == Element::kCavity ? Element::kCore
+         : e == Element::kCore ? Element::kCavity
+                               : e;
+}
+
+Orientation flipped(Orientation o) {
+  return o == Orientation::kPositive   ? Orientation::kNegative
+         : o == Orientation::kNegative ? Orientation::kPositive
+                                       : o;
+}
+
+TEST(RealParts, EveryValidPartClassifiesAlongSixDirections) {
+  const fs::path dir = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real";
+  if (!fs::exists(dir / "MANIFEST.tsv")) GTEST_SKIP() << "no " << dir;
+  const std::vector<RealPart> parts = valid_parts(dir);
+  ASSERT_GE(parts.size(), 10u);
+  const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  for (const RealPart& rp : parts) {
+    SCOPED_TRACE(rp.file);
+    LoadResult loaded;
+    ASSERT_NO_THROW(loaded = load_part((dir / rp.file).string()));
+    EXPECT_EQ(loaded.solids.size() + loaded.solid_errors.size(),
+              static_cast<size_t>(rp.solids));
+    ASSERT_FALSE(loaded.solids.empty());
+    for (const PartData& part : loaded.solids) {
+      for (const Vec3& axis : axes) {
+        const SolidReport plus = analyze_solid(part, axis);
+        const SolidReport minus = analyze_solid(part, -axis);
+        ASSERT_EQ(plus.access.faces.size(), part.faces.size());
+        for (size_t i = 0; i < part.faces.size(); ++i) {
+          const FaceAccess& a = plus.access.faces[i];
+          const FaceAccess& b = minus.access.faces[i];
+          EXPECT_EQ(a.id, static_cast<FaceId>(i + 1));
+          // Classified, unless the face has no triangles (then flagged).
+          if (part.faces[i].triangles.empty()) {
+            EXPECT_TRUE(a.ambiguous);
+            EXPECT_EQ(a.orientation, Orientation::kUnknown);
+            EXPECT_EQ(a.element, Element::kUnknown);
+          } else {
+            EXPECT_NE(a.access, Access::kUnknown) << "face " << a.id;
+          }
+          EXPECT_GE(a.accessible_fraction, 0.0);
+          EXPECT_LE(a.accessible_fraction, 1.0);
+          EXPECT_EQ(a.inaccessible_type != 0,
+                    a.access == Access::kFullyInaccessible);
+          // Flipping d: same sweeps, so the same access, with core and
+          // cavity swapped.
+          EXPECT_EQ(b.orientation, flipped(a.orientation)) << "face " << a.id;
+          EXPECT_EQ(b.access, a.access) << "face " << a.id;
+          EXPECT_EQ(b.element, swapped(a.element)) << "face " << a.id;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace demold
