@@ -1,0 +1,97 @@
+#include "dataset_io.hpp"
+
+#include <IFSelect_ReturnStatus.hxx>
+#include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <STEPControl_Writer.hxx>
+#include <charconv>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace demold::datasets {
+
+void silence_occt_messages() {
+  const Handle(Message_Messenger)& messenger = Message::DefaultMessenger();
+  // Printers of every kind go: the default one is a Message_PrinterOStream
+  // on std::cout, and nothing here wants OCCT's progress text.
+  Message_SequenceOfPrinters& printers = messenger->ChangePrinters();
+  printers.Clear();
+}
+
+void write_step(const TopoDS_Shape& shape, const std::string& path) {
+  // Interface_Static is global state: set it on every call so that nothing
+  // else in the process can have changed the schema or the unit under us.
+  Interface_Static::SetCVal("write.step.schema", "AP214IS");
+  Interface_Static::SetCVal("write.step.unit", "MM");
+  Interface_Static::SetCVal("xstep.cascade.unit", "MM");
+  STEPControl_Writer writer;
+  if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
+    throw std::runtime_error("STEP transfer failed for " + path);
+  if (writer.Write(path.c_str()) != IFSelect_RetDone)
+    throw std::runtime_error("cannot write " + path);
+}
+
+namespace {
+
+nlohmann::ordered_json vec_json(const Vec3& v) {
+  // + 0.0 turns -0.0 into 0.0, which reads better and compares the same.
+  return nlohmann::ordered_json::array({v.x + 0.0, v.y + 0.0, v.z + 0.0});
+}
+
+}  // namespace
+
+std::string expected_json(const LabelledPart& part) {
+  using nlohmann::ordered_json;
+  ordered_json doc;
+  doc["name"] = part.name;
+  doc["description"] = part.description;
+  doc["direction"] = vec_json(part.direction);
+  ordered_json faces = ordered_json::array();
+  for (const ExpectedFace& f : part.faces) {
+    ordered_json j;
+    j["name"] = f.name;
+    j["probe"] = vec_json(f.probe);
+    j["normal"] = vec_json(f.normal);
+    j["orientation"] = f.orientation;
+    j["access"] = f.access;
+    if (f.inaccessible_type) {
+      if (*f.inaccessible_type == 0)
+        j["inaccessible_type"] = nullptr;
+      else
+        j["inaccessible_type"] = *f.inaccessible_type;
+    }
+    if (f.boundary) {
+      if (f.boundary->empty())
+        j["boundary"] = nullptr;
+      else
+        j["boundary"] = *f.boundary;
+    }
+    if (!f.element.empty()) j["element"] = f.element;
+    if (!f.regions.empty()) {
+      ordered_json regions = ordered_json::array();
+      for (const auto& [orientation, access] : f.regions)
+        regions.push_back({{"orientation", orientation}, {"access", access}});
+      j["regions"] = regions;
+    }
+    faces.push_back(j);
+  }
+  doc["faces"] = faces;
+  return doc.dump(2) + "\n";
+}
+
+std::string format_direction(const Vec3& d) {
+  std::string out;
+  for (int i = 0; i < 3; ++i) {
+    char buf[32];
+    // Shortest round-trip form: obliques directions are not round numbers
+    // and must read back bit-identical to the JSON's.
+    const auto res = std::to_chars(buf, buf + sizeof buf, d[i]);
+    if (i) out += ',';
+    out.append(buf, res.ptr);
+  }
+  return out;
+}
+
+}  // namespace demold::datasets
