@@ -143,12 +143,16 @@ AccessResult classify_accessibility(const PartData& part,
   std::vector<Ray> rays;
   std::vector<Probe> probes;
   std::vector<std::vector<Tally>> tallies(part.faces.size());
-  // Ray origins per face and region: the columns of the type test.
-  std::vector<std::vector<std::vector<SweepColumn>>> columns(
-      part.faces.size());
+  // Each face's probes are contiguous: [probe_begin[fi], probe_begin[fi+1]).
+  std::vector<size_t> probe_begin(part.faces.size() + 1, 0);
+  size_t expected_rays = 0;
+  for (uint32_t fi = 0; fi < part.faces.size(); ++fi)
+    expected_rays += 2 * (part.faces[fi].samples.size() + extra[fi].size());
+  rays.reserve(expected_rays);
+  probes.reserve(expected_rays);
   for (uint32_t fi = 0; fi < part.faces.size(); ++fi) {
+    probe_begin[fi] = probes.size();
     tallies[fi].resize(regions[fi].size());
-    columns[fi].resize(regions[fi].size());
     const uint32_t n = static_cast<uint32_t>(part.faces[fi].samples.size() +
                                              extra[fi].size());
     for (uint32_t si = 0; si < n; ++si) {
@@ -171,7 +175,6 @@ AccessResult classify_accessibility(const PartData& part,
       const Probe p{fi, si, r, s.on_outer_wire, s.weight};
       if (o == Orientation::kPerpendicular) {
         const Vec3 origin = s.point + s.normal * perp_offset;
-        columns[fi][r].push_back({origin});
         rays.push_back(Ray{origin, d});
         probes.push_back(p);
         rays.push_back(Ray{origin, -d});
@@ -179,13 +182,13 @@ AccessResult classify_accessibility(const PartData& part,
       } else {
         const Vec3 dir = o == Orientation::kPositive ? d : -d;
         const Vec3 origin = s.point + s.normal * offset;
-        columns[fi][r].push_back({origin});
         rays.push_back(Ray{origin, dir});
         probes.push_back(p);
       }
     }
   }
 
+  probe_begin[part.faces.size()] = probes.size();
   const auto trace_start = std::chrono::steady_clock::now();
   std::vector<RayHit> hits;
   scene.intersect(rays, hits);
@@ -369,13 +372,20 @@ AccessResult classify_accessibility(const PartData& part,
       // Type 1 only if every region's sweep is cut off by the part.
       fa.inaccessible_type = 1;
       for (size_t r = 0; r < rs.size(); ++r) {
-        if (columns[fi][r].empty()) continue;
+        // The region's ray origins are the columns of the sweep.
+        std::vector<SweepColumn> columns;
+        for (size_t i = probe_begin[fi]; i < probe_begin[fi + 1]; ++i) {
+          if (probes[i].region != static_cast<int32_t>(r)) continue;
+          columns.push_back({rays[i].origin});
+          if (rs[r].orientation == Orientation::kPerpendicular) ++i;
+        }
+        if (columns.empty()) continue;
         SweepParams sp;
         sp.direction = rs[r].orientation == Orientation::kNegative ? -d : d;
         sp.two_sided = rs[r].orientation == Orientation::kPerpendicular;
         sp.step = 1e-5 * size;
         sp.overlap = deflection;
-        if (inaccessible_type(scene, part.mesh, columns[fi][r], sp) == 2)
+        if (inaccessible_type(scene, part.mesh, columns, sp) == 2)
           fa.inaccessible_type = 2;
       }
     }

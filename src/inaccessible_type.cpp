@@ -1,6 +1,7 @@
 #include "inaccessible_type.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "demold/rays.hpp"
@@ -43,6 +44,80 @@ std::vector<Interval> free_intervals(const RayScene& scene,
   if (!in_material) out.push_back({base + free_from, inf});
   // A column cut short by max_layers ends in material: no path to infinity.
   return out;
+}
+
+// Symmetric k-nearest-neighbour links between 2D points, through a uniform
+// grid of about two points a cell (points across a perpendicular face's
+// sweep fall on a line; the grid copes, its cells then being long thin).
+std::vector<std::vector<uint32_t>> nearest_neighbours(
+    const std::vector<std::pair<double, double>>& q, size_t k) {
+  const size_t n = q.size();
+  std::vector<std::vector<uint32_t>> nbr(n);
+  if (k == 0) return nbr;
+  double x0 = q[0].first, x1 = x0, y0 = q[0].second, y1 = y0;
+  for (const auto& [x, y] : q) {
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  const double w = std::max(x1 - x0, 1e-12), h = std::max(y1 - y0, 1e-12);
+  const double cells = std::max(1.0, n / 2.0);
+  // Cells of aspect matching the extent, about `cells` of them.
+  int gx = std::max(1, static_cast<int>(std::sqrt(cells * w / h)));
+  int gy = std::max(1, static_cast<int>(cells / gx));
+  gx = std::min(gx, static_cast<int>(n));
+  gy = std::min(gy, static_cast<int>(n));
+  auto cell_of = [&](size_t i) {
+    const int cx = std::min(gx - 1, static_cast<int>((q[i].first - x0) / w * gx));
+    const int cy =
+        std::min(gy - 1, static_cast<int>((q[i].second - y0) / h * gy));
+    return std::make_pair(cx, cy);
+  };
+  std::vector<std::vector<uint32_t>> grid(static_cast<size_t>(gx) * gy);
+  for (size_t i = 0; i < n; ++i) {
+    const auto [cx, cy] = cell_of(i);
+    grid[static_cast<size_t>(cy) * gx + cx].push_back(static_cast<uint32_t>(i));
+  }
+  // Only split axes bound the distance to points beyond a ring.
+  const double inf = std::numeric_limits<double>::infinity();
+  const double step = std::min(gx > 1 ? w / gx : inf, gy > 1 ? h / gy : inf);
+  std::vector<std::pair<double, uint32_t>> cand;
+  for (size_t a = 0; a < n; ++a) {
+    const auto [cx, cy] = cell_of(a);
+    cand.clear();
+    for (int ring = 0;; ++ring) {
+      // Add the cells on this ring.
+      for (int dy = -ring; dy <= ring; ++dy)
+        for (int dx = -ring; dx <= ring; ++dx) {
+          if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+          const int x = cx + dx, y = cy + dy;
+          if (x < 0 || y < 0 || x >= gx || y >= gy) continue;
+          for (uint32_t b : grid[static_cast<size_t>(y) * gx + x]) {
+            if (b == a) continue;
+            const double ddx = q[a].first - q[b].first,
+                         ddy = q[a].second - q[b].second;
+            cand.push_back({ddx * ddx + ddy * ddy, b});
+          }
+        }
+      // Points beyond this ring are at least `ring` cells away.
+      const double reach = ring * step;
+      if (cand.size() >= k) {
+        std::nth_element(cand.begin(), cand.begin() + static_cast<long>(k - 1),
+                         cand.end());
+        if (cand[k - 1].first <= reach * reach) break;
+      }
+      if (ring > gx && ring > gy) break;
+    }
+    const size_t take = std::min(k, cand.size());
+    std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(take),
+                      cand.end());
+    for (size_t j = 0; j < take; ++j) {
+      nbr[a].push_back(cand[j].second);
+      nbr[cand[j].second].push_back(static_cast<uint32_t>(a));
+    }
+  }
+  return nbr;
 }
 
 }  // namespace
@@ -89,22 +164,8 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
   std::vector<std::pair<double, double>> q(n);
   for (size_t c = 0; c < n; ++c)
     q[c] = {dot(columns[c].origin, e1), dot(columns[c].origin, e2)};
-  std::vector<std::vector<uint32_t>> nbr(n);
-  const size_t k = std::min<size_t>(p.neighbours, n - 1);
-  std::vector<std::pair<double, uint32_t>> dist(n);
-  for (size_t a = 0; a < n && k > 0; ++a) {
-    for (size_t b = 0; b < n; ++b) {
-      const double dx = q[a].first - q[b].first, dy = q[a].second - q[b].second;
-      dist[b] = {b == a ? std::numeric_limits<double>::max() : dx * dx + dy * dy,
-                 static_cast<uint32_t>(b)};
-    }
-    std::nth_element(dist.begin(), dist.begin() + static_cast<long>(k),
-                     dist.end());
-    for (size_t j = 0; j < k; ++j) {
-      nbr[a].push_back(dist[j].second);
-      nbr[dist[j].second].push_back(static_cast<uint32_t>(a));
-    }
-  }
+  const std::vector<std::vector<uint32_t>> nbr =
+      nearest_neighbours(q, std::min<size_t>(p.neighbours, n - 1));
 
   // Flood the free space from the intervals touching the face.
   std::vector<std::vector<char>> seen(n);
