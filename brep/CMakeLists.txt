@@ -1,0 +1,26 @@
+# demold_brep: reads STEP/IGES/BREP files with OpenCASCADE and turns every
+# solid into plain PartData (tagged mesh, face samples, face graph). OCCT stays
+# private: only the internal headers brep/prepare.hpp and brep/stages.hpp
+# mention its types.
+add_library(demold_brep STATIC
+  face_data.cpp
+  face_graph.cpp
+  face_samples.cpp
+  heal.cpp
+  load_part.cpp
+  make_solids.cpp
+  prepare_solid.cpp
+  read_shape.cpp
+  solid_topology.cpp
+  surface_area.cpp
+  tessellate.cpp)
+target_include_directories(demold_brep
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  # prepare.hpp is included as "brep/prepare.hpp" by datasets/ and tests.
+  PUBLIC ${PROJECT_SOURCE_DIR})
+# SYSTEM: OCCT's own headers trip -Wdeprecated-declarations (std::iterator).
+target_include_directories(demold_brep SYSTEM
+  PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(demold_brep PRIVATE ${DEMOLD_OCCT_LIBS})
+target_compile_options(demold_brep PRIVATE ${DEMOLD_WARNINGS})
+target_compile_features(demold_brep PUBLIC cxx_std_17)

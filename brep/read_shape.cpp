@@ -1,0 +1,169 @@
+// Reading a STEP, IGES or OCCT BREP file into one TopoDS_Shape, lengths in
+// millimetres. Every way a file can be bad ends as a demold::Error with a
+// one-line message naming the file; OCCT exceptions never escape.
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Reader.hxx>
+#include <Interface_Static.hxx>
+#include <STEPControl_Reader.hxx>
+#include <Standard_Failure.hxx>
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <streambuf>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "brep/prepare.hpp"
+
+namespace demold {
+namespace {
+
+[[noreturn]] void fail_to_read(const std::string& path,
+                               const std::string& reason) {
+  throw Error(ExitCode::kUnreadableFile,
+              "cannot read '" + path + "': " + reason);
+}
+
+/// Throws kUnreadableFile unless `path` is a non-empty regular file we may
+/// open: the OCCT readers give no useful reason for these cases.
+void check_readable(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) fail_to_read(path, "no such file");
+  if (!fs::is_regular_file(status)) fail_to_read(path, "not a regular file");
+  const auto size = fs::file_size(path, ec);
+  if (ec) fail_to_read(path, ec.message());
+  if (size == 0) fail_to_read(path, "empty file");
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) fail_to_read(path, std::strerror(errno));
+}
+
+/// Sends std::cout to nowhere while alive: a few OCCT readers write there
+/// directly, past the Message printers (BRepTools::Read: "File was not
+/// written with this version of the topology"), and demold's stdout carries
+/// its reports.
+class SilencedStdout {
+ public:
+  SilencedStdout() : saved_(std::cout.rdbuf(&sink_)) {}
+  ~SilencedStdout() { std::cout.rdbuf(saved_); }
+  SilencedStdout(const SilencedStdout&) = delete;
+  SilencedStdout& operator=(const SilencedStdout&) = delete;
+
+ private:
+  /// Accepts and drops every character.
+  struct NullBuffer : std::streambuf {
+    int overflow(int c) override { return traits_type::not_eof(c); }
+  } sink_;
+  std::streambuf* saved_;
+};
+
+/// Makes the XSTEP readers convert lengths to millimetres. The static only
+/// exists once a reader (hence its controller) has been constructed.
+void use_millimetres() {
+  Interface_Static::SetCVal("xstep.cascade.unit", "MM");
+}
+
+TopoDS_Shape read_step(const std::string& path,
+                       std::vector<std::string>& warnings) {
+  STEPControl_Reader reader;
+  use_millimetres();
+  if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    fail_to_read(path, "not a valid STEP file");
+  // Sets the unit on the model, which exists only once the file is read.
+  reader.SetSystemLengthUnit(1.0);  // 1.0 = millimetre
+  if (reader.NbRootsForTransfer() == 0)
+    throw Error(ExitCode::kNoSolid,
+                "'" + path + "' holds no shape to transfer (no STEP roots)");
+  const int roots = reader.NbRootsForTransfer();
+  const int transferred = reader.TransferRoots();
+  if (transferred < roots)
+    warnings.push_back(std::to_string(roots - transferred) + " of " +
+                       std::to_string(roots) +
+                       " STEP roots could not be transferred");
+  TopoDS_Shape shape;
+  if (reader.NbShapes() > 0) shape = reader.OneShape();
+  if (shape.IsNull())
+    throw Error(ExitCode::kNoSolid,
+                "'" + path + "': no STEP root could be transferred to a shape");
+  return shape;
+}
+
+TopoDS_Shape read_iges(const std::string& path,
+                       std::vector<std::string>& warnings) {
+  IGESControl_Reader reader;
+  use_millimetres();
+  if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    fail_to_read(path, "not a valid IGES file");
+  if (reader.NbRootsForTransfer() == 0)
+    throw Error(ExitCode::kNoSolid,
+                "'" + path + "' holds no shape to transfer (no IGES roots)");
+  const int roots = reader.NbRootsForTransfer();
+  const int transferred = reader.TransferRoots();
+  if (transferred < roots)
+    warnings.push_back(std::to_string(roots - transferred) + " of " +
+                       std::to_string(roots) +
+                       " IGES roots could not be transferred");
+  TopoDS_Shape shape;
+  if (reader.NbShapes() > 0) shape = reader.OneShape();
+  if (shape.IsNull())
+    throw Error(
+        ExitCode::kNoSolid,
+        "'" + path + "': no IGES entity could be transferred to a shape");
+  return shape;
+}
+
+TopoDS_Shape read_brep(const std::string& path) {
+  TopoDS_Shape shape;
+  BRep_Builder builder;
+  if (!BRepTools::Read(shape, path.c_str(), builder))
+    fail_to_read(path, "not a valid BREP file");
+  if (shape.IsNull()) fail_to_read(path, "the BREP file holds no shape");
+  return shape;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+}  // namespace
+
+std::string format_of_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".step" || ext == ".stp") return "step";
+  if (ext == ".iges" || ext == ".igs") return "iges";
+  if (ext == ".brep" || ext == ".brp") return "brep";
+  fail_to_read(path, "unknown extension '" + ext +
+                         "' (expected .step, .stp, .iges, .igs or .brep)");
+}
+
+TopoDS_Shape read_shape(const std::string& path, const std::string& format,
+                        std::vector<std::string>& warnings) {
+  check_readable(path);
+  const SilencedStdout silenced;
+  try {
+    if (format == "step") return read_step(path, warnings);
+    if (format == "iges") return read_iges(path, warnings);
+    if (format == "brep") return read_brep(path);
+  } catch (const Error&) {
+    throw;
+  } catch (const Standard_Failure& failure) {
+    fail_to_read(path,
+                 std::string("OCCT failed: ") + failure.GetMessageString());
+  } catch (const std::exception& e) {
+    fail_to_read(path, e.what());
+  }
+  fail_to_read(path, "unknown format '" + format + "'");
+}
+
+}  // namespace demold
