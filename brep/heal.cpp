@@ -81,56 +81,74 @@ std::string describe_defect(const BRepCheck_Analyzer& analyzer,
 
 }  // namespace
 
-HealedSolid heal_solid(const TopoDS_Shape& solid, bool heal) {
-  HealedSolid out;
-  out.shape = solid;
-  if (heal) {
-    try {
-      Handle(ShapeFix_Shape) fixer = new ShapeFix_Shape(solid);
-      fixer->Perform();
-      if (fixer->Status(ShapeExtend_DONE)) {
-        TopoDS_Shape fixed = fixer->Shape();
-        // ShapeFix may wrap its result; keep the solid inside.
-        if (!fixed.IsNull() && fixed.ShapeType() != TopAbs_SOLID) {
-          TopExp_Explorer it(fixed, TopAbs_SOLID);
-          if (it.More()) {
-            fixed = it.Current();
-            it.Next();
-            if (it.More())
-              out.warnings.push_back(
-                  "ShapeFix split the solid; only the first part is kept");
-          } else {
-            fixed.Nullify();
-          }
-        }
-        if (fixed.IsNull()) {
-          out.warnings.push_back(
-              "ShapeFix returned no solid; the solid is used as read");
-        } else {
-          out.warnings.push_back(
-              "ShapeFix changed the shape (faces " +
-              std::to_string(count_sub_shapes(solid, TopAbs_FACE)) + " -> " +
-              std::to_string(count_sub_shapes(fixed, TopAbs_FACE)) + ")");
-          out.shape = fixed;
-        }
-      }
-    } catch (const Standard_Failure& failure) {
-      out.warnings.push_back(std::string("ShapeFix failed (") +
-                             failure.GetMessageString() +
-                             "); the solid is used as read");
-      out.shape = solid;
-    }
-  }
+namespace {
 
+/// BRepCheck_Analyzer's verdict on `shape`, with the first defect.
+void check_solid(HealedSolid& out) {
   try {
     BRepCheck_Analyzer analyzer(out.shape, true, false);
     out.valid = analyzer.IsValid();
-    if (!out.valid) out.problem = describe_defect(analyzer, out.shape);
+    out.problem = out.valid ? "" : describe_defect(analyzer, out.shape);
   } catch (const Standard_Failure& failure) {
     out.valid = false;
     out.problem =
         std::string("the validity check failed: ") + failure.GetMessageString();
   }
+}
+
+/// ShapeFix_Shape on `solid`; what it did goes to out.warnings.
+void fix_solid(const TopoDS_Shape& solid, HealedSolid& out) {
+  try {
+    Handle(ShapeFix_Shape) fixer = new ShapeFix_Shape(solid);
+    fixer->Perform();
+    if (!fixer->Status(ShapeExtend_DONE)) return;
+    TopoDS_Shape fixed = fixer->Shape();
+    // ShapeFix may wrap its result; keep the solid inside.
+    if (!fixed.IsNull() && fixed.ShapeType() != TopAbs_SOLID) {
+      TopExp_Explorer it(fixed, TopAbs_SOLID);
+      if (it.More()) {
+        fixed = it.Current();
+        it.Next();
+        if (it.More())
+          out.warnings.push_back(
+              "ShapeFix split the solid; only the first part is kept");
+      } else {
+        fixed.Nullify();
+      }
+    }
+    if (fixed.IsNull()) {
+      out.warnings.push_back(
+          "ShapeFix returned no solid; the solid is used as read");
+      return;
+    }
+    out.warnings.push_back(
+        "ShapeFix healed the solid (faces " +
+        std::to_string(count_sub_shapes(solid, TopAbs_FACE)) + " -> " +
+        std::to_string(count_sub_shapes(fixed, TopAbs_FACE)) + ")");
+    out.shape = fixed;
+  } catch (const Standard_Failure& failure) {
+    out.warnings.push_back(std::string("ShapeFix failed (") +
+                           failure.GetMessageString() +
+                           "); the solid is used as read");
+    out.shape = solid;
+  }
+}
+
+}  // namespace
+
+HealedSolid heal_solid(const TopoDS_Shape& solid, bool heal) {
+  // Check first: most solids of real files are valid, and ShapeFix costs
+  // about twice the check (M.2-E: 517 ms against 254). Only a solid that
+  // fails is healed, then checked again.
+  HealedSolid out;
+  out.shape = solid;
+  check_solid(out);
+  if (out.valid || !heal) return out;
+  const std::string before = out.problem;
+  fix_solid(solid, out);
+  if (out.shape.IsSame(solid)) return out;  // nothing was changed
+  check_solid(out);
+  if (out.valid) out.warnings.push_back("it had failed the check: " + before);
   return out;
 }
 

@@ -15,6 +15,15 @@
 
 namespace demold {
 
+/// The B-rep solid behind a PartData (declared opaque in part.hpp).
+struct BrepSolid {
+  TopoDS_Shape shape;  ///< the solid, as tessellated; MapShapes order = ids
+};
+
+/// The OCCT solid of `part`; throws std::invalid_argument when it has none
+/// (procedural test data).
+const TopoDS_Shape& brep_shape(const PartData& part);
+
 /// Removes every printer of Message::DefaultMessenger(), so that OCCT (the
 /// STEP and IGES readers above all) prints nothing on stdout. Idempotent.
 /// Not thread-safe: call it before any other OCCT work.
@@ -48,7 +57,8 @@ struct HealedSolid {
   std::vector<std::string> warnings;  ///< what healing changed
 };
 
-/// Runs ShapeFix_Shape on `solid` when `heal` is set, then BRepCheck_Analyzer.
+/// Checks `solid` with BRepCheck_Analyzer; if it fails and `heal` is set, runs
+/// ShapeFix_Shape and checks the result again.
 /// Never throws for bad geometry: OCCT failures make the solid invalid.
 HealedSolid heal_solid(const TopoDS_Shape& solid, bool heal);
 

@@ -4,6 +4,7 @@
 #include <TopoDS_Shape.hxx>
 #include <algorithm>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -85,7 +86,16 @@ PartData prepare_solid(const TopoDS_Shape& solid, int32_t solid_index,
   part.graph =
       brep_detail::build_face_graph(*topology, surfaces, params, part.warnings);
   if (timings) timings->graph += graph_watch.ms();
+  auto owner = std::make_shared<BrepSolid>();
+  owner->shape = shape;
+  part.solid = std::move(owner);
   return part;
+}
+
+const TopoDS_Shape& brep_shape(const PartData& part) {
+  if (!part.solid)
+    throw std::invalid_argument("this PartData has no B-rep solid behind it");
+  return part.solid->shape;
 }
 
 }  // namespace demold

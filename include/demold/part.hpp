@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -54,7 +55,9 @@ inline const char* surface_type_name(SurfaceType t) {
 
 /// Triangle soup of a solid where every triangle carries its B-rep face id.
 /// Triangles are wound so that their geometric normal points out of the
-/// material.
+/// material. The triangles of one face share vertex indices; faces do not
+/// share vertices (positions on a shared edge coincide). Sphere poles and
+/// cone apexes can give zero-area triangles.
 struct TaggedMesh {
   std::vector<Vec3> vertices;
   std::vector<std::array<uint32_t, 3>> triangles;
@@ -150,6 +153,10 @@ struct FaceGraph {
   }
 };
 
+/// The B-rep solid behind a PartData, opaque outside brep/ (which defines it
+/// around a TopoDS_Shape): the exact path sweeps and booleans its faces.
+struct BrepSolid;
+
 /// One solid, ready for accessibility analysis.
 struct PartData {
   int32_t solid_index = 0;  ///< 1-based index of the solid in the file
@@ -159,6 +166,9 @@ struct PartData {
   std::vector<FaceData> faces;  ///< faces[i].id == i + 1
   FaceGraph graph;
   std::vector<std::string> warnings;  ///< healing and meshing warnings
+  /// The solid these data were made from, the same one whose MapShapes
+  /// order gives the face ids. Null for procedural test data.
+  std::shared_ptr<const BrepSolid> solid;
 
   double size() const { return bbox.diagonal(); }
   const FaceData& face(FaceId id) const { return faces.at(id - 1); }
