@@ -2,8 +2,10 @@
 # Benchmark of the fast path over ../shared/datasets/real (or the folder
 # given): per part the stage times from the JSON report, the peak memory of
 # the process, and ratio = total / (read + tessellate), the share that
-# classification adds to the unavoidable read and mesh. Prints a table and
-# the medians. Target (issue 2): median ratio <= 1.25.
+# classification adds to the unavoidable read and mesh, and r-heal, the same
+# without the validity check (BRepCheck, the "heal" column). Prints a table
+# and the medians. Target (issue 2): median ratio <= 1.25. Run it on an idle
+# machine: parallel builds distort every figure.
 #
 # Usage: scripts/bench-fast.sh [DIR] [DIRECTION]   (default ../shared/datasets/real, +z)
 set -euo pipefail
@@ -16,8 +18,8 @@ exe="${DEMOLD_BUILD_DIR:-$root/build}/src/demold"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 
-printf '%-48s %6s %6s %7s %6s %6s %6s %6s %6s %8s %7s %7s %6s\n' part faces \
-  read heal tess sample graph bvh rays classify total peakMB ratio
+printf '%-48s %6s %6s %7s %6s %6s %6s %6s %6s %8s %7s %7s %6s %6s\n' part faces \
+  read heal tess sample graph bvh rays classify total peakMB ratio r-heal
 ratios=()
 find "$dir" -type f \( -iname '*.step' -o -iname '*.stp' -o -iname '*.iges' \
   -o -iname '*.igs' -o -iname '*.brep' \) | sort | while read -r f; do
@@ -37,21 +39,23 @@ find "$dir" -type f \( -iname '*.step' -o -iname '*.stp' -o -iname '*.iges' \
     | ([.solids[].faces | length] | add // 0) as $faces
     | [$name, $faces, $t.read, $t.heal, $t.tessellate, $t.sample, $t.graph,
        $t.bvh, $t.rays, $t.classify, $t.total, ($mem / 1024),
-       ($t.total / (($t.read + $t.tessellate) | if . > 0 then . else 1 end))]
-    | "\(.[0])\t\(.[1])\t\(.[2])\t\(.[3])\t\(.[4])\t\(.[5])\t\(.[6])\t\(.[7])\t\(.[8])\t\(.[9])\t\(.[10])\t\(.[11])\t\(.[12])"' \
+       ($t.total / (($t.read + $t.tessellate) | if . > 0 then . else 1 end)),
+       (($t.total - $t.heal) / (($t.read + $t.tessellate) | if . > 0 then . else 1 end))]
+    | map(tostring) | join("\t")' \
     "$tmp/r.json"
 done | tee "$tmp/rows" | awk -F'\t' '
-  NF == 13 { printf "%-48s %6d %6.0f %7.0f %6.0f %6.0f %6.0f %6.0f %6.1f %8.0f %7.0f %7.0f %6.2f\n",
-             $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13; next }
+  NF == 14 { printf "%-48s %6d %6.0f %7.0f %6.0f %6.0f %6.0f %6.0f %6.1f %8.0f %7.0f %7.0f %6.2f %6.2f\n",
+             $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13, $14; next }
   { print }'
 
-awk -F'\t' 'NF == 13 { print $13 "\t" $11 "\t" $3 + $5 }' "$tmp/rows" | sort -n > "$tmp/ratios"
+awk -F'\t' 'NF == 14 { print $13 "\t" $11 "\t" $3 + $5 "\t" $14 }' "$tmp/rows" > "$tmp/ratios"
 n=$(wc -l < "$tmp/ratios")
 if [ "$n" -gt 0 ]; then
   median() { sort -n | awk '{a[NR]=$1} END {m=(NR%2)?a[(NR+1)/2]:(a[NR/2]+a[NR/2+1])/2; printf "%.3f", m}'; }
   echo
   echo "parts: $n"
   echo "median ratio total/(read+tessellate): $(cut -f1 "$tmp/ratios" | median)  (target <= 1.25)"
+  echo "median ratio without the validity check (total-heal)/(read+tessellate): $(cut -f4 "$tmp/ratios" | median)"
   echo "median total ms: $(cut -f2 "$tmp/ratios" | median)"
   echo "median read+tessellate ms: $(cut -f3 "$tmp/ratios" | median)"
 fi

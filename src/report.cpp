@@ -145,7 +145,6 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
     out << "\nsolid " << s.part.solid_index << ": " << s.access.faces.size()
         << " faces, " << s.part.mesh.triangle_count() << " triangles, "
         << s.access.ray_count << " rays\n";
-    for (const std::string& w : s.part.warnings) out << "  warning: " << w << "\n";
     out << std::left << std::setw(6) << "face" << std::setw(11) << "surface"
         << std::right << std::setw(12) << "area mm2" << "  " << std::left
         << std::setw(14) << "orientation" << std::setw(36) << "access"

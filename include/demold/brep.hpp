@@ -60,7 +60,9 @@ struct LoadResult {
   std::string format;  ///< "step", "iges" or "brep"
   std::vector<PartData> solids;
   std::vector<SolidError> solid_errors;  ///< solids that were rejected
-  std::vector<std::string> warnings;     ///< file-level warnings
+  /// File-level warnings, then every solid's own warnings prefixed
+  /// "solid N: " (the same ones PartData::warnings holds unprefixed).
+  std::vector<std::string> warnings;
   LoadTimings timings;
 };
 
