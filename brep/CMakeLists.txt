@@ -5,12 +5,17 @@
 add_library(demold_brep STATIC
   face_data.cpp
   face_graph.cpp
+  exact_face.cpp
+  exact_naive.cpp
+  exact_perpendicular.cpp
+  exact_sweep.cpp
   face_samples.cpp
   heal.cpp
   load_part.cpp
   make_solids.cpp
   prepare_solid.cpp
   read_shape.cpp
+  silhouette_split.cpp
   solid_topology.cpp
   surface_area.cpp
   tessellate.cpp)

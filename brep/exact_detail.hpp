@@ -1,0 +1,159 @@
+// Private to brep/: the shared state of the exact path (include/demold/
+// exact.hpp explains the method). exact_face.cpp holds the ExactAnalyzer and
+// the cache, exact_sweep.cpp the positive/negative test (Eqs. 1-3, §3.2.4),
+// exact_perpendicular.cpp §3.3, silhouette_split.cpp Fig. 3, exact_naive.cpp
+// the benchmark baseline.
+#pragma once
+
+#include <Bnd_Box.hxx>
+#include <Message_ProgressIndicator.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+#include <chrono>
+#include <gp_Dir.hxx>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "demold/exact.hpp"
+
+namespace demold {
+namespace brep_detail {
+
+using Clock = std::chrono::steady_clock;
+
+/// OCCT user break at a deadline: pass `Start()` to an algorithm's Build.
+class DeadlineIndicator : public Message_ProgressIndicator {
+ public:
+  explicit DeadlineIndicator(Clock::time_point deadline)
+      : deadline_(deadline) {}
+  Standard_Boolean UserBreak() override { return Clock::now() > deadline_; }
+  void Show(const Message_ProgressScope&, const Standard_Boolean) override {}
+
+ private:
+  Clock::time_point deadline_;
+};
+
+/// Thrown inside the exact path when the deadline passes or OCCT fails;
+/// caught by ExactAnalyzer::face.
+struct ExactTimeout {};
+struct ExactFailure {
+  std::string what;
+};
+
+/// One single-orientation piece of a face (Fig. 3).
+struct SilhouettePiece {
+  TopoDS_Face face;  ///< same surface and orientation as the original face
+  Orientation orientation = Orientation::kPositive;
+  double area = 0;
+  /// True when the numeric split stopped at its depth limit on a piece that
+  /// still straddles the silhouette (labelled by its majority).
+  bool straddles = false;
+};
+
+/// Min and max of n.d (outward unit normal) over a grid of points inside
+/// `face`; false when no grid point falls inside.
+bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
+                      double& lo, double& hi);
+
+/// Splits `face` at its silhouettes along `d` (see exact.hpp). `sin_band`:
+/// |n.d| <= sin_band is perpendicular. `fuzzy`: boolean fuzzy value, mm.
+/// Never returns an empty list for a face with area.
+std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
+                                              const gp_Dir& d, double sin_band,
+                                              double fuzzy);
+
+double face_area_of(const TopoDS_Shape& s);
+double volume_of(const TopoDS_Shape& s);
+int count_solids(const TopoDS_Shape& s);
+
+/// The part-level cache of the exact path.
+class ExactContext {
+ public:
+  ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
+               double diagonal, const ExactParams& params);
+
+  const TopoDS_Shape& solid() const { return solid_; }
+  const gp_Dir& d() const { return d_; }
+  const ExactParams& params() const { return params_; }
+  double size() const { return size_; }
+  double sweep_length() const { return length_; }
+  double fuzzy() const { return fuzzy_; }
+  double sin_band() const { return sin_band_; }
+  int face_count() const { return faces_.Extent(); }
+  TopoDS_Face face(FaceId id) const;
+  double solid_volume();
+
+  /// The silhouette pieces of face `id` (cached).
+  const std::vector<SilhouettePiece>& pieces(FaceId id);
+  /// Prism of piece `k` of face `id` along its outward side of d (+d for a
+  /// positive piece, -d for a negative one) by the sweep length: the
+  /// paper's Bswept of that piece. Null for perpendicular pieces. Cached.
+  const TopoDS_Shape& prism(FaceId id, size_t k);
+  const Bnd_Box& prism_box(FaceId id, size_t k);
+
+  /// Prisms of every non-perpendicular piece, of orientation `wanted`, of any
+  /// face whose prism's box meets `box`, except the pieces of (`skip_face`,
+  /// `skip_piece`). Ids of the faces go to `owners` when not null.
+  TopTools_ListOfShape shadow_tools(const Bnd_Box& box, Orientation wanted,
+                                    FaceId skip_face, size_t skip_piece,
+                                    std::vector<FaceId>* owners);
+
+  /// Deadline of the current face; throws ExactTimeout once it passed.
+  void set_deadline(Clock::time_point t) { deadline_ = t; }
+  Clock::time_point deadline() const { return deadline_; }
+  void check_deadline() const {
+    if (Clock::now() > deadline_) throw ExactTimeout{};
+  }
+
+  /// Runs a boolean of `object` by `tools` (op: cut or common) with the
+  /// fuzzy value, non-destructive, single-threaded, under the deadline.
+  TopoDS_Shape boolean_cut(const TopTools_ListOfShape& objects,
+                           const TopTools_ListOfShape& tools,
+                           TopTools_ListOfShape* outer_edges_kept = nullptr,
+                           const TopTools_ListOfShape* outer_edges = nullptr);
+  TopoDS_Shape boolean_common(const TopoDS_Shape& a, const TopoDS_Shape& b);
+
+ private:
+  struct PieceCache {
+    std::vector<SilhouettePiece> pieces;
+    std::vector<std::optional<TopoDS_Shape>> prisms;
+    std::vector<Bnd_Box> boxes;
+  };
+  PieceCache& cache(FaceId id);
+
+  TopoDS_Shape solid_;
+  TopTools_IndexedMapOfShape faces_;
+  gp_Dir d_;
+  ExactParams params_;
+  double size_, length_, fuzzy_, sin_band_;
+  std::optional<double> volume_;
+  std::vector<std::optional<PieceCache>> cache_;
+  std::vector<Bnd_Box> face_boxes_;  ///< swept both ways, index = FaceId
+  Clock::time_point deadline_ = Clock::time_point::max();
+};
+
+/// Access of one positive or negative piece (exact_sweep.cpp): fills
+/// region.access, .accessible_fraction, .boundary; returns the inaccessible
+/// type (0, 1 or 2).
+int classify_directed_piece(ExactContext& ctx, FaceId id, size_t k,
+                            RegionAccess& region);
+
+/// Access of one perpendicular piece (exact_perpendicular.cpp): fills
+/// region.access, .accessible_fraction, .free_plus/minus_fraction.
+void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
+                                  RegionAccess& region);
+
+/// The perpendicular face thickened outward by offset_relative x size
+/// (Boffset of §3.3). Throws ExactFailure.
+TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face);
+
+/// The benchmark baseline (exact_naive.cpp): prism of the whole face along
+/// its direction (both ways for perpendicular faces), Eq. 1 and Eq. 2
+/// against the whole solid. Orientation from a normal grid.
+ExactFaceResult naive_face_access(ExactContext& ctx, FaceId id);
+
+}  // namespace brep_detail
+}  // namespace demold

@@ -1,0 +1,388 @@
+// The exact path's part-level cache (silhouette pieces, their sweeps and
+// boxes) and ExactAnalyzer, which classifies one face from its pieces under
+// the face and part time budgets. See include/demold/exact.hpp.
+#include <BRepAlgoAPI_Common.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <GProp_GProps.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "brep/prepare.hpp"
+#include "exact_detail.hpp"
+
+namespace demold {
+namespace brep_detail {
+
+double face_area_of(const TopoDS_Shape& s) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(s, props);
+  return std::abs(props.Mass());
+}
+
+double volume_of(const TopoDS_Shape& s) {
+  if (s.IsNull()) return 0;
+  GProp_GProps props;
+  BRepGProp::VolumeProperties(s, props);
+  return std::abs(props.Mass());
+}
+
+int count_solids(const TopoDS_Shape& s) {
+  int n = 0;
+  for (TopExp_Explorer ex(s, TopAbs_SOLID); ex.More(); ex.Next()) ++n;
+  return n;
+}
+
+ExactContext::ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
+                           double diagonal, const ExactParams& params)
+    : solid_(solid),
+      d_(direction.x, direction.y, direction.z),
+      params_(params),
+      size_(diagonal > 0 ? diagonal : 1.0) {
+  TopExp::MapShapes(solid_, TopAbs_FACE, faces_);
+  length_ = params_.sweep_length_factor * size_;
+  fuzzy_ = params_.fuzzy_relative * size_;
+  sin_band_ = std::sin(params_.perpendicular_band_deg * M_PI / 180.0);
+  cache_.resize(static_cast<size_t>(faces_.Extent()) + 1);
+  // Boxes of the faces (from their triangulations when meshed), enlarged by
+  // twice the default deflection to cover the exact surface.
+  face_boxes_.resize(cache_.size());
+  for (int g = 1; g <= faces_.Extent(); ++g) {
+    Bnd_Box fb;
+    BRepBndLib::Add(faces_(g), fb);
+    fb.Enlarge(2e-3 * size_);
+    const gp_Pnt lo = fb.CornerMin(), hi = fb.CornerMax();
+    const gp_Vec shift = gp_Vec(d_) * length_;
+    fb.Add(lo.Translated(shift));
+    fb.Add(hi.Translated(shift));
+    fb.Add(lo.Translated(-shift));
+    fb.Add(hi.Translated(-shift));
+    face_boxes_[static_cast<size_t>(g)] = fb;
+  }
+}
+
+TopoDS_Face ExactContext::face(FaceId id) const {
+  return TopoDS::Face(faces_(id));
+}
+
+double ExactContext::solid_volume() {
+  if (!volume_) volume_ = volume_of(solid_);
+  return *volume_;
+}
+
+ExactContext::PieceCache& ExactContext::cache(FaceId id) {
+  std::optional<PieceCache>& c = cache_.at(static_cast<size_t>(id));
+  if (!c) {
+    PieceCache pc;
+    pc.pieces = silhouette_split(face(id), d_, sin_band_, fuzzy_);
+    pc.prisms.resize(pc.pieces.size());
+    pc.boxes.resize(pc.pieces.size());
+    c = std::move(pc);
+  }
+  return *c;
+}
+
+const std::vector<SilhouettePiece>& ExactContext::pieces(FaceId id) {
+  return cache(id).pieces;
+}
+
+const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
+  PieceCache& c = cache(id);
+  if (!c.prisms[k]) {
+    const SilhouettePiece& p = c.pieces[k];
+    TopoDS_Shape shape;
+    Bnd_Box box;
+    if (p.orientation == Orientation::kPositive ||
+        p.orientation == Orientation::kNegative) {
+      const double sign = p.orientation == Orientation::kPositive ? 1 : -1;
+      BRepPrimAPI_MakePrism mk(p.face, gp_Vec(d_) * (sign * length_), true);
+      if (mk.IsDone()) {
+        shape = mk.Shape();
+        BRepBndLib::Add(shape, box);
+      }
+    }
+    c.prisms[k] = shape;
+    c.boxes[k] = box;
+  }
+  return *c.prisms[k];
+}
+
+const Bnd_Box& ExactContext::prism_box(FaceId id, size_t k) {
+  prism(id, k);
+  return cache(id).boxes[k];
+}
+
+TopTools_ListOfShape ExactContext::shadow_tools(const Bnd_Box& box,
+                                                Orientation wanted,
+                                                FaceId skip_face,
+                                                size_t skip_piece,
+                                                std::vector<FaceId>* owners) {
+  TopTools_ListOfShape tools;
+  Bnd_Box probe = box;
+  probe.Enlarge(1e-6 * size_);
+  for (FaceId g = 1; g <= faces_.Extent(); ++g) {
+    // The face's swept box first: a cheap reject before splitting it.
+    if (face_boxes_[static_cast<size_t>(g)].IsOut(probe)) continue;
+    const std::vector<SilhouettePiece>& ps = pieces(g);
+    bool used = false;
+    for (size_t k = 0; k < ps.size(); ++k) {
+      if (g == skip_face && k == skip_piece) continue;
+      if (ps[k].orientation != wanted || ps[k].area <= 0) continue;
+      const TopoDS_Shape& pr = prism(g, k);
+      if (pr.IsNull()) continue;
+      if (prism_box(g, k).IsOut(probe)) continue;
+      tools.Append(pr);
+      used = true;
+    }
+    if (used && owners) owners->push_back(g);
+    check_deadline();
+  }
+  return tools;
+}
+
+TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
+                                       const TopTools_ListOfShape& tools,
+                                       TopTools_ListOfShape* kept,
+                                       const TopTools_ListOfShape* edges) {
+  check_deadline();
+  if (tools.IsEmpty()) {
+    if (kept && edges) *kept = *edges;
+    return objects.First();
+  }
+  BRepAlgoAPI_Cut op;
+  op.SetArguments(objects);
+  op.SetTools(tools);
+  op.SetRunParallel(false);
+  op.SetNonDestructive(true);
+  op.SetFuzzyValue(fuzzy_);
+  Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline_);
+  op.Build(progress->Start());
+  if (Clock::now() > deadline_) throw ExactTimeout{};
+  if (op.HasErrors() || !op.IsDone())
+    throw ExactFailure{"BRepAlgoAPI_Cut failed"};
+  const TopoDS_Shape result = op.Shape();
+  if (kept && edges) {
+    // The images of `edges` that are still edges of the result.
+    TopTools_IndexedMapOfShape present;
+    TopExp::MapShapes(result, TopAbs_EDGE, present);
+    for (TopTools_ListOfShape::Iterator it(*edges); it.More(); it.Next()) {
+      const TopTools_ListOfShape& images = op.Modified(it.Value());
+      if (images.IsEmpty()) {
+        if (present.Contains(it.Value())) kept->Append(it.Value());
+      } else {
+        for (TopTools_ListOfShape::Iterator im(images); im.More(); im.Next())
+          if (present.Contains(im.Value())) kept->Append(im.Value());
+      }
+    }
+  }
+  return result;
+}
+
+TopoDS_Shape ExactContext::boolean_common(const TopoDS_Shape& a,
+                                          const TopoDS_Shape& b) {
+  check_deadline();
+  BRepAlgoAPI_Common op;
+  TopTools_ListOfShape args, tools;
+  args.Append(a);
+  tools.Append(b);
+  op.SetArguments(args);
+  op.SetTools(tools);
+  op.SetRunParallel(false);
+  op.SetNonDestructive(true);
+  op.SetFuzzyValue(fuzzy_);
+  Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline_);
+  op.Build(progress->Start());
+  if (Clock::now() > deadline_) throw ExactTimeout{};
+  if (op.HasErrors() || !op.IsDone())
+    throw ExactFailure{"BRepAlgoAPI_Common failed"};
+  return op.Shape();
+}
+
+}  // namespace brep_detail
+
+namespace {
+
+using brep_detail::Clock;
+
+Element element_of(const RegionAccess& r) {
+  if (r.access != Access::kFullyAccessible) return Element::kSideCore;
+  switch (r.orientation) {
+    case Orientation::kPositive:
+      return Element::kCavity;
+    case Orientation::kNegative:
+      return Element::kCore;
+    default:
+      break;
+  }
+  const bool plus = r.free_plus_fraction >= 1 - 1e-6;
+  const bool minus = r.free_minus_fraction >= 1 - 1e-6;
+  if (plus && !minus) return Element::kCavity;
+  if (minus && !plus) return Element::kCore;
+  return Element::kCoreCavity;
+}
+
+}  // namespace
+
+struct ExactAnalyzer::Impl {
+  brep_detail::ExactContext ctx;
+  Clock::time_point part_deadline;
+  Impl(const PartData& part, const Vec3& d, const ExactParams& p)
+      : ctx(brep_shape(part), normalized(d), part.size(), p),
+        part_deadline(
+            p.part_timeout_s > 0
+                ? Clock::now() +
+                      std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>(p.part_timeout_s))
+                : Clock::time_point::max()) {}
+};
+
+ExactAnalyzer::ExactAnalyzer(const PartData& part, const Vec3& direction,
+                             const ExactParams& params)
+    : impl_(std::make_unique<Impl>(part, direction, params)) {}
+
+ExactAnalyzer::~ExactAnalyzer() = default;
+
+bool ExactAnalyzer::part_budget_spent() const {
+  return Clock::now() > impl_->part_deadline;
+}
+
+ExactFaceResult ExactAnalyzer::face(FaceId id,
+                                    const std::vector<FaceId>* /*hint*/) {
+  const auto start = Clock::now();
+  brep_detail::ExactContext& ctx = impl_->ctx;
+  const ExactParams& params = ctx.params();
+  Clock::time_point deadline = impl_->part_deadline;
+  if (params.face_timeout_s > 0)
+    deadline = std::min(
+        deadline,
+        start + std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(params.face_timeout_s)));
+  ctx.set_deadline(deadline);
+  ExactFaceResult out;
+  out.id = id;
+  auto finish = [&]() {
+    out.ms =
+        std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    return out;
+  };
+  if (id < 1 || id > ctx.face_count()) {
+    out.failed = true;
+    out.error = "no face " + std::to_string(id);
+    return finish();
+  }
+  try {
+    if (params.naive) {
+      const double ms_keep = 0;
+      (void)ms_keep;
+      ExactFaceResult naive = brep_detail::naive_face_access(ctx, id);
+      out = naive;
+      out.id = id;
+      return finish();
+    }
+    const std::vector<brep_detail::SilhouettePiece>& pieces = ctx.pieces(id);
+    std::set<Orientation> orientations;
+    double area = 0, free_area = 0;
+    int n_full = 0, n_none = 0, n_known = 0, type = 1;
+    bool any_type2 = false, any_perp_none = false;
+    bool wire_free = false, any_partial_directed = false;
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      const brep_detail::SilhouettePiece& p = pieces[k];
+      RegionAccess r;
+      r.orientation = p.orientation;
+      r.area = p.area;
+      if (p.area <= 0) continue;
+      if (p.orientation == Orientation::kPerpendicular) {
+        brep_detail::classify_perpendicular_piece(ctx, id, k, r);
+      } else {
+        const int t = brep_detail::classify_directed_piece(ctx, id, k, r);
+        if (t == 2) any_type2 = true;
+        if (r.access == Access::kPartiallyAccessible) {
+          any_partial_directed = true;
+          if (r.boundary == Boundary::kPartialOuterBoundaryAccessible)
+            wire_free = true;
+        }
+      }
+      if (r.access == Access::kFullyInaccessible &&
+          p.orientation == Orientation::kPerpendicular)
+        any_perp_none = true;
+      r.element = element_of(r);
+      orientations.insert(r.orientation);
+      ++n_known;
+      n_full += r.access == Access::kFullyAccessible;
+      n_none += r.access == Access::kFullyInaccessible;
+      area += r.area;
+      free_area += r.area * r.accessible_fraction;
+      out.regions.push_back(r);
+    }
+    // Silhouette lines and slivers of zero area do not make a face dual.
+    if (orientations.empty()) {
+      out.orientation = Orientation::kUnknown;
+      out.access = Access::kUnknown;
+      out.element = Element::kUnknown;
+      return finish();
+    }
+    out.orientation =
+        orientations.size() == 1 ? *orientations.begin() : Orientation::kDual;
+    out.access = n_full == n_known   ? Access::kFullyAccessible
+                 : n_none == n_known ? Access::kFullyInaccessible
+                                     : Access::kPartiallyAccessible;
+    out.accessible_fraction = area > 0 ? free_area / area : 0;
+    if (out.access == Access::kFullyInaccessible) {
+      type = any_type2 ? 2 : 1;
+      out.inaccessible_type = any_perp_none ? 0 : type;
+    }
+    if (out.access == Access::kPartiallyAccessible &&
+        out.orientation != Orientation::kPerpendicular) {
+      // Regions that are fully accessible have a free outer wire too.
+      bool free = wire_free;
+      for (const RegionAccess& r : out.regions)
+        if (r.orientation != Orientation::kPerpendicular &&
+            r.access == Access::kFullyAccessible)
+          free = true;
+      if (any_partial_directed || free)
+        out.boundary = free ? Boundary::kPartialOuterBoundaryAccessible
+                            : Boundary::kOuterBoundaryInaccessible;
+    }
+    std::set<Element> elements;
+    for (const RegionAccess& r : out.regions) elements.insert(r.element);
+    out.element = elements.count(Element::kSideCore) ? Element::kSideCore
+                  : elements.size() == 1             ? *elements.begin()
+                                                     : Element::kCoreCavity;
+    if (out.regions.size() == 1) {
+      // One region: the face itself, as the fast path reports it.
+      out.regions.front().boundary = out.boundary;
+    }
+  } catch (const brep_detail::ExactTimeout&) {
+    out = ExactFaceResult{};
+    out.id = id;
+    out.timed_out = true;
+  } catch (const brep_detail::ExactFailure& e) {
+    out = ExactFaceResult{};
+    out.id = id;
+    out.failed = true;
+    out.error = e.what;
+  } catch (const Standard_Failure& e) {
+    out = ExactFaceResult{};
+    out.id = id;
+    out.failed = true;
+    out.error = std::string("OCCT: ") + e.GetMessageString();
+  }
+  return finish();
+}
+
+ExactFaceResult exact_face_access(const PartData& part, FaceId id,
+                                  const Vec3& direction,
+                                  const ExactParams& params,
+                                  const std::vector<FaceId>* hint) {
+  ExactAnalyzer analyzer(part, direction, params);
+  return analyzer.face(id, hint);
+}
+
+}  // namespace demold

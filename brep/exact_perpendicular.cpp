@@ -1,0 +1,109 @@
+// Perpendicular pieces (paper §3.3): the offset body Boffset (the piece
+// thickened outward), and what of it the sweeps of the faces facing it along
+// +d and along -d leave free (Eq. 4, then Eqs. 1 and 2 on Bcombined, as
+// volumes). See include/demold/exact.hpp.
+#include <BRepBndLib.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepGProp.hxx>
+#include <BRepOffsetAPI_MakeThickSolid.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepTools.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <GProp_GProps.hxx>
+#include <algorithm>
+
+#include "exact_detail.hpp"
+#include "stages.hpp"
+
+namespace demold {
+namespace brep_detail {
+namespace {
+
+// A point inside the face and its outward normal.
+bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  const OutwardSurface surface(face);
+  BRepTopAdaptor_FClass2d classifier(face, 1e-9);
+  for (int grid = 1; grid <= 9; grid += 2)
+    for (int i = 0; i < grid; ++i)
+      for (int j = 0; j < grid; ++j) {
+        const double u = u0 + (u1 - u0) * (i + 0.5) / grid;
+        const double v = v0 + (v1 - v0) * (j + 0.5) / grid;
+        if (classifier.Perform(gp_Pnt2d(u, v)) == TopAbs_IN &&
+            surface.evaluate(u, v, p, n))
+          return true;
+      }
+  return false;
+}
+
+}  // namespace
+
+TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
+  const double t = ctx.params().offset_relative * ctx.size();
+  Vec3 p, n;
+  if (!inner_point(face, p, n)) throw ExactFailure{"no point inside face"};
+  const BRepAdaptor_Surface s(face);
+  if (s.GetType() == GeomAbs_Plane) {
+    BRepPrimAPI_MakePrism mk(face, gp_Vec(n.x, n.y, n.z) * t, true);
+    if (!mk.IsDone()) throw ExactFailure{"offset prism failed"};
+    return mk.Shape();
+  }
+  for (double sign : {1.0, -1.0}) {
+    BRepOffsetAPI_MakeThickSolid mk;
+    mk.MakeThickSolidBySimple(face, sign * t);
+    if (!mk.IsDone()) continue;
+    TopoDS_Shape body = mk.Shape();
+    // The simple offset may come out inside-out (negative volume).
+    GProp_GProps props;
+    BRepGProp::VolumeProperties(body, props);
+    if (props.Mass() < 0) body.Reverse();
+    // Outward: a point just off the face along n must be in the body.
+    const Vec3 q = p + n * (0.5 * t);
+    BRepClass3d_SolidClassifier cls(body, gp_Pnt(q.x, q.y, q.z), 1e-3 * t);
+    if (cls.State() == TopAbs_IN) return body;
+  }
+  throw ExactFailure{"offset body failed"};
+}
+
+void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
+                                  RegionAccess& r) {
+  const SilhouettePiece& p = ctx.pieces(id)[k];
+  const TopoDS_Shape body = offset_body(ctx, p.face);
+  const double volume = volume_of(body);
+  if (volume <= 0) throw ExactFailure{"empty offset body"};
+  Bnd_Box box;
+  BRepBndLib::Add(body, box);
+  TopTools_ListOfShape objects;
+  objects.Append(body);
+  // Along +d the body meets O where faces facing -d lie above it.
+  const TopTools_ListOfShape up =
+      ctx.shadow_tools(box, Orientation::kNegative, id, k, nullptr);
+  const TopTools_ListOfShape down =
+      ctx.shadow_tools(box, Orientation::kPositive, id, k, nullptr);
+  const TopoDS_Shape free_up = ctx.boolean_cut(objects, up);
+  const TopoDS_Shape free_down = ctx.boolean_cut(objects, down);
+  const double tol = ctx.params().volume_relative_tolerance;
+  auto fraction = [&](double v) {
+    const double f = std::clamp(v / volume, 0.0, 1.0);
+    return f >= 1 - tol ? 1.0 : f <= tol ? 0.0 : f;
+  };
+  r.free_plus_fraction = fraction(volume_of(free_up));
+  r.free_minus_fraction = fraction(volume_of(free_down));
+  double both = 0;
+  if (r.free_plus_fraction > 0 && r.free_minus_fraction > 0) {
+    if (r.free_plus_fraction == 1 || r.free_minus_fraction == 1)
+      both = std::min(r.free_plus_fraction, r.free_minus_fraction);
+    else
+      both = fraction(volume_of(ctx.boolean_common(free_up, free_down)));
+  }
+  r.accessible_fraction =
+      std::clamp(r.free_plus_fraction + r.free_minus_fraction - both, 0.0, 1.0);
+  if (r.accessible_fraction >= 1 - tol) r.accessible_fraction = 1;
+  r.access = r.accessible_fraction >= 1   ? Access::kFullyAccessible
+             : r.accessible_fraction <= 0 ? Access::kFullyInaccessible
+                                          : Access::kPartiallyAccessible;
+}
+
+}  // namespace brep_detail
+}  // namespace demold

@@ -1,0 +1,129 @@
+// The exact path: accessibility of one face by OCCT sweeps and regularized
+// booleans (paper §3.2, §3.3), implemented in brep/ behind this plain API.
+//
+// Positive and negative faces (brep/exact_sweep.cpp). Let v be the face's
+// direction (+d positive, -d negative) and L = sweep_length_factor x the
+// part's diagonal. A point p of the face F is accessible iff the segment
+// p + t v, t in (0, L], misses the interior of the part O. Leaving F along v
+// that segment can only enter O through a face G of O that faces against v
+// (n.v < 0). So the shadow of O on F is exactly
+//     F ∩ ∪_G prism(G, -v L)            over the single-orientation pieces
+// G of O's faces with n.v < 0 whose boxes meet F's sweep, and the accessible
+// part is F − that union (one face-by-solids BRepAlgoAPI_Cut). This is the
+// paper's Eqs. 1-3 computed per point instead of per body: Eq. 1 (volume of
+// O ∩ Bswept1 is zero) ⇔ the shadow has zero area; Eq. 3 (the iterative
+// sweeps of Bresult1's faces that face F, subtracted until the remaining body
+// is the free columns of height h) ⇔ the free part of F is not empty. Fully
+// inaccessible faces are then split into type 1 and 2 by Eq. 2 literally:
+// Bresult1 = prism(F, v L) − O; type 1 iff no solid of Bresult1 touches both
+// F and the far end of the sweep (the paper's "several solids", made robust
+// against slivers cut off a corner of the prism). §3.2.4: a partially
+// accessible face is partial_outer_boundary_accessible iff a part of its outer
+// wire of non-zero length lies outside the shadow, else
+// outer_boundary_inaccessible. accessible_fraction = free area / face area.
+//
+// Occluders are not computed (it would take one boolean per candidate).
+//
+// Perpendicular faces (brep/exact_perpendicular.cpp, §3.3): the offset body
+// Boffset = the face thickened outward by offset_relative x diagonal. Its
+// sweeps along ±d united with it (Eq. 4) meet O exactly where Boffset lies
+// in the shadow columns ∪_G prism(G, ∓d L) (G facing against ±d), so
+// free_plus = Boffset − ∪ prism(G, −d L), likewise free_minus, and the
+// fractions are volume ratios (Eqs. 1 and 2 on Bcombined). Material of O
+// inside Boffset itself (a gap narrower than the thickness) is ignored.
+// inaccessible_type is left 0 for perpendicular faces (not computed; the
+// hybrid mode keeps the rays' type).
+//
+// Dual faces (brep/silhouette_split.cpp) are split at their silhouettes
+// first (Fig. 3): exactly by a plane for cylinders, cones, spheres and tori
+// whose axis is parallel to d; by a recursive UV subdivision along
+// iso-parametric lines for every other surface, whose pieces straddling the
+// silhouette are at most a small fraction of the face wide. Each piece is
+// classified on its own and reported as a region of the original face id.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "demold/accessibility.hpp"
+#include "demold/part.hpp"
+
+namespace demold {
+
+/// Parameters of the exact path. Lengths are relative to the part's
+/// bounding-box diagonal; times in seconds.
+struct ExactParams {
+  /// Sweep length L = this x diagonal (the paper: "twice the maximum
+  /// dimension"). Default 2.
+  double sweep_length_factor = 2.0;
+  /// Thickness of the perpendicular offset body (§3.3, the paper's 0.5 mm),
+  /// relative to the diagonal. Default 1e-3.
+  double offset_relative = 1e-3;
+  /// Fuzzy value of the booleans, relative to the diagonal. Default 1e-6.
+  double fuzzy_relative = 1e-6;
+  /// A shadow smaller than this fraction of the face's area (or volume, for
+  /// perpendicular faces) counts as none, and a free part that small as
+  /// none. Default 1e-5.
+  double volume_relative_tolerance = 1e-5;
+  /// |n.d| <= sin(band) is perpendicular (as AccessParams). Degrees.
+  double perpendicular_band_deg = 0.5;
+  /// Time budget of one face's check and of one part's exact checks,
+  /// seconds (<= 0: none). Defaults 20 and 600.
+  double face_timeout_s = 20.0;
+  double part_timeout_s = 600.0;
+  /// Benchmark baseline only: per face, the prism of the face against the
+  /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
+  bool naive = false;
+};
+
+/// The exact classification of one face. Regions are its silhouette pieces
+/// (triangles empty; samples 0), one for a face of a single orientation.
+struct ExactFaceResult {
+  FaceId id = 0;
+  Orientation orientation = Orientation::kUnknown;
+  Access access = Access::kUnknown;
+  int inaccessible_type = 0;
+  Boundary boundary = Boundary::kNone;
+  double accessible_fraction = 0;  ///< by area, 0..1
+  Element element = Element::kUnknown;
+  std::vector<RegionAccess> regions;
+  bool timed_out = false;
+  bool failed = false;  ///< an OCCT operation failed; `error` says which
+  std::string error;
+  double ms = 0;
+};
+
+/// Exact checks of many faces of one part along one direction, reusing the
+/// silhouette pieces, their sweeps and the face boxes across faces. Single
+/// threaded (OCCT booleans run with SetRunParallel(false)); not thread-safe.
+/// Throws std::invalid_argument when the part has no B-rep solid.
+class ExactAnalyzer {
+ public:
+  ExactAnalyzer(const PartData& part, const Vec3& direction,
+                const ExactParams& params = {});
+  ~ExactAnalyzer();
+  ExactAnalyzer(const ExactAnalyzer&) = delete;
+  ExactAnalyzer& operator=(const ExactAnalyzer&) = delete;
+
+  /// Classifies face `id`. `occluder_hint` (the rays' first-hit faces) is
+  /// only used to order the candidates; it never prunes them, so that the
+  /// exact result does not depend on the ray sampling. Never throws for
+  /// geometry: failures and timeouts are flagged in the result.
+  ExactFaceResult face(FaceId id,
+                       const std::vector<FaceId>* occluder_hint = nullptr);
+  /// True once the part's budget is spent: later faces time out at once.
+  bool part_budget_spent() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-off convenience: a fresh ExactAnalyzer for one face.
+ExactFaceResult exact_face_access(
+    const PartData& part, FaceId id, const Vec3& direction,
+    const ExactParams& params = {},
+    const std::vector<FaceId>* occluder_hint = nullptr);
+
+}  // namespace demold

@@ -1,0 +1,109 @@
+// Silhouette split (paper Fig. 3) on every analytic surface type and on a
+// B-spline patch: the pieces cover the face (their areas add up to it) and
+// each piece is of one orientation.
+#include <gtest/gtest.h>
+
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <GeomAPI_PointsToBSplineSurface.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <TColgp_Array2OfPnt.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <cmath>
+
+#include "brep/exact_detail.hpp"
+
+namespace demold::brep_detail {
+namespace {
+
+constexpr double kSinBand = 0.0087265;  // sin(0.5 deg)
+
+// Pieces of the first non-planar face of `shape` along d.
+void check_split(const TopoDS_Shape& shape, const gp_Dir& d,
+                 size_t min_pieces) {
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face face = TopoDS::Face(ex.Current());
+    const BRepAdaptor_Surface s(face);
+    if (s.GetType() == GeomAbs_Plane) continue;
+    const std::vector<SilhouettePiece> pieces =
+        silhouette_split(face, d, kSinBand, 1e-7);
+    ASSERT_GE(pieces.size(), min_pieces);
+    double total = 0, straddling = 0;
+    for (const SilhouettePiece& p : pieces) {
+      total += p.area;
+      EXPECT_NE(p.orientation, Orientation::kDual);
+      double lo, hi;
+      if (!normal_dot_range(p.face, d, 9, lo, hi)) continue;
+      if (p.straddles) {
+        straddling += p.area;
+        continue;
+      }
+      if (p.orientation == Orientation::kPositive) EXPECT_GE(lo, -kSinBand);
+      if (p.orientation == Orientation::kNegative) EXPECT_LE(hi, kSinBand);
+    }
+    const double area = face_area_of(face);
+    EXPECT_NEAR(total, area, 1e-6 * area);
+    // Numeric splits stop at a depth limit: what still straddles is a thin
+    // band along the silhouette.
+    EXPECT_LE(straddling, 0.1 * area);
+    return;
+  }
+  FAIL() << "no curved face";
+}
+
+TEST(SilhouetteSplit, CylinderAcrossTheDirection) {
+  check_split(
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp::Origin(), gp::DX()), 5, 20).Shape(),
+      gp::DZ(), 2);
+}
+
+TEST(SilhouetteSplit, CylinderAlongTheDirectionIsOnePerpendicularPiece) {
+  const TopoDS_Shape cyl = BRepPrimAPI_MakeCylinder(5, 20).Shape();
+  for (TopExp_Explorer ex(cyl, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face f = TopoDS::Face(ex.Current());
+    if (BRepAdaptor_Surface(f).GetType() != GeomAbs_Cylinder) continue;
+    const auto pieces = silhouette_split(f, gp::DZ(), kSinBand, 1e-7);
+    ASSERT_EQ(pieces.size(), 1u);
+    EXPECT_EQ(pieces[0].orientation, Orientation::kPerpendicular);
+  }
+}
+
+TEST(SilhouetteSplit, ObliqueCone) {
+  check_split(
+      BRepPrimAPI_MakeCone(gp_Ax2(gp::Origin(), gp::DX()), 6, 2, 10).Shape(),
+      gp_Dir(0.2, 0.1, 1), 2);
+}
+
+TEST(SilhouetteSplit, Sphere) {
+  check_split(BRepPrimAPI_MakeSphere(7).Shape(), gp_Dir(0.3, -0.2, 1), 2);
+}
+
+TEST(SilhouetteSplit, TorusAlongItsAxis) {
+  check_split(BRepPrimAPI_MakeTorus(10, 3).Shape(), gp::DZ(), 2);
+}
+
+TEST(SilhouetteSplit, TorusAcrossItsAxisNumerically) {
+  check_split(BRepPrimAPI_MakeTorus(10, 3).Shape(), gp::DX(), 2);
+}
+
+TEST(SilhouetteSplit, BSplineBump) {
+  TColgp_Array2OfPnt pts(1, 7, 1, 7);
+  for (int i = 1; i <= 7; ++i)
+    for (int j = 1; j <= 7; ++j) {
+      const double x = (i - 4) * 3.0, y = (j - 4) * 3.0;
+      pts(i, j) = gp_Pnt(x, y, 2.0 * std::sin(0.25 * x) * std::cos(0.2 * y));
+    }
+  const Handle(Geom_BSplineSurface) bs =
+      GeomAPI_PointsToBSplineSurface(pts).Surface();
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(bs, 1e-7);
+  // Sideways direction: the bump's slopes face both ways.
+  check_split(face, gp_Dir(1, 0, 0.05), 2);
+}
+
+}  // namespace
+}  // namespace demold::brep_detail
