@@ -146,6 +146,32 @@ bool classify(const TopoDS_Edge& edge, const EdgeUse& use1, const EdgeUse& use2,
   return true;
 }
 
+/// Fills arc.polyline with points from the curve's first to its last
+/// parameter, and the outward normals of both faces there.
+void sample_edge(const TopoDS_Edge& edge, const EdgeUse& use_a,
+                 const EdgeUse& use_b, const SolidTopology& topology,
+                 const SurfaceList& surfaces, GraphEdge& arc) {
+  const BRepAdaptor_Curve curve(edge);
+  const double first = curve.FirstParameter(), last = curve.LastParameter();
+  const int segments = curve.GetType() == GeomAbs_Line ? 1 : 16;
+  const EdgeUse* uses[2] = {&use_a, &use_b};
+  std::vector<Vec3>* normals[2] = {&arc.normals_a, &arc.normals_b};
+  for (int k = 0; k <= segments; ++k) {
+    const double t = first + (last - first) * k / segments;
+    const gp_Pnt point = curve.Value(t);
+    arc.polyline.push_back(to_vec3(point.XYZ()));
+    for (int i = 0; i < 2; ++i) {
+      Vec3 n{}, on_surface;
+      double u = 0, v = 0;
+      const TopoDS_Face face = topology.face(uses[i]->face);
+      if (!uv_on_face(uses[i]->edge, face, t, point, u, v) ||
+          !surfaces[uses[i]->face - 1]->evaluate(u, v, on_surface, n))
+        n = {};
+      normals[i]->push_back(n);
+    }
+  }
+}
+
 }  // namespace
 
 FaceGraph build_face_graph(const SolidTopology& topology,
@@ -193,6 +219,13 @@ FaceGraph build_face_graph(const SolidTopology& topology,
                             params.tangent_angle_deg, arc);
     } catch (const Standard_Failure&) {
       classified = false;
+    }
+    try {
+      sample_edge(edge, use_a, use_b, topology, surfaces, arc);
+    } catch (const Standard_Failure&) {
+      arc.polyline.clear();
+      arc.normals_a.clear();
+      arc.normals_b.clear();
     }
     if (!classified) {
       ++unclassified;

@@ -85,6 +85,7 @@ PartData prepare_solid(const TopoDS_Shape& solid, int32_t solid_index,
   Stopwatch graph_watch;
   part.graph =
       brep_detail::build_face_graph(*topology, surfaces, params, part.warnings);
+  part.vertex_points = brep_detail::vertex_points(*topology);
   if (timings) timings->graph += graph_watch.ms();
   auto owner = std::make_shared<BrepSolid>();
   owner->shape = shape;

@@ -2,6 +2,7 @@
 // surface evaluation with outward normals: the two things every stage of
 // prepare_solid shares.
 #include <BRepAdaptor_Surface.hxx>
+#include <BRep_Tool.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopoDS.hxx>
@@ -23,6 +24,15 @@ SolidTopology::SolidTopology(const TopoDS_Shape& solid) {
   TopExp::MapShapes(solid, TopAbs_FACE, faces);
   TopExp::MapShapes(solid, TopAbs_EDGE, edges);
   TopExp::MapShapes(solid, TopAbs_VERTEX, vertices);
+}
+
+std::vector<Vec3> vertex_points(const SolidTopology& topology) {
+  std::vector<Vec3> out;
+  out.reserve(topology.vertices.Extent());
+  for (int i = 1; i <= topology.vertices.Extent(); ++i)
+    out.push_back(
+        to_vec3(BRep_Tool::Pnt(TopoDS::Vertex(topology.vertices(i))).XYZ()));
+  return out;
 }
 
 TopoDS_Face SolidTopology::face(FaceId id) const {

@@ -47,6 +47,9 @@ struct SolidTopology {
   TopoDS_Face face(FaceId id) const;
 };
 
+/// Position of every vertex, index VertexId - 1 (PartData::vertex_points).
+std::vector<Vec3> vertex_points(const SolidTopology& topology);
+
 /// The triangulation of one face and where it went in the TaggedMesh.
 struct FaceMesh {
   Handle(Poly_Triangulation) triangulation;  ///< null when meshing failed

@@ -120,6 +120,14 @@ struct GraphEdge {
   VertexId v1 = 0, v2 = 0;        ///< end vertices (equal for a closed edge)
   Convexity convexity = Convexity::kTangent;
   double angle_deg = 180;  ///< material-side dihedral angle, degrees
+  /// Points along the edge, first at v1 (the curve's first parameter), last
+  /// at v2: 2 for a line, more for curves (a short polyline for loops,
+  /// Appendix B release directions and strokes). Empty when the edge could
+  /// not be evaluated.
+  std::vector<Vec3> polyline;
+  /// Unit outward normals of face_a and face_b at each polyline point
+  /// (parallel to `polyline`; zero where the surface has no normal).
+  std::vector<Vec3> normals_a, normals_b;
 };
 
 /// Attributed face adjacency graph (Analysis Situs style): nodes are faces,
@@ -165,6 +173,9 @@ struct PartData {
   TaggedMesh mesh;
   std::vector<FaceData> faces;  ///< faces[i].id == i + 1
   FaceGraph graph;
+  /// Vertex positions, index VertexId - 1 (MapShapes order); GraphEdge::v1
+  /// and v2 index it. May be empty for procedural test data.
+  std::vector<Vec3> vertex_points;
   std::vector<std::string> warnings;  ///< healing and meshing warnings
   /// The solid these data were made from, the same one whose MapShapes
   /// order gives the face ids. Null for procedural test data.
