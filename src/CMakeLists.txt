@@ -2,15 +2,24 @@
 add_library(demold_core STATIC
   analyze.cpp
   classify_accessibility.cpp
+  convex_hull_faces.cpp
+  edge_loops.cpp
+  features.cpp
+  features_depressions.cpp
+  features_groups.cpp
+  features_protrusions.cpp
+  features_type_ii.cpp
   inaccessible_type.cpp
   names.cpp
   parse_direction.cpp
+  release_direction.cpp
   report.cpp
+  report_features.cpp
   split_regions.cpp)
 target_include_directories(demold_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demold_core PUBLIC demold_brep demold_rays
-                                  PRIVATE nlohmann_json::nlohmann_json)
+                                  PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 
 add_executable(demold main.cpp)

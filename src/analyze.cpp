@@ -63,6 +63,9 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
   out.timings.rays = out.access.rays_ms;
   out.timings.classify = out.access.classify_ms;
   out.summary = summarize(out.access);
+  if (params.recognize_features)
+    out.features =
+        recognize_features(out.part, out.access, scene, params.features);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "demold/analyze.hpp"
+#include "report_features.hpp"
 
 namespace demold {
 namespace {
@@ -118,6 +119,7 @@ std::string report_json(const AnalysisReport& r, int indent) {
     js["summary"] = summary_json(s.summary);
     json faces = json::array();
     for (const FaceAccess& f : s.access.faces) faces.push_back(face_json(f));
+    add_features_json(js, faces, s.features);
     js["faces"] = faces;
     js["timings_ms"] = timings_json(s.timings);
     solids.push_back(js);
@@ -181,6 +183,7 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << "side-core area share " << 100.0 * m.side_core_area_share
         << "%, undercut area share " << 100.0 * m.undercut_area_share << "%\n"
         << std::defaultfloat;
+    print_features_table(out, s.features);
   }
   const StageTimings& t = r.timings;
   out << std::fixed << std::setprecision(1) << "\ntimings ms: read " << t.read

@@ -7,6 +7,7 @@
 
 #include "demold/accessibility.hpp"
 #include "demold/brep.hpp"
+#include "demold/features.hpp"
 #include "demold/rays.hpp"
 
 namespace demold {
@@ -20,6 +21,9 @@ struct AnalyzeParams {
   LoadParams load;
   SceneParams scene;
   AccessParams access;
+  /// Mold feature recognition after the classification (features.hpp).
+  bool recognize_features = true;
+  FeatureParams features;
 };
 
 /// Wall-clock milliseconds of each stage, summed over solids.
@@ -47,6 +51,8 @@ struct SolidReport {
   PartData part;
   AccessResult access;
   SolidSummary summary;
+  /// Mold features (empty when AnalyzeParams::recognize_features is off).
+  FeatureResult features;
   StageTimings timings;  ///< this solid's bvh, rays, classify
 };
 

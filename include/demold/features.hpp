@@ -1,0 +1,118 @@
+// Mold feature recognition (Bassi, Reddy & Bedi 2010, §4–§6, Appendices A
+// and B): simple protrusions, depressions with their bounding edge loops,
+// Type-I and Type-II intersections, a verified release direction per
+// undercut, and the core / cavity / core-cavity / additional groups of the
+// remaining faces. Plain C++ on the face graph and the accessibility
+// classes; release directions are checked with the rays (RayScene).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "demold/accessibility.hpp"
+#include "demold/part.hpp"
+
+namespace demold {
+
+class RayScene;
+
+enum class FeatureType {
+  kSimpleProtrusion,          ///< §5.1
+  kBlindDepression,           ///< §6.3 i
+  kThroughDepression,         ///< §6.3 ii: through, free from both sides
+  kThroughDepressionOneSide,  ///< §6.3 iii: through, free from one side
+  kTypeIIntersection,         ///< §6.2: shut-off loop with a core/cavity
+  kBoundedTypeII,             ///< §6.4: parent or child of a convex loop
+  kUnboundedTypeII,           ///< §6.4: no convex loop separates the two
+  kSplitCoreDepression,       ///< §6.3 v
+  kCore,                      ///< remaining faces, grouped
+  kCavity,
+  kCoreCavity,
+  kAdditional  ///< shadowed only by protrusions, or left over side-core faces
+};
+/// "simple_protrusion", "blind_depression", ... as written in reports.
+const char* feature_type_name(FeatureType t);
+
+struct FeatureParams {
+  /// Band of perpendicular faces along a release direction r (|n.r| <=
+  /// sin(band) is perpendicular: rays from an offset point). Degrees.
+  /// Default 1 (looser than the parting band: release directions come
+  /// from measured normals).
+  double release_band_deg = 1.0;
+  /// Samples per face used to verify a release direction (evenly strided
+  /// over the face's interior samples). Default 48.
+  int verify_samples_per_face = 48;
+  /// A face counts as free along r when at least this share of its probed
+  /// samples is free (1 = every sample). Default 1.
+  double verify_free_share = 1.0;
+  /// Nearby search when the Appendix B direction fails: cones of these
+  /// half-angles (degrees) around it, `search_azimuths` directions each.
+  std::vector<double> search_angles_deg = {3, 6, 10, 15, 20, 30, 45};
+  int search_azimuths = 12;
+  /// Appendix A: a part point more than this far (relative to the part's
+  /// diagonal, at least 2 deflections) outside a face's tangent plane
+  /// keeps it off the convex hull. Default 1e-4.
+  double hull_tolerance_relative = 1e-4;
+  /// Split partial-outer-boundary-accessible faces into their accessible
+  /// and inaccessible samples (beyond the paper, Fig. 15c). Default true.
+  bool split_poba_faces = true;
+};
+
+struct Feature {
+  int id = 0;  ///< 1-based within the solid
+  FeatureType type = FeatureType::kCore;
+  std::vector<FaceId> faces;  ///< ascending
+  /// Edge loops, each ordered by connectivity: bounding loops of
+  /// depressions, the concave loop of a protrusion, the shut-off loop of a
+  /// Type-I intersection, the convex loop of a bounded Type-II child.
+  std::vector<std::vector<EdgeId>> loops;
+  /// Unit release direction of a side core; meaningful when has_release.
+  bool has_release = false;
+  Vec3 release_direction;
+  /// An undercut for which no direction frees every face ("no straight
+  /// release": an internal groove, say).
+  bool no_straight_release = false;
+  bool verified = false;  ///< the release check passed along it
+  /// Unbounded Type-II: the release direction of each loop (both features
+  /// involved); otherwise the Appendix B direction of each loop.
+  std::vector<Vec3> loop_directions;
+  int parent = 0;               ///< feature id, 0 = none
+  std::vector<int> children;    ///< feature ids
+  std::vector<int> intersects;  ///< feature ids (Type-I partners, ...)
+  /// Side-core travel along the release direction to pull its molding
+  /// surface out through the opening (mm: from the deepest point of the
+  /// faces to the outermost point of the loops); projected area (mm^2):
+  /// the largest loop projected on the plane normal to the release
+  /// direction (the side core's cross-section), or the projected area of
+  /// the faces facing it if larger; depth: the extent of the faces along
+  /// it (mm). 0 without a release direction.
+  double stroke = 0, projected_area = 0, depth = 0;
+  /// Bounded Type-II children: "blind" or "through"; "" otherwise.
+  std::string child_kind;
+  /// Faces split by the POBA step (beyond the paper) within this feature.
+  std::vector<FaceId> split_faces;
+  /// True for the undercuts that need a side core (every type but the
+  /// groups and Type-I shut-offs).
+  bool side_core() const;
+};
+
+struct FeatureResult {
+  std::vector<Feature> features;  ///< features[i].id == i + 1
+  /// Feature id of every face (index FaceId - 1), 0 if none.
+  std::vector<int> face_feature;
+  std::vector<FaceId> convex_hull_faces;  ///< Appendix A, ascending
+  /// Partial-outer-boundary-accessible faces split into accessible and
+  /// inaccessible samples, with the inaccessible share of each.
+  std::vector<FaceId> split_faces;
+  int side_cores = 0;  ///< features with side_core()
+  double ms = 0;
+};
+
+/// Recognizes the mold features of `part` from its face classes `access`
+/// (along access.direction). `scene` must be built from part.mesh.
+FeatureResult recognize_features(const PartData& part,
+                                 const AccessResult& access,
+                                 const RayScene& scene,
+                                 const FeatureParams& params = {});
+
+}  // namespace demold

@@ -1,0 +1,266 @@
+// §6.1–§6.3: depressions. Seeds are fully inaccessible or partially
+// accessible faces outside the protrusions that are not shadowed only by
+// protrusions (those become "additional" faces); each grows over adjacent
+// such faces. Fully accessible faces the growth missed are added when they
+// are enclosed by the depression and off the convex hull (§6.1.1). The
+// bounding edges are ordered into loops; each loop gets its Appendix B
+// release direction, checked with the rays (a nearby direction is searched
+// when it fails). A loop whose check fails and whose outer faces are molded
+// by the core or cavity (and are off the hull) is a Type-I shut-off (§6.2):
+// it is reported as a type_i_intersection feature and dropped from the
+// loops. The remaining loops and the faces visible along their directions
+// classify the depression by the conditions i–vi of §6.3.
+#include <algorithm>
+#include <queue>
+
+#include "features_internal.hpp"
+
+namespace demold::features_detail {
+namespace {
+
+bool inaccessible(const FaceAccess& a) {
+  return a.access == Access::kFullyInaccessible ||
+         a.access == Access::kPartiallyAccessible;
+}
+
+/// Connected components of `faces` by adjacency.
+std::vector<FaceSet> components(const FaceGraph& g, const FaceSet& faces) {
+  std::vector<FaceSet> out;
+  FaceSet left = faces;
+  while (!left.empty()) {
+    FaceSet comp;
+    std::queue<FaceId> todo;
+    todo.push(*left.begin());
+    left.erase(left.begin());
+    while (!todo.empty()) {
+      const FaceId f = todo.front();
+      todo.pop();
+      comp.insert(f);
+      for (FaceId o : g.neighbours(f)) {
+        auto it = left.find(o);
+        if (it == left.end()) continue;
+        left.erase(it);
+        todo.push(o);
+      }
+    }
+    out.push_back(std::move(comp));
+  }
+  return out;
+}
+
+}  // namespace
+
+void recognize_depressions(const Context& ctx,
+                           const std::vector<Protrusion>& protrusions,
+                           const std::vector<char>& hull,
+                           std::vector<Feature>& out, std::vector<int>& owner,
+                           FaceSet& additional) {
+  const PartData& part = ctx.part;
+  const FaceGraph& g = part.graph;
+  const FaceId n = static_cast<FaceId>(part.faces.size());
+  FaceSet prot;
+  for (const Protrusion& p : protrusions)
+    prot.insert(p.faces.begin(), p.faces.end());
+
+  // Faces shadowed only by protrusions: "additional" (grouped later).
+  for (FaceId f = 1; f <= n; ++f) {
+    const FaceAccess& a = ctx.fa(f);
+    if (prot.count(f) || !inaccessible(a) || a.occluders.empty() ||
+        prot.empty())
+      continue;
+    bool only = true;
+    for (FaceId o : a.occluders) only &= prot.count(o) > 0 || o == f;
+    bool any = false;
+    for (FaceId o : a.occluders) any |= prot.count(o) > 0;
+    if (only && any) additional.insert(f);
+  }
+
+  std::vector<char> used(n + 1, 0);
+  for (FaceId f : prot) used[f] = 1;
+  for (FaceId f : additional) used[f] = 1;
+  for (FaceId seed = 1; seed <= n; ++seed) {
+    if (used[seed] || !inaccessible(ctx.fa(seed))) continue;
+    // §6.1: grow over adjacent inaccessible faces.
+    FaceSet U = {seed};
+    used[seed] = 1;
+    std::queue<FaceId> todo;
+    todo.push(seed);
+    while (!todo.empty()) {
+      const FaceId f = todo.front();
+      todo.pop();
+      for (FaceId o : g.neighbours(f)) {
+        if (used[o] || !inaccessible(ctx.fa(o))) continue;
+        used[o] = 1;
+        U.insert(o);
+        todo.push(o);
+      }
+    }
+    // §6.1.1: enclosed fully accessible faces off the hull.
+    FaceSet rest;
+    for (FaceId f = 1; f <= n; ++f)
+      if (!used[f] && !hull[f - 1] && owner[f - 1] == 0) rest.insert(f);
+    for (const FaceSet& comp : components(g, rest)) {
+      bool enclosed = true;
+      for (FaceId f : comp)
+        for (FaceId o : g.neighbours(f))
+          if (!comp.count(o) && !U.count(o)) enclosed = false;
+      if (!enclosed) continue;
+      for (FaceId f : comp) {
+        U.insert(f);
+        used[f] = 1;
+      }
+    }
+
+    // Bounding loops and their release directions.
+    std::vector<bool> closed;
+    std::vector<std::vector<uint32_t>> loops =
+        order_loops(part, boundary_edges(g, U), &closed);
+    std::vector<Vec3> dirs;
+    std::vector<FaceSet> visible;
+    std::vector<char> passed;
+    std::vector<std::vector<uint32_t>> kept;
+    std::vector<Feature> type_i;
+    const int depression_id = static_cast<int>(out.size()) + 1;
+    for (const auto& loop : loops) {
+      Vec3 r;
+      if (!appendix_b_direction(ctx, loop, U, r)) continue;
+      Vec3 searched = r;
+      const bool ok = verify_or_search(ctx, U, searched);
+      const FaceSet vis = ok ? U : free_faces_along(ctx, U, r);
+      // §6.2: a shut-off against the core or cavity?
+      FaceSet outer;
+      bool core_cavity_side = true;
+      for (uint32_t ei : loop) {
+        const GraphEdge& e = g.edges[ei];
+        const FaceId o = U.count(e.face_a) ? e.face_b : e.face_a;
+        outer.insert(o);
+        const FaceAccess& a = ctx.fa(o);
+        core_cavity_side &= a.access == Access::kFullyAccessible &&
+                            !hull[o - 1] && !prot.count(o);
+      }
+      if (!ok && core_cavity_side && loops.size() > 1) {
+        Feature t;
+        t.type = FeatureType::kTypeIIntersection;
+        for (FaceId o : outer)
+          if (owner[o - 1] == 0 && !used[o]) t.faces.push_back(o);
+        t.loops.push_back(loop_ids(g, loop));
+        t.intersects.push_back(depression_id);
+        type_i.push_back(std::move(t));
+        continue;
+      }
+      kept.push_back(loop);
+      dirs.push_back(ok ? searched : r);
+      visible.push_back(vis);
+      passed.push_back(ok);
+    }
+
+    Feature dep;
+    dep.id = depression_id;
+    dep.faces = as_vector(U);
+    for (const auto& loop : kept) dep.loops.push_back(loop_ids(g, loop));
+    dep.loop_directions = dirs;
+    for (FaceId f : U)
+      if (ctx.split[f - 1]) dep.split_faces.push_back(f);
+    const size_t N = kept.size();
+    int full = 0;
+    FaceSet uni;
+    for (size_t i = 0; i < N; ++i) {
+      full += visible[i].size() == U.size();
+      uni.insert(visible[i].begin(), visible[i].end());
+    }
+    std::vector<Feature> extra;  // Type-II children
+    auto choose = [&](Feature& f, const FaceSet& faces) {
+      // The passing direction with the shortest stroke.
+      double best = 1e300;
+      for (size_t i = 0; i < N; ++i) {
+        if (visible[i].size() != U.size()) continue;
+        Feature m;
+        measure(ctx, faces, kept, dirs[i], m);
+        if (m.stroke < best) {
+          best = m.stroke;
+          f.release_direction = dirs[i];
+        }
+      }
+      f.has_release = f.verified = true;
+    };
+    if (full > 0) {
+      dep.type = N == 1 ? FeatureType::kBlindDepression
+                 : full == static_cast<int>(N)
+                     ? FeatureType::kThroughDepression
+                     : FeatureType::kThroughDepressionOneSide;
+      choose(dep, U);
+    } else if (N == 0) {
+      // Only shut-off loops, or none at all: try the faces' mean normal.
+      dep.type = FeatureType::kBlindDepression;
+      Vec3 mean;
+      for (FaceId f : U)
+        for (const FaceSample& s : part.face(f).samples)
+          mean += s.normal * s.weight;
+      Vec3 r = normalized(mean);
+      if (norm(r) > 0.5 && verify_or_search(ctx, U, r)) {
+        dep.has_release = dep.verified = true;
+        dep.release_direction = r;
+      } else {
+        dep.no_straight_release = true;
+      }
+    } else {
+      // §6.3 iv–vi.
+      FaceSet hidden;
+      for (FaceId f : U)
+        if (!uni.count(f)) hidden.insert(f);
+      bool split_core = !hidden.empty() && !prot.empty();
+      if (split_core) {
+        size_t best = 0;
+        for (size_t i = 1; i < N; ++i)
+          if (visible[i].size() > visible[best].size()) best = i;
+        FaceSet occ;
+        free_faces_along(ctx, hidden, dirs[best], {}, &occ);
+        for (FaceId o : occ) split_core &= prot.count(o) > 0;
+        if (occ.empty()) split_core = false;
+      }
+      if (split_core) {
+        dep.type = FeatureType::kSplitCoreDepression;
+        dep.no_straight_release = true;
+      } else if (!recognize_type_ii(ctx, U, kept, dirs, visible, extra)) {
+        dep.type = FeatureType::kBlindDepression;
+        dep.no_straight_release = true;
+      }
+    }
+    if (!extra.empty()) {
+      // recognize_type_ii made the features of U (parent first).
+      const int base = static_cast<int>(out.size());
+      for (size_t k = 0; k < extra.size(); ++k) {
+        Feature& f = extra[k];
+        f.id = base + 1 + static_cast<int>(k);
+        if (k > 0 && f.parent == -1) f.parent = base + 1;
+      }
+      for (size_t k = 1; k < extra.size(); ++k)
+        if (extra[k].parent == base + 1)
+          extra[0].children.push_back(extra[k].id);
+      for (Feature& f : extra) {
+        for (FaceId x : f.faces) owner[x - 1] = f.id;
+        out.push_back(std::move(f));
+      }
+    } else {
+      if (dep.has_release) measure(ctx, U, kept, dep.release_direction, dep);
+      for (FaceId x : U) owner[x - 1] = dep.id;
+      out.push_back(std::move(dep));
+    }
+    for (Feature& t : type_i) {
+      t.id = static_cast<int>(out.size()) + 1;
+      out[depression_id - 1].intersects.push_back(t.id);
+      // A face across two shut-off loops belongs to the first.
+      std::vector<FaceId> mine;
+      for (FaceId x : t.faces) {
+        if (owner[x - 1] != 0) continue;
+        owner[x - 1] = t.id;
+        used[x] = 1;
+        mine.push_back(x);
+      }
+      t.faces = std::move(mine);
+      out.push_back(std::move(t));
+    }
+  }
+}
+
+}  // namespace demold::features_detail
