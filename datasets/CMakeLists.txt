@@ -3,6 +3,7 @@ add_library(demold_datasets STATIC
   labelled_parts.cpp
   part_builders.cpp
   parts_basic.cpp
+  parts_features.cpp
   parts_paper.cpp
   parts_undercuts.cpp
   dataset_io.cpp)

@@ -4,6 +4,7 @@
 add_executable(test_core
   synthetic_part.cpp
   test_classify_accessibility.cpp
+  test_features_real_parts.cpp
   test_parse_direction.cpp
   test_real_parts.cpp
   test_report.cpp)

@@ -1,0 +1,121 @@
+// Feature recognition on the feature parts of datasets/ (parts_features.cpp):
+// every expected feature is found with its faces and its release direction
+// (within its tolerance, verified), and the invariants hold.
+#include <gtest/gtest.h>
+
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <cstdlib>
+#include <iostream>
+
+#include "../src/feature_invariants.hpp"
+#include "brep/prepare.hpp"
+#include "demold/analyze.hpp"
+#include "feature_parts.hpp"
+
+namespace demold {
+namespace {
+
+FaceId face_at(const TopoDS_Shape& solid, const Vec3& probe) {
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(solid, TopAbs_FACE, faces);
+  const TopoDS_Vertex v =
+      BRepBuilderAPI_MakeVertex(gp_Pnt(probe.x, probe.y, probe.z));
+  FaceId best = 0;
+  double best_d = 1e300;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    BRepExtrema_DistShapeShape dist(v, faces(i));
+    if (dist.IsDone() && dist.Value() < best_d) {
+      best_d = dist.Value();
+      best = i;
+    }
+  }
+  return best_d < 1e-3 ? best : 0;
+}
+
+double angle_deg(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) *
+         180.0 / M_PI;
+}
+
+std::string describe(const FeatureResult& fr) {
+  std::ostringstream o;
+  for (const Feature& f : fr.features) {
+    o << "  #" << f.id << " " << feature_type_name(f.type) << " faces";
+    for (FaceId x : f.faces) o << " " << x;
+    o << " loops " << f.loops.size();
+    if (f.has_release)
+      o << " r (" << f.release_direction.x << "," << f.release_direction.y
+        << "," << f.release_direction.z << ")" << (f.verified ? " ok" : "");
+    if (f.no_straight_release) o << " no_straight_release";
+    if (f.parent) o << " parent " << f.parent;
+    if (!f.child_kind.empty()) o << " " << f.child_kind;
+    o << " stroke " << f.stroke << "\n";
+  }
+  return o.str();
+}
+
+class LabelledFeatures : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(LabelledFeatures, RecognizesThePapersFeatures) {
+  const datasets::FeaturePart part = datasets::build_feature_part(GetParam());
+  const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
+  const SolidReport r = analyze_solid(data, part.direction);
+  const FeatureResult& fr = r.features;
+  SCOPED_TRACE(GetParam() + "\n" + describe(fr));
+  if (std::getenv("DEMOLD_TEST_VERBOSE"))
+    std::cout << GetParam() << " (" << fr.ms << " ms)\n" << describe(fr);
+  RayScene scene(r.part.mesh);
+  testing::check_feature_invariants(r.part, r.access, scene, fr);
+  for (const datasets::ExpectedFeature& want : part.features) {
+    std::vector<FaceId> probes;
+    for (const Vec3& p : want.probes) {
+      probes.push_back(face_at(part.shape, p));
+      ASSERT_GT(probes.back(), 0) << "probe off the part";
+    }
+    const Feature* found = nullptr;
+    for (const Feature& f : fr.features) {
+      if (feature_type_name(f.type) != want.type) continue;
+      bool all = true;
+      for (FaceId x : probes)
+        all &= std::count(f.faces.begin(), f.faces.end(), x) > 0;
+      if (all && !(found && want.has_release && f.has_release &&
+                   angle_deg(found->release_direction, want.release) <
+                       angle_deg(f.release_direction, want.release)))
+        found = found && !want.has_release ? found : &f;
+    }
+    ASSERT_NE(found, nullptr) << "no " << want.type << " feature";
+    if (want.has_release) {
+      EXPECT_TRUE(found->has_release);
+      EXPECT_TRUE(found->verified);
+      double a = angle_deg(found->release_direction, want.release);
+      if (want.either_sign) a = std::min(a, 180.0 - a);
+      EXPECT_LE(a, want.tolerance_deg) << "release direction";
+      EXPECT_GT(found->stroke, 0);
+      EXPECT_GT(found->projected_area, 0);
+    } else if (want.tolerance_deg >= 0) {
+      EXPECT_TRUE(found->no_straight_release);
+    }
+    for (const Vec3& ld : want.loop_directions) {
+      double best = 180;
+      for (const Vec3& g : found->loop_directions)
+        best = std::min(best, angle_deg(g, ld));
+      EXPECT_LE(best, want.tolerance_deg < 0 ? 5.0 : want.tolerance_deg)
+          << "loop direction (" << ld.x << "," << ld.y << "," << ld.z << ")";
+    }
+  }
+  if (part.side_cores >= 0) {
+    EXPECT_EQ(fr.side_cores, part.side_cores);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Datasets, LabelledFeatures,
+                         ::testing::ValuesIn(datasets::feature_part_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
+}  // namespace
+}  // namespace demold

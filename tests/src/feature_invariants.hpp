@@ -1,0 +1,129 @@
+// Invariants every feature result must satisfy, for the feature tests on
+// labelled and real parts: every face in exactly one feature (the id ranges
+// and links are consistent), and every verified release direction re-checks
+// with all of its faces' samples (not only the strided ones the recognizer
+// probed).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "demold/features.hpp"
+#include "demold/rays.hpp"
+
+namespace demold::testing {
+
+/// Face ids of `faces` blocked along r (some interior sample faces away from
+/// r or its ray hits the part outside `ignore`). Split faces are checked on
+/// their samples blocked along ±d only, as the recognizer does.
+inline std::set<FaceId> blocked_faces(const PartData& part,
+                                      const RayScene& scene,
+                                      const std::vector<FaceId>& faces,
+                                      const Vec3& r, const Vec3& d,
+                                      const std::set<FaceId>& split,
+                                      const std::set<FaceId>& ignore) {
+  const double sin_band = std::sin(1.0 * M_PI / 180.0);
+  const double deflection = part.deflection > 0 ? part.deflection : 1e-3;
+  const double offset = 2.0 * deflection;
+  const double perp = std::max(3.0 * deflection, 1e-3 * part.size());
+  std::set<FaceId> out;
+  for (FaceId f : faces) {
+    for (const FaceSample& s : part.face(f).samples) {
+      if (s.on_outer_wire) continue;
+      if (split.count(f)) {
+        const double c = dot(s.normal, d);
+        if (std::abs(c) < 1e-3) continue;
+        const RayHit h =
+            scene.intersect(Ray{s.point + s.normal * offset, c > 0 ? d : -d});
+        if (!h.hit()) continue;  // the accessible part of a split face
+      }
+      const double c = dot(s.normal, r);
+      if (c < -sin_band) {
+        out.insert(f);
+        break;
+      }
+      const RayHit h = scene.intersect(
+          Ray{s.point + s.normal * (c <= sin_band ? perp : offset), r});
+      if (h.hit() && !ignore.count(h.face)) {
+        out.insert(f);
+        break;
+      }
+    }
+  }
+  return out;
+}
+
+/// Checks the invariants; returns the number of verified directions that
+/// re-checked, and counts failures into `failed` (when not null) instead of
+/// failing the test for them (real parts: reported, bounded by the caller).
+inline int check_feature_invariants(const PartData& part,
+                                    const AccessResult& access,
+                                    const RayScene& scene,
+                                    const FeatureResult& fr,
+                                    int* failed = nullptr) {
+  const size_t n = part.faces.size();
+  EXPECT_EQ(fr.face_feature.size(), n);
+  std::vector<int> count(n, 0);
+  for (size_t i = 0; i < fr.features.size(); ++i) {
+    const Feature& f = fr.features[i];
+    EXPECT_EQ(f.id, static_cast<int>(i + 1));
+    for (FaceId x : f.faces) {
+      EXPECT_GE(x, 1);
+      EXPECT_LE(x, static_cast<FaceId>(n));
+      if (x >= 1 && x <= static_cast<FaceId>(n)) ++count[x - 1];
+    }
+    if (f.parent) {
+      EXPECT_TRUE(f.parent >= 1 &&
+                  f.parent <= static_cast<int>(fr.features.size()));
+    }
+    if (f.has_release) {
+      EXPECT_NEAR(norm(f.release_direction), 1.0, 1e-9);
+    }
+    EXPECT_FALSE(f.has_release && f.no_straight_release);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    // Type-I features list core/cavity faces that also lie in their group
+    // only once: each face is in exactly one feature.
+    EXPECT_EQ(count[i], 1) << "face " << i + 1;
+    EXPECT_GE(fr.face_feature[i], 1) << "face " << i + 1;
+    if (fr.face_feature[i] < 1) continue;
+    const Feature& own = fr.features[fr.face_feature[i] - 1];
+    EXPECT_TRUE(std::count(own.faces.begin(), own.faces.end(),
+                           static_cast<FaceId>(i + 1)) == 1)
+        << "face " << i + 1;
+    if (access.faces[i].element == Element::kSideCore) {
+      EXPECT_NE(own.type, FeatureType::kCore);
+    }
+  }
+  const std::set<FaceId> split(fr.split_faces.begin(), fr.split_faces.end());
+  int rechecked = 0;
+  for (const Feature& f : fr.features) {
+    if (!f.verified) continue;
+    std::set<FaceId> ignore;
+    if (f.parent) {
+      // A child's core rides in its parent's: parent faces do not block.
+      for (FaceId x : fr.features[f.parent - 1].faces) ignore.insert(x);
+      for (int c : fr.features[f.parent - 1].children)
+        if (c != f.id)
+          for (FaceId x : fr.features[c - 1].faces) ignore.insert(x);
+    }
+    const std::set<FaceId> bad =
+        blocked_faces(part, scene, f.faces, f.release_direction,
+                      access.direction, split, ignore);
+    if (bad.empty()) {
+      ++rechecked;
+    } else if (failed) {
+      ++*failed;
+    } else {
+      ADD_FAILURE() << "feature " << f.id << " (" << feature_type_name(f.type)
+                    << ") release does not re-check: " << bad.size()
+                    << " face(s) blocked, first " << *bad.begin();
+    }
+  }
+  return rechecked;
+}
+
+}  // namespace demold::testing

@@ -1,0 +1,83 @@
+// Every valid part of ../shared/datasets/real runs through feature
+// recognition along +z and -y without a crash; every face (so every
+// side-core face) belongs to exactly one feature, and the verified release
+// directions re-check with all the samples of their faces. Skips when
+// ../shared is absent.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "demold/analyze.hpp"
+#include "feature_invariants.hpp"
+
+namespace demold {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> valid_files(const fs::path& dir) {
+  std::vector<std::string> out;
+  std::ifstream in(dir / "MANIFEST.tsv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<std::string> cols;
+    std::istringstream row(line);
+    for (std::string c; std::getline(row, c, '\t');) cols.push_back(c);
+    if (cols.size() < 7) continue;
+    const std::string& reading = cols[6];
+    const auto at = reading.find("solids=");
+    if (at == std::string::npos || reading.find("valid=1") == std::string::npos)
+      continue;
+    if (std::stoi(reading.substr(at + 7)) > 0) out.push_back(cols[0]);
+  }
+  return out;
+}
+
+TEST(FeaturesRealParts, EveryValidPartRecognizesWithTheInvariants) {
+  const fs::path dir = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real";
+  if (!fs::exists(dir / "MANIFEST.tsv")) GTEST_SKIP() << "no " << dir;
+  int verified = 0, rechecked = 0, failed = 0, side_cores = 0, parts = 0;
+  for (const std::string& file : valid_files(dir)) {
+    SCOPED_TRACE(file);
+    LoadResult loaded;
+    ASSERT_NO_THROW(loaded = load_part((dir / file).string()));
+    for (const PartData& part : loaded.solids) {
+      for (const Vec3& d : {Vec3{0, 0, 1}, Vec3{0, -1, 0}}) {
+        const auto t0 = std::chrono::steady_clock::now();
+        SolidReport r;
+        ASSERT_NO_THROW(r = analyze_solid(part, d));
+        RayScene scene(r.part.mesh);
+        const FeatureResult& fr = r.features;
+        for (const Feature& f : fr.features) verified += f.verified;
+        side_cores += fr.side_cores;
+        ++parts;
+        rechecked += testing::check_feature_invariants(r.part, r.access, scene,
+                                                       fr, &failed);
+        if (std::getenv("DEMOLD_TEST_VERBOSE"))
+          std::cout << file << " solid " << part.solid_index << " d (" << d.x
+                    << "," << d.y << "," << d.z << "): " << part.faces.size()
+                    << " faces, " << fr.features.size() << " features, "
+                    << fr.side_cores << " side cores, " << fr.ms
+                    << " ms features, "
+                    << std::chrono::duration<double, std::milli>(
+                           std::chrono::steady_clock::now() - t0)
+                           .count()
+                    << " ms total\n";
+      }
+    }
+  }
+  std::cout << parts << " solid runs, " << side_cores << " side cores, "
+            << verified << " verified release directions, " << rechecked
+            << " re-checked, " << failed << " did not\n";
+  // The recognizer probes a stride of each face's samples; the re-check
+  // uses all of them, so a rare sliver of a face may still be caught.
+  EXPECT_LE(failed, std::max(1, verified / 50));
+}
+
+}  // namespace
+}  // namespace demold
