@@ -25,6 +25,7 @@ find_package(TBB REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
 
 set(DEMOLD_WARNINGS -Wall -Wextra -Wpedantic)
 

@@ -10,7 +10,7 @@ PKGS=(
   libembree-dev libopenmesh-dev libeigen3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libstb-dev
-  jq time
+  jq time sqlite3 slurm-wlm munge
 )
 
 missing=()

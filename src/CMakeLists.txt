@@ -1,6 +1,7 @@
 # src/: classification, reports and the CLI, in plain C++ on the data types.
 add_library(demold_core STATIC
   analyze.cpp
+  catalogue.cpp
   classify_accessibility.cpp
   convex_hull_faces.cpp
   edge_loops.cpp
@@ -15,14 +16,19 @@ add_library(demold_core STATIC
   release_direction.cpp
   report.cpp
   report_features.cpp
-  split_regions.cpp)
+  results_db.cpp
+  screen.cpp
+  screen_tools.cpp
+  split_regions.cpp
+  sqlite_db.cpp)
 target_include_directories(demold_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demold_core PUBLIC demold_brep demold_rays
-                                  PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
+                                  PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen
+                                  SQLite::SQLite3)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 
-add_executable(demold main.cpp)
+add_executable(demold main.cpp cli_screen.cpp)
 target_link_libraries(demold PRIVATE demold_core CLI11::CLI11)
 target_compile_options(demold PRIVATE ${DEMOLD_WARNINGS})
 install(TARGETS demold RUNTIME DESTINATION bin)

@@ -14,7 +14,7 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
-SolidSummary summarize(const AccessResult& access) {
+SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
   SolidSummary s;
   double side_area = 0, blocked_area = 0;
   for (const FaceAccess& f : access.faces) {
@@ -46,6 +46,27 @@ SolidSummary summarize(const AccessResult& access) {
     if (f.access != Access::kUnknown)
       blocked_area += f.area * (1.0 - f.accessible_fraction);
   }
+  // Side-core faces joined through the graph, each group one side core.
+  std::vector<char> seen(access.faces.size() + 1, 0);
+  auto is_side = [&](FaceId f) {
+    return f >= 1 && static_cast<size_t>(f) <= access.faces.size() &&
+           access.faces[f - 1].element == Element::kSideCore;
+  };
+  for (const FaceAccess& f : access.faces) {
+    if (!is_side(f.id) || seen[f.id]) continue;
+    ++s.side_core_groups;
+    std::vector<FaceId> stack{f.id};
+    seen[f.id] = 1;
+    while (!stack.empty()) {
+      const FaceId g = stack.back();
+      stack.pop_back();
+      for (FaceId h : graph.neighbours(g))
+        if (is_side(h) && !seen[h]) {
+          seen[h] = 1;
+          stack.push_back(h);
+        }
+    }
+  }
   if (s.area > 0) {
     s.side_core_area_share = side_area / s.area;
     s.undercut_area_share = blocked_area / s.area;
@@ -62,7 +83,7 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
   out.access = classify_accessibility(out.part, scene, direction, params.access);
   out.timings.rays = out.access.rays_ms;
   out.timings.classify = out.access.classify_ms;
-  out.summary = summarize(out.access);
+  out.summary = summarize(out.access, out.part.graph);
   if (params.recognize_features)
     out.features =
         recognize_features(out.part, out.access, scene, params.features);

@@ -3,11 +3,14 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <mutex>
 #include <thread>
+#include <unistd.h>
 
+#include "cli_screen.hpp"
 #include "demold/analyze.hpp"
 #include "demold/error.hpp"
 
@@ -104,6 +107,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   analyze->add_flag("-q,--quiet", quiet, "print no table");
 
+  demold::ScreenCommands catalogue_commands;
+  demold::add_screen_commands(app, catalogue_commands);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -118,8 +124,24 @@ int main(int argc, char** argv) {
   params.load.heal = !no_heal;
 
   try {
+    char self[4096];
+    const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    const std::string self_exe = n > 0 ? std::string(self, n) : argv[0];
+    const int code = demold::run_screen_commands(catalogue_commands, self_exe);
+    if (code >= 0) return code;
+  } catch (const Error& e) {
+    return fail(e.code(), e.what());
+  } catch (const std::exception& e) {
+    return fail(ExitCode::kInternal, e.what());
+  }
+
+  try {
     Watchdog watchdog(timeout_s);
     const demold::Vec3 d = demold::parse_direction(direction_text);
+    // Testing aid: the screening tests need workers that are still busy
+    // when they kill them or the screener.
+    if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
+      std::this_thread::sleep_for(std::chrono::duration<double>(std::atof(delay)));
     const demold::AnalysisReport report =
         demold::analyze_file(part_path, d, params);
     const bool json_to_stdout = json_path == "-";

@@ -88,6 +88,7 @@ json summary_json(const SolidSummary& s) {
             {"core_cavity", s.core_cavity},
             {"side_core", s.side_core}}},
           {"ambiguous", s.ambiguous},
+          {"side_core_groups", s.side_core_groups},
           {"area", s.area},
           {"side_core_area_share", s.side_core_area_share},
           {"undercut_area_share", s.undercut_area_share}};
@@ -178,7 +179,8 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << ", partially " << m.partially_accessible << ", fully inaccessible "
         << m.fully_inaccessible << " | cavity " << m.cavity << ", core "
         << m.core << ", core/cavity " << m.core_cavity << ", side core "
-        << m.side_core << " | ambiguous " << m.ambiguous << "\n";
+        << m.side_core << " (" << m.side_core_groups << " groups) | ambiguous "
+        << m.ambiguous << "\n";
     out << std::fixed << std::setprecision(1)
         << "side-core area share " << 100.0 * m.side_core_area_share
         << "%, undercut area share " << 100.0 * m.undercut_area_share << "%\n"

@@ -40,6 +40,9 @@ struct SolidSummary {
       unknown = 0;
   int cavity = 0, core = 0, core_cavity = 0, side_core = 0;
   int ambiguous = 0;
+  /// Connected groups of side-core faces in the face graph: how many side
+  /// cores the part needs, before feature recognition says better.
+  int side_core_groups = 0;
   double area = 0;
   /// Area of faces that need a side core, over the solid's area.
   double side_core_area_share = 0;
@@ -68,7 +71,7 @@ struct AnalysisReport {
   StageTimings timings;
 };
 
-SolidSummary summarize(const AccessResult& access);
+SolidSummary summarize(const AccessResult& access, const FaceGraph& graph);
 
 /// Reads `path` and classifies every face of every solid along `direction`
 /// (unit). Throws demold::Error for bad input.

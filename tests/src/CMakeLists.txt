@@ -25,3 +25,21 @@ target_compile_definitions(test_cli PRIVATE
 add_dependencies(test_cli demold demold-datasets)
 target_compile_options(test_cli PRIVATE ${DEMOLD_WARNINGS})
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60)
+
+add_executable(test_screen test_screen.cpp)
+target_link_libraries(test_screen PRIVATE SQLite::SQLite3 GTest::gtest_main)
+target_compile_definitions(test_screen PRIVATE
+  DEMOLD_EXE="$<TARGET_FILE:demold>"
+  DEMOLD_DATASETS_EXE="$<TARGET_FILE:demold-datasets>"
+  DEMOLD_SHARED_DIR="${DEMOLD_SHARED_DIR}")
+add_dependencies(test_screen demold demold-datasets)
+target_compile_options(test_screen PRIVATE ${DEMOLD_WARNINGS})
+gtest_discover_tests(test_screen DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# A real one-node Slurm on localhost runs an array job of `demold screen`
+# and a merge job; skipped (exit 77) where Slurm cannot start.
+add_test(NAME slurm_array_screen
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/slurm/test-slurm.sh
+                 $<TARGET_FILE:demold> $<TARGET_FILE:demold-datasets>)
+set_tests_properties(slurm_array_screen PROPERTIES SKIP_RETURN_CODE 77
+                     TIMEOUT 600 RUN_SERIAL TRUE)

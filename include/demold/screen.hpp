@@ -1,0 +1,89 @@
+// Catalogue screening: many parts, each analyzed in its own worker process,
+// results kept in an SQLite database that survives crashes and resumes.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "demold/geometry.hpp"
+
+namespace demold {
+
+/// One part to screen.
+struct CatalogueEntry {
+  std::string path;
+  std::string direction;  ///< as given ("+z", "x,y,z", "auto"); "" = default
+};
+
+/// Collects the inputs: folders are searched recursively for .step/.stp/
+/// .iges/.igs/.brep (any case); any other file is a manifest, one path a
+/// line (relative paths are relative to the manifest's folder), optionally
+/// followed by whitespace and a direction; '#' starts a comment. Sorted by
+/// path, duplicates removed. Throws Error(kUnreadableFile) for an input that
+/// does not exist.
+std::vector<CatalogueEntry> collect_catalogue(
+    const std::vector<std::string>& inputs);
+
+/// A stable share of a catalogue: entry e belongs to shard I of N (1-based)
+/// when hash(path) mod N == I - 1, so shards do not move when the catalogue
+/// grows.
+struct Shard {
+  int index = 1, count = 1;
+};
+/// "I/N" → Shard; throws Error(kBadOption) when malformed or out of range.
+Shard parse_shard(const std::string& text);
+/// The shard from SLURM_ARRAY_TASK_ID (less SLURM_ARRAY_TASK_MIN) and
+/// SLURM_ARRAY_TASK_COUNT when set, else 1/1.
+Shard shard_from_environment();
+bool in_shard(const std::string& path, const Shard& shard);
+
+/// 64-bit FNV-1a of a file's bytes, as 16 hex digits; "" if unreadable.
+std::string content_hash(const std::string& path);
+
+struct ScreenParams {
+  std::vector<std::string> inputs;
+  std::string direction = "+z";  ///< default for entries without one
+  std::string mode = "fast";     ///< passed to `demold analyze --mode`
+  std::string out = "results.db";
+  int jobs = 0;              ///< worker processes; 0 = the core count
+  double timeout_s = 600;    ///< per part, seconds (0 = none)
+  double max_memory_mb = 0;  ///< per worker address space (0 = no limit)
+  bool force = false;        ///< redo parts already in the database
+  Shard shard;
+  /// Extra options passed to every analyze run (e.g. "--samples 5000").
+  std::vector<std::string> analyze_args;
+  std::string export_format;  ///< "", "csv" or "jsonl": also write OUT.EXT
+  bool progress_tty = false;  ///< draw a bar (else plain periodic lines)
+  std::string self_exe;       ///< the demold executable to run as a worker
+};
+
+struct ScreenSummary {
+  int total = 0;      ///< entries in this shard
+  int skipped = 0;    ///< already in the database (resume)
+  int ok = 0;         ///< analyzed
+  int failed = 0;     ///< error rows written
+  int not_run = 0;    ///< left when interrupted
+  bool interrupted = false;
+  double wall_s = 0;
+};
+
+/// Screens every entry of the shard. Returns what happened; never throws
+/// for a bad part (it becomes an error row). Throws Error for a database
+/// that cannot be opened.
+ScreenSummary screen_catalogue(const ScreenParams& params);
+
+/// Merges the results of shard databases into `out` (created if needed):
+/// every part row once (by path, content hash and options), runs kept.
+/// Returns the number of part rows added.
+int merge_databases(const std::string& out,
+                    const std::vector<std::string>& inputs);
+
+/// Writes the part table as CSV or JSON lines.
+void export_parts(const std::string& db, const std::string& format,
+                  const std::string& out_path);
+
+/// The text summary of `demold report results.db`.
+std::string screening_report(const std::string& db);
+
+}  // namespace demold

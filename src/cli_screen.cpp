@@ -1,0 +1,86 @@
+#include "cli_screen.hpp"
+
+#include <unistd.h>
+
+#include <iostream>
+
+#include "demold/error.hpp"
+
+namespace demold {
+
+void add_screen_commands(CLI::App& app, ScreenCommands& c) {
+  ScreenParams& p = c.params;
+  c.screen = app.add_subcommand(
+      "screen", "analyze every part of folders or manifests into a database");
+  c.screen->add_option("inputs", p.inputs,
+                       "folders (searched recursively) or manifest files")
+      ->required();
+  c.screen
+      ->add_option("-d,--direction", p.direction,
+                   "default parting direction (x,y,z, +z, ... or auto)")
+      ->capture_default_str();
+  c.screen->add_option("--mode", p.mode, "analysis mode of every part")
+      ->check(CLI::IsMember({"fast", "hybrid", "exact", "compare"}))
+      ->capture_default_str();
+  c.screen->add_option("-o,--out", p.out, "SQLite results database")
+      ->capture_default_str();
+  c.screen
+      ->add_option("-j,--jobs", p.jobs,
+                   "worker processes (default: the core count)")
+      ->check(CLI::NonNegativeNumber);
+  c.screen
+      ->add_option("--timeout", p.timeout_s,
+                   "seconds per part before its worker is stopped (0: none)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.screen
+      ->add_option("--max-memory", p.max_memory_mb,
+                   "address-space limit per worker, MB (0: none)")
+      ->check(CLI::NonNegativeNumber);
+  c.screen->add_flag("--force", p.force, "redo parts already in the database");
+  c.screen->add_option("--shard", c.shard_text,
+                       "I/N: this node's share (default from SLURM_ARRAY_*)");
+  c.screen->add_option("--export", p.export_format,
+                       "also write the part table as OUT.csv or OUT.jsonl")
+      ->check(CLI::IsMember({"csv", "jsonl"}));
+  c.screen->add_option("--analyze-arg", p.analyze_args,
+                       "extra option for every analyze run (repeatable)");
+
+  c.merge = app.add_subcommand("merge", "combine shard databases");
+  c.merge->add_option("out", c.merge_out, "database to write")->required();
+  c.merge->add_option("inputs", c.merge_inputs, "shard databases")->required();
+
+  c.report = app.add_subcommand("report", "summarise a results database");
+  c.report->add_option("db", c.report_db, "results database")->required();
+}
+
+int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
+  if (c.screen->parsed()) {
+    ScreenParams& p = c.params;
+    p.shard = c.shard_text.empty() ? shard_from_environment()
+                                   : parse_shard(c.shard_text);
+    p.self_exe = self_exe;
+    p.progress_tty = isatty(STDERR_FILENO);
+    const ScreenSummary s = screen_catalogue(p);
+    std::cout << "screened " << s.total << " parts (shard " << p.shard.index
+              << "/" << p.shard.count << "): " << s.ok << " ok, " << s.failed
+              << " failed, " << s.skipped << " already done";
+    if (s.interrupted) std::cout << ", " << s.not_run << " not run (interrupted)";
+    std::cout << " in " << s.wall_s << " s -> " << p.out << std::endl;
+    return s.interrupted ? 130 : 0;
+  }
+  if (c.merge->parsed()) {
+    const int added = merge_databases(c.merge_out, c.merge_inputs);
+    std::cout << "merged " << c.merge_inputs.size() << " databases into "
+              << c.merge_out << ": " << added << " part rows added"
+              << std::endl;
+    return 0;
+  }
+  if (c.report->parsed()) {
+    std::cout << screening_report(c.report_db);
+    return 0;
+  }
+  return -1;
+}
+
+}  // namespace demold

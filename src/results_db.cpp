@@ -1,0 +1,261 @@
+#include "results_db.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+
+#include "demold/error.hpp"
+
+namespace demold {
+namespace {
+
+std::string now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string str(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>()
+                                               : std::string();
+}
+
+double num(const nlohmann::json& j, const char* key) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
+}
+
+// Connected groups of side-core faces when the report has no features:
+// the report lists faces only, so count side-core faces instead (the
+// features table, when present, says how many side cores).
+int64_t side_core_count(const nlohmann::json& solid) {
+  if (solid.contains("features") && solid["features"].is_array()) {
+    int64_t n = 0;
+    for (const auto& f : solid["features"]) {
+      const std::string type = str(f, "type");
+      if (type != "core" && type != "cavity" && type != "core_cavity" &&
+          type != "additional" && type != "type_i_intersection")
+        ++n;
+    }
+    return n;
+  }
+  const auto& s = solid["summary"];
+  return s.contains("side_core_groups") && s["side_core_groups"].is_number()
+             ? s["side_core_groups"].get<int64_t>()
+             : -1;
+}
+
+}  // namespace
+
+void create_results_schema(SqliteDb& db) {
+  db.exec("PRAGMA journal_mode=WAL");
+  db.exec("PRAGMA synchronous=NORMAL");
+  db.exec(R"sql(
+CREATE TABLE IF NOT EXISTS run (
+  id INTEGER PRIMARY KEY,
+  started TEXT, finished TEXT, version TEXT, host TEXT,
+  options TEXT, shard TEXT, command TEXT);
+CREATE TABLE IF NOT EXISTS part (
+  id INTEGER PRIMARY KEY,
+  run_id INTEGER REFERENCES run(id),
+  path TEXT NOT NULL, content_hash TEXT NOT NULL, options_key TEXT NOT NULL,
+  solid_index INTEGER,
+  status TEXT NOT NULL,
+  error_code INTEGER, error TEXT,
+  direction TEXT, mode TEXT,
+  faces INTEGER, undercut_faces INTEGER,
+  undercut_area_share REAL, side_core_area_share REAL,
+  side_cores INTEGER, release_directions TEXT, ambiguous_faces INTEGER,
+  read_ms REAL, heal_ms REAL, tessellate_ms REAL, rays_ms REAL,
+  total_ms REAL, wall_ms REAL, peak_rss_mb REAL, finished_at TEXT);
+CREATE INDEX IF NOT EXISTS part_key ON part(path, content_hash, options_key);
+CREATE TABLE IF NOT EXISTS face (
+  part_id INTEGER REFERENCES part(id), face_id INTEGER,
+  surface TEXT, area REAL, orientation TEXT, access TEXT,
+  inaccessible_type INTEGER, boundary TEXT, accessible_fraction REAL,
+  element TEXT, source TEXT, ambiguous INTEGER, feature INTEGER,
+  PRIMARY KEY (part_id, face_id));
+CREATE TABLE IF NOT EXISTS feature (
+  part_id INTEGER REFERENCES part(id), feature_id INTEGER,
+  type TEXT, faces TEXT, release_direction TEXT, verified INTEGER,
+  stroke REAL, projected_area REAL,
+  PRIMARY KEY (part_id, feature_id));
+)sql");
+}
+
+int64_t begin_run(SqliteDb& db, const nlohmann::json& options,
+                  const std::string& shard, const std::string& command) {
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  SqliteStatement st(db.handle(),
+                     "INSERT INTO run (started, version, host, options, "
+                     "shard, command) VALUES (?, ?, ?, ?, ?, ?)");
+  st.bind(1, now_iso())
+      .bind(2, std::string("demold 0.1.0"))
+      .bind(3, std::string(host))
+      .bind(4, options.dump())
+      .bind(5, shard)
+      .bind(6, command);
+  st.step();
+  return db.last_insert_id();
+}
+
+void end_run(SqliteDb& db, int64_t run_id) {
+  SqliteStatement st(db.handle(), "UPDATE run SET finished = ? WHERE id = ?");
+  st.bind(1, now_iso()).bind(2, run_id);
+  st.step();
+}
+
+bool part_done(SqliteDb& db, const std::string& path, const std::string& hash,
+               const std::string& options_key) {
+  SqliteStatement st(db.handle(),
+                     "SELECT 1 FROM part WHERE path = ? AND content_hash = ? "
+                     "AND options_key = ? LIMIT 1");
+  st.bind(1, path).bind(2, hash).bind(3, options_key);
+  return st.step();
+}
+
+void forget_part(SqliteDb& db, const std::string& path,
+                 const std::string& options_key) {
+  SqliteTransaction tx(db);
+  for (const char* table : {"face", "feature"}) {
+    SqliteStatement st(db.handle(),
+                       std::string("DELETE FROM ") + table +
+                           " WHERE part_id IN (SELECT id FROM part WHERE "
+                           "path = ? AND options_key = ?)");
+    st.bind(1, path).bind(2, options_key);
+    st.step();
+  }
+  SqliteStatement st(db.handle(),
+                     "DELETE FROM part WHERE path = ? AND options_key = ?");
+  st.bind(1, path).bind(2, options_key);
+  st.step();
+  tx.commit();
+}
+
+void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
+                 const nlohmann::json* report) {
+  SqliteTransaction tx(db);
+  SqliteStatement part(
+      db.handle(),
+      "INSERT INTO part (run_id, path, content_hash, options_key, "
+      "solid_index, status, error_code, error, direction, mode, faces, "
+      "undercut_faces, undercut_area_share, side_core_area_share, side_cores, "
+      "release_directions, ambiguous_faces, read_ms, heal_ms, tessellate_ms, "
+      "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at) VALUES (?, ?, ?, "
+      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  auto common = [&](int64_t solid_index, const std::string& status) {
+    part.reset();
+    part.bind(1, run_id).bind(2, o.path).bind(3, o.hash).bind(4, o.options_key);
+    if (solid_index > 0)
+      part.bind(5, solid_index);
+    else
+      part.bind_null(5);
+    part.bind(6, status).bind(9, o.direction).bind(10, o.mode);
+    part.bind(23, o.wall_ms).bind(24, o.peak_rss_mb).bind(25, now_iso());
+  };
+  if (!report) {
+    common(0, "error");
+    part.bind(7, static_cast<int64_t>(o.exit_code)).bind(8, o.error);
+    part.step();
+    tx.commit();
+    return;
+  }
+  const nlohmann::json& t = (*report)["timings_ms"];
+  const std::string direction = (*report)["direction"].dump();
+  for (const auto& solid : (*report)["solids"]) {
+    common(solid.value("index", int64_t{0}), "ok");
+    const auto& s = solid["summary"];
+    int64_t undercut = 0;
+    nlohmann::json releases = nlohmann::json::array();
+    for (const auto& f : solid["faces"])
+      undercut += str(f, "element") == "side_core";
+    if (solid.contains("features"))
+      for (const auto& f : solid["features"])
+        if (f.contains("release_direction") &&
+            !f["release_direction"].is_null())
+          releases.push_back(f["release_direction"]);
+    part.bind(9, direction);
+    part.bind(11, static_cast<int64_t>(solid["faces"].size()))
+        .bind(12, undercut)
+        .bind(13, num(s, "undercut_area_share"))
+        .bind(14, num(s, "side_core_area_share"));
+    const int64_t cores = side_core_count(solid);
+    if (cores >= 0)
+      part.bind(15, cores);
+    else
+      part.bind_null(15);
+    part.bind(16, releases.dump())
+        .bind(17, s.value("ambiguous", int64_t{0}))
+        .bind(18, num(t, "read"))
+        .bind(19, num(t, "heal"))
+        .bind(20, num(t, "tessellate"))
+        .bind(21, num(t, "rays"))
+        .bind(22, num(t, "total"));
+    part.step();
+    const int64_t part_id = db.last_insert_id();
+    SqliteStatement face(
+        db.handle(),
+        "INSERT INTO face (part_id, face_id, surface, area, orientation, "
+        "access, inaccessible_type, boundary, accessible_fraction, element, "
+        "source, ambiguous, feature) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+        "?, ?)");
+    auto text_or_null = [&](int i, const nlohmann::json& v) {
+      if (v.is_string())
+        face.bind(i, v.get<std::string>());
+      else
+        face.bind_null(i);
+    };
+    for (const auto& f : solid["faces"]) {
+      face.reset();
+      face.bind(1, part_id).bind(2, f.value("id", int64_t{0}));
+      text_or_null(3, f["surface"]);
+      face.bind(4, num(f, "area"));
+      text_or_null(5, f["orientation"]);
+      text_or_null(6, f["access"]);
+      if (f["inaccessible_type"].is_number())
+        face.bind(7, f["inaccessible_type"].get<int64_t>());
+      else
+        face.bind_null(7);
+      text_or_null(8, f["boundary"]);
+      face.bind(9, num(f, "accessible_fraction"));
+      text_or_null(10, f["element"]);
+      text_or_null(11, f["source"]);
+      face.bind(12, static_cast<int64_t>(f.value("ambiguous", false)));
+      if (f.contains("feature") && f["feature"].is_number())
+        face.bind(13, f["feature"].get<int64_t>());
+      else
+        face.bind_null(13);
+      face.step();
+    }
+    if (solid.contains("features")) {
+      SqliteStatement feat(
+          db.handle(),
+          "INSERT INTO feature (part_id, feature_id, type, faces, "
+          "release_direction, verified, stroke, projected_area) VALUES (?, "
+          "?, ?, ?, ?, ?, ?, ?)");
+      for (const auto& f : solid["features"]) {
+        feat.reset();
+        feat.bind(1, part_id)
+            .bind(2, f.value("id", int64_t{0}))
+            .bind(3, str(f, "type"))
+            .bind(4, f.value("faces", nlohmann::json::array()).dump())
+            .bind(5, f.value("release_direction", nlohmann::json()).dump())
+            .bind(6, static_cast<int64_t>(f.value("verified", false)))
+            .bind(7, num(f, "stroke"))
+            .bind(8, num(f, "projected_area"));
+        feat.step();
+      }
+    }
+  }
+  if ((*report)["solids"].empty()) {
+    common(0, "error");
+    part.bind(7, static_cast<int64_t>(ExitCode::kInvalidShape))
+        .bind(8, std::string("no solid could be analyzed"));
+    part.step();
+  }
+  tx.commit();
+}
+
+}  // namespace demold

@@ -1,0 +1,319 @@
+// demold screen: every part of a catalogue in its own worker process (a
+// crash, hang or memory blow-up costs that part alone), results written to
+// SQLite one part per transaction (a kill -9 loses at most the parts in
+// flight), parts already done skipped (resume).
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "demold/error.hpp"
+#include "demold/screen.hpp"
+#include "results_db.hpp"
+
+namespace demold {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+volatile sig_atomic_t g_stop = 0;
+void on_stop_signal(int) { g_stop = 1; }
+
+struct Job {
+  CatalogueEntry entry;
+  std::string hash, options_key, direction;
+};
+
+struct Running {
+  Job job;
+  Clock::time_point start;
+  std::string json_path, err_path;
+};
+
+std::string last_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+std::string options_key(const std::string& direction, const ScreenParams& p) {
+  std::string key = "direction=" + direction + ";mode=" + p.mode + ";args=";
+  for (const std::string& a : p.analyze_args) key += a + " ";
+  // Short and stable: FNV-1a of the description, in hex.
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : key) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+PartOutcome outcome_of(const Job& job, const ScreenParams& p) {
+  PartOutcome o;
+  o.path = job.entry.path;
+  o.hash = job.hash;
+  o.options_key = job.options_key;
+  o.direction = job.direction;
+  o.mode = p.mode;
+  return o;
+}
+
+pid_t spawn(const ScreenParams& p, const Running& r) {
+  std::vector<std::string> args = {p.self_exe,      "analyze",
+                                   r.job.entry.path, "--direction",
+                                   r.job.direction,  "--json",
+                                   r.json_path,      "-q"};
+  if (p.mode != "fast") {
+    args.push_back("--mode");
+    args.push_back(p.mode);
+  }
+  if (p.timeout_s > 0) {
+    args.push_back("--timeout");
+    args.push_back(std::to_string(p.timeout_s));
+  }
+  for (const std::string& a : p.analyze_args) args.push_back(a);
+  const pid_t pid = fork();
+  if (pid > 0) setpgid(pid, pid);  // both sides, so no kill can race it
+  if (pid != 0) return pid;
+  // Child: its own process group (a Ctrl-C reaches the screener, which
+  // stops the workers itself), bounded memory, no stdout.
+  setpgid(0, 0);
+  if (p.max_memory_mb > 0) {
+    rlimit lim;
+    lim.rlim_cur = lim.rlim_max =
+        static_cast<rlim_t>(p.max_memory_mb * 1024.0 * 1024.0);
+    setrlimit(RLIMIT_AS, &lim);
+  }
+  FILE* devnull = std::fopen("/dev/null", "w");
+  if (devnull) dup2(fileno(devnull), STDOUT_FILENO);
+  FILE* err = std::fopen(r.err_path.c_str(), "w");
+  if (err) dup2(fileno(err), STDERR_FILENO);
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  execv(p.self_exe.c_str(), argv.data());
+  std::fprintf(stderr, "demold: error: internal_error: cannot run %s: %s\n",
+               p.self_exe.c_str(), std::strerror(errno));
+  _exit(static_cast<int>(ExitCode::kInternal));
+}
+
+class Progress {
+ public:
+  Progress(int total, bool tty) : total_(total), tty_(tty), start_(Clock::now()) {}
+  void update(int done, int failed, bool force = false) {
+    const double elapsed =
+        std::chrono::duration<double>(Clock::now() - start_).count();
+    if (!tty_ && !force && elapsed - last_ < 10.0) return;
+    last_ = elapsed;
+    const double eta = done > 0 ? elapsed / done * (total_ - done) : 0;
+    char line[160];
+    if (tty_) {
+      const int width = 30;
+      const int filled = total_ ? width * done / total_ : width;
+      std::string bar(static_cast<size_t>(filled), '#');
+      bar.resize(width, ' ');
+      std::snprintf(line, sizeof line,
+                    "\r[%s] %d/%d parts, %d failed, ETA %.0f s   ", bar.c_str(),
+                    done, total_, failed, eta);
+      std::fputs(line, stderr);
+      if (done == total_) std::fputc('\n', stderr);
+    } else {
+      std::snprintf(line, sizeof line,
+                    "demold screen: %d/%d parts, %d failed, %.0f s elapsed, "
+                    "ETA %.0f s\n",
+                    done, total_, failed, elapsed, eta);
+      std::fputs(line, stderr);
+    }
+    std::fflush(stderr);
+  }
+
+ private:
+  int total_;
+  bool tty_;
+  Clock::time_point start_;
+  double last_ = -1e9;
+};
+
+}  // namespace
+
+ScreenSummary screen_catalogue(const ScreenParams& p) {
+  const auto start = Clock::now();
+  ScreenSummary summary;
+  std::vector<CatalogueEntry> all = collect_catalogue(p.inputs);
+  std::vector<CatalogueEntry> entries;
+  for (CatalogueEntry& e : all)
+    if (in_shard(e.path, p.shard)) entries.push_back(std::move(e));
+  summary.total = static_cast<int>(entries.size());
+
+  SqliteDb db(p.out);
+  create_results_schema(db);
+  nlohmann::json options = {{"direction", p.direction},
+                            {"mode", p.mode},
+                            {"timeout_s", p.timeout_s},
+                            {"max_memory_mb", p.max_memory_mb},
+                            {"analyze_args", p.analyze_args},
+                            {"inputs", p.inputs}};
+  const std::string shard =
+      std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count);
+  const int64_t run_id = begin_run(db, options, shard, "screen");
+
+  std::vector<Job> queue;
+  for (const CatalogueEntry& e : entries) {
+    Job job;
+    job.entry = e;
+    job.direction = e.direction.empty() ? p.direction : e.direction;
+    job.hash = content_hash(e.path);
+    if (job.hash.empty()) job.hash = "unreadable";
+    job.options_key = options_key(job.direction, p);
+    if (!p.force && part_done(db, e.path, job.hash, job.options_key)) {
+      ++summary.skipped;
+      continue;
+    }
+    if (p.force) forget_part(db, e.path, job.options_key);
+    queue.push_back(std::move(job));
+  }
+
+  const fs::path tmp = fs::temp_directory_path() /
+                       ("demold-screen-" + std::to_string(getpid()));
+  fs::create_directories(tmp);
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  struct sigaction old_int {}, old_term {};
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  g_stop = 0;
+
+  const int jobs =
+      p.jobs > 0 ? p.jobs
+                 : std::max(1u, std::thread::hardware_concurrency());
+  Progress progress(static_cast<int>(queue.size()), p.progress_tty);
+  std::map<pid_t, Running> running;
+  size_t next = 0;
+  int done = 0;
+  // The worker enforces --timeout itself; this is the backstop for a worker
+  // that hangs where its watchdog cannot help.
+  const double kill_after = p.timeout_s > 0 ? p.timeout_s + 10 : 0;
+  while (true) {
+    while (!g_stop && running.size() < static_cast<size_t>(jobs) &&
+           next < queue.size()) {
+      Running r;
+      r.job = queue[next];
+      r.start = Clock::now();
+      r.json_path = (tmp / (std::to_string(next) + ".json")).string();
+      r.err_path = (tmp / (std::to_string(next) + ".err")).string();
+      ++next;
+      const pid_t pid = spawn(p, r);
+      if (pid < 0) {
+        PartOutcome o = outcome_of(r.job, p);
+        o.exit_code = static_cast<int>(ExitCode::kInternal);
+        o.error = std::string("cannot start a worker: ") + std::strerror(errno);
+        record_part(db, run_id, o, nullptr);
+        ++summary.failed;
+        ++done;
+        continue;
+      }
+      running.emplace(pid, std::move(r));
+    }
+    if (running.empty()) break;
+    if (g_stop) {
+      for (const auto& [pid, r] : running) kill(-pid, SIGKILL);
+    }
+    int status = 0;
+    rusage usage{};
+    const pid_t pid = wait4(-1, &status, WNOHANG, &usage);
+    if (pid <= 0) {
+      if (kill_after > 0) {
+        for (const auto& [rp, r] : running)
+          if (std::chrono::duration<double>(Clock::now() - r.start).count() >
+              kill_after)
+            kill(-rp, SIGKILL);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      continue;
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    Running r = std::move(it->second);
+    running.erase(it);
+    if (g_stop) {
+      ++summary.not_run;
+      continue;
+    }
+    PartOutcome o = outcome_of(r.job, p);
+    o.wall_ms =
+        std::chrono::duration<double, std::milli>(Clock::now() - r.start)
+            .count();
+    o.peak_rss_mb = usage.ru_maxrss / 1024.0;
+    nlohmann::json report;
+    bool have_report = false;
+    if (WIFEXITED(status)) {
+      o.exit_code = WEXITSTATUS(status);
+      if (o.exit_code == 0) {
+        std::ifstream in(r.json_path);
+        try {
+          in >> report;
+          have_report = true;
+        } catch (const std::exception& e) {
+          o.exit_code = static_cast<int>(ExitCode::kInternal);
+          o.error = std::string("unreadable worker report: ") + e.what();
+        }
+      } else {
+        o.error = last_line(r.err_path);
+        // "demold: error: NAME: message": the code already says NAME.
+        const std::string prefix =
+            std::string("demold: error: ") +
+            exit_code_name(static_cast<ExitCode>(o.exit_code)) + ": ";
+        if (o.error.rfind(prefix, 0) == 0) o.error = o.error.substr(prefix.size());
+        if (o.error.empty()) o.error = "worker exited with " + std::to_string(o.exit_code);
+      }
+    } else {
+      const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+      const bool timed_out =
+          kill_after > 0 && o.wall_ms / 1000.0 >= kill_after;
+      o.exit_code = timed_out ? static_cast<int>(ExitCode::kTimeout) : 128 + sig;
+      o.error = timed_out ? "timeout: worker killed after " +
+                                std::to_string(static_cast<int>(kill_after)) + " s"
+                          : std::string("crashed: worker killed by signal ") +
+                                std::to_string(sig) + " (" + strsignal(sig) + ")";
+    }
+    record_part(db, run_id, o, have_report ? &report : nullptr);
+    if (have_report)
+      ++summary.ok;
+    else
+      ++summary.failed;
+    ++done;
+    std::error_code ec;
+    fs::remove(r.json_path, ec);
+    fs::remove(r.err_path, ec);
+    progress.update(done, summary.failed, done == static_cast<int>(queue.size()));
+  }
+  summary.interrupted = g_stop != 0;
+  summary.not_run += static_cast<int>(queue.size() - next);
+  if (!summary.interrupted) end_run(db, run_id);
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  if (!p.export_format.empty())
+    export_parts(p.out, p.export_format, p.out + "." + p.export_format);
+  summary.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return summary;
+}
+
+}  // namespace demold

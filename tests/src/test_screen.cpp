@@ -1,0 +1,302 @@
+// `demold screen`, `merge` and `report` end to end: broken files give error
+// rows, killed workers and a killed screener lose nothing, shards merge to
+// the unsharded result, and resume skips what is done.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sqlite3.h>
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+int run(const std::string& args, std::string* out = nullptr,
+        const std::string& env = "") {
+  const fs::path o = fs::temp_directory_path() /
+                     ("demold_screen_test_" + std::to_string(getpid()) + ".out");
+  const std::string cmd = env + " " + DEMOLD_EXE + " " + args + " >" +
+                          o.string() + " 2>&1 </dev/null";
+  const int status = std::system(cmd.c_str());
+  if (out) *out = slurp(o);
+  fs::remove(o);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Rows of a query, each row its columns joined by '|'.
+std::vector<std::string> query(const fs::path& db, const std::string& sql) {
+  sqlite3* h = nullptr;
+  std::vector<std::string> rows;
+  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(h);
+    return rows;
+  }
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &st, nullptr) == SQLITE_OK) {
+    while (sqlite3_step(st) == SQLITE_ROW) {
+      std::string row;
+      for (int c = 0; c < sqlite3_column_count(st); ++c) {
+        const unsigned char* t = sqlite3_column_text(st, c);
+        row += (c ? "|" : "") + std::string(t ? reinterpret_cast<const char*>(t) : "NULL");
+      }
+      rows.push_back(row);
+    }
+  }
+  sqlite3_finalize(st);
+  sqlite3_close(h);
+  return rows;
+}
+
+class Screen : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    root_ = fs::temp_directory_path() / ("demold_screen_" + std::to_string(getpid()));
+    fs::create_directories(root_ / "parts");
+    const std::string cmd = std::string(DEMOLD_DATASETS_EXE) + " " +
+                            (root_ / "parts").string() + " 2>/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    fs::remove(root_ / "parts" / "catalogue.tsv");
+    for (const auto& e : fs::directory_iterator(root_ / "parts"))
+      if (e.path().extension() == ".json") fs::remove(e.path());
+    for (const auto& e : fs::directory_iterator(root_ / "parts")) ++good_;
+  }
+  static void TearDownTestSuite() { fs::remove_all(root_); }
+  void SetUp() override {
+    dir_ = root_ / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::create_directories(dir_);
+  }
+  static fs::path root_;
+  static int good_;
+  fs::path dir_;
+};
+fs::path Screen::root_;
+int Screen::good_ = 0;
+
+TEST_F(Screen, GoodAndBrokenPartsEachGetARow) {
+  const fs::path in = dir_ / "catalogue";
+  fs::create_directories(in / "sub");
+  fs::copy(root_ / "parts", in / "sub");
+  std::mt19937 rng(1);
+  {
+    std::ofstream noise(in / "noise.STP", std::ios::binary);
+    for (int i = 0; i < 5000; ++i) noise.put(static_cast<char>(rng()));
+    std::ofstream(in / "empty.step");
+    const std::string whole = slurp(in / "sub" / "plain_box.step");
+    std::ofstream(in / "cut.step") << whole.substr(0, whole.size() / 3);
+    fs::create_directories(in / "folder.step");
+    std::ofstream(in / "notes.txt") << "not a part, not in the catalogue";
+  }
+  int broken = 4;
+  const fs::path real = fs::path(DEMOLD_SHARED_DIR) / "datasets/real/occt";
+  if (fs::exists(real / "bug29241.stp")) {
+    fs::copy(real / "bug29241.stp", in / "bug29241.stp");
+    broken += 1;
+  }
+  const fs::path db = dir_ / "r.db";
+  std::string out;
+  // A folder as input: notes.txt is not a part and is not listed.
+  ASSERT_EQ(run("screen " + in.string() + " -o " + db.string() + " -j 2", &out), 0)
+      << out;
+  EXPECT_NE(out.find(std::to_string(broken) + " failed"), std::string::npos) << out;
+  const auto files = query(db, "SELECT COUNT(DISTINCT path) FROM part");
+  ASSERT_EQ(files.size(), 1u);
+  EXPECT_EQ(files[0], std::to_string(good_ + broken));
+  const auto errors = query(db,
+      "SELECT path, error_code FROM part WHERE status = 'error' ORDER BY path");
+  ASSERT_EQ(errors.size(), static_cast<size_t>(broken));
+  for (const std::string& e : errors) {
+    const int code = std::stoi(e.substr(e.rfind('|') + 1));
+    EXPECT_TRUE(code == 3 || code == 4) << e;  // unreadable or no solid
+  }
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status = 'ok'")[0],
+            std::to_string(good_));
+  // Faces of the good parts are in the face table.
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part p WHERE status = 'ok' AND "
+                      "faces != (SELECT COUNT(*) FROM face f WHERE f.part_id = p.id)")[0],
+            "0");
+  // And the report summarises it.
+  std::string report;
+  ASSERT_EQ(run("report " + db.string(), &report), 0);
+  EXPECT_NE(report.find("errors by kind"), std::string::npos) << report;
+  EXPECT_NE(report.find("unreadable_file"), std::string::npos) << report;
+}
+
+TEST_F(Screen, ResumeSkipsDonePartsAndForceRedoesThem) {
+  const fs::path db = dir_ / "r.db";
+  std::string out;
+  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string(), &out), 0);
+  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string(), &out), 0);
+  EXPECT_NE(out.find("0 ok, 0 failed, " + std::to_string(good_) + " already done"),
+            std::string::npos) << out;
+  // Another direction is another option set: all redone.
+  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string() + " -d -x", &out), 0);
+  EXPECT_NE(out.find(std::to_string(good_) + " ok"), std::string::npos) << out;
+  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string() + " --force", &out), 0);
+  EXPECT_NE(out.find(std::to_string(good_) + " ok"), std::string::npos) << out;
+  // Still one row per part and option set.
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part")[0], std::to_string(2 * good_));
+}
+
+TEST_F(Screen, ManifestWithDirectionsAndExport) {
+  const fs::path manifest = dir_ / "list.txt";
+  {
+    std::ofstream m(manifest);
+    m << "# parts and their directions\n";
+    m << (root_ / "parts" / "plain_box.step").string() << " -y\n";
+    m << (root_ / "parts" / "free_rod.step").string() << "\n";
+    m << "missing.step +z  # relative to the manifest, and missing\n";
+  }
+  const fs::path db = dir_ / "r.db";
+  ASSERT_EQ(run("screen " + manifest.string() + " -o " + db.string() + " --export csv"), 0);
+  const auto rows = query(db, "SELECT path, status, direction FROM part ORDER BY path");
+  ASSERT_EQ(rows.size(), 3u);
+  auto has = [&](const std::string& what) {
+    return std::any_of(rows.begin(), rows.end(), [&](const std::string& r) {
+      return r.find(what) != std::string::npos;
+    });
+  };
+  // The default direction (+z) where the manifest gives none.
+  EXPECT_TRUE(has("parts/free_rod.step|ok|[0.0,0.0,1.0]"));
+  EXPECT_TRUE(has("ManifestWithDirectionsAndExport/missing.step|error|+z"));
+  EXPECT_TRUE(has("parts/plain_box.step|ok|[0.0,-1.0,0.0]"));
+  const std::string csv = slurp(dir_ / "r.db.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3
+}
+
+TEST_F(Screen, ShardsMergeToTheUnshardedRun) {
+  const std::string in = (root_ / "parts").string();
+  ASSERT_EQ(run("screen " + in + " -o " + (dir_ / "all.db").string()), 0);
+  std::string merge_args;
+  for (int i = 1; i <= 3; ++i) {
+    const fs::path db = dir_ / ("s" + std::to_string(i) + ".db");
+    ASSERT_EQ(run("screen " + in + " -o " + db.string() + " --shard " +
+                  std::to_string(i) + "/3"), 0);
+    merge_args += " " + db.string();
+  }
+  // SLURM_ARRAY_* picks the same shard as --shard.
+  ASSERT_EQ(run("screen " + in + " -o " + (dir_ / "env.db").string(), nullptr,
+                "SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3"), 0);
+  const std::string cols =
+      "SELECT path, solid_index, status, faces, undercut_faces, side_cores FROM part ORDER BY path, solid_index";
+  EXPECT_EQ(query(dir_ / "env.db", cols), query(dir_ / "s2.db", cols));
+  ASSERT_EQ(run("merge " + (dir_ / "merged.db").string() + merge_args), 0);
+  const auto merged = query(dir_ / "merged.db", cols);
+  EXPECT_EQ(merged, query(dir_ / "all.db", cols));
+  EXPECT_EQ(merged.size(), static_cast<size_t>(good_));
+  EXPECT_EQ(query(dir_ / "merged.db", "SELECT COUNT(*) FROM run")[0], "3");
+  EXPECT_EQ(query(dir_ / "merged.db", "SELECT COUNT(*) FROM face")[0],
+            query(dir_ / "all.db", "SELECT COUNT(*) FROM face")[0]);
+  // Merging again adds nothing.
+  std::string out;
+  ASSERT_EQ(run("merge " + (dir_ / "merged.db").string() + merge_args, &out), 0);
+  EXPECT_NE(out.find(": 0 part rows added"), std::string::npos) << out;
+}
+
+// Pids of the running `demold analyze` workers whose parent is `parent`.
+std::vector<pid_t> workers_of(pid_t parent) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string pid, comm, state;
+    pid_t ppid = 0;
+    stat >> pid >> comm >> state >> ppid;
+    const std::string cmd = slurp(e.path() / "cmdline");
+    if (ppid == parent && cmd.find("analyze") != std::string::npos)
+      out.push_back(std::stoi(pid));
+  }
+  return out;
+}
+
+pid_t start_screen(const std::string& args, double delay_s) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setenv("DEMOLD_TEST_DELAY_S", std::to_string(delay_s).c_str(), 1);
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, 1);
+    dup2(null, 2);
+    std::vector<std::string> words{DEMOLD_EXE};
+    std::istringstream in(args);
+    for (std::string w; in >> w;) words.push_back(w);
+    std::vector<char*> argv;
+    for (auto& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    execv(DEMOLD_EXE, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+TEST_F(Screen, AKilledWorkerCostsOnlyItsPart) {
+  const fs::path db = dir_ / "r.db";
+  const pid_t screen = start_screen(
+      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2", 1.5);
+  std::vector<pid_t> workers;
+  for (int i = 0; i < 200 && workers.empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    workers = workers_of(screen);
+  }
+  ASSERT_FALSE(workers.empty());
+  kill(workers[0], SIGKILL);
+  int status = 0;
+  waitpid(screen, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(query(db, "SELECT COUNT(DISTINCT path) FROM part")[0], std::to_string(good_));
+  const auto crashed = query(db, "SELECT error FROM part WHERE status = 'error'");
+  ASSERT_EQ(crashed.size(), 1u);
+  EXPECT_NE(crashed[0].find("signal 9"), std::string::npos) << crashed[0];
+}
+
+TEST_F(Screen, AKilledScreenerResumesWithEveryPartOnce) {
+  const fs::path db = dir_ / "r.db";
+  const std::string args =
+      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2";
+  const pid_t screen = start_screen(args, 0.4);
+  // Kill it -9 once a few parts are in.
+  for (int i = 0; i < 500; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const auto n = query(db, "SELECT COUNT(*) FROM part");
+    if (!n.empty() && std::stoi(n[0]) >= 3) break;
+  }
+  kill(screen, SIGKILL);
+  waitpid(screen, nullptr, 0);
+  const int before = std::stoi(query(db, "SELECT COUNT(*) FROM part")[0]);
+  EXPECT_GE(before, 3);
+  EXPECT_LT(before, good_);
+  std::string out;
+  ASSERT_EQ(run(args, &out), 0) << out;
+  EXPECT_NE(out.find(std::to_string(before) + " already done"), std::string::npos) << out;
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part")[0], std::to_string(good_));
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM (SELECT path FROM part GROUP BY path HAVING COUNT(*) > 1)")[0], "0");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status != 'ok'")[0], "0");
+}
+
+TEST_F(Screen, TimeoutGivesATimeoutRow) {
+  const fs::path db = dir_ / "r.db";
+  const fs::path one = dir_ / "one";
+  fs::create_directories(one);
+  fs::copy(root_ / "parts" / "plain_box.step", one / "plain_box.step");
+  ASSERT_EQ(run("screen " + one.string() + " -o " + db.string() + " --timeout 0.3", nullptr,
+                "DEMOLD_TEST_DELAY_S=5"), 0);
+  EXPECT_EQ(query(db, "SELECT status, error_code FROM part")[0], "error|7");
+}
+
+}  // namespace
