@@ -75,7 +75,8 @@ class Screen : public ::testing::Test {
     fs::remove(root_ / "parts" / "catalogue.tsv");
     for (const auto& e : fs::directory_iterator(root_ / "parts"))
       if (e.path().extension() == ".json") fs::remove(e.path());
-    for (const auto& e : fs::directory_iterator(root_ / "parts")) ++good_;
+    good_ = static_cast<int>(std::distance(fs::directory_iterator(root_ / "parts"),
+                                           fs::directory_iterator()));
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   void SetUp() override {
@@ -297,6 +298,38 @@ TEST_F(Screen, TimeoutGivesATimeoutRow) {
   ASSERT_EQ(run("screen " + one.string() + " -o " + db.string() + " --timeout 0.3", nullptr,
                 "DEMOLD_TEST_DELAY_S=5"), 0);
   EXPECT_EQ(query(db, "SELECT status, error_code FROM part")[0], "error|7");
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Screen, CtrlCStopsCleanlyKeepingFinishedRows) {
+  const fs::path db = dir_ / "r.db";
+  const pid_t screen = start_screen(
+      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2", 0.4);
+  for (int i = 0; i < 500; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const auto n = query(db, "SELECT COUNT(*) FROM part");
+    if (!n.empty() && std::stoi(n[0]) >= 2) break;
+  }
+  kill(screen, SIGINT);
+  int status = 0;
+  waitpid(screen, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const int kept = std::stoi(query(db, "SELECT COUNT(*) FROM part")[0]);
+  EXPECT_GE(kept, 2);
+  EXPECT_LT(kept, good_);
+  // Every kept row is a finished part, none an error made by the stop.
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status != 'ok'")[0], "0");
+  // No worker is left behind: none still writes to this screener's folder.
+  const std::string mark = "demold-screen-" + std::to_string(screen) + "/";
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    EXPECT_EQ(slurp(e.path() / "cmdline").find(mark), std::string::npos) << name;
+  }
 }
 
 }  // namespace
