@@ -1,6 +1,7 @@
 # src/: classification, reports and the CLI, in plain C++ on the data types.
 add_library(demold_core STATIC
   analyze.cpp
+  auto_direction.cpp
   catalogue.cpp
   classify_accessibility.cpp
   convex_hull_faces.cpp

@@ -106,6 +106,11 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.timings.tessellate = loaded.timings.tessellate;
   report.timings.sample = loaded.timings.sample;
   report.timings.graph = loaded.timings.graph;
+  if (params.auto_direction) {
+    report.auto_direction =
+        choose_direction(loaded.solids, params.scene, params.access);
+    report.direction = report.auto_direction.best;
+  }
   for (PartData& part : loaded.solids) {
     report.solids.push_back(
         analyze_solid(std::move(part), report.direction, params));

@@ -79,7 +79,9 @@ int main(int argc, char** argv) {
       ->required();
   analyze
       ->add_option("-d,--direction", direction_text,
-                   "parting direction: x,y,z or +x, -y, z ...")
+                   "parting direction: x,y,z or +x, -y, z ..., or auto (the "
+                   "candidate with the fewest side cores, then the least "
+                   "undercut area)")
       ->required();
   analyze->add_option("--json", json_path,
                       "write the JSON report to FILE ('-' for stdout)");
@@ -137,7 +139,11 @@ int main(int argc, char** argv) {
 
   try {
     Watchdog watchdog(timeout_s);
-    const demold::Vec3 d = demold::parse_direction(direction_text);
+    // "auto": analyze_file ranks candidate directions after loading.
+    params.auto_direction = direction_text == "auto";
+    const demold::Vec3 d = params.auto_direction
+                               ? demold::Vec3{0, 0, 1}
+                               : demold::parse_direction(direction_text);
     // Testing aid: the screening tests need workers that are still busy
     // when they kill them or the screener.
     if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))

@@ -102,6 +102,16 @@ std::string report_json(const AnalysisReport& r, int indent) {
   j["input"] = r.input;
   j["format"] = r.format;
   j["direction"] = vec(r.direction);
+  if (r.auto_direction.used) {
+    json ranked = json::array();
+    for (const DirectionCandidate& c : r.auto_direction.ranked)
+      ranked.push_back({{"direction", vec(c.direction)},
+                        {"source", c.source},
+                        {"side_core_groups", c.side_core_groups},
+                        {"undercut_area_share", c.undercut_area_share}});
+    j["direction_auto"] = {{"chosen", vec(r.auto_direction.best)},
+                           {"candidates", ranked}};
+  }
   j["mode"] = r.mode;
   j["parameters"] = {
       {"relative_deflection", r.params.load.relative_deflection},
@@ -138,7 +148,8 @@ std::string report_json(const AnalysisReport& r, int indent) {
 
 void print_report_table(std::ostream& out, const AnalysisReport& r) {
   out << "demold: " << r.input << "  direction (" << r.direction.x << ", "
-      << r.direction.y << ", " << r.direction.z << ")  mode " << r.mode
+      << r.direction.y << ", " << r.direction.z << ")"
+      << (r.auto_direction.used ? " (auto)" : "") << "  mode " << r.mode
       << "\n";
   for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
   for (const SolidError& e : r.solid_errors)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "demold/accessibility.hpp"
+#include "demold/auto_direction.hpp"
 #include "demold/brep.hpp"
 #include "demold/features.hpp"
 #include "demold/rays.hpp"
@@ -21,6 +22,9 @@ struct AnalyzeParams {
   LoadParams load;
   SceneParams scene;
   AccessParams access;
+  /// Ignore the direction given to analyze_file and choose one
+  /// (`--direction auto`, auto_direction.hpp).
+  bool auto_direction = false;
   /// Mold feature recognition after the classification (features.hpp).
   bool recognize_features = true;
   FeatureParams features;
@@ -69,6 +73,7 @@ struct AnalysisReport {
   std::vector<SolidError> solid_errors;
   std::vector<std::string> warnings;
   StageTimings timings;
+  AutoDirection auto_direction;  ///< the ranking, when chosen automatically
 };
 
 SolidSummary summarize(const AccessResult& access, const FaceGraph& graph);

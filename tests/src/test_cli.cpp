@@ -167,3 +167,50 @@ TEST(CliRealParts, NaturallyBrokenPartsGetTheirErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+// --direction auto picks the direction the part was designed for: the one
+// with no side core (folded: ±d is one direction).
+TEST_F(Cli, AutoDirectionPicksTheIntendedDirection) {
+  auto labelled = [](const std::string& name) {
+    for (size_t i = 0; i < parts_.size(); ++i)
+      if (parts_[i].first == name + ".step") return i;
+    ADD_FAILURE() << "no part " << name;
+    return size_t{0};
+  };
+  auto parse3 = [](const std::string& text) {
+    std::vector<double> v;
+    std::stringstream in(text);
+    for (std::string c; std::getline(in, c, ',');) v.push_back(std::stod(c));
+    return v;
+  };
+  for (const std::string name :
+       {"box_top_pocket", "box_top_pocket_oblique", "box_top_boss"}) {
+    const size_t i = labelled(name);
+    const CliRun r = run("analyze " + part(i) + " -d auto --json -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("direction_auto")) << name;
+    const auto want = parse3(parts_[i].second);
+    double c = 0;
+    for (int k = 0; k < 3; ++k) c += want[k] * j["direction"][k].get<double>();
+    EXPECT_GT(std::abs(c), std::cos(1.0 * M_PI / 180)) << name << " " << j["direction"];
+    EXPECT_EQ(j["direction_auto"]["candidates"][0]["side_core_groups"], 0) << name;
+    // The ranking is by side cores, then undercut area.
+    const auto& cands = j["direction_auto"]["candidates"];
+    for (size_t k = 1; k < cands.size(); ++k)
+      EXPECT_GE(cands[k]["side_core_groups"].get<int>(),
+                cands[k - 1]["side_core_groups"].get<int>());
+  }
+  // A blind side hole molds without side cores only along its own axis,
+  // which is not the part's labelled +z.
+  const size_t hole = labelled("box_blind_side_hole");
+  const CliRun r = run("analyze " + part(hole) + " -d auto --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_LT(std::abs(j["direction"][2].get<double>()), 1e-6) << j["direction"];
+  EXPECT_EQ(j["direction_auto"]["candidates"][0]["side_core_groups"], 0);
+}
+
+}  // namespace
