@@ -139,6 +139,24 @@ double shape_size(const TopoDS_Shape& shape) {
   return std::sqrt(box.SquareExtent());
 }
 
+int face_at_probe(const TopoDS_Shape& solid, const Vec3& probe,
+                  double max_distance) {
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(solid, TopAbs_FACE, faces);
+  const TopoDS_Vertex v =
+      BRepBuilderAPI_MakeVertex(gp_Pnt(probe.x, probe.y, probe.z));
+  int best = 0;
+  double best_d = max_distance;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    const double d = distance(v, faces(i));
+    if (d >= 0 && d <= best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  return best;
+}
+
 std::vector<std::string> labelled_part_names() {
   std::vector<std::string> names;
   for (const Entry& e : kParts) names.emplace_back(e.name);

@@ -104,4 +104,10 @@ std::vector<std::string> check_labelled_part(const LabelledPart& part);
 /// tolerance here.
 double shape_size(const TopoDS_Shape& shape);
 
+/// The id (1-based, TopExp::MapShapes order) of the face of `solid` nearest
+/// to `probe`, or 0 when none is within `max_distance` mm: how tests find an
+/// expected face in a solid whose ids they do not know.
+int face_at_probe(const TopoDS_Shape& solid, const Vec3& probe,
+                  double max_distance);
+
 }  // namespace demold::datasets

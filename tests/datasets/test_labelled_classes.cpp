@@ -3,11 +3,6 @@
 // dual cylinder, an oblique direction...
 #include <gtest/gtest.h>
 
-#include <BRepBuilderAPI_MakeVertex.hxx>
-#include <BRepExtrema_DistShapeShape.hxx>
-#include <TopExp.hxx>
-#include <TopTools_IndexedMapOfShape.hxx>
-#include <TopoDS.hxx>
 #include <algorithm>
 
 #include "brep/prepare.hpp"
@@ -17,23 +12,6 @@
 namespace demold {
 namespace {
 
-// The id (MapShapes order) of the face nearest to `probe`.
-FaceId face_at(const TopoDS_Shape& solid, const Vec3& probe) {
-  TopTools_IndexedMapOfShape faces;
-  TopExp::MapShapes(solid, TopAbs_FACE, faces);
-  const TopoDS_Vertex v =
-      BRepBuilderAPI_MakeVertex(gp_Pnt(probe.x, probe.y, probe.z));
-  FaceId best = 0;
-  double best_d = 1e300;
-  for (int i = 1; i <= faces.Extent(); ++i) {
-    BRepExtrema_DistShapeShape dist(v, faces(i));
-    if (dist.IsDone() && dist.Value() < best_d) {
-      best_d = dist.Value();
-      best = i;
-    }
-  }
-  return best;
-}
 
 class LabelledClasses : public ::testing::TestWithParam<std::string> {};
 
@@ -43,7 +21,7 @@ TEST_P(LabelledClasses, FastPathGivesTheExpectedClasses) {
   const SolidReport r = analyze_solid(data, part.direction);
   ASSERT_EQ(r.access.faces.size(), part.faces.size());
   for (const datasets::ExpectedFace& want : part.faces) {
-    const FaceId id = face_at(part.shape, want.probe);
+    const FaceId id = datasets::face_at_probe(part.shape, want.probe, 1e-3);
     ASSERT_GT(id, 0);
     const FaceAccess& got = r.access.faces.at(static_cast<size_t>(id - 1));
     SCOPED_TRACE(GetParam() + " face " + std::to_string(id) + " (" + want.name +

@@ -3,10 +3,6 @@
 // (within its tolerance, verified), and the invariants hold.
 #include <gtest/gtest.h>
 
-#include <BRepBuilderAPI_MakeVertex.hxx>
-#include <BRepExtrema_DistShapeShape.hxx>
-#include <TopExp.hxx>
-#include <TopTools_IndexedMapOfShape.hxx>
 #include <cstdlib>
 #include <iostream>
 
@@ -14,26 +10,11 @@
 #include "brep/prepare.hpp"
 #include "demold/analyze.hpp"
 #include "feature_parts.hpp"
+#include "labelled_parts.hpp"
 
 namespace demold {
 namespace {
 
-FaceId face_at(const TopoDS_Shape& solid, const Vec3& probe) {
-  TopTools_IndexedMapOfShape faces;
-  TopExp::MapShapes(solid, TopAbs_FACE, faces);
-  const TopoDS_Vertex v =
-      BRepBuilderAPI_MakeVertex(gp_Pnt(probe.x, probe.y, probe.z));
-  FaceId best = 0;
-  double best_d = 1e300;
-  for (int i = 1; i <= faces.Extent(); ++i) {
-    BRepExtrema_DistShapeShape dist(v, faces(i));
-    if (dist.IsDone() && dist.Value() < best_d) {
-      best_d = dist.Value();
-      best = i;
-    }
-  }
-  return best_d < 1e-3 ? best : 0;
-}
 
 double angle_deg(const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) *
@@ -72,7 +53,7 @@ TEST_P(LabelledFeatures, RecognizesThePapersFeatures) {
   for (const datasets::ExpectedFeature& want : part.features) {
     std::vector<FaceId> probes;
     for (const Vec3& p : want.probes) {
-      probes.push_back(face_at(part.shape, p));
+      probes.push_back(datasets::face_at_probe(part.shape, p, 1e-3));
       ASSERT_GT(probes.back(), 0) << "probe off the part";
     }
     const Feature* found = nullptr;
