@@ -4,6 +4,7 @@ add_library(demold_core STATIC
   auto_direction.cpp
   catalogue.cpp
   classify_accessibility.cpp
+  compare.cpp
   convex_hull_faces.cpp
   edge_loops.cpp
   features.cpp
@@ -11,6 +12,7 @@ add_library(demold_core STATIC
   features_groups.cpp
   features_protrusions.cpp
   features_type_ii.cpp
+  hybrid.cpp
   inaccessible_type.cpp
   names.cpp
   parse_direction.cpp

@@ -83,6 +83,8 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
   out.access = classify_accessibility(out.part, scene, direction, params.access);
   out.timings.rays = out.access.rays_ms;
   out.timings.classify = out.access.classify_ms;
+  out.exact = apply_exact(out.part, out.access, params.mode, params.exact);
+  out.timings.exact = out.exact.ms;
   out.summary = summarize(out.access, out.part.graph);
   if (params.recognize_features)
     out.features =
@@ -97,6 +99,8 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.input = path;
   report.direction = normalized(direction);
   report.params = params;
+  check_mode(params.mode);
+  report.mode = params.mode;
   LoadResult loaded = load_part(path, params.load);
   report.format = loaded.format;
   report.solid_errors = std::move(loaded.solid_errors);
@@ -118,6 +122,7 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
     report.timings.bvh += t.bvh;
     report.timings.rays += t.rays;
     report.timings.classify += t.classify;
+    report.timings.exact += t.exact;
   }
   report.timings.total = ms_since(start);
   return report;

@@ -12,6 +12,7 @@
 
 #include "cli_screen.hpp"
 #include "demold/analyze.hpp"
+#include "demold/compare.hpp"
 #include "demold/error.hpp"
 
 namespace {
@@ -108,6 +109,57 @@ int main(int argc, char** argv) {
                    "give up after this many seconds (exit code 7)")
       ->check(CLI::NonNegativeNumber);
   analyze->add_flag("-q,--quiet", quiet, "print no table");
+  // The exact path (issue 3): modes and time budgets, shared by compare.
+  auto add_exact_options = [&params](CLI::App* cmd) {
+    cmd->add_option("--exact-timeout", params.exact.face_timeout_s,
+                    "time budget of one face's exact check, seconds (0: "
+                    "none); a face that runs out keeps the rays' result")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--exact-part-timeout", params.exact.part_timeout_s,
+                    "time budget of all exact checks of one solid, seconds")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+  };
+  params.mode = "hybrid";  // the command line's default (issue 3)
+  analyze
+      ->add_option("--mode", params.mode,
+                   "fast (rays), exact (OCCT sweeps and booleans on every "
+                   "face) or hybrid (exact on the faces rays mark ambiguous)")
+      ->check(CLI::IsMember({"fast", "exact", "hybrid"}))
+      ->capture_default_str();
+  add_exact_options(analyze);
+
+  std::string compare_path, compare_direction, compare_json;
+  bool compare_naive = false, compare_quiet = false;
+  CLI::App* compare = app.add_subcommand(
+      "compare", "fast, hybrid and exact on every face, and where they differ");
+  compare->add_option("part", compare_path, "STEP, IGES or BREP file")
+      ->required();
+  compare
+      ->add_option("-d,--direction", compare_direction,
+                   "parting direction: x,y,z or +x, -y, z ...")
+      ->required();
+  compare->add_option("--json", compare_json,
+                      "write the comparison as JSON to FILE ('-' for stdout)");
+  compare
+      ->add_option("--deflection", params.load.relative_deflection,
+                   "tessellation deflection relative to the part's diagonal")
+      ->check(CLI::PositiveNumber);
+  compare
+      ->add_option("--samples", params.load.samples_per_solid,
+                   "interior ray samples per solid, spread by area")
+      ->check(CLI::PositiveNumber);
+  compare->add_flag("--allow-invalid", params.load.allow_invalid,
+                    "analyze solids that fail the validity check");
+  compare
+      ->add_option("--timeout", timeout_s,
+                   "give up after this many seconds (exit code 7)")
+      ->check(CLI::NonNegativeNumber);
+  compare->add_flag("-q,--quiet", compare_quiet, "print no table");
+  // Benchmark only: also time the naive per-face prism-and-boolean.
+  compare->add_flag("--exact-naive", compare_naive)->group("");
+  add_exact_options(compare);
 
   demold::ScreenCommands catalogue_commands;
   demold::add_screen_commands(app, catalogue_commands);
@@ -135,6 +187,35 @@ int main(int argc, char** argv) {
     return fail(e.code(), e.what());
   } catch (const std::exception& e) {
     return fail(ExitCode::kInternal, e.what());
+  }
+
+  if (*compare) {
+    try {
+      Watchdog watchdog(timeout_s);
+      const demold::Vec3 d = demold::parse_direction(compare_direction);
+      const demold::CompareReport report =
+          demold::compare_file(compare_path, d, params, compare_naive);
+      const bool json_to_stdout = compare_json == "-";
+      if (!compare_quiet && !json_to_stdout)
+        demold::print_compare(std::cout, report);
+      if (!compare_json.empty()) {
+        const std::string text = demold::compare_json(report);
+        if (json_to_stdout) {
+          std::cout << text << std::endl;
+        } else {
+          std::ofstream out(compare_json);
+          out << text << "\n";
+          if (!out)
+            return fail(ExitCode::kBadOption,
+                        "cannot write JSON to '" + compare_json + "'");
+        }
+      }
+      return 0;
+    } catch (const Error& e) {
+      return fail(e.code(), e.what());
+    } catch (const std::exception& e) {
+      return fail(ExitCode::kInternal, e.what());
+    }
   }
 
   try {

@@ -26,6 +26,7 @@ json timings_json(const StageTimings& t) {
           {"tessellate", t.tessellate}, {"sample", t.sample},
           {"graph", t.graph},       {"bvh", t.bvh},
           {"rays", t.rays},         {"classify", t.classify},
+          {"exact", t.exact},
           {"total", t.total}};
 }
 
@@ -128,6 +129,10 @@ std::string report_json(const AnalysisReport& r, int indent) {
     js["rays"] = s.access.ray_count;
     js["warnings"] = s.part.warnings;
     js["summary"] = summary_json(s.summary);
+    js["exact"] = {{"sent", s.exact.sent},
+                   {"replaced", s.exact.replaced},
+                   {"timed_out", s.exact.timed_out},
+                   {"failed", s.exact.failed}};
     json faces = json::array();
     for (const FaceAccess& f : s.access.faces) faces.push_back(face_json(f));
     add_features_json(js, faces, s.features);
@@ -202,7 +207,8 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
   out << std::fixed << std::setprecision(1) << "\ntimings ms: read " << t.read
       << ", heal " << t.heal << ", tessellate " << t.tessellate << ", sample "
       << t.sample << ", graph " << t.graph << ", bvh " << t.bvh << ", rays "
-      << t.rays << ", classify " << t.classify << ", total " << t.total << "\n"
+      << t.rays << ", classify " << t.classify << ", exact " << t.exact
+      << ", total " << t.total << "\n"
       << std::defaultfloat;
 }
 

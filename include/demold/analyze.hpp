@@ -8,6 +8,7 @@
 #include "demold/accessibility.hpp"
 #include "demold/auto_direction.hpp"
 #include "demold/brep.hpp"
+#include "demold/hybrid.hpp"
 #include "demold/features.hpp"
 #include "demold/rays.hpp"
 
@@ -22,6 +23,12 @@ struct AnalyzeParams {
   LoadParams load;
   SceneParams scene;
   AccessParams access;
+  /// "fast" (rays only), "exact" (the exact path on every face) or "hybrid"
+  /// (the exact path on the faces the rays mark ambiguous). The library
+  /// defaults to fast (tests, benchmarks and batch screening rely on its
+  /// speed); the `demold analyze` command line defaults to hybrid.
+  std::string mode = "fast";
+  ExactParams exact;
   /// Ignore the direction given to analyze_file and choose one
   /// (`--direction auto`, auto_direction.hpp).
   bool auto_direction = false;
@@ -33,7 +40,7 @@ struct AnalyzeParams {
 /// Wall-clock milliseconds of each stage, summed over solids.
 struct StageTimings {
   double read = 0, heal = 0, tessellate = 0, sample = 0, graph = 0, bvh = 0,
-         rays = 0, classify = 0, total = 0;
+         rays = 0, classify = 0, exact = 0, total = 0;
 };
 
 /// Counts and shares that summarise one solid.
@@ -60,7 +67,8 @@ struct SolidReport {
   SolidSummary summary;
   /// Mold features (empty when AnalyzeParams::recognize_features is off).
   FeatureResult features;
-  StageTimings timings;  ///< this solid's bvh, rays, classify
+  StageTimings timings;  ///< this solid's bvh, rays, classify, exact
+  ExactStats exact;      ///< what the exact path did (hybrid, exact modes)
 };
 
 struct AnalysisReport {

@@ -68,10 +68,12 @@ struct ExactParams {
   double volume_relative_tolerance = 1e-5;
   /// |n.d| <= sin(band) is perpendicular (as AccessParams). Degrees.
   double perpendicular_band_deg = 0.5;
-  /// Time budget of one face's check and of one part's exact checks,
-  /// seconds (<= 0: none). Defaults 20 and 600.
-  double face_timeout_s = 20.0;
-  double part_timeout_s = 600.0;
+  /// Time budget of one face's check and of all exact checks of one part,
+  /// seconds (<= 0: none). Defaults 1 and 3: hybrid stays interactive and a
+  /// face that runs out keeps its ray result ("exact_timeout"); raise them
+  /// (--exact-timeout, --exact-part-timeout) for a reference run.
+  double face_timeout_s = 1.0;
+  double part_timeout_s = 3.0;
   /// Benchmark baseline only: per face, the prism of the face against the
   /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
   bool naive = false;

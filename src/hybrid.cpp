@@ -1,0 +1,156 @@
+// The hybrid policy: which faces the exact path checks, and how its results
+// replace the rays' (include/demold/hybrid.hpp).
+#include "demold/hybrid.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "demold/error.hpp"
+
+namespace demold {
+namespace {
+
+void add_reason(FaceAccess& f, const std::string& why) {
+  if (std::find(f.ambiguity.begin(), f.ambiguity.end(), why) ==
+      f.ambiguity.end())
+    f.ambiguity.push_back(why);
+  f.ambiguous = true;
+}
+
+// A face's box projected on the plane across d (axes e1, e2) and its span
+// along d.
+struct Footprint {
+  double lo1 = 1e300, hi1 = -1e300, lo2 = 1e300, hi2 = -1e300;
+  double lo_d = 1e300, hi_d = -1e300;
+};
+
+Footprint footprint(const BBox& b, const Vec3& d, const Vec3& e1,
+                    const Vec3& e2) {
+  Footprint f;
+  for (int i = 0; i < 8; ++i) {
+    const Vec3 c{(i & 1) ? b.hi.x : b.lo.x, (i & 2) ? b.hi.y : b.lo.y,
+                 (i & 4) ? b.hi.z : b.lo.z};
+    const double a = dot(c, e1), q = dot(c, e2), t = dot(c, d);
+    f.lo1 = std::min(f.lo1, a);
+    f.hi1 = std::max(f.hi1, a);
+    f.lo2 = std::min(f.lo2, q);
+    f.hi2 = std::max(f.hi2, q);
+    f.lo_d = std::min(f.lo_d, t);
+    f.hi_d = std::max(f.hi_d, t);
+  }
+  return f;
+}
+
+bool has_region(const FaceAccess& f, Orientation o) {
+  for (const RegionAccess& r : f.regions)
+    if (r.orientation == o) return true;
+  return f.orientation == o;
+}
+
+}  // namespace
+
+void mark_thin_occluders(const PartData& part, AccessResult& access) {
+  const Vec3 d = normalized(access.direction);
+  const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 e1 = normalized(cross(d, helper));
+  const Vec3 e2 = cross(d, e1);
+  const size_t n = std::min(part.faces.size(), access.faces.size());
+  std::vector<Footprint> fp(n);
+  for (size_t i = 0; i < n; ++i)
+    fp[i] = footprint(part.faces[i].bbox, d, e1, e2);
+  // Faces narrower than the sample spacing of the face below them (their
+  // projection across d, by their boxes) can cast a shadow no sample sees.
+  for (size_t i = 0; i < n; ++i) {
+    FaceAccess& f = access.faces[i];
+    const bool pos = has_region(f, Orientation::kPositive);
+    const bool neg = has_region(f, Orientation::kNegative);
+    if (!pos && !neg) continue;
+    const int samples = std::max(1, f.samples);
+    const double spacing = std::sqrt(part.faces[i].area / samples);
+    for (size_t j = 0; j < n && !(f.ambiguous && f.ambiguity.size() &&
+                                  f.ambiguity.back() == "thin_occluder");
+         ++j) {
+      if (j == i) continue;
+      const FaceAccess& g = access.faces[j];
+      const Footprint& a = fp[i];
+      const Footprint& b = fp[j];
+      const double w1 = std::min(b.hi1, a.hi1) - std::max(b.lo1, a.lo1);
+      const double w2 = std::min(b.hi2, a.hi2) - std::max(b.lo2, a.lo2);
+      if (w1 < 0 || w2 < 0) continue;  // no overlap across d
+      const double narrow = std::min(b.hi1 - b.lo1, b.hi2 - b.lo2);
+      if (narrow >= 2 * spacing) continue;
+      const bool above = b.hi_d > a.lo_d, below = b.lo_d < a.hi_d;
+      if ((pos && above && has_region(g, Orientation::kNegative)) ||
+          (neg && below && has_region(g, Orientation::kPositive)))
+        add_reason(f, "thin_occluder");
+    }
+  }
+}
+
+void check_mode(const std::string& mode) {
+  if (mode != "fast" && mode != "exact" && mode != "hybrid")
+    throw Error(ExitCode::kBadOption,
+                "unknown mode '" + mode + "' (fast, exact or hybrid)");
+}
+
+bool hybrid_sends(const FaceAccess& f) { return f.ambiguous; }
+
+void merge_exact(const ExactFaceResult& exact, FaceAccess& face) {
+  face.source = "exact";
+  face.orientation = exact.orientation;
+  // The exact path does not type perpendicular faces: keep the rays' type.
+  const int ray_type = face.inaccessible_type;
+  face.access = exact.access;
+  face.inaccessible_type = exact.access != Access::kFullyInaccessible ? 0
+                           : exact.inaccessible_type ? exact.inaccessible_type
+                           : ray_type                ? ray_type
+                                                     : 2;
+  face.boundary = exact.boundary;
+  face.accessible_fraction = exact.accessible_fraction;
+  face.element = exact.element;
+  // Exact regions carry no triangles: lend them the rays' triangles of the
+  // same orientation, so that consumers of regions keep their mesh.
+  std::vector<RegionAccess> regions = exact.regions;
+  for (const RegionAccess& ray : face.regions)
+    for (RegionAccess& r : regions)
+      if (r.orientation == ray.orientation) {
+        r.triangles.insert(r.triangles.end(), ray.triangles.begin(),
+                           ray.triangles.end());
+        r.samples += ray.samples;
+        r.wire_samples += ray.wire_samples;
+        break;
+      }
+  face.regions = std::move(regions);
+}
+
+ExactStats apply_exact(const PartData& part, AccessResult& access,
+                       const std::string& mode, const ExactParams& params) {
+  check_mode(mode);
+  ExactStats stats;
+  if (mode == "fast" || !part.solid) return stats;
+  const auto start = std::chrono::steady_clock::now();
+  mark_thin_occluders(part, access);
+  ExactAnalyzer analyzer(part, access.direction, params);
+  for (FaceAccess& f : access.faces) {
+    if (mode == "hybrid" && !hybrid_sends(f)) continue;
+    ++stats.sent;
+    const ExactFaceResult r = analyzer.face(f.id, &f.occluders);
+    if (r.timed_out) {
+      ++stats.timed_out;
+      add_reason(f, "exact_timeout");
+    } else if (r.failed || r.access == Access::kUnknown) {
+      ++stats.failed;
+      add_reason(f, "exact_failed");
+    } else {
+      ++stats.replaced;
+      merge_exact(r, f);
+    }
+  }
+  stats.ms = std::chrono::duration<double, std::milli>(
+                 std::chrono::steady_clock::now() - start)
+                 .count();
+  return stats;
+}
+
+}  // namespace demold

@@ -1,0 +1,190 @@
+// Hybrid mode equals the exact path where the rays cannot see (a shadow
+// thinner than the sampling), fast and exact agree on the labelled parts,
+// and the CLI's --mode and compare work end to end.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "brep/prepare.hpp"
+#include "demold/analyze.hpp"
+#include "demold/compare.hpp"
+#include "labelled_parts.hpp"
+
+namespace demold {
+namespace {
+
+namespace fs = std::filesystem;
+
+TopoDS_Shape box(double x0, double y0, double z0, double x1, double y1,
+                 double z1) {
+  return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
+}
+
+// A 20 x 20 x 5 block with a bridge over its top face: two pillars and a
+// beam 0.01 mm wide, whose shadow on the top face (10 x 0.01 mm) is far
+// below the ray sampling.
+TopoDS_Shape thin_bridge() {
+  TopoDS_Shape s = box(0, 0, 0, 20, 20, 5);
+  s = BRepAlgoAPI_Fuse(s, box(4, 10, 5, 5, 10.01, 9)).Shape();
+  s = BRepAlgoAPI_Fuse(s, box(15, 10, 5, 16, 10.01, 9)).Shape();
+  s = BRepAlgoAPI_Fuse(s, box(4, 10, 8, 16, 10.01, 9)).Shape();
+  return s;
+}
+
+TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
+  LoadParams load;
+  load.samples_per_solid = 2000;
+  const TopoDS_Shape shape = thin_bridge();
+  const PartData part = prepare_solid(shape, 1, load, nullptr);
+  const Vec3 d{0, 0, 1};
+  // The top face of the block: the largest positive face.
+  FaceId top = 0;
+  for (const FaceData& f : part.faces)
+    if (f.bbox.hi.z < 5.001 && f.bbox.lo.z > 4.999 &&
+        (top == 0 || f.area > part.face(top).area))
+      top = f.id;
+  ASSERT_GT(top, 0);
+  AnalyzeParams fast_p;
+  fast_p.mode = "fast";
+  fast_p.recognize_features = false;
+  AnalyzeParams hybrid_p = fast_p;
+  hybrid_p.mode = "hybrid";
+  AnalyzeParams exact_p = fast_p;
+  exact_p.mode = "exact";
+  const SolidReport fast = analyze_solid(part, d, fast_p);
+  const SolidReport hybrid = analyze_solid(part, d, hybrid_p);
+  const SolidReport exact = analyze_solid(part, d, exact_p);
+  const FaceAccess& e = exact.access.faces[top - 1];
+  EXPECT_EQ(e.source, "exact");
+  EXPECT_EQ(e.access, Access::kPartiallyAccessible);
+  EXPECT_NEAR(e.accessible_fraction, 1.0 - 0.1 / e.area, 1e-4);
+  // The rays miss the shadow; hybrid sends the face anyway.
+  EXPECT_EQ(fast.access.faces[top - 1].access, Access::kFullyAccessible);
+  const FaceAccess& h = hybrid.access.faces[top - 1];
+  EXPECT_EQ(h.source, "exact");
+  EXPECT_NE(std::find(h.ambiguity.begin(), h.ambiguity.end(), "thin_occluder"),
+            h.ambiguity.end());
+  for (size_t i = 0; i < exact.access.faces.size(); ++i) {
+    SCOPED_TRACE("face " + std::to_string(i + 1));
+    EXPECT_EQ(hybrid.access.faces[i].access, exact.access.faces[i].access);
+  }
+}
+
+class FastExactAgree : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FastExactAgree, OnTheLabelledParts) {
+  const datasets::LabelledPart lp = datasets::build_labelled_part(GetParam());
+  const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
+  AnalyzeParams p;
+  p.recognize_features = false;
+  p.mode = "fast";
+  const SolidReport fast = analyze_solid(part, lp.direction, p);
+  p.mode = "hybrid";
+  const SolidReport hybrid = analyze_solid(part, lp.direction, p);
+  p.mode = "exact";
+  const SolidReport exact = analyze_solid(part, lp.direction, p);
+  for (size_t i = 0; i < exact.access.faces.size(); ++i) {
+    SCOPED_TRACE(GetParam() + " face " + std::to_string(i + 1));
+    EXPECT_EQ(exact.access.faces[i].source, "exact");
+    EXPECT_EQ(fast.access.faces[i].access, exact.access.faces[i].access);
+    EXPECT_EQ(hybrid.access.faces[i].access, exact.access.faces[i].access);
+    EXPECT_EQ(hybrid.access.faces[i].element, exact.access.faces[i].element);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Datasets, FastExactAgree,
+                         ::testing::ValuesIn(datasets::labelled_part_names()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
+struct CliRun {
+  int code = -1;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const fs::path out = fs::temp_directory_path() /
+                       ("demold_hybrid_" + std::to_string(getpid()) + ".out");
+  const std::string cmd = std::string(DEMOLD_EXE) + " " + args + " >" +
+                          out.string() + " 2>/dev/null </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+  std::ifstream in(out);
+  std::stringstream s;
+  s << in.rdbuf();
+  r.out = s.str();
+  fs::remove(out);
+  return r;
+}
+
+class CliModes : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() /
+           ("demold_hybrid_parts_" + std::to_string(getpid()));
+    fs::create_directories(dir_);
+    const std::string cmd = std::string(DEMOLD_DATASETS_EXE) + " " +
+                            dir_.string() + " >/dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string part(const char* name) {
+    return (dir_ / (std::string(name) + ".step")).string();
+  }
+  static fs::path dir_;
+};
+fs::path CliModes::dir_;
+
+TEST_F(CliModes, AnalyzeReportsItsModeAndEachFaceSource) {
+  for (const char* mode : {"fast", "exact", "hybrid"}) {
+    const CliRun r =
+        run("analyze " + part("t_slot") + " -d +z --json - --mode " + mode);
+    ASSERT_EQ(r.code, 0) << mode;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["mode"], mode);
+    for (const auto& f : j["solids"][0]["faces"]) {
+      if (std::string(mode) == "fast") EXPECT_EQ(f["source"], "rays");
+      if (std::string(mode) == "exact") EXPECT_EQ(f["source"], "exact");
+      if (f["source"] == "exact" && std::string(mode) == "hybrid")
+        EXPECT_FALSE(f["ambiguity"].empty());
+    }
+  }
+  const CliRun none = run("analyze " + part("t_slot") + " -d +z --json -");
+  ASSERT_EQ(none.code, 0);
+  EXPECT_EQ(nlohmann::json::parse(none.out)["mode"], "hybrid");
+  EXPECT_EQ(run("analyze " + part("t_slot") + " -d +z --mode slow").code, 2);
+}
+
+TEST_F(CliModes, CompareJsonHasAgreementsAndTimes) {
+  const CliRun r =
+      run("compare " + part("box_horizontal_cylinder") + " -d +z --json -");
+  ASSERT_EQ(r.code, 0);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["schema"], "demold.compare/1");
+  for (const char* key : {"fast_vs_exact", "hybrid_vs_exact"}) {
+    const auto& a = j[key];
+    EXPECT_EQ(a["faces"], 9);
+    EXPECT_EQ(a["missed_undercuts"], 0);
+    EXPECT_TRUE(a.contains("confusion"));
+    EXPECT_DOUBLE_EQ(a["area_agreement"].get<double>(), 1.0);
+  }
+  EXPECT_GT(j["timings_ms"]["exact"].get<double>(), 0);
+  const CliRun table = run("compare " + part("t_slot") + " -d +z");
+  EXPECT_EQ(table.code, 0);
+  EXPECT_NE(table.out.find("missed undercuts"), std::string::npos);
+  EXPECT_EQ(run("compare /nonexistent.step -d +z").code, 3);
+  EXPECT_EQ(run("compare " + part("t_slot") + " -d 0,0,0").code, 6);
+  EXPECT_EQ(run("compare " + part("t_slot")).code, 2);
+}
+
+}  // namespace
+}  // namespace demold
