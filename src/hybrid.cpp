@@ -88,6 +88,13 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
   }
 }
 
+void mark_edge_partials(AccessResult& access) {
+  for (FaceAccess& f : access.faces)
+    if (f.access == Access::kPartiallyAccessible &&
+        (f.accessible_fraction < 0.05 || f.accessible_fraction > 0.95))
+      add_reason(f, "edge_partial");
+}
+
 void check_mode(const std::string& mode) {
   if (mode != "fast" && mode != "exact" && mode != "hybrid")
     throw Error(ExitCode::kBadOption,
@@ -131,6 +138,7 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
   if (mode == "fast" || !part.solid) return stats;
   const auto start = std::chrono::steady_clock::now();
   mark_thin_occluders(part, access);
+  mark_edge_partials(access);
   ExactAnalyzer analyzer(part, access.direction, params);
   for (FaceAccess& f : access.faces) {
     if (mode == "hybrid" && !hybrid_sends(f)) continue;

@@ -33,6 +33,13 @@ bool hybrid_sends(const FaceAccess& f);
 /// hybrid and exact modes (not in fast mode, whose output it would change).
 void mark_thin_occluders(const PartData& part, AccessResult& access);
 
+/// Adds "edge_partial" to every partially accessible face whose accessible
+/// fraction is below 0.05 or above 0.95: on the real parts these are where
+/// the rays' verdict rests on a few samples at the face's edges, and where
+/// fast and exact disagree most (bench-compare). apply_exact runs it in
+/// hybrid and exact modes.
+void mark_edge_partials(AccessResult& access);
+
 /// Runs the exact path on the faces of `access` that `mode` selects (none
 /// for "fast", the ambiguous ones for "hybrid", all for "exact") and
 /// replaces their classes with the exact ones: source becomes "exact",
