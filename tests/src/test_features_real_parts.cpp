@@ -13,36 +13,19 @@
 
 #include "demold/analyze.hpp"
 #include "feature_invariants.hpp"
+#include "real_parts.hpp"
 
 namespace demold {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> valid_files(const fs::path& dir) {
-  std::vector<std::string> out;
-  std::ifstream in(dir / "MANIFEST.tsv");
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> cols;
-    std::istringstream row(line);
-    for (std::string c; std::getline(row, c, '\t');) cols.push_back(c);
-    if (cols.size() < 7) continue;
-    const std::string& reading = cols[6];
-    const auto at = reading.find("solids=");
-    if (at == std::string::npos || reading.find("valid=1") == std::string::npos)
-      continue;
-    if (std::stoi(reading.substr(at + 7)) > 0) out.push_back(cols[0]);
-  }
-  return out;
-}
-
 TEST(FeaturesRealParts, EveryValidPartRecognizesWithTheInvariants) {
   const fs::path dir = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real";
   if (!fs::exists(dir / "MANIFEST.tsv")) GTEST_SKIP() << "no " << dir;
   int verified = 0, rechecked = 0, failed = 0, side_cores = 0, parts = 0;
-  for (const std::string& file : valid_files(dir)) {
+  for (const testing::RealPart& rp : testing::valid_real_parts(dir)) {
+    const std::string& file = rp.file;
     SCOPED_TRACE(file);
     LoadResult loaded;
     ASSERT_NO_THROW(loaded = load_part((dir / file).string()));

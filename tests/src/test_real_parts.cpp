@@ -4,42 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "demold/analyze.hpp"
+#include "real_parts.hpp"
 
 namespace demold {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct RealPart {
-  std::string file;
-  int solids = 0;
-};
-
-// Parts the manifest says OCCT 7.6 reads as valid solids.
-std::vector<RealPart> valid_parts(const fs::path& dir) {
-  std::vector<RealPart> out;
-  std::ifstream in(dir / "MANIFEST.tsv");
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    std::vector<std::string> cols;
-    std::istringstream row(line);
-    for (std::string c; std::getline(row, c, '\t');) cols.push_back(c);
-    if (cols.size() < 7) continue;
-    const std::string& reading = cols[6];
-    const auto solids_at = reading.find("solids=");
-    if (solids_at == std::string::npos ||
-        reading.find("valid=1") == std::string::npos)
-      continue;
-    const int solids = std::stoi(reading.substr(solids_at + 7));
-    if (solids > 0) out.push_back({cols[0], solids});
-  }
-  return out;
-}
 
 Element swapped(Element e) {
   return e == Element::kCavity ? Element::kCore
@@ -56,10 +28,15 @@ Orientation flipped(Orientation o) {
 TEST(RealParts, EveryValidPartClassifiesAlongSixDirections) {
   const fs::path dir = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real";
   if (!fs::exists(dir / "MANIFEST.tsv")) GTEST_SKIP() << "no " << dir;
-  const std::vector<RealPart> parts = valid_parts(dir);
+  const std::vector<testing::RealPart> parts = testing::valid_real_parts(dir);
   ASSERT_GE(parts.size(), 10u);
   const Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-  for (const RealPart& rp : parts) {
+  // The fast path's classification: test_features_real_parts covers
+  // recognition, tests/exact the exact path.
+  AnalyzeParams params;
+  params.mode = "fast";
+  params.recognize_features = false;
+  for (const testing::RealPart& rp : parts) {
     SCOPED_TRACE(rp.file);
     LoadResult loaded;
     ASSERT_NO_THROW(loaded = load_part((dir / rp.file).string()));
@@ -68,8 +45,8 @@ TEST(RealParts, EveryValidPartClassifiesAlongSixDirections) {
     ASSERT_FALSE(loaded.solids.empty());
     for (const PartData& part : loaded.solids) {
       for (const Vec3& axis : axes) {
-        const SolidReport plus = analyze_solid(part, axis);
-        const SolidReport minus = analyze_solid(part, -axis);
+        const SolidReport plus = analyze_solid(part, axis, params);
+        const SolidReport minus = analyze_solid(part, -axis, params);
         ASSERT_EQ(plus.access.faces.size(), part.faces.size());
         for (size_t i = 0; i < part.faces.size(); ++i) {
           const FaceAccess& a = plus.access.faces[i];
