@@ -23,6 +23,8 @@ add_library(demold_core STATIC
   screen.cpp
   screen_tools.cpp
   split_regions.cpp
+  visual.cpp
+  html_report.cpp
   sqlite_db.cpp)
 target_include_directories(demold_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -31,7 +33,7 @@ target_link_libraries(demold_core PUBLIC demold_brep demold_rays
                                   SQLite::SQLite3)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 
-add_executable(demold main.cpp cli_screen.cpp)
+add_executable(demold main.cpp cli_render.cpp cli_screen.cpp)
 target_link_libraries(demold PRIVATE demold_core CLI11::CLI11)
 target_compile_options(demold PRIVATE ${DEMOLD_WARNINGS})
 install(TARGETS demold RUNTIME DESTINATION bin)

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "demold/error.hpp"
+#include "demold/visual.hpp"
 
 namespace demold {
 
@@ -43,6 +44,8 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
   c.screen->add_option("--export", p.export_format,
                        "also write the part table as OUT.csv or OUT.jsonl")
       ->check(CLI::IsMember({"csv", "jsonl"}));
+  c.screen->add_flag("--thumbnails", p.thumbnails,
+                     "store a picture of each part (for report --html)");
   c.screen->add_option("--analyze-arg", p.analyze_args,
                        "extra option for every analyze run (repeatable)");
 
@@ -52,6 +55,8 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
 
   c.report = app.add_subcommand("report", "summarise a results database");
   c.report->add_option("db", c.report_db, "results database")->required();
+  c.report->add_option("--html", c.report_html,
+                       "also write a browsable HTML report to this folder");
 }
 
 int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
@@ -78,6 +83,9 @@ int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
   }
   if (c.report->parsed()) {
     std::cout << screening_report(c.report_db);
+    if (!c.report_html.empty())
+      std::cout << "\nHTML report: " << write_html_report(c.report_db, c.report_html)
+                << " parts -> " << c.report_html << "/index.html" << std::endl;
     return 0;
   }
   return -1;

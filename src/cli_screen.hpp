@@ -18,6 +18,7 @@ struct ScreenCommands {
   std::string merge_out;
   std::vector<std::string> merge_inputs;
   std::string report_db;
+  std::string report_html;  ///< --html DIR
 };
 
 /// Registers the subcommands on `app`; `c` must outlive parsing.

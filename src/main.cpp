@@ -10,6 +10,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "cli_render.hpp"
 #include "cli_screen.hpp"
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
@@ -163,6 +164,11 @@ int main(int argc, char** argv) {
 
   demold::ScreenCommands catalogue_commands;
   demold::add_screen_commands(app, catalogue_commands);
+  // Pictures and glTF (issue 6): `render`, and analyze --png/--gltf.
+  demold::RenderOutputs analyze_outputs;
+  demold::add_render_outputs(analyze, analyze_outputs, false);
+  demold::RenderCommand render_command;
+  demold::add_render_command(app, render_command, params);
 
   try {
     app.parse(argc, argv);
@@ -183,6 +189,8 @@ int main(int argc, char** argv) {
     const std::string self_exe = n > 0 ? std::string(self, n) : argv[0];
     const int code = demold::run_screen_commands(catalogue_commands, self_exe);
     if (code >= 0) return code;
+    const int rendered = demold::run_render_command(render_command, params);
+    if (rendered >= 0) return rendered;
   } catch (const Error& e) {
     return fail(e.code(), e.what());
   } catch (const std::exception& e) {
@@ -245,6 +253,7 @@ int main(int argc, char** argv) {
                       "cannot write JSON report to '" + json_path + "'");
       }
     }
+    demold::write_render_outputs(report, analyze_outputs);
     if (report.solids.empty())
       return fail(ExitCode::kInvalidShape, "no solid could be analyzed");
     return 0;

@@ -20,6 +20,7 @@
 #include "demold/error.hpp"
 #include "demold/screen.hpp"
 #include "results_db.hpp"
+#include "results_images.hpp"
 
 namespace demold {
 namespace {
@@ -87,6 +88,8 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
     args.push_back(std::to_string(p.timeout_s));
   }
   for (const std::string& a : p.analyze_args) args.push_back(a);
+  if (p.thumbnails)
+    args.insert(args.end(), {"--png", r.json_path + ".png", "--size", "960x360"});
   const pid_t pid = fork();
   if (pid > 0) setpgid(pid, pid);  // both sides, so no kill can race it
   if (pid != 0) return pid;
@@ -293,6 +296,8 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
                                 std::to_string(sig) + " (" + strsignal(sig) + ")";
     }
     record_part(db, run_id, o, have_report ? &report : nullptr);
+    if (p.thumbnails && have_report)
+      record_part_image(db, run_id, o, r.json_path + ".png");
     if (have_report)
       ++summary.ok;
     else
@@ -300,6 +305,7 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     ++done;
     std::error_code ec;
     fs::remove(r.json_path, ec);
+    fs::remove(r.json_path + ".png", ec);
     fs::remove(r.err_path, ec);
     progress.update(done, summary.failed, done == static_cast<int>(queue.size()));
   }

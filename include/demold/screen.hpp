@@ -54,6 +54,9 @@ struct ScreenParams {
   /// Extra options passed to every analyze run (e.g. "--samples 5000").
   std::vector<std::string> analyze_args;
   std::string export_format;  ///< "", "csv" or "jsonl": also write OUT.EXT
+  /// Store a picture of each part in the `image` table (workers run
+  /// analyze --png; `demold report --html` shows them).
+  bool thumbnails = false;
   bool progress_tty = false;  ///< draw a bar (else plain periodic lines)
   std::string self_exe;       ///< the demold executable to run as a worker
 };

@@ -5,6 +5,7 @@ add_executable(test_core
   synthetic_part.cpp
   test_classify_accessibility.cpp
   test_features_real_parts.cpp
+  test_gltf.cpp
   test_parse_direction.cpp
   test_real_parts.cpp
   test_report.cpp)
@@ -43,3 +44,14 @@ add_test(NAME slurm_array_screen
                  $<TARGET_FILE:demold> $<TARGET_FILE:demold-datasets>)
 set_tests_properties(slurm_array_screen PROPERTIES SKIP_RETURN_CODE 77
                      TIMEOUT 600 RUN_SERIAL TRUE)
+
+# Pictures, glTF and the HTML report end to end (a headless Chromium check
+# runs when /usr/bin/chromium is installed).
+add_executable(test_visual_cli test_visual_cli.cpp)
+target_link_libraries(test_visual_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_visual_cli PRIVATE
+  DEMOLD_EXE="$<TARGET_FILE:demold>"
+  DEMOLD_DATASETS_EXE="$<TARGET_FILE:demold-datasets>")
+add_dependencies(test_visual_cli demold demold-datasets)
+target_compile_options(test_visual_cli PRIVATE ${DEMOLD_WARNINGS})
+gtest_discover_tests(test_visual_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

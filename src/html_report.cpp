@@ -1,0 +1,355 @@
+// `demold report DB --html DIR`: a self-contained browsable report of a
+// screened catalogue (inline CSS and JS, local images, no network).
+#include <sqlite3.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "demold/error.hpp"
+#include "demold/visual.hpp"
+#include "results_images.hpp"
+
+namespace demold {
+
+void create_image_table(SqliteDb& db) {
+  db.exec(
+      "CREATE TABLE IF NOT EXISTS image (part_id INTEGER PRIMARY KEY "
+      "REFERENCES part(id), png BLOB)");
+}
+
+void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& o,
+                       const std::string& png_path) {
+  std::ifstream in(png_path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)),
+                          std::istreambuf_iterator<char>());
+  if (bytes.empty()) return;
+  create_image_table(db);
+  SqliteStatement ids(db.handle(),
+                      "SELECT id FROM part WHERE run_id = ? AND path = ? AND "
+                      "content_hash = ? AND options_key = ? AND id NOT IN "
+                      "(SELECT part_id FROM image)");
+  ids.bind(1, run_id).bind(2, o.path).bind(3, o.hash).bind(4, o.options_key);
+  std::vector<int64_t> rows;
+  while (ids.step()) rows.push_back(ids.column_int(0));
+  for (int64_t id : rows) {
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(
+        db.handle(),
+        "INSERT OR REPLACE INTO image (part_id, png) VALUES (?, ?)", -1, &st,
+        nullptr);
+    sqlite3_bind_int64(st, 1, id);
+    sqlite3_bind_blob(st, 2, bytes.data(), static_cast<int>(bytes.size()),
+                      SQLITE_TRANSIENT);
+    const int rc = sqlite3_step(st);
+    sqlite3_finalize(st);
+    if (rc != SQLITE_DONE)
+      throw Error(ExitCode::kInternal, std::string("cannot store picture: ") +
+                                           sqlite3_errmsg(db.handle()));
+  }
+}
+
+namespace {
+
+std::string esc(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string cell(const SqliteStatement& st, int c, int precision = 3) {
+  if (st.column_is_null(c)) return "";
+  if (st.column_type(c) == SQLITE_FLOAT) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", precision, st.column_double(c));
+    return buf;
+  }
+  return esc(st.column_text(c));
+}
+
+bool table_exists(SqliteDb& db, const std::string& name) {
+  SqliteStatement st(
+      db.handle(),
+      "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?");
+  st.bind(1, name);
+  return st.step();
+}
+
+const char* kStyle = R"css(
+body{font-family:sans-serif;margin:1.2em;color:#222}
+table{border-collapse:collapse;font-size:13px}
+th,td{border:1px solid #ccc;padding:3px 6px;text-align:left;vertical-align:middle}
+th{background:#f0f0f0;cursor:pointer;user-select:none;position:sticky;top:0}
+th.asc::after{content:" \25B2"} th.desc::after{content:" \25BC"}
+td.num{text-align:right;font-variant-numeric:tabular-nums}
+tr.error td{background:#fff0f0}
+img.thumb{width:240px;height:auto;display:block}
+.controls{margin:.6em 0}
+.controls input,.controls select{margin-right:1em;padding:2px}
+.meta td:first-child{font-weight:bold}
+)css";
+
+// Sorting (click a header; numbers by value) and filtering (text and
+// status) of the table with id "parts"; no library, no network.
+const char* kScript = R"js(
+(function(){
+var table=document.getElementById('parts');
+var body=table.tBodies[0];
+var heads=table.tHead.rows[0].cells;
+function key(row,i){var c=row.cells[i];var v=c.getAttribute('data-v');
+  if(v===null)v=c.textContent;var n=parseFloat(v);
+  return (v!==''&&!isNaN(n)&&isFinite(v))?n:v.toLowerCase();}
+for(var i=0;i<heads.length;i++){(function(i){heads[i].addEventListener('click',function(){
+  var asc=!heads[i].classList.contains('asc');
+  for(var j=0;j<heads.length;j++)heads[j].classList.remove('asc','desc');
+  heads[i].classList.add(asc?'asc':'desc');
+  var rows=Array.prototype.slice.call(body.rows);
+  rows.sort(function(a,b){var x=key(a,i),y=key(b,i);
+    if(typeof x!==typeof y){x=String(x);y=String(y);}
+    return (x<y?-1:x>y?1:0)*(asc?1:-1);});
+  rows.forEach(function(r){body.appendChild(r);});});})(i);}
+var text=document.getElementById('filter'),status=document.getElementById('status'),
+    sc=document.getElementById('sidecores');
+function apply(){var t=text.value.toLowerCase(),s=status.value,k=sc.value;var shown=0;
+  Array.prototype.forEach.call(body.rows,function(r){
+    var ok=(!t||r.textContent.toLowerCase().indexOf(t)>=0)&&
+           (!s||r.getAttribute('data-status')===s)&&
+           (!k||(k==='0'?r.getAttribute('data-sidecores')==='0':
+                 parseInt(r.getAttribute('data-sidecores')||'0')>0));
+    r.style.display=ok?'':'none';if(ok)shown++;});
+  document.getElementById('shown').textContent=shown;}
+text.addEventListener('input',apply);status.addEventListener('change',apply);
+sc.addEventListener('change',apply);apply();
+window.addEventListener('load',function(){var im=document.querySelectorAll('img.thumb');
+  var n=0;im.forEach(function(i){if(i.complete&&i.naturalWidth>0)n++;});
+  document.body.setAttribute('data-images-total',im.length);
+  document.body.setAttribute('data-images-loaded',n);});
+})();
+)js";
+
+}  // namespace
+
+int write_html_report(const std::string& db_path, const std::string& dir) {
+  {
+    std::ifstream probe(db_path);
+    if (!probe)
+      throw Error(ExitCode::kUnreadableFile,
+                  "cannot read database '" + db_path + "'");
+  }
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "img", ec);
+  if (ec)
+    throw Error(ExitCode::kBadOption,
+                "cannot create '" + dir + "': " + ec.message());
+  SqliteDb db(db_path);
+  const bool have_images = table_exists(db, "image");
+
+  // Pictures first: which parts have one.
+  std::map<int64_t, bool> has_image;
+  if (have_images) {
+    sqlite3_stmt* st = nullptr;
+    sqlite3_prepare_v2(db.handle(), "SELECT part_id, png FROM image", -1, &st,
+                       nullptr);
+    while (sqlite3_step(st) == SQLITE_ROW) {
+      const int64_t id = sqlite3_column_int64(st, 0);
+      const void* data = sqlite3_column_blob(st, 1);
+      const int n = sqlite3_column_bytes(st, 1);
+      if (!data || n <= 0) continue;
+      std::ofstream out(fs::path(dir) / "img" / (std::to_string(id) + ".png"),
+                        std::ios::binary);
+      out.write(static_cast<const char*>(data), n);
+      has_image[id] = static_cast<bool>(out);
+    }
+    sqlite3_finalize(st);
+  }
+
+  std::ostringstream rows;
+  int count = 0, ok = 0, errors = 0;
+  SqliteStatement parts(
+      db.handle(),
+      "SELECT id, path, solid_index, status, error_code, error, direction, "
+      "mode, faces, undercut_faces, undercut_area_share, "
+      "side_core_area_share, side_cores, ambiguous_faces, read_ms, "
+      "tessellate_ms, rays_ms, total_ms, wall_ms, peak_rss_mb, "
+      "release_directions FROM part ORDER BY path, solid_index");
+  while (parts.step()) {
+    ++count;
+    const int64_t id = parts.column_int(0);
+    const std::string status = parts.column_text(3);
+    (status == "ok" ? ok : errors) += 1;
+    const std::string page = "part-" + std::to_string(id) + ".html";
+    const std::string name = fs::path(parts.column_text(1)).filename().string();
+    const std::string img = "img/" + std::to_string(id) + ".png";
+    const std::string sidecores =
+        parts.column_is_null(12) ? "" : parts.column_text(12);
+    const double share = parts.column_is_null(10) ? 0 : parts.column_double(10);
+    char share_text[32];
+    std::snprintf(share_text, sizeof share_text, "%.1f%%", 100 * share);
+    rows << "<tr class=\"" << (status == "ok" ? "ok" : "error")
+         << "\" data-status=\"" << esc(status) << "\" data-sidecores=\""
+         << esc(sidecores) << "\">";
+    rows << "<td>"
+         << (has_image.count(id)
+                 ? "<a href=\"" + page + "\"><img class=\"thumb\" src=\"" +
+                       img + "\" alt=\"" + esc(name) + "\"></a>"
+                 : "<span>no picture</span>")
+         << "</td>";
+    rows << "<td><a href=\"" << page << "\">" << esc(name) << "</a>"
+         << (parts.column_is_null(2) ? "" : " #" + parts.column_text(2))
+         << "<br><small>" << esc(parts.column_text(1)) << "</small></td>";
+    rows << "<td>" << esc(status)
+         << (status == "ok" ? "" : "<br><small>" + cell(parts, 5) + "</small>")
+         << "</td>";
+    rows << "<td class=\"num\">" << cell(parts, 8) << "</td>";
+    rows << "<td class=\"num\">" << esc(sidecores) << "</td>";
+    rows << "<td class=\"num\" data-v=\""
+         << (parts.column_is_null(10) ? "" : std::to_string(share)) << "\">"
+         << (parts.column_is_null(10) ? "" : share_text) << "</td>";
+    rows << "<td class=\"num\">" << cell(parts, 13) << "</td>";
+    rows << "<td class=\"num\">" << cell(parts, 17, 0) << "</td>";
+    rows << "<td class=\"num\">" << cell(parts, 18, 0) << "</td>";
+    rows << "<td>" << esc(parts.column_text(6)) << " "
+         << esc(parts.column_text(7)) << "</td>";
+    rows << "</tr>\n";
+
+    // The part's own page.
+    std::ofstream out(fs::path(dir) / page);
+    out << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>"
+        << esc(name) << " - demold</title><style>" << kStyle
+        << "</style></head><body>\n";
+    out << "<p><a href=\"index.html\">&larr; all parts</a></p>\n<h1>"
+        << esc(name)
+        << (parts.column_is_null(2) ? "" : " #" + parts.column_text(2))
+        << "</h1>\n";
+    if (has_image.count(id))
+      out << "<p><img id=\"render\" src=\"" << img
+          << "\" alt=\"render\" style=\"max-width:100%\"></p>\n";
+    out << "<table class=\"meta\">\n";
+    const char* labels[] = {nullptr,
+                            "path",
+                            "solid",
+                            "status",
+                            "error code",
+                            "error",
+                            "direction",
+                            "mode",
+                            "faces",
+                            "undercut faces",
+                            "undercut area share",
+                            "side-core area share",
+                            "side cores",
+                            "ambiguous faces",
+                            "read ms",
+                            "tessellate ms",
+                            "rays ms",
+                            "total ms",
+                            "worker wall ms",
+                            "peak RSS MB",
+                            "release directions"};
+    for (int c = 1; c <= 20; ++c)
+      if (!parts.column_is_null(c))
+        out << "<tr><td>" << labels[c] << "</td><td>" << cell(parts, c)
+            << "</td></tr>\n";
+    out << "</table>\n";
+    {
+      SqliteStatement fs_(db.handle(),
+                          "SELECT face_id, surface, area, orientation, access, "
+                          "inaccessible_type, boundary, accessible_fraction, "
+                          "element, source, ambiguous, feature FROM face WHERE "
+                          "part_id = ? ORDER BY face_id");
+      fs_.bind(1, id);
+      out << "<h2>Faces</h2>\n<table id=\"faces\"><thead><tr>";
+      for (const char* h : {"face", "surface", "area mm²", "orientation",
+                            "access", "type", "boundary", "accessible",
+                            "element", "source", "ambiguous", "feature"})
+        out << "<th>" << h << "</th>";
+      out << "</tr></thead><tbody>\n";
+      while (fs_.step()) {
+        out << "<tr>";
+        for (int c = 0; c < 12; ++c)
+          out << "<td"
+              << (fs_.column_type(c) == SQLITE_TEXT ? "" : " class=\"num\"")
+              << ">" << cell(fs_, c, c == 2 ? 2 : 3) << "</td>";
+        out << "</tr>\n";
+      }
+      out << "</tbody></table>\n";
+    }
+    {
+      SqliteStatement ft(db.handle(),
+                         "SELECT feature_id, type, faces, release_direction, "
+                         "verified, stroke, projected_area FROM feature WHERE "
+                         "part_id = ? ORDER BY feature_id");
+      ft.bind(1, id);
+      out << "<h2>Features</h2>\n<table id=\"features\"><thead><tr>";
+      for (const char* h : {"feature", "type", "faces", "release direction",
+                            "verified", "stroke mm", "projected area mm²"})
+        out << "<th>" << h << "</th>";
+      out << "</tr></thead><tbody>\n";
+      while (ft.step()) {
+        out << "<tr>";
+        for (int c = 0; c < 7; ++c)
+          out << "<td"
+              << (ft.column_type(c) == SQLITE_TEXT ? "" : " class=\"num\"")
+              << ">" << cell(ft, c, 2) << "</td>";
+        out << "</tr>\n";
+      }
+      out << "</tbody></table>\n";
+    }
+    out << "</body></html>\n";
+    if (!out)
+      throw Error(ExitCode::kBadOption,
+                  "cannot write '" + (fs::path(dir) / page).string() + "'");
+  }
+
+  std::ofstream index(fs::path(dir) / "index.html");
+  index << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>demold "
+           "report</title><style>"
+        << kStyle << "</style></head><body>\n";
+  index << "<h1>demold report</h1>\n<p>"
+        << esc(fs::path(db_path).filename().string()) << ": " << count
+        << " rows, " << ok << " ok, " << errors << " errors"
+        << (have_images ? "" : " (no pictures: screen with --thumbnails)")
+        << "</p>\n";
+  index
+      << "<div class=\"controls\">filter <input id=\"filter\" type=\"search\" "
+         "placeholder=\"name, status, error...\"> status <select id=\"status\">"
+         "<option value=\"\">all</option><option value=\"ok\">ok</option>"
+         "<option value=\"error\">error</option></select> side cores <select "
+         "id=\"sidecores\"><option value=\"\">any</option><option value=\"0\">"
+         "none</option><option value=\"1\">some</option></select> <span "
+         "id=\"shown\"></span> shown</div>\n";
+  index << "<table id=\"parts\"><thead><tr><th>picture</th><th>part</th>"
+           "<th>status</th><th>faces</th><th>side cores</th><th>undercut "
+           "share</th>"
+           "<th>ambiguous</th><th>analysis ms</th><th>wall ms</th>"
+           "<th>direction, mode</th></tr></thead><tbody>\n"
+        << rows.str() << "</tbody></table>\n<script>" << kScript
+        << "</script>\n</body></html>\n";
+  if (!index)
+    throw Error(ExitCode::kBadOption, "cannot write '" + dir + "/index.html'");
+  return count;
+}
+
+}  // namespace demold

@@ -1,0 +1,19 @@
+// Pictures in the results database: table `image(part_id, png)`, one PNG
+// per part row, written by `demold screen --thumbnails`.
+#pragma once
+
+#include <string>
+
+#include "results_db.hpp"
+
+namespace demold {
+
+void create_image_table(SqliteDb& db);
+
+/// Stores the PNG file at `png_path` for every part row of `outcome` in run
+/// `run_id` that has no picture yet (a file's solids share one picture).
+/// Does nothing when the file is missing or empty.
+void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& outcome,
+                       const std::string& png_path);
+
+}  // namespace demold

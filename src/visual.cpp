@@ -1,0 +1,570 @@
+// Pictures and glTF of an analysis report (visual.hpp).
+#include "demold/visual.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "demold/error.hpp"
+#include "demold/rays.hpp"
+
+namespace demold {
+
+Rgb element_colour(Element e) {
+  switch (e) {
+    case Element::kCavity:
+      return {235, 150, 55};
+    case Element::kCore:
+      return {65, 125, 215};
+    case Element::kCoreCavity:
+      return {110, 185, 95};
+    case Element::kSideCore:
+      return {215, 45, 50};
+    case Element::kAdditional:
+      return {160, 95, 200};
+    case Element::kUnknown:
+      break;
+  }
+  return {150, 150, 150};
+}
+
+Rgb blocked_colour() { return {215, 45, 50}; }
+
+Element display_element(const SolidReport& solid, FaceId face) {
+  const FaceAccess& fa = solid.access.faces.at(face - 1);
+  const auto& ff = solid.features.face_feature;
+  if (face - 1 < static_cast<int>(ff.size()) && ff[face - 1] > 0) {
+    const Feature& f = solid.features.features.at(ff[face - 1] - 1);
+    switch (f.type) {
+      case FeatureType::kCore:
+        return Element::kCore;
+      case FeatureType::kCavity:
+        return Element::kCavity;
+      case FeatureType::kCoreCavity:
+        return Element::kCoreCavity;
+      case FeatureType::kAdditional:
+        return Element::kAdditional;
+      case FeatureType::kTypeIIntersection:
+        break;
+      default:
+        if (f.side_core()) return Element::kSideCore;
+    }
+  }
+  return fa.element;
+}
+
+std::vector<uint8_t> blocked_triangles(const SolidReport& solid,
+                                       const Vec3& direction) {
+  const PartData& part = solid.part;
+  std::vector<uint8_t> blocked(part.mesh.triangle_count(), 0);
+  bool any = false;
+  for (const FaceAccess& fa : solid.access.faces)
+    any |= fa.access == Access::kPartiallyAccessible;
+  if (!any) return blocked;
+  const Vec3 d = normalized(direction);
+  const AccessParams ap{};
+  const double size = part.size() > 0 ? part.size() : 1.0;
+  const double deflection = part.deflection > 0 ? part.deflection : 1e-3 * size;
+  const double offset =
+      std::max(ap.origin_offset_deflections * deflection, 1e-7 * size);
+  const double perp_offset =
+      std::max(3.0 * deflection, ap.perpendicular_offset_relative * size);
+  RayScene scene(part.mesh);
+  for (const FaceAccess& fa : solid.access.faces) {
+    if (fa.access != Access::kPartiallyAccessible) continue;
+    const FaceData& face = part.face(fa.id);
+    for (const RegionAccess& region : fa.regions) {
+      // Regions of one access are blocked or free as a whole.
+      if (region.access != Access::kPartiallyAccessible) {
+        for (uint32_t t : region.triangles)
+          blocked[t] = region.access == Access::kFullyInaccessible;
+        continue;
+      }
+      std::vector<uint8_t> in_region(part.mesh.triangle_count(), 0);
+      for (uint32_t t : region.triangles) in_region[t] = 1;
+      // Rays of the region's samples, as the classification traced them.
+      std::vector<Ray> rays;
+      std::vector<size_t> owner;
+      std::vector<Vec3> points;
+      const bool perp = region.orientation == Orientation::kPerpendicular;
+      for (const FaceSample& s : face.samples) {
+        if (s.triangle >= in_region.size() || !in_region[s.triangle]) continue;
+        const size_t k = points.size();
+        points.push_back(s.point);
+        if (perp) {
+          for (double sign : {1.0, -1.0}) {
+            Ray r;
+            r.origin = s.point + s.normal * perp_offset;
+            r.direction = d * sign;
+            rays.push_back(r);
+            owner.push_back(k);
+          }
+        } else {
+          Ray r;
+          r.origin = s.point + s.normal * offset;
+          r.direction = region.orientation == Orientation::kNegative ? -d : d;
+          rays.push_back(r);
+          owner.push_back(k);
+        }
+      }
+      if (points.empty()) continue;
+      std::vector<RayHit> hits;
+      scene.intersect(rays, hits);
+      // Perpendicular samples are free when either way is free.
+      std::vector<int> hit_count(points.size(), 0), ray_count(points.size(), 0);
+      for (size_t i = 0; i < rays.size(); ++i) {
+        ++ray_count[owner[i]];
+        hit_count[owner[i]] += hits[i].hit();
+      }
+      for (uint32_t t : region.triangles) {
+        const Vec3 c = part.mesh.triangle_centroid(t);
+        size_t best = 0;
+        double best_d = 1e300;
+        for (size_t k = 0; k < points.size(); ++k) {
+          const Vec3 q = points[k] - c;
+          const double dd = dot(q, q);
+          if (dd < best_d) {
+            best_d = dd;
+            best = k;
+          }
+        }
+        blocked[t] = hit_count[best] == ray_count[best];
+      }
+    }
+  }
+  return blocked;
+}
+
+std::vector<Rgb> triangle_colours(const SolidReport& solid,
+                                  const Vec3& /*direction*/,
+                                  const std::vector<uint8_t>& blocked) {
+  const PartData& part = solid.part;
+  std::vector<Rgb> colours(part.mesh.triangle_count(),
+                           element_colour(Element::kUnknown));
+  for (const FaceAccess& fa : solid.access.faces) {
+    const Element shown = display_element(solid, fa.id);
+    const FaceData& face = part.face(fa.id);
+    for (uint32_t t : face.triangles) colours[t] = element_colour(shown);
+    if (fa.access != Access::kPartiallyAccessible) continue;
+    // The free part of a partial face: the side that frees it.
+    for (const RegionAccess& r : fa.regions) {
+      Element free_side = Element::kCoreCavity;
+      if (r.orientation == Orientation::kPositive) free_side = Element::kCavity;
+      if (r.orientation == Orientation::kNegative) free_side = Element::kCore;
+      if (r.orientation == Orientation::kPerpendicular)
+        free_side =
+            r.free_plus_fraction > 0 && r.free_minus_fraction <= 0
+                ? Element::kCavity
+                : (r.free_minus_fraction > 0 && r.free_plus_fraction <= 0
+                       ? Element::kCore
+                       : Element::kCoreCavity);
+      for (uint32_t t : r.triangles)
+        colours[t] = blocked[t] ? blocked_colour() : element_colour(free_side);
+    }
+  }
+  return colours;
+}
+
+std::vector<std::string> parse_views(const std::string& text) {
+  std::vector<std::string> views;
+  std::stringstream in(text);
+  std::string v;
+  while (std::getline(in, v, ',')) {
+    if (v == "d" || v == "+d" || v == "-d" || v == "iso" || v == "iso-")
+      views.push_back(v == "d" ? "+d" : v);
+    else
+      throw Error(ExitCode::kBadOption,
+                  "unknown view '" + v + "' (iso, iso-, +d, -d)");
+  }
+  if (views.empty()) throw Error(ExitCode::kBadOption, "no views given");
+  return views;
+}
+
+void parse_size(const std::string& text, int& width, int& height) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 ||
+      (x != 'x' && x != 'X') || w < 64 || h < 48 || w > 8192 || h > 8192)
+    throw Error(
+        ExitCode::kBadOption,
+        "--size must be WxH with 64 <= W, 48 <= H, both <= 8192, not '" + text +
+            "'");
+  width = w;
+  height = h;
+}
+
+namespace {
+
+// All solids in one mesh; face keys made unique across solids.
+struct Combined {
+  TaggedMesh mesh;
+  std::vector<Rgb> colours;
+  std::vector<uint8_t> hatched, probe;
+};
+
+Vec3 feature_anchor(const SolidReport& s, const Feature& f) {
+  Vec3 sum;
+  double area = 0;
+  for (FaceId id : f.faces)
+    for (uint32_t t : s.part.face(id).triangles) {
+      const double a = s.part.mesh.triangle_area(t);
+      sum += s.part.mesh.triangle_centroid(t) * a;
+      area += a;
+    }
+  return area > 0 ? sum / area : Vec3{};
+}
+
+}  // namespace
+
+Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
+  const Vec3 d = normalized(report.direction);
+  Combined all;
+  BBox box;
+  int32_t face_offset = 0;
+  RenderInput in;
+  bool any_blocked = false;
+  std::map<Element, bool> present;
+  double probe_offset = 0;
+  for (const SolidReport& s : report.solids) {
+    // Partial faces: regions of one access are blocked or free as a whole;
+    // partial regions are decided per pixel by shadow probes along their
+    // direction(s) (+d for positive, -d for negative, both ways for
+    // perpendicular regions: blocked when both are).
+    std::vector<uint8_t> blocked(s.part.mesh.triangle_count(), 0);
+    std::vector<uint8_t> probe(s.part.mesh.triangle_count(), 0);
+    for (const FaceAccess& fa : s.access.faces) {
+      if (fa.access != Access::kPartiallyAccessible) continue;
+      for (const RegionAccess& r : fa.regions)
+        for (uint32_t t : r.triangles) {
+          if (r.access == Access::kFullyInaccessible) blocked[t] = 1;
+          if (r.access != Access::kPartiallyAccessible) continue;
+          probe[t] = r.orientation == Orientation::kPositive   ? 1
+                     : r.orientation == Orientation::kNegative ? 2
+                                                               : 3;
+          any_blocked = true;
+        }
+    }
+    const double size = s.part.size() > 0 ? s.part.size() : 1.0;
+    const double deflection =
+        s.part.deflection > 0 ? s.part.deflection : 1e-3 * size;
+    probe_offset =
+        std::max(probe_offset, std::max(3.0 * deflection, 1e-3 * size));
+    const std::vector<Rgb> colours = triangle_colours(s, d, blocked);
+    const uint32_t base = static_cast<uint32_t>(all.mesh.vertices.size());
+    for (const Vec3& p : s.part.mesh.vertices) {
+      all.mesh.vertices.push_back(p);
+      box.add(p);
+    }
+    for (size_t t = 0; t < s.part.mesh.triangle_count(); ++t) {
+      const auto& tr = s.part.mesh.triangles[t];
+      all.mesh.triangles.push_back({tr[0] + base, tr[1] + base, tr[2] + base});
+      all.mesh.triangle_face.push_back(s.part.mesh.triangle_face[t] +
+                                       face_offset);
+      all.colours.push_back(colours[t]);
+      all.hatched.push_back(blocked[t]);
+      all.probe.push_back(probe[t]);
+      any_blocked |= blocked[t] != 0;
+    }
+    face_offset += static_cast<int32_t>(s.part.faces.size()) + 1;
+    for (const FaceAccess& fa : s.access.faces)
+      present[display_element(s, fa.id)] = true;
+  }
+  const double diag = box.empty() ? 1.0 : std::max(box.diagonal(), 1e-6);
+  if (!box.empty()) {
+    // The parting direction from the top of the part (along d).
+    const Vec3 c = (box.lo + box.hi) * 0.5;
+    double top = -1e300;
+    for (const Vec3& p : all.mesh.vertices) top = std::max(top, dot(p - c, d));
+    Arrow a;
+    a.from = c + d * top;
+    a.direction = d;
+    a.length = 0.3 * diag;
+    a.colour = {20, 20, 20};
+    a.label = "d";
+    a.thickness = 3;
+    in.arrows.push_back(a);
+  }
+  bool any_release = false;
+  for (const SolidReport& s : report.solids)
+    for (const Feature& f : s.features.features) {
+      if (!f.side_core() || !f.has_release) continue;
+      Arrow a;
+      a.from = feature_anchor(s, f);
+      a.direction = normalized(f.release_direction);
+      a.length = std::max(0.25 * diag, f.stroke);
+      a.length = std::min(a.length, 0.45 * diag);
+      a.colour = {120, 0, 110};
+      a.label = (report.solids.size() > 1
+                     ? "S" + std::to_string(s.part.solid_index) + " "
+                     : "") +
+                "F" + std::to_string(f.id);
+      in.arrows.push_back(a);
+      any_release = true;
+    }
+  const std::pair<Element, const char*> legend[] = {
+      {Element::kCavity, "cavity"},          {Element::kCore, "core"},
+      {Element::kCoreCavity, "core/cavity"}, {Element::kSideCore, "side core"},
+      {Element::kAdditional, "additional"},  {Element::kUnknown, "unknown"}};
+  for (const auto& [e, name] : legend)
+    if (present.count(e) || e != Element::kUnknown)
+      in.legend.push_back({element_colour(e), name, false});
+  if (any_blocked)
+    in.legend.push_back(
+        {blocked_colour(), "blocked part of a partial face", true});
+  in.legend.push_back({{20, 20, 20}, "d: parting direction", false});
+  if (any_release)
+    in.legend.push_back({{120, 0, 110},
+                         "F<n>: release direction of undercut feature n",
+                         false});
+  char dir[96];
+  std::snprintf(dir, sizeof dir, "d = (%.3g, %.3g, %.3g)", d.x, d.y, d.z);
+  std::string name = report.input;
+  const size_t slash = name.find_last_of('/');
+  if (slash != std::string::npos) name = name.substr(slash + 1);
+  in.title = name + "   " + dir;
+  int side_cores = 0;
+  for (const SolidReport& s : report.solids)
+    side_cores += s.features.side_cores;
+  in.title += "   side cores: " + std::to_string(side_cores);
+  in.mesh = &all.mesh;
+  in.triangle_colour = all.colours;
+  in.triangle_hatched = all.hatched;
+  in.triangle_probe = all.probe;
+  in.probe_direction = d;
+  in.probe_offset = probe_offset;
+  in.probe_blocked_colour = blocked_colour();
+  RenderParams rp;
+  rp.width = opts.width;
+  rp.height = opts.height;
+  for (const std::string& v : opts.views) rp.views.push_back(named_view(v, d));
+  if (all.mesh.triangles.empty())
+    return Image(opts.width, opts.height, rp.background);
+  return render(in, rp);
+}
+
+// --- glTF ----------------------------------------------------------------
+
+namespace {
+
+class GlbBuilder {
+ public:
+  // Appends data (4-byte aligned) and returns its buffer view index.
+  int view(const void* data, size_t bytes, int target) {
+    while (bin_.size() % 4) bin_.push_back(0);
+    nlohmann::json v = {
+        {"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", bytes}};
+    if (target) v["target"] = target;
+    const auto* p = static_cast<const uint8_t*>(data);
+    bin_.insert(bin_.end(), p, p + bytes);
+    views_.push_back(v);
+    return static_cast<int>(views_.size()) - 1;
+  }
+  int accessor(nlohmann::json a) {
+    accessors_.push_back(std::move(a));
+    return static_cast<int>(accessors_.size()) - 1;
+  }
+  std::vector<uint8_t> finish(nlohmann::json doc) {
+    while (bin_.size() % 4) bin_.push_back(0);
+    doc["buffers"] = nlohmann::json::array({{{"byteLength", bin_.size()}}});
+    doc["bufferViews"] = views_;
+    doc["accessors"] = accessors_;
+    std::string js = doc.dump();
+    while (js.size() % 4) js.push_back(' ');
+    std::vector<uint8_t> out;
+    auto u32 = [&out](uint32_t v) {
+      for (int i = 0; i < 4; ++i)
+        out.push_back(static_cast<uint8_t>(v >> (8 * i)));
+    };
+    u32(0x46546C67);  // "glTF"
+    u32(2);
+    u32(static_cast<uint32_t>(12 + 8 + js.size() + 8 + bin_.size()));
+    u32(static_cast<uint32_t>(js.size()));
+    u32(0x4E4F534A);  // "JSON"
+    out.insert(out.end(), js.begin(), js.end());
+    u32(static_cast<uint32_t>(bin_.size()));
+    u32(0x004E4942);  // "BIN\0"
+    out.insert(out.end(), bin_.begin(), bin_.end());
+    return out;
+  }
+
+ private:
+  std::vector<uint8_t> bin_;
+  nlohmann::json views_ = nlohmann::json::array();
+  nlohmann::json accessors_ = nlohmann::json::array();
+};
+
+nlohmann::json material(const char* name, Rgb c) {
+  return {{"name", name},
+          {"pbrMetallicRoughness",
+           {{"baseColorFactor", {c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0}},
+            {"metallicFactor", 0.0},
+            {"roughnessFactor", 0.7}}}};
+}
+
+}  // namespace
+
+std::vector<uint8_t> report_glb(const AnalysisReport& report) {
+  const Vec3 d = normalized(report.direction);
+  GlbBuilder b;
+  nlohmann::json doc;
+  doc["asset"] = {{"version", "2.0"}, {"generator", "demold 0.1.0"}};
+  const Element elements[] = {Element::kCavity,     Element::kCore,
+                              Element::kCoreCavity, Element::kSideCore,
+                              Element::kAdditional, Element::kUnknown};
+  nlohmann::json materials = nlohmann::json::array();
+  for (Element e : elements)
+    materials.push_back(material(element_name(e) ? element_name(e) : "unknown",
+                                 element_colour(e)));
+  materials[5]["name"] = "unknown";
+  materials.push_back(material("blocked", blocked_colour()));
+  const int kBlockedMaterial = 6;
+  doc["materials"] = materials;
+  auto material_of = [&](Element e) {
+    for (int i = 0; i < 6; ++i)
+      if (elements[i] == e) return i;
+    return 5;
+  };
+  nlohmann::json nodes = nlohmann::json::array();
+  nlohmann::json meshes = nlohmann::json::array();
+  nlohmann::json children = nlohmann::json::array();
+  nodes.push_back({});  // the root, filled below
+  for (const SolidReport& s : report.solids) {
+    const PartData& part = s.part;
+    const std::vector<uint8_t> blocked = blocked_triangles(s, d);
+    for (const FaceAccess& fa : s.access.faces) {
+      const FaceData& face = part.face(fa.id);
+      if (face.triangles.empty()) continue;
+      // The face's own vertices, with normals smoothed within the face.
+      std::map<uint32_t, uint32_t> local;
+      std::vector<float> pos, nrm;
+      std::vector<Vec3> acc;
+      for (uint32_t t : face.triangles)
+        for (uint32_t v : part.mesh.triangles[t])
+          if (local.emplace(v, static_cast<uint32_t>(local.size())).second)
+            acc.push_back({});
+      for (uint32_t t : face.triangles) {
+        const auto& tr = part.mesh.triangles[t];
+        const Vec3 n =
+            cross(part.mesh.vertices[tr[1]] - part.mesh.vertices[tr[0]],
+                  part.mesh.vertices[tr[2]] - part.mesh.vertices[tr[0]]);
+        for (uint32_t v : tr) acc[local[v]] += n;
+      }
+      pos.resize(3 * local.size());
+      nrm.resize(3 * local.size());
+      Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+      for (const auto& [v, i] : local) {
+        const Vec3 p = part.mesh.vertices[v];
+        Vec3 n = normalized(acc[i]);
+        if (norm(n) < 0.5) n = {0, 0, 1};
+        for (int k = 0; k < 3; ++k) {
+          pos[3 * i + k] = static_cast<float>(p[k]);
+          nrm[3 * i + k] = static_cast<float>(n[k]);
+        }
+      }
+      for (size_t i = 0; i < local.size(); ++i) {
+        lo = {std::min<double>(lo.x, pos[3 * i]),
+              std::min<double>(lo.y, pos[3 * i + 1]),
+              std::min<double>(lo.z, pos[3 * i + 2])};
+        hi = {std::max<double>(hi.x, pos[3 * i]),
+              std::max<double>(hi.y, pos[3 * i + 1]),
+              std::max<double>(hi.z, pos[3 * i + 2])};
+      }
+      const int pv = b.view(pos.data(), pos.size() * 4, 34962);
+      const int nv = b.view(nrm.data(), nrm.size() * 4, 34962);
+      const int pa = b.accessor({{"bufferView", pv},
+                                 {"componentType", 5126},
+                                 {"count", local.size()},
+                                 {"type", "VEC3"},
+                                 {"min", {lo.x, lo.y, lo.z}},
+                                 {"max", {hi.x, hi.y, hi.z}}});
+      const int na = b.accessor({{"bufferView", nv},
+                                 {"componentType", 5126},
+                                 {"count", local.size()},
+                                 {"type", "VEC3"}});
+      const Element shown = display_element(s, fa.id);
+      nlohmann::json prims = nlohmann::json::array();
+      // Accessible (or whole-face) triangles, then the blocked ones.
+      for (int part_blocked = 0; part_blocked < 2; ++part_blocked) {
+        std::vector<uint32_t> idx;
+        for (uint32_t t : face.triangles)
+          if ((blocked[t] != 0) == (part_blocked != 0))
+            for (uint32_t v : part.mesh.triangles[t]) idx.push_back(local[v]);
+        if (idx.empty()) continue;
+        const int iv = b.view(idx.data(), idx.size() * 4, 34963);
+        const int ia = b.accessor({{"bufferView", iv},
+                                   {"componentType", 5125},
+                                   {"count", idx.size()},
+                                   {"type", "SCALAR"}});
+        int mat = material_of(shown);
+        if (part_blocked)
+          mat = kBlockedMaterial;
+        else if (fa.access == Access::kPartiallyAccessible &&
+                 !fa.regions.empty()) {
+          const Orientation o = fa.regions.front().orientation;
+          mat =
+              material_of(o == Orientation::kPositive   ? Element::kCavity
+                          : o == Orientation::kNegative ? Element::kCore
+                                                        : Element::kCoreCavity);
+        }
+        prims.push_back({{"attributes", {{"POSITION", pa}, {"NORMAL", na}}},
+                         {"indices", ia},
+                         {"material", mat},
+                         {"extras", {{"blocked", part_blocked != 0}}}});
+      }
+      const int feature =
+          fa.id - 1 < static_cast<int>(s.features.face_feature.size())
+              ? s.features.face_feature[fa.id - 1]
+              : 0;
+      nlohmann::json extras = {
+          {"solid", part.solid_index},
+          {"face_id", fa.id},
+          {"surface", surface_type_name(fa.surface)},
+          {"orientation", orientation_name(fa.orientation)},
+          {"access", access_name(fa.access)},
+          {"element", element_name(fa.element)},
+          {"shown_as", element_name(shown)},
+          {"accessible_fraction", fa.accessible_fraction},
+          {"inaccessible_type", fa.inaccessible_type},
+          {"feature", feature},
+          {"feature_type",
+           feature > 0
+               ? feature_type_name(s.features.features[feature - 1].type)
+               : ""}};
+      meshes.push_back(
+          {{"name", "face " + std::to_string(fa.id)}, {"primitives", prims}});
+      children.push_back(nodes.size());
+      nodes.push_back({{"name", "solid " + std::to_string(part.solid_index) +
+                                    " face " + std::to_string(fa.id)},
+                       {"mesh", meshes.size() - 1},
+                       {"extras", extras}});
+    }
+  }
+  nodes[0] = {{"name", "part"},
+              {"scale", {0.001, 0.001, 0.001}},
+              {"extras",
+               {{"schema", "demold.gltf/1"},
+                {"input", report.input},
+                {"units", "mm (scaled to m by this node)"},
+                {"direction", {d.x, d.y, d.z}}}}};
+  if (!children.empty()) nodes[0]["children"] = children;
+  doc["nodes"] = nodes;
+  if (!meshes.empty()) doc["meshes"] = meshes;
+  doc["scene"] = 0;
+  doc["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
+  return b.finish(doc);
+}
+
+void write_glb(const AnalysisReport& report, const std::string& path) {
+  const std::vector<uint8_t> bytes = report_glb(report);
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+  if (!out)
+    throw Error(ExitCode::kBadOption, "cannot write glTF to '" + path + "'");
+}
+
+}  // namespace demold
