@@ -60,8 +60,10 @@ struct ExactParams {
   /// Thickness of the perpendicular offset body (§3.3, the paper's 0.5 mm),
   /// relative to the diagonal. Default 1e-3.
   double offset_relative = 1e-3;
-  /// Fuzzy value of the booleans, relative to the diagonal. Default 1e-6.
-  double fuzzy_relative = 1e-6;
+  /// Fuzzy value of the booleans, relative to the diagonal. Default 0: on
+  /// the mfcad parts a fuzzy 1e-6 made the exact path 1.7x slower and changed
+  /// no result (the labelled parts pass either way).
+  double fuzzy_relative = 0;
   /// A shadow smaller than this fraction of the face's area (or volume, for
   /// perpendicular faces) counts as none, and a free part that small as
   /// none. Default 1e-5.
