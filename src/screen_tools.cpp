@@ -5,12 +5,14 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "demold/error.hpp"
 #include "demold/screen.hpp"
 #include "results_db.hpp"
+#include "results_images.hpp"
 
 namespace demold {
 namespace {
@@ -28,6 +30,7 @@ int merge_databases(const std::string& out,
                     const std::vector<std::string>& inputs) {
   SqliteDb db(out);
   create_results_schema(db);
+  create_image_table(db);
   int added = 0;
   for (const std::string& in : inputs) {
     {
@@ -78,6 +81,19 @@ int merge_databases(const std::string& out,
         "INSERT INTO feature SELECT ?, feature_id, type, faces, "
         "release_direction, verified, stroke, projected_area FROM "
         "src.feature WHERE part_id = ?");
+    // Shards screened without --thumbnails have no image table.
+    bool images = false;
+    {
+      SqliteStatement has_images(db.handle(),
+                                 "SELECT 1 FROM src.sqlite_master WHERE "
+                                 "type = 'table' AND name = 'image'");
+      images = has_images.step();
+    }
+    std::unique_ptr<SqliteStatement> pictures;
+    if (images)
+      pictures = std::make_unique<SqliteStatement>(
+          db.handle(),
+          "INSERT INTO image SELECT ?, png FROM src.image WHERE part_id = ?");
     while (parts.step()) {
       ins.reset();
       for (int c = 1; c <= 25; ++c) {
@@ -94,6 +110,11 @@ int merge_databases(const std::string& out,
       feats.reset();
       feats.bind(1, new_id).bind(2, parts.column_int(0));
       feats.step();
+      if (pictures) {
+        pictures->reset();
+        pictures->bind(1, new_id).bind(2, parts.column_int(0));
+        pictures->step();
+      }
       ++added;
     }
     tx.commit();

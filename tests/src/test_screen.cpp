@@ -333,3 +333,27 @@ TEST_F(Screen, CtrlCStopsCleanlyKeepingFinishedRows) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Screen, MergeKeepsThumbnails) {
+  const fs::path two = dir_ / "two";
+  fs::create_directories(two);
+  fs::copy(root_ / "parts" / "plain_box.step", two / "plain_box.step");
+  fs::copy(root_ / "parts" / "free_rod.step", two / "free_rod.step");
+  std::string merge_args;
+  for (int i = 1; i <= 2; ++i) {
+    const fs::path db = dir_ / ("s" + std::to_string(i) + ".db");
+    ASSERT_EQ(run("screen " + two.string() + " -o " + db.string() +
+                  " --thumbnails --shard " + std::to_string(i) + "/2"), 0);
+    merge_args += " " + db.string();
+  }
+  const fs::path merged = dir_ / "merged.db";
+  ASSERT_EQ(run("merge " + merged.string() + merge_args), 0);
+  EXPECT_EQ(query(merged, "SELECT COUNT(*) FROM part")[0], "2");
+  // Every part row keeps its picture, under its new id.
+  EXPECT_EQ(query(merged, "SELECT COUNT(*) FROM part p JOIN image i ON "
+                          "i.part_id = p.id WHERE length(i.png) > 100")[0], "2");
+}
+
+}  // namespace
