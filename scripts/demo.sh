@@ -16,5 +16,10 @@ while IFS=$'\t' read -r file direction name; do
   "$build/src/demold" analyze "$out/parts/$file" --direction "$direction" \
     --json "$out/$name.json" || status=$?
 done < "$out/parts/catalogue.tsv"
-echo "JSON reports in $out"
+# The same parts as a catalogue: screened into SQLite with thumbnails, then
+# summarised as text and as a self-contained HTML page.
+rm -f "$out/results.db"*
+"$build/src/demold" screen "$out/parts" -o "$out/results.db" --thumbnails || status=$?
+"$build/src/demold" report "$out/results.db" --html "$out/html" || status=$?
+echo "JSON reports in $out, catalogue in $out/results.db, page $out/html/index.html"
 exit $status

@@ -4,32 +4,13 @@
 
 #include <random>
 
+#include "box_mesh.hpp"
 #include "demold/rays.hpp"
 
 namespace demold {
 namespace {
 
-// Axis-aligned box [lo, hi] as 12 outward-wound triangles; face ids 1..6 in
-// the order -x, +x, -y, +y, -z, +z.
-TaggedMesh box_mesh(const Vec3& lo, const Vec3& hi) {
-  TaggedMesh m;
-  auto quad = [&m](Vec3 a, Vec3 b, Vec3 c, Vec3 d, FaceId id) {
-    const uint32_t base = static_cast<uint32_t>(m.vertices.size());
-    m.vertices.insert(m.vertices.end(), {a, b, c, d});
-    m.triangles.push_back({base, base + 1, base + 2});
-    m.triangles.push_back({base, base + 2, base + 3});
-    m.triangle_face.insert(m.triangle_face.end(), {id, id});
-  };
-  const double x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y,
-               z1 = hi.z;
-  quad({x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, 1);
-  quad({x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}, 2);
-  quad({x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}, 3);
-  quad({x0, y1, z0}, {x0, y1, z1}, {x1, y1, z1}, {x1, y1, z0}, 4);
-  quad({x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {x1, y0, z0}, 5);
-  quad({x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}, 6);
-  return m;
-}
+using testing::box_mesh;
 
 TEST(BoxMesh, IsOutwardWound) {
   const TaggedMesh m = box_mesh({0, 0, 0}, {1, 2, 3});

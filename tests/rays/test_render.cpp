@@ -6,29 +6,13 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "box_mesh.hpp"
 #include "demold/render.hpp"
 
 namespace demold {
 namespace {
 
-// Box [lo, hi] as 12 outward-wound triangles; face ids first_id + 0..5 in
-// the order -x, +x, -y, +y, -z, +z.
-void add_box(TaggedMesh& m, const Vec3& lo, const Vec3& hi, FaceId first_id) {
-  auto quad = [&m](Vec3 a, Vec3 b, Vec3 c, Vec3 d, FaceId id) {
-    const uint32_t base = static_cast<uint32_t>(m.vertices.size());
-    m.vertices.insert(m.vertices.end(), {a, b, c, d});
-    m.triangles.push_back({base, base + 1, base + 2});
-    m.triangles.push_back({base, base + 2, base + 3});
-    m.triangle_face.insert(m.triangle_face.end(), {id, id});
-  };
-  const double x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y, z1 = hi.z;
-  quad({x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, first_id);
-  quad({x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}, first_id + 1);
-  quad({x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}, first_id + 2);
-  quad({x0, y1, z0}, {x0, y1, z1}, {x1, y1, z1}, {x1, y1, z0}, first_id + 3);
-  quad({x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {x1, y0, z0}, first_id + 4);
-  quad({x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}, first_id + 5);
-}
+using testing::add_box;
 
 const Rgb kCavity{235, 150, 55}, kCore{65, 125, 215}, kSides{110, 185, 95},
     kBoss{215, 45, 50}, kWhite{255, 255, 255};
