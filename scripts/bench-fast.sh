@@ -7,6 +7,7 @@
 # and the medians. Target (issue 2): median ratio <= 1.25. Run it on an idle
 # machine: parallel builds distort every figure.
 #
+# The fast path alone: --mode fast --no-features.
 # Usage: scripts/bench-fast.sh [DIR] [DIRECTION]   (default ../shared/datasets/real, +z)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -26,6 +27,7 @@ find "$dir" -type f \( -iname '*.step' -o -iname '*.stp' -o -iname '*.iges' \
   name="${f#"$dir"/}"
   set +e
   /usr/bin/time -f '%M' -o "$tmp/mem" "$exe" analyze "$f" -d "$direction" -q \
+    --mode fast --no-features \
     --json "$tmp/r.json" 2>"$tmp/err"
   code=$?
   set -e

@@ -110,6 +110,9 @@ int main(int argc, char** argv) {
                    "give up after this many seconds (exit code 7)")
       ->check(CLI::NonNegativeNumber);
   analyze->add_flag("-q,--quiet", quiet, "print no table");
+  bool no_features = false;
+  analyze->add_flag("--no-features", no_features,
+                    "classify faces only, without mold feature recognition");
   // The exact path (issue 3): modes and time budgets, shared by compare.
   auto add_exact_options = [&params](CLI::App* cmd) {
     cmd->add_option("--exact-timeout", params.exact.face_timeout_s,
@@ -182,6 +185,7 @@ int main(int argc, char** argv) {
     return fail(ExitCode::kBadOption, e.what());
   }
   params.load.heal = !no_heal;
+  params.recognize_features = !no_features;
 
   try {
     char self[4096];
