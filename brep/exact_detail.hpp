@@ -5,6 +5,7 @@
 // the benchmark baseline.
 #pragma once
 
+#include <BRepAlgoAPI_BooleanOperation.hxx>
 #include <Bnd_Box.hxx>
 #include <Message_ProgressIndicator.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -115,6 +116,11 @@ class ExactContext {
                            TopTools_ListOfShape* outer_edges_kept = nullptr,
                            const TopTools_ListOfShape* outer_edges = nullptr);
   TopoDS_Shape boolean_common(const TopoDS_Shape& a, const TopoDS_Shape& b);
+  /// Runs `op` single-threaded with the fuzzy value, under the deadline;
+  /// throws ExactTimeout or ExactFailure.
+  void run_boolean(BRepAlgoAPI_BooleanOperation& op,
+                   const TopTools_ListOfShape& objects,
+                   const TopTools_ListOfShape& tools, const char* name);
 
  private:
   struct PieceCache {

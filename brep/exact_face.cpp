@@ -147,6 +147,22 @@ TopTools_ListOfShape ExactContext::shadow_tools(const Bnd_Box& box,
   return tools;
 }
 
+void ExactContext::run_boolean(BRepAlgoAPI_BooleanOperation& op,
+                               const TopTools_ListOfShape& objects,
+                               const TopTools_ListOfShape& tools,
+                               const char* name) {
+  op.SetArguments(objects);
+  op.SetTools(tools);
+  op.SetRunParallel(false);  // OCCT stays single-threaded in a process
+  op.SetNonDestructive(true);
+  op.SetFuzzyValue(fuzzy_);
+  Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline_);
+  op.Build(progress->Start());
+  if (Clock::now() > deadline_) throw ExactTimeout{};
+  if (op.HasErrors() || !op.IsDone())
+    throw ExactFailure{std::string(name) + " failed"};
+}
+
 TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
                                        const TopTools_ListOfShape& tools,
                                        TopTools_ListOfShape* kept,
@@ -157,16 +173,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     return objects.First();
   }
   BRepAlgoAPI_Cut op;
-  op.SetArguments(objects);
-  op.SetTools(tools);
-  op.SetRunParallel(false);
-  op.SetNonDestructive(true);
-  op.SetFuzzyValue(fuzzy_);
-  Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline_);
-  op.Build(progress->Start());
-  if (Clock::now() > deadline_) throw ExactTimeout{};
-  if (op.HasErrors() || !op.IsDone())
-    throw ExactFailure{"BRepAlgoAPI_Cut failed"};
+  run_boolean(op, objects, tools, "BRepAlgoAPI_Cut");
   const TopoDS_Shape result = op.Shape();
   if (kept && edges) {
     // The images of `edges` that are still edges of the result.
@@ -192,16 +199,7 @@ TopoDS_Shape ExactContext::boolean_common(const TopoDS_Shape& a,
   TopTools_ListOfShape args, tools;
   args.Append(a);
   tools.Append(b);
-  op.SetArguments(args);
-  op.SetTools(tools);
-  op.SetRunParallel(false);
-  op.SetNonDestructive(true);
-  op.SetFuzzyValue(fuzzy_);
-  Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline_);
-  op.Build(progress->Start());
-  if (Clock::now() > deadline_) throw ExactTimeout{};
-  if (op.HasErrors() || !op.IsDone())
-    throw ExactFailure{"BRepAlgoAPI_Common failed"};
+  run_boolean(op, args, tools, "BRepAlgoAPI_Common");
   return op.Shape();
 }
 

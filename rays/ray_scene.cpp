@@ -10,8 +10,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -98,8 +98,8 @@ RayScene::RayScene(const TaggedMesh& mesh, const SceneParams& params)
   impl_->centre = box.empty() ? Vec3{} : (box.lo + box.hi) * 0.5;
 
   impl_->scene = rtcNewScene(impl_->device);
-  rtcSetSceneFlags(impl_->scene, params.robust ? RTC_SCENE_FLAG_ROBUST
-                                               : RTC_SCENE_FLAG_NONE);
+  rtcSetSceneFlags(impl_->scene,
+                   params.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE);
   rtcSetSceneBuildQuality(impl_->scene, params.high_quality
                                             ? RTC_BUILD_QUALITY_HIGH
                                             : RTC_BUILD_QUALITY_MEDIUM);

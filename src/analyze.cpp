@@ -1,18 +1,11 @@
 // The fast path end to end: load, build the BVH, classify, summarise.
-#include <chrono>
-
 #include "demold/analyze.hpp"
 
+#include <chrono>
+
+#include "stopwatch.hpp"
+
 namespace demold {
-namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now() - t)
-      .count();
-}
-
-}  // namespace
 
 SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
   SolidSummary s;
@@ -21,25 +14,51 @@ SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
     ++s.faces;
     s.area += f.area;
     switch (f.orientation) {
-      case Orientation::kPositive: ++s.positive; break;
-      case Orientation::kNegative: ++s.negative; break;
-      case Orientation::kPerpendicular: ++s.perpendicular; break;
-      case Orientation::kDual: ++s.dual; break;
-      case Orientation::kUnknown: break;
+      case Orientation::kPositive:
+        ++s.positive;
+        break;
+      case Orientation::kNegative:
+        ++s.negative;
+        break;
+      case Orientation::kPerpendicular:
+        ++s.perpendicular;
+        break;
+      case Orientation::kDual:
+        ++s.dual;
+        break;
+      case Orientation::kUnknown:
+        break;
     }
     switch (f.access) {
-      case Access::kFullyAccessible: ++s.fully_accessible; break;
-      case Access::kPartiallyAccessible: ++s.partially_accessible; break;
-      case Access::kFullyInaccessible: ++s.fully_inaccessible; break;
-      case Access::kUnknown: ++s.unknown; break;
+      case Access::kFullyAccessible:
+        ++s.fully_accessible;
+        break;
+      case Access::kPartiallyAccessible:
+        ++s.partially_accessible;
+        break;
+      case Access::kFullyInaccessible:
+        ++s.fully_inaccessible;
+        break;
+      case Access::kUnknown:
+        ++s.unknown;
+        break;
     }
     switch (f.element) {
-      case Element::kCavity: ++s.cavity; break;
-      case Element::kCore: ++s.core; break;
-      case Element::kCoreCavity: ++s.core_cavity; break;
+      case Element::kCavity:
+        ++s.cavity;
+        break;
+      case Element::kCore:
+        ++s.core;
+        break;
+      case Element::kCoreCavity:
+        ++s.core_cavity;
+        break;
       case Element::kSideCore:
-      case Element::kAdditional: ++s.side_core; break;
-      case Element::kUnknown: break;
+      case Element::kAdditional:
+        ++s.side_core;
+        break;
+      case Element::kUnknown:
+        break;
     }
     s.ambiguous += f.ambiguous;
     if (f.element == Element::kSideCore) side_area += f.area;
@@ -47,26 +66,10 @@ SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
       blocked_area += f.area * (1.0 - f.accessible_fraction);
   }
   // Side-core faces joined through the graph, each group one side core.
-  std::vector<char> seen(access.faces.size() + 1, 0);
-  auto is_side = [&](FaceId f) {
-    return f >= 1 && static_cast<size_t>(f) <= access.faces.size() &&
-           access.faces[f - 1].element == Element::kSideCore;
-  };
-  for (const FaceAccess& f : access.faces) {
-    if (!is_side(f.id) || seen[f.id]) continue;
-    ++s.side_core_groups;
-    std::vector<FaceId> stack{f.id};
-    seen[f.id] = 1;
-    while (!stack.empty()) {
-      const FaceId g = stack.back();
-      stack.pop_back();
-      for (FaceId h : graph.neighbours(g))
-        if (is_side(h) && !seen[h]) {
-          seen[h] = 1;
-          stack.push_back(h);
-        }
-    }
-  }
+  std::vector<FaceId> side;
+  for (const FaceAccess& f : access.faces)
+    if (f.element == Element::kSideCore) side.push_back(f.id);
+  s.side_core_groups = static_cast<int>(graph.components(side).size());
   if (s.area > 0) {
     s.side_core_area_share = side_area / s.area;
     s.undercut_area_share = blocked_area / s.area;
@@ -80,7 +83,8 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
   out.part = std::move(part);
   RayScene scene(out.part.mesh, params.scene);
   out.timings.bvh = scene.build_ms();
-  out.access = classify_accessibility(out.part, scene, direction, params.access);
+  out.access =
+      classify_accessibility(out.part, scene, direction, params.access);
   out.timings.rays = out.access.rays_ms;
   out.timings.classify = out.access.classify_ms;
   out.exact = apply_exact(out.part, out.access, params.mode, params.exact);

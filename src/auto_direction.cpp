@@ -88,8 +88,9 @@ std::vector<DirectionCandidate> candidate_directions(const PartData& part) {
   std::vector<const FaceData*> by_area;
   for (const FaceData& f : part.faces)
     if (!f.triangles.empty()) by_area.push_back(&f);
-  std::sort(by_area.begin(), by_area.end(),
-            [](const FaceData* a, const FaceData* b) { return a->area > b->area; });
+  std::sort(
+      by_area.begin(), by_area.end(),
+      [](const FaceData* a, const FaceData* b) { return a->area > b->area; });
   int planes = 0, revolutions = 0;
   constexpr int kPlanes = 4, kRevolutions = 3;
   for (const FaceData* f : by_area) {
@@ -137,15 +138,16 @@ AutoDirection choose_direction(const std::vector<PartData>& solids,
     }
     c.undercut_area_share = area > 0 ? blocked / area : 0;
   }
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const DirectionCandidate& a, const DirectionCandidate& b) {
-                     if (a.side_core_groups != b.side_core_groups)
-                       return a.side_core_groups < b.side_core_groups;
-                     // Shares within 1e-4 tie (sampling noise): the order of
-                     // the candidates, simplest source first, decides.
-                     return std::llround(a.undercut_area_share * 1e4) <
-                            std::llround(b.undercut_area_share * 1e4);
-                   });
+  std::stable_sort(
+      candidates.begin(), candidates.end(),
+      [](const DirectionCandidate& a, const DirectionCandidate& b) {
+        if (a.side_core_groups != b.side_core_groups)
+          return a.side_core_groups < b.side_core_groups;
+        // Shares within 1e-4 tie (sampling noise): the order of
+        // the candidates, simplest source first, decides.
+        return std::llround(a.undercut_area_share * 1e4) <
+               std::llround(b.undercut_area_share * 1e4);
+      });
   out.ranked = std::move(candidates);
   out.best = out.ranked.empty() ? Vec3{0, 0, 1} : out.ranked.front().direction;
   return out;

@@ -23,7 +23,8 @@ bool is_part_file(const fs::path& p) {
          ext == ".brep";
 }
 
-uint64_t fnv1a(const char* data, size_t n, uint64_t h = 1469598103934665603ull) {
+uint64_t fnv1a(const char* data, size_t n,
+               uint64_t h = 1469598103934665603ull) {
   for (size_t i = 0; i < n; ++i) {
     h ^= static_cast<unsigned char>(data[i]);
     h *= 1099511628211ull;

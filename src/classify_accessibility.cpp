@@ -8,15 +8,10 @@
 #include "demold/accessibility.hpp"
 #include "demold/rays.hpp"
 #include "inaccessible_type.hpp"
+#include "stopwatch.hpp"
 
 namespace demold {
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(
-             std::chrono::steady_clock::now() - t)
-      .count();
-}
 
 // One ray's provenance. Perpendicular samples cast two rays, +d then -d,
 // stored next to each other.
@@ -53,9 +48,12 @@ void add_reason(FaceAccess& f, const std::string& why) {
 Element region_element(const RegionAccess& r, const Tally& t) {
   if (r.access != Access::kFullyAccessible) return Element::kSideCore;
   switch (r.orientation) {
-    case Orientation::kPositive: return Element::kCavity;
-    case Orientation::kNegative: return Element::kCore;
-    default: break;
+    case Orientation::kPositive:
+      return Element::kCavity;
+    case Orientation::kNegative:
+      return Element::kCore;
+    default:
+      break;
   }
   const bool all_plus = t.plus_free == t.probes;
   const bool all_minus = t.minus_free == t.probes;
@@ -67,8 +65,7 @@ Element region_element(const RegionAccess& r, const Tally& t) {
 
 }  // namespace
 
-AccessResult classify_accessibility(const PartData& part,
-                                    const RayScene& scene,
+AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
                                     const Vec3& direction,
                                     const AccessParams& params) {
   const auto start = std::chrono::steady_clock::now();
@@ -80,8 +77,8 @@ AccessResult classify_accessibility(const PartData& part,
   const double deflection = part.deflection > 0 ? part.deflection : 1e-3 * size;
   const double offset =
       std::max(params.origin_offset_deflections * deflection, 1e-7 * size);
-  const double perp_offset = std::max(
-      3.0 * deflection, params.perpendicular_offset_relative * size);
+  const double perp_offset =
+      std::max(3.0 * deflection, params.perpendicular_offset_relative * size);
   const double near_hit = params.near_hit_deflections * deflection;
   const double sin_band =
       std::sin(params.perpendicular_band_deg * M_PI / 180.0);
@@ -153,8 +150,8 @@ AccessResult classify_accessibility(const PartData& part,
   for (uint32_t fi = 0; fi < part.faces.size(); ++fi) {
     probe_begin[fi] = probes.size();
     tallies[fi].resize(regions[fi].size());
-    const uint32_t n = static_cast<uint32_t>(part.faces[fi].samples.size() +
-                                             extra[fi].size());
+    const uint32_t n =
+        static_cast<uint32_t>(part.faces[fi].samples.size() + extra[fi].size());
     for (uint32_t si = 0; si < n; ++si) {
       const FaceSample& s = sample_at(fi, si);
       if (s.triangle >= region_of_triangle.size()) continue;
@@ -310,9 +307,9 @@ AccessResult classify_accessibility(const PartData& part,
             params.min_partial_samples)
           add_reason(fa, "few_samples");
       }
-      reg.accessible_fraction =
-          t.weight > 0 ? t.free_weight / t.weight
-                       : static_cast<double>(total_free) / total;
+      reg.accessible_fraction = t.weight > 0
+                                    ? t.free_weight / t.weight
+                                    : static_cast<double>(total_free) / total;
       if (reg.orientation == Orientation::kPerpendicular && t.weight > 0) {
         reg.free_plus_fraction = t.free_plus_weight / t.weight;
         reg.free_minus_fraction = t.free_minus_weight / t.weight;
@@ -341,8 +338,8 @@ AccessResult classify_accessibility(const PartData& part,
       fa.wire_samples += t.wire;
     }
 
-    fa.orientation = orientations.size() == 1 ? *orientations.begin()
-                                              : Orientation::kDual;
+    fa.orientation =
+        orientations.size() == 1 ? *orientations.begin() : Orientation::kDual;
     if (n_known == 0) {
       fa.access = Access::kUnknown;
     } else if (n_full == n_known) {

@@ -13,8 +13,9 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
   ScreenParams& p = c.params;
   c.screen = app.add_subcommand(
       "screen", "analyze every part of folders or manifests into a database");
-  c.screen->add_option("inputs", p.inputs,
-                       "folders (searched recursively) or manifest files")
+  c.screen
+      ->add_option("inputs", p.inputs,
+                   "folders (searched recursively) or manifest files")
       ->required();
   c.screen
       ->add_option("-d,--direction", p.direction,
@@ -41,8 +42,9 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
   c.screen->add_flag("--force", p.force, "redo parts already in the database");
   c.screen->add_option("--shard", c.shard_text,
                        "I/N: this node's share (default from SLURM_ARRAY_*)");
-  c.screen->add_option("--export", p.export_format,
-                       "also write the part table as OUT.csv or OUT.jsonl")
+  c.screen
+      ->add_option("--export", p.export_format,
+                   "also write the part table as OUT.csv or OUT.jsonl")
       ->check(CLI::IsMember({"csv", "jsonl"}));
   c.screen->add_flag("--thumbnails", p.thumbnails,
                      "store a picture of each part (for report --html)");
@@ -70,7 +72,8 @@ int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
     std::cout << "screened " << s.total << " parts (shard " << p.shard.index
               << "/" << p.shard.count << "): " << s.ok << " ok, " << s.failed
               << " failed, " << s.skipped << " already done";
-    if (s.interrupted) std::cout << ", " << s.not_run << " not run (interrupted)";
+    if (s.interrupted)
+      std::cout << ", " << s.not_run << " not run (interrupted)";
     std::cout << " in " << s.wall_s << " s -> " << p.out << std::endl;
     return s.interrupted ? 130 : 0;
   }
@@ -84,8 +87,9 @@ int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
   if (c.report->parsed()) {
     std::cout << screening_report(c.report_db);
     if (!c.report_html.empty())
-      std::cout << "\nHTML report: " << write_html_report(c.report_db, c.report_html)
-                << " parts -> " << c.report_html << "/index.html" << std::endl;
+      std::cout << "\nHTML report: "
+                << write_html_report(c.report_db, c.report_html) << " parts -> "
+                << c.report_html << "/index.html" << std::endl;
     return 0;
   }
   return -1;

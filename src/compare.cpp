@@ -7,15 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "stopwatch.hpp"
+
 namespace demold {
 namespace {
 
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 int access_index(Access a) {
   switch (a) {

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "features_internal.hpp"
+#include "stopwatch.hpp"
 
 namespace demold {
 
@@ -116,9 +117,7 @@ FeatureResult recognize_features(const PartData& part,
   for (size_t i = 0; i < n; ++i)
     if (ctx.split[i]) result.split_faces.push_back(static_cast<FaceId>(i + 1));
   for (const Feature& f : out) result.side_cores += f.side_core();
-  result.ms = std::chrono::duration<double, std::milli>(
-                  std::chrono::steady_clock::now() - start)
-                  .count();
+  result.ms = ms_since(start);
   return result;
 }
 

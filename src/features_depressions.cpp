@@ -26,25 +26,9 @@ bool inaccessible(const FaceAccess& a) {
 /// Connected components of `faces` by adjacency.
 std::vector<FaceSet> components(const FaceGraph& g, const FaceSet& faces) {
   std::vector<FaceSet> out;
-  FaceSet left = faces;
-  while (!left.empty()) {
-    FaceSet comp;
-    std::queue<FaceId> todo;
-    todo.push(*left.begin());
-    left.erase(left.begin());
-    while (!todo.empty()) {
-      const FaceId f = todo.front();
-      todo.pop();
-      comp.insert(f);
-      for (FaceId o : g.neighbours(f)) {
-        auto it = left.find(o);
-        if (it == left.end()) continue;
-        left.erase(it);
-        todo.push(o);
-      }
-    }
-    out.push_back(std::move(comp));
-  }
+  for (const std::vector<FaceId>& c :
+       g.components(std::vector<FaceId>(faces.begin(), faces.end())))
+    out.emplace_back(c.begin(), c.end());
   return out;
 }
 

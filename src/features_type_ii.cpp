@@ -8,7 +8,6 @@
 // depending on whether it reaches a bounding loop of U. Without such a
 // loop, and when the loops' visible sets cover U (§6.3 iv), the depression
 // is an unbounded Type-II, reported with the directions of its loops.
-#include <queue>
 
 #include "features_internal.hpp"
 
@@ -34,19 +33,9 @@ bool recognize_type_ii(const Context& ctx, const FaceSet& U,
     if (!visible[best].count(f)) hidden.insert(f);
   // Groups of hidden faces, grown by concave neighbours within U.
   std::vector<FaceSet> groups;
-  FaceSet left = hidden;
-  while (!left.empty()) {
-    FaceSet grp;
-    std::queue<FaceId> todo;
-    todo.push(*left.begin());
-    left.erase(left.begin());
-    while (!todo.empty()) {
-      const FaceId f = todo.front();
-      todo.pop();
-      grp.insert(f);
-      for (FaceId o : g.neighbours(f))
-        if (left.erase(o)) todo.push(o);
-    }
+  for (const std::vector<FaceId>& comp :
+       g.components(std::vector<FaceId>(hidden.begin(), hidden.end()))) {
+    const FaceSet grp(comp.begin(), comp.end());
     FaceSet grown = grp;
     for (FaceId f : grp)
       for (uint32_t ei : g.incident[f]) {

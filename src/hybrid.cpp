@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "demold/error.hpp"
+#include "stopwatch.hpp"
 
 namespace demold {
 namespace {
@@ -155,9 +156,7 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
       merge_exact(r, f);
     }
   }
-  stats.ms = std::chrono::duration<double, std::milli>(
-                 std::chrono::steady_clock::now() - start)
-                 .count();
+  stats.ms = ms_since(start);
   return stats;
 }
 

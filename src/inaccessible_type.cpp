@@ -69,7 +69,8 @@ std::vector<std::vector<uint32_t>> nearest_neighbours(
   gx = std::min(gx, static_cast<int>(n));
   gy = std::min(gy, static_cast<int>(n));
   auto cell_of = [&](size_t i) {
-    const int cx = std::min(gx - 1, static_cast<int>((q[i].first - x0) / w * gx));
+    const int cx =
+        std::min(gx - 1, static_cast<int>((q[i].first - x0) / w * gx));
     const int cy =
         std::min(gy - 1, static_cast<int>((q[i].second - y0) / h * gy));
     return std::make_pair(cx, cy);
@@ -139,7 +140,8 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
   std::vector<std::vector<Interval>> iv(n);
   std::vector<size_t> start(n);
   for (size_t c = 0; c < n; ++c) {
-    std::vector<Interval> up = free_intervals(scene, mesh, columns[c].origin, d, p);
+    std::vector<Interval> up =
+        free_intervals(scene, mesh, columns[c].origin, d, p);
     if (p.two_sided) {
       std::vector<Interval> down =
           free_intervals(scene, mesh, columns[c].origin, -d, p);
@@ -173,7 +175,8 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
   std::vector<std::pair<uint32_t, uint32_t>> stack;
   for (size_t c = 0; c < n; ++c) {
     seen[c][start[c]] = 1;
-    stack.push_back({static_cast<uint32_t>(c), static_cast<uint32_t>(start[c])});
+    stack.push_back(
+        {static_cast<uint32_t>(c), static_cast<uint32_t>(start[c])});
   }
   bool reached_top = false, reached_bottom = false;
   const double inf = std::numeric_limits<double>::infinity();

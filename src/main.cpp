@@ -1,4 +1,6 @@
 // The demold command line.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <condition_variable>
@@ -8,7 +10,6 @@
 #include <iostream>
 #include <mutex>
 #include <thread>
-#include <unistd.h>
 
 #include "cli_render.hpp"
 #include "cli_screen.hpp"
@@ -77,8 +78,7 @@ int main(int argc, char** argv) {
   bool quiet = false, no_heal = false;
   CLI::App* analyze =
       app.add_subcommand("analyze", "classify every face of a part along ±d");
-  analyze->add_option("part", part_path, "STEP, IGES or BREP file")
-      ->required();
+  analyze->add_option("part", part_path, "STEP, IGES or BREP file")->required();
   analyze
       ->add_option("-d,--direction", direction_text,
                    "parting direction: x,y,z or +x, -y, z ..., or auto (the "
@@ -240,11 +240,13 @@ int main(int argc, char** argv) {
     // Testing aid: the screening tests need workers that are still busy
     // when they kill them or the screener.
     if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
-      std::this_thread::sleep_for(std::chrono::duration<double>(std::atof(delay)));
+      std::this_thread::sleep_for(
+          std::chrono::duration<double>(std::atof(delay)));
     const demold::AnalysisReport report =
         demold::analyze_file(part_path, d, params);
     const bool json_to_stdout = json_path == "-";
-    if (!quiet && !json_to_stdout) demold::print_report_table(std::cout, report);
+    if (!quiet && !json_to_stdout)
+      demold::print_report_table(std::cout, report);
     if (!json_path.empty()) {
       const std::string text = demold::report_json(report);
       if (json_to_stdout) {

@@ -6,21 +6,30 @@ namespace demold {
 
 const char* orientation_name(Orientation o) {
   switch (o) {
-    case Orientation::kPositive: return "positive";
-    case Orientation::kNegative: return "negative";
-    case Orientation::kPerpendicular: return "perpendicular";
-    case Orientation::kDual: return "dual";
-    case Orientation::kUnknown: break;
+    case Orientation::kPositive:
+      return "positive";
+    case Orientation::kNegative:
+      return "negative";
+    case Orientation::kPerpendicular:
+      return "perpendicular";
+    case Orientation::kDual:
+      return "dual";
+    case Orientation::kUnknown:
+      break;
   }
   return "unknown";
 }
 
 const char* access_name(Access a) {
   switch (a) {
-    case Access::kFullyAccessible: return "fully_accessible";
-    case Access::kFullyInaccessible: return "fully_inaccessible";
-    case Access::kPartiallyAccessible: return "partially_accessible";
-    case Access::kUnknown: break;
+    case Access::kFullyAccessible:
+      return "fully_accessible";
+    case Access::kFullyInaccessible:
+      return "fully_inaccessible";
+    case Access::kPartiallyAccessible:
+      return "partially_accessible";
+    case Access::kUnknown:
+      break;
   }
   return "unknown";
 }
@@ -31,19 +40,26 @@ const char* boundary_name(Boundary b) {
       return "outer_boundary_inaccessible";
     case Boundary::kPartialOuterBoundaryAccessible:
       return "partial_outer_boundary_accessible";
-    case Boundary::kNone: break;
+    case Boundary::kNone:
+      break;
   }
   return "";
 }
 
 const char* element_name(Element e) {
   switch (e) {
-    case Element::kCavity: return "cavity";
-    case Element::kCore: return "core";
-    case Element::kCoreCavity: return "core_cavity";
-    case Element::kSideCore: return "side_core";
-    case Element::kAdditional: return "additional";
-    case Element::kUnknown: break;
+    case Element::kCavity:
+      return "cavity";
+    case Element::kCore:
+      return "core";
+    case Element::kCoreCavity:
+      return "core_cavity";
+    case Element::kSideCore:
+      return "side_core";
+    case Element::kAdditional:
+      return "additional";
+    case Element::kUnknown:
+      break;
   }
   return "unknown";
 }

@@ -22,10 +22,14 @@ json access_json(Access a) {
 }
 
 json timings_json(const StageTimings& t) {
-  return {{"read", t.read},         {"heal", t.heal},
-          {"tessellate", t.tessellate}, {"sample", t.sample},
-          {"graph", t.graph},       {"bvh", t.bvh},
-          {"rays", t.rays},         {"classify", t.classify},
+  return {{"read", t.read},
+          {"heal", t.heal},
+          {"tessellate", t.tessellate},
+          {"sample", t.sample},
+          {"graph", t.graph},
+          {"bvh", t.bvh},
+          {"rays", t.rays},
+          {"classify", t.classify},
           {"exact", t.exact},
           {"total", t.total}};
 }
@@ -41,11 +45,13 @@ json face_json(const FaceAccess& f) {
       {"access", access_json(f.access)},
       {"inaccessible_type",
        f.inaccessible_type ? json(f.inaccessible_type) : json(nullptr)},
-      {"boundary", f.boundary == Boundary::kNone ? json(nullptr)
-                                                 : json(boundary_name(f.boundary))},
+      {"boundary", f.boundary == Boundary::kNone
+                       ? json(nullptr)
+                       : json(boundary_name(f.boundary))},
       {"accessible_fraction", round_to(f.accessible_fraction, 1e-6)},
-      {"element", f.element == Element::kUnknown ? json(nullptr)
-                                                 : json(element_name(f.element))},
+      {"element", f.element == Element::kUnknown
+                      ? json(nullptr)
+                      : json(element_name(f.element))},
       {"source", f.source},
       {"ambiguous", f.ambiguous},
       {"ambiguity", f.ambiguity},
@@ -165,18 +171,21 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << " faces, " << s.part.mesh.triangle_count() << " triangles, "
         << s.access.ray_count << " rays\n";
     out << std::left << std::setw(6) << "face" << std::setw(11) << "surface"
-        << std::right << std::setw(12) << "area mm2" << "  " << std::left
-        << std::setw(14) << "orientation" << std::setw(36) << "access"
-        << std::right << std::setw(7) << "free" << "  " << std::left
-        << std::setw(12) << "element" << "ambiguous\n";
+        << std::right << std::setw(12) << "area mm2"
+        << "  " << std::left << std::setw(14) << "orientation" << std::setw(36)
+        << "access" << std::right << std::setw(7) << "free"
+        << "  " << std::left << std::setw(12) << "element"
+        << "ambiguous\n";
     for (const FaceAccess& f : s.access.faces) {
       std::string access = access_name(f.access);
-      if (f.inaccessible_type) access += " t" + std::to_string(f.inaccessible_type);
+      if (f.inaccessible_type)
+        access += " t" + std::to_string(f.inaccessible_type);
       if (f.boundary == Boundary::kOuterBoundaryInaccessible) access += " OBI";
       if (f.boundary == Boundary::kPartialOuterBoundaryAccessible)
         access += " POBA";
       std::string why;
-      for (const std::string& a : f.ambiguity) why += (why.empty() ? "" : ",") + a;
+      for (const std::string& a : f.ambiguity)
+        why += (why.empty() ? "" : ",") + a;
       std::ostringstream area;
       area << std::fixed << std::setprecision(2) << f.area;
       std::ostringstream frac;
@@ -197,9 +206,9 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << m.core << ", core/cavity " << m.core_cavity << ", side core "
         << m.side_core << " (" << m.side_core_groups << " groups) | ambiguous "
         << m.ambiguous << "\n";
-    out << std::fixed << std::setprecision(1)
-        << "side-core area share " << 100.0 * m.side_core_area_share
-        << "%, undercut area share " << 100.0 * m.undercut_area_share << "%\n"
+    out << std::fixed << std::setprecision(1) << "side-core area share "
+        << 100.0 * m.side_core_area_share << "%, undercut area share "
+        << 100.0 * m.undercut_area_share << "%\n"
         << std::defaultfloat;
     print_features_table(out, s.features);
   }

@@ -27,9 +27,9 @@ void forget_part(SqliteDb& db, const std::string& path,
 /// What the screener knows about one worker run.
 struct PartOutcome {
   std::string path, hash, options_key, direction, mode;
-  int exit_code = 0;     ///< the worker's exit status (0 = report present)
-  std::string error;     ///< one line when it failed
-  double wall_ms = 0;    ///< worker wall time
+  int exit_code = 0;   ///< the worker's exit status (0 = report present)
+  std::string error;   ///< one line when it failed
+  double wall_ms = 0;  ///< worker wall time
   double peak_rss_mb = 0;
 };
 

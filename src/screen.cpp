@@ -2,6 +2,8 @@
 // crash, hang or memory blow-up costs that part alone), results written to
 // SQLite one part per transaction (a kill -9 loses at most the parts in
 // flight), parts already done skipped (resume).
+#include "demold/screen.hpp"
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -18,7 +20,6 @@
 #include <thread>
 
 #include "demold/error.hpp"
-#include "demold/screen.hpp"
 #include "results_db.hpp"
 #include "results_images.hpp"
 
@@ -75,10 +76,9 @@ PartOutcome outcome_of(const Job& job, const ScreenParams& p) {
 }
 
 pid_t spawn(const ScreenParams& p, const Running& r) {
-  std::vector<std::string> args = {p.self_exe,      "analyze",
-                                   r.job.entry.path, "--direction",
-                                   r.job.direction,  "--json",
-                                   r.json_path,      "-q"};
+  std::vector<std::string> args = {
+      p.self_exe,      "analyze", r.job.entry.path, "--direction",
+      r.job.direction, "--json",  r.json_path,      "-q"};
   if (p.mode != "fast") {
     args.push_back("--mode");
     args.push_back(p.mode);
@@ -89,7 +89,8 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   }
   for (const std::string& a : p.analyze_args) args.push_back(a);
   if (p.thumbnails)
-    args.insert(args.end(), {"--png", r.json_path + ".png", "--size", "960x360"});
+    args.insert(args.end(),
+                {"--png", r.json_path + ".png", "--size", "960x360"});
   const pid_t pid = fork();
   if (pid > 0) setpgid(pid, pid);  // both sides, so no kill can race it
   if (pid != 0) return pid;
@@ -117,7 +118,8 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
 
 class Progress {
  public:
-  Progress(int total, bool tty) : total_(total), tty_(tty), start_(Clock::now()) {}
+  Progress(int total, bool tty)
+      : total_(total), tty_(tty), start_(Clock::now()) {}
   void update(int done, int failed, bool force = false) {
     const double elapsed =
         std::chrono::duration<double>(Clock::now() - start_).count();
@@ -165,12 +167,10 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
 
   SqliteDb db(p.out);
   create_results_schema(db);
-  nlohmann::json options = {{"direction", p.direction},
-                            {"mode", p.mode},
-                            {"timeout_s", p.timeout_s},
-                            {"max_memory_mb", p.max_memory_mb},
-                            {"analyze_args", p.analyze_args},
-                            {"inputs", p.inputs}};
+  nlohmann::json options = {
+      {"direction", p.direction},       {"mode", p.mode},
+      {"timeout_s", p.timeout_s},       {"max_memory_mb", p.max_memory_mb},
+      {"analyze_args", p.analyze_args}, {"inputs", p.inputs}};
   const std::string shard =
       std::to_string(p.shard.index) + "/" + std::to_string(p.shard.count);
   const int64_t run_id = begin_run(db, options, shard, "screen");
@@ -191,20 +191,20 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     queue.push_back(std::move(job));
   }
 
-  const fs::path tmp = fs::temp_directory_path() /
-                       ("demold-screen-" + std::to_string(getpid()));
+  const fs::path tmp =
+      fs::temp_directory_path() / ("demold-screen-" + std::to_string(getpid()));
   fs::create_directories(tmp);
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
-  struct sigaction old_int {}, old_term {};
+  struct sigaction old_int {
+  }, old_term{};
   sigaction(SIGINT, &sa, &old_int);
   sigaction(SIGTERM, &sa, &old_term);
   g_stop = 0;
 
   const int jobs =
-      p.jobs > 0 ? p.jobs
-                 : std::max(1u, std::thread::hardware_concurrency());
+      p.jobs > 0 ? p.jobs : std::max(1u, std::thread::hardware_concurrency());
   Progress progress(static_cast<int>(queue.size()), p.progress_tty);
   std::map<pid_t, Running> running;
   size_t next = 0;
@@ -282,18 +282,21 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
         const std::string prefix =
             std::string("demold: error: ") +
             exit_code_name(static_cast<ExitCode>(o.exit_code)) + ": ";
-        if (o.error.rfind(prefix, 0) == 0) o.error = o.error.substr(prefix.size());
-        if (o.error.empty()) o.error = "worker exited with " + std::to_string(o.exit_code);
+        if (o.error.rfind(prefix, 0) == 0)
+          o.error = o.error.substr(prefix.size());
+        if (o.error.empty())
+          o.error = "worker exited with " + std::to_string(o.exit_code);
       }
     } else {
       const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-      const bool timed_out =
-          kill_after > 0 && o.wall_ms / 1000.0 >= kill_after;
-      o.exit_code = timed_out ? static_cast<int>(ExitCode::kTimeout) : 128 + sig;
-      o.error = timed_out ? "timeout: worker killed after " +
-                                std::to_string(static_cast<int>(kill_after)) + " s"
-                          : std::string("crashed: worker killed by signal ") +
-                                std::to_string(sig) + " (" + strsignal(sig) + ")";
+      const bool timed_out = kill_after > 0 && o.wall_ms / 1000.0 >= kill_after;
+      o.exit_code =
+          timed_out ? static_cast<int>(ExitCode::kTimeout) : 128 + sig;
+      o.error = timed_out
+                    ? "timeout: worker killed after " +
+                          std::to_string(static_cast<int>(kill_after)) + " s"
+                    : std::string("crashed: worker killed by signal ") +
+                          std::to_string(sig) + " (" + strsignal(sig) + ")";
     }
     record_part(db, run_id, o, have_report ? &report : nullptr);
     if (p.thumbnails && have_report)
@@ -307,7 +310,8 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     fs::remove(r.json_path, ec);
     fs::remove(r.json_path + ".png", ec);
     fs::remove(r.err_path, ec);
-    progress.update(done, summary.failed, done == static_cast<int>(queue.size()));
+    progress.update(done, summary.failed,
+                    done == static_cast<int>(queue.size()));
   }
   summary.interrupted = g_stop != 0;
   summary.not_run += static_cast<int>(queue.size() - next);

@@ -49,9 +49,10 @@ int merge_databases(const std::string& out,
       SqliteStatement runs(db.handle(),
                            "SELECT id, started, finished, version, host, "
                            "options, shard, command FROM src.run");
-      SqliteStatement ins(db.handle(),
-                          "INSERT INTO run (started, finished, version, host, "
-                          "options, shard, command) VALUES (?, ?, ?, ?, ?, ?, ?)");
+      SqliteStatement ins(
+          db.handle(),
+          "INSERT INTO run (started, finished, version, host, "
+          "options, shard, command) VALUES (?, ?, ?, ?, ?, ?, ?)");
       while (runs.step()) {
         ins.reset();
         for (int c = 1; c <= 7; ++c) ins.bind_column(c, runs, c);
@@ -139,7 +140,8 @@ std::string csv_field(const std::string& v) {
 }
 
 std::string error_name(int64_t code) {
-  if (code >= 0 && code <= 7) return exit_code_name(static_cast<ExitCode>(code));
+  if (code >= 0 && code <= 7)
+    return exit_code_name(static_cast<ExitCode>(code));
   if (code > 128) return "crashed (signal " + std::to_string(code - 128) + ")";
   return "exit " + std::to_string(code);
 }
@@ -167,7 +169,8 @@ void export_parts(const std::string& db_path, const std::string& format,
   while (st.step()) {
     if (format == "csv") {
       for (int c = 0; c < n; ++c)
-        out << (c ? "," : "") << (st.column_is_null(c) ? "" : csv_field(st.column_text(c)));
+        out << (c ? "," : "")
+            << (st.column_is_null(c) ? "" : csv_field(st.column_text(c)));
       out << "\n";
     } else {
       nlohmann::json row;
@@ -213,9 +216,9 @@ std::string screening_report(const std::string& db_path) {
                        "SELECT status, COUNT(*), COUNT(DISTINCT path) FROM "
                        "part GROUP BY status ORDER BY status");
     while (st.step())
-      out << "  " << std::left << std::setw(8) << st.column_text(0) << std::right
-          << std::setw(7) << st.column_int(1) << " rows, " << st.column_int(2)
-          << " files\n";
+      out << "  " << std::left << std::setw(8) << st.column_text(0)
+          << std::right << std::setw(7) << st.column_int(1) << " rows, "
+          << st.column_int(2) << " files\n";
   }
   out << "\nside cores per solid (connected groups of side-core faces, or "
          "undercut features when recognized)\n";
@@ -230,15 +233,16 @@ std::string screening_report(const std::string& db_path) {
   }
   out << "\nlargest undercut share (inaccessible area / area)\n";
   {
-    SqliteStatement st(db.handle(),
-                       "SELECT path, solid_index, undercut_area_share, "
-                       "side_core_area_share, side_cores FROM part WHERE "
-                       "status = 'ok' ORDER BY undercut_area_share DESC LIMIT 10");
+    SqliteStatement st(
+        db.handle(),
+        "SELECT path, solid_index, undercut_area_share, "
+        "side_core_area_share, side_cores FROM part WHERE "
+        "status = 'ok' ORDER BY undercut_area_share DESC LIMIT 10");
     while (st.step())
       out << "  " << std::setprecision(1) << std::setw(6)
-          << 100 * st.column_double(2) << "%  side-core faces "
-          << std::setw(5) << 100 * st.column_double(3) << "%  " << st.column_text(0)
-          << " #" << st.column_int(1) << "\n";
+          << 100 * st.column_double(2) << "%  side-core faces " << std::setw(5)
+          << 100 * st.column_double(3) << "%  " << st.column_text(0) << " #"
+          << st.column_int(1) << "\n";
   }
   out << "\nfast vs exact\n";
   {

@@ -108,13 +108,13 @@ struct FaceAccess {
   /// Faces first hit by the rays of blocked samples, ascending. A hit on an
   /// edge shared by two faces may carry either id.
   std::vector<FaceId> occluders;
-  std::vector<RegionAccess> regions;   ///< one unless dual
+  std::vector<RegionAccess> regions;  ///< one unless dual
   int samples = 0, wire_samples = 0;
 };
 
 /// Everything classify_accessibility produces for one solid.
 struct AccessResult {
-  Vec3 direction;  ///< unit
+  Vec3 direction;                 ///< unit
   std::vector<FaceAccess> faces;  ///< faces[i].id == i + 1
   size_t ray_count = 0;
   double rays_ms = 0;      ///< tracing
@@ -129,8 +129,7 @@ std::vector<std::vector<RegionAccess>> split_regions(
 
 /// Classifies every face of `part` along the unit `direction`. `scene` must
 /// be built from `part.mesh`. Precondition: direction is unit length.
-AccessResult classify_accessibility(const PartData& part,
-                                    const RayScene& scene,
+AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
                                     const Vec3& direction,
                                     const AccessParams& params = {});
 

@@ -8,8 +8,8 @@
 #include "demold/accessibility.hpp"
 #include "demold/auto_direction.hpp"
 #include "demold/brep.hpp"
-#include "demold/hybrid.hpp"
 #include "demold/features.hpp"
+#include "demold/hybrid.hpp"
 #include "demold/rays.hpp"
 
 namespace demold {

@@ -15,10 +15,10 @@ struct SceneParams;
 /// One candidate and its score. ±d is one direction for a two-piece mold
 /// (core and cavity swap), so each candidate stands for both signs.
 struct DirectionCandidate {
-  Vec3 direction;       ///< unit, sign folded (largest component positive)
-  std::string source;   ///< "axis", "inertia", "plane", "cylinder", "cone"
-  int side_core_groups = 0;         ///< summed over the solids
-  double undercut_area_share = 0;   ///< inaccessible area / area, all solids
+  Vec3 direction;            ///< unit, sign folded (largest component positive)
+  std::string source;        ///< "axis", "inertia", "plane", "cylinder", "cone"
+  int side_core_groups = 0;  ///< summed over the solids
+  double undercut_area_share = 0;  ///< inaccessible area / area, all solids
 };
 
 struct AutoDirection {

@@ -22,14 +22,22 @@ enum class ExitCode : int {
 /// Short machine name of an exit code ("no_solid", ...), used in reports.
 inline const char* exit_code_name(ExitCode code) {
   switch (code) {
-    case ExitCode::kOk: return "ok";
-    case ExitCode::kInternal: return "internal_error";
-    case ExitCode::kBadOption: return "bad_option";
-    case ExitCode::kUnreadableFile: return "unreadable_file";
-    case ExitCode::kNoSolid: return "no_solid";
-    case ExitCode::kInvalidShape: return "invalid_shape";
-    case ExitCode::kInvalidDirection: return "invalid_direction";
-    case ExitCode::kTimeout: return "timeout";
+    case ExitCode::kOk:
+      return "ok";
+    case ExitCode::kInternal:
+      return "internal_error";
+    case ExitCode::kBadOption:
+      return "bad_option";
+    case ExitCode::kUnreadableFile:
+      return "unreadable_file";
+    case ExitCode::kNoSolid:
+      return "no_solid";
+    case ExitCode::kInvalidShape:
+      return "invalid_shape";
+    case ExitCode::kInvalidDirection:
+      return "invalid_direction";
+    case ExitCode::kTimeout:
+      return "timeout";
   }
   return "internal_error";
 }

@@ -34,8 +34,7 @@ inline double dot(const Vec3& a, const Vec3& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z,
-          a.x * b.y - a.y * b.x};
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
 /// Unit vector along `a`; the zero vector stays zero.
@@ -46,7 +45,8 @@ inline Vec3 normalized(const Vec3& a) {
 
 /// Axis-aligned bounding box. Empty until a point is added.
 struct BBox {
-  Vec3 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+  Vec3 lo{std::numeric_limits<double>::max(),
+          std::numeric_limits<double>::max(),
           std::numeric_limits<double>::max()};
   Vec3 hi{std::numeric_limits<double>::lowest(),
           std::numeric_limits<double>::lowest(),

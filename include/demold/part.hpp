@@ -38,17 +38,28 @@ enum class SurfaceType {
 /// "plane", "cylinder", ... as written in reports.
 inline const char* surface_type_name(SurfaceType t) {
   switch (t) {
-    case SurfaceType::kPlane: return "plane";
-    case SurfaceType::kCylinder: return "cylinder";
-    case SurfaceType::kCone: return "cone";
-    case SurfaceType::kSphere: return "sphere";
-    case SurfaceType::kTorus: return "torus";
-    case SurfaceType::kBezier: return "bezier";
-    case SurfaceType::kBSpline: return "bspline";
-    case SurfaceType::kRevolution: return "revolution";
-    case SurfaceType::kExtrusion: return "extrusion";
-    case SurfaceType::kOffset: return "offset";
-    case SurfaceType::kOther: break;
+    case SurfaceType::kPlane:
+      return "plane";
+    case SurfaceType::kCylinder:
+      return "cylinder";
+    case SurfaceType::kCone:
+      return "cone";
+    case SurfaceType::kSphere:
+      return "sphere";
+    case SurfaceType::kTorus:
+      return "torus";
+    case SurfaceType::kBezier:
+      return "bezier";
+    case SurfaceType::kBSpline:
+      return "bspline";
+    case SurfaceType::kRevolution:
+      return "revolution";
+    case SurfaceType::kExtrusion:
+      return "extrusion";
+    case SurfaceType::kOffset:
+      return "offset";
+    case SurfaceType::kOther:
+      break;
   }
   return "other";
 }
@@ -96,19 +107,22 @@ struct FaceData {
   SurfaceType surface = SurfaceType::kOther;
   double area = 0;  ///< exact area, mm^2
   BBox bbox;
-  std::vector<uint32_t> triangles;   ///< indices into TaggedMesh::triangles
+  std::vector<uint32_t> triangles;     ///< indices into TaggedMesh::triangles
   std::vector<Vec3> triangle_normals;  ///< exact normal at each triangle's
                                        ///< centroid (parallel to `triangles`)
-  std::vector<FaceSample> samples;   ///< interior samples, then wire samples
+  std::vector<FaceSample> samples;     ///< interior samples, then wire samples
 };
 
 /// Table 2 of the paper: the dihedral angle on the material side.
 enum class Convexity { kConvex, kConcave, kTangent };
 inline const char* convexity_name(Convexity c) {
   switch (c) {
-    case Convexity::kConvex: return "convex";
-    case Convexity::kConcave: return "concave";
-    case Convexity::kTangent: break;
+    case Convexity::kConvex:
+      return "convex";
+    case Convexity::kConcave:
+      return "concave";
+    case Convexity::kTangent:
+      break;
   }
   return "tangent";
 }
@@ -148,6 +162,39 @@ struct FaceGraph {
     }
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+  /// Connected components of the subgraph on `faces` (arcs between members
+  /// only), each ascending, ordered by their smallest face.
+  std::vector<std::vector<FaceId>> components(std::vector<FaceId> faces) const {
+    std::sort(faces.begin(), faces.end());
+    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    std::vector<char> left(incident.size(), 0);
+    for (FaceId f : faces)
+      if (f > 0 && static_cast<size_t>(f) < incident.size()) left[f] = 1;
+    std::vector<std::vector<FaceId>> out;
+    for (FaceId start : faces) {
+      if (start <= 0 || static_cast<size_t>(start) >= left.size() ||
+          !left[start])
+        continue;
+      left[start] = 0;
+      std::vector<FaceId> comp, stack{start};
+      while (!stack.empty()) {
+        const FaceId f = stack.back();
+        stack.pop_back();
+        comp.push_back(f);
+        for (uint32_t e : incident[f]) {
+          const FaceId g =
+              edges[e].face_a == f ? edges[e].face_b : edges[e].face_a;
+          if (left[g]) {
+            left[g] = 0;
+            stack.push_back(g);
+          }
+        }
+      }
+      std::sort(comp.begin(), comp.end());
+      out.push_back(std::move(comp));
+    }
     return out;
   }
   bool adjacent(FaceId a, FaceId b) const {

@@ -62,11 +62,11 @@ struct ScreenParams {
 };
 
 struct ScreenSummary {
-  int total = 0;      ///< entries in this shard
-  int skipped = 0;    ///< already in the database (resume)
-  int ok = 0;         ///< analyzed
-  int failed = 0;     ///< error rows written
-  int not_run = 0;    ///< left when interrupted
+  int total = 0;    ///< entries in this shard
+  int skipped = 0;  ///< already in the database (resume)
+  int ok = 0;       ///< analyzed
+  int failed = 0;   ///< error rows written
+  int not_run = 0;  ///< left when interrupted
   bool interrupted = false;
   double wall_s = 0;
 };

@@ -12,7 +12,6 @@
 namespace demold {
 namespace {
 
-
 class LabelledClasses : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(LabelledClasses, FastPathGivesTheExpectedClasses) {

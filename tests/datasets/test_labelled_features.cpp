@@ -15,7 +15,6 @@
 namespace demold {
 namespace {
 
-
 double angle_deg(const Vec3& a, const Vec3& b) {
   return std::acos(std::clamp(dot(normalized(a), normalized(b)), -1.0, 1.0)) *
          180.0 / M_PI;

@@ -152,10 +152,15 @@ TEST_F(CliModes, AnalyzeReportsItsModeAndEachFaceSource) {
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j["mode"], mode);
     for (const auto& f : j["solids"][0]["faces"]) {
-      if (std::string(mode) == "fast") EXPECT_EQ(f["source"], "rays");
-      if (std::string(mode) == "exact") EXPECT_EQ(f["source"], "exact");
-      if (f["source"] == "exact" && std::string(mode) == "hybrid")
+      if (std::string(mode) == "fast") {
+        EXPECT_EQ(f["source"], "rays");
+      }
+      if (std::string(mode) == "exact") {
+        EXPECT_EQ(f["source"], "exact");
+      }
+      if (f["source"] == "exact" && std::string(mode) == "hybrid") {
         EXPECT_FALSE(f["ambiguity"].empty());
+      }
     }
   }
   const CliRun none = run("analyze " + part("t_slot") + " -d +z --json -");

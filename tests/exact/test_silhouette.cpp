@@ -43,8 +43,12 @@ void check_split(const TopoDS_Shape& shape, const gp_Dir& d,
         straddling += p.area;
         continue;
       }
-      if (p.orientation == Orientation::kPositive) EXPECT_GE(lo, -kSinBand);
-      if (p.orientation == Orientation::kNegative) EXPECT_LE(hi, kSinBand);
+      if (p.orientation == Orientation::kPositive) {
+        EXPECT_GE(lo, -kSinBand);
+      }
+      if (p.orientation == Orientation::kNegative) {
+        EXPECT_LE(hi, kSinBand);
+      }
     }
     const double area = face_area_of(face);
     EXPECT_NEAR(total, area, 1e-6 * area);

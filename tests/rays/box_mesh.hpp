@@ -16,8 +16,7 @@ inline void add_box(TaggedMesh& m, const Vec3& lo, const Vec3& hi,
     m.triangles.push_back({base, base + 2, base + 3});
     m.triangle_face.insert(m.triangle_face.end(), {id, id});
   };
-  const double x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y,
-               z1 = hi.z;
+  const double x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y, z1 = hi.z;
   quad({x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, first_id);
   quad({x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}, first_id + 1);
   quad({x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}, first_id + 2);

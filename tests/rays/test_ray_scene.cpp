@@ -131,7 +131,7 @@ TEST(RayScene, ObliqueBundlesEqualSingleRays) {
   const Vec3 dir = normalized(Vec3{-0.39474, 0.0713925, -0.916015});
   std::vector<Ray> rays;
   for (int i = 0; i < 2000; ++i)
-    rays.push_back(Ray{Vec3{u(rng), u(rng), 30} , dir});
+    rays.push_back(Ray{Vec3{u(rng), u(rng), 30}, dir});
   std::vector<RayHit> hits;
   scene.intersect(rays, hits);
   int n_hit = 0;
@@ -143,8 +143,8 @@ TEST(RayScene, ObliqueBundlesEqualSingleRays) {
       EXPECT_NEAR(hits[i].t, one.t, 1e-3) << i;
       // The hit point lies on the box's surface.
       const Vec3 p = rays[i].origin + dir * one.t;
-      const double out = std::max({-p.x, p.x - 10, -p.y, p.y - 20, -p.z,
-                                   p.z - 5});
+      const double out =
+          std::max({-p.x, p.x - 10, -p.y, p.y - 20, -p.z, p.z - 5});
       EXPECT_NEAR(out, 0.0, 1e-3) << i;
     }
   }

@@ -16,7 +16,8 @@ struct RealPart {
 };
 
 /// The manifest's parts with `valid=1` and at least one solid.
-inline std::vector<RealPart> valid_real_parts(const std::filesystem::path& dir) {
+inline std::vector<RealPart> valid_real_parts(
+    const std::filesystem::path& dir) {
   std::vector<RealPart> out;
   std::ifstream in(dir / "MANIFEST.tsv");
   std::string line;

@@ -90,8 +90,7 @@ void add_face(PartData& part, const std::vector<Vec3>& verts,
       uint32_t holder = face.triangles.front();
       for (uint32_t ti : face.triangles) {
         const auto& tr = part.mesh.triangles[ti];
-        const Vec3 a = part.mesh.vertices[tr[0]],
-                   b = part.mesh.vertices[tr[1]],
+        const Vec3 a = part.mesh.vertices[tr[0]], b = part.mesh.vertices[tr[1]],
                    c = part.mesh.vertices[tr[2]];
         if (dot(cross(b - a, p - a), normal) >= 0 &&
             dot(cross(c - b, p - b), normal) >= 0 &&

@@ -32,8 +32,14 @@ const FaceAccess& face(const AccessResult& r, FaceId id) {
 //   z=0  |_______2_____|3   faces 9, 10: the caps at y=0, y=20
 //        x=0  x=3     x=10
 std::vector<Point2> c_profile(double upper_arm_end = 10) {
-  return {{0, 0}, {10, 0}, {10, 3}, {3, 3}, {3, 7}, {upper_arm_end, 7},
-          {upper_arm_end, 10}, {0, 10}};
+  return {{0, 0},
+          {10, 0},
+          {10, 3},
+          {3, 3},
+          {3, 7},
+          {upper_arm_end, 7},
+          {upper_arm_end, 10},
+          {0, 10}};
 }
 
 TEST(ClassifyAccessibility, SideSlotAlongPlusZ) {
@@ -120,9 +126,8 @@ TEST(ClassifyAccessibility, ShortUpperArmLeavesTheFloorPartlyFree) {
 //   z=1     |_floor__|
 //   z=0 |________________|    x = 0 .. 10
 std::vector<Point2> two_lips() {
-  return {{0, 0}, {10, 0}, {10, 10}, {8, 10}, {8, 7}, {4, 7},
-          {4, 6}, {8, 6},  {8, 1},   {2, 1},  {2, 8}, {6, 8},
-          {6, 9}, {2, 9},  {2, 10},  {0, 10}};
+  return {{0, 0}, {10, 0}, {10, 10}, {8, 10}, {8, 7}, {4, 7}, {4, 6},  {8, 6},
+          {8, 1}, {2, 1},  {2, 8},   {6, 8},  {6, 9}, {2, 9}, {2, 10}, {0, 10}};
 }
 constexpr FaceId kLipBTop = 6, kLipBUnder = 8, kFloor = 10, kLipAUnder = 12;
 
@@ -212,8 +217,7 @@ TEST(ClassifyAccessibility, SampleCountsAndFractionsAreConsistent) {
     if (f.access == Access::kFullyInaccessible) {
       EXPECT_DOUBLE_EQ(f.accessible_fraction, 0.0);
     }
-    EXPECT_EQ(f.inaccessible_type != 0,
-              f.access == Access::kFullyInaccessible);
+    EXPECT_EQ(f.inaccessible_type != 0, f.access == Access::kFullyInaccessible);
     rays += static_cast<size_t>(f.samples + f.wire_samples) *
             (f.orientation == Orientation::kPerpendicular ? 2 : 1);
   }

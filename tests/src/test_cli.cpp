@@ -52,8 +52,8 @@ class Cli : public ::testing::Test {
     dir_ = fs::temp_directory_path() /
            ("demold_cli_parts_" + std::to_string(getpid()));
     fs::create_directories(dir_);
-    const std::string cmd = std::string(DEMOLD_DATASETS_EXE) + " " +
-                            dir_.string() + " 2>/dev/null";
+    const std::string cmd =
+        std::string(DEMOLD_DATASETS_EXE) + " " + dir_.string() + " 2>/dev/null";
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     std::ifstream cat(dir_ / "catalogue.tsv");
     std::string line;
@@ -69,7 +69,9 @@ class Cli : public ::testing::Test {
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
 
-  static std::string part(size_t i) { return (dir_ / parts_.at(i).first).string(); }
+  static std::string part(size_t i) {
+    return (dir_ / parts_.at(i).first).string();
+  }
 
   static fs::path dir_;
   static std::vector<std::pair<std::string, std::string>> parts_;
@@ -81,7 +83,7 @@ TEST_F(Cli, AnalyzesEveryBundledPartWithCleanJsonOnStdout) {
   ASSERT_GE(parts_.size(), 8u);
   for (size_t i = 0; i < parts_.size(); ++i) {
     const CliRun r = run("analyze " + part(i) + " --direction " +
-                      parts_[i].second + " --json -");
+                         parts_[i].second + " --json -");
     ASSERT_EQ(r.code, 0) << parts_[i].first << ": " << r.err;
     // Nothing but the JSON document on stdout (OCCT's messenger silenced).
     nlohmann::json j;
@@ -89,7 +91,8 @@ TEST_F(Cli, AnalyzesEveryBundledPartWithCleanJsonOnStdout) {
     EXPECT_EQ(j["schema"], "demold.report/1");
     ASSERT_EQ(j["solids"].size(), 1u) << parts_[i].first;
     for (const auto& f : j["solids"][0]["faces"]) {
-      EXPECT_FALSE(f["access"].is_null()) << parts_[i].first << " face " << f["id"];
+      EXPECT_FALSE(f["access"].is_null())
+          << parts_[i].first << " face " << f["id"];
       EXPECT_TRUE(f["element"].is_string());
     }
   }
@@ -98,7 +101,7 @@ TEST_F(Cli, AnalyzesEveryBundledPartWithCleanJsonOnStdout) {
 TEST_F(Cli, WritesTheTableAndAJsonFile) {
   const fs::path json = dir_ / "report.json";
   const CliRun r = run("analyze " + part(0) + " -d " + parts_[0].second +
-                    " --json " + json.string());
+                       " --json " + json.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("summary:"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("timings ms:"), std::string::npos);
@@ -116,7 +119,7 @@ TEST_F(Cli, EachKindOfBadInputHasItsExitCode) {
   EXPECT_EQ(run("analyze " + part(0) + " -d +z --samples -3").code, 2);
   EXPECT_EQ(run("analyze " + part(0) + " -d +z --no-such-flag").code, 2);
   EXPECT_EQ(run("analyze " + part(0)).code, 2);  // direction is required
-  EXPECT_EQ(run("").code, 2);                   // no subcommand
+  EXPECT_EQ(run("").code, 2);                    // no subcommand
   EXPECT_EQ(run("analyze " + part(0) + " -d +z --timeout 0.0001").code, 7);
 }
 
@@ -152,16 +155,19 @@ TEST(CliRealParts, NaturallyBrokenPartsGetTheirErrors) {
   const fs::path real = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real";
   if (!fs::exists(real / "MANIFEST.tsv")) GTEST_SKIP() << "no " << real;
   // No roots to transfer: no solid.
-  const CliRun roots = run("analyze " + (real / "occt/bug29241.stp").string() + " -d +z");
+  const CliRun roots =
+      run("analyze " + (real / "occt/bug29241.stp").string() + " -d +z");
   EXPECT_TRUE(roots.code == 3 || roots.code == 4) << roots.err;
   // Fails BRepCheck even after healing, unless the user allows it.
   const std::string trj7 = (real / "occt/trj7_b1-ec-214.stp").string();
   EXPECT_EQ(run("analyze " + trj7 + " -d +z -q").code, 5);
   EXPECT_EQ(run("analyze " + trj7 + " -d +z -q --allow-invalid").code, 0);
   // Surfaces only: no solid, unless sewing closes them into one.
-  const CliRun bearing = run("analyze " + (real / "occt/bearing.iges").string() + " -d +z -q");
+  const CliRun bearing =
+      run("analyze " + (real / "occt/bearing.iges").string() + " -d +z -q");
   EXPECT_TRUE(bearing.code == 4 || bearing.code == 0) << bearing.err;
-  const CliRun screw = run("analyze " + (real / "occt/screw.step").string() + " -d -x --json -");
+  const CliRun screw =
+      run("analyze " + (real / "occt/screw.step").string() + " -d -x --json -");
   ASSERT_EQ(screw.code, 0) << screw.err;
   EXPECT_EQ(nlohmann::json::parse(screw.out)["solids"][0]["faces"].size(), 10u);
 }
@@ -195,8 +201,10 @@ TEST_F(Cli, AutoDirectionPicksTheIntendedDirection) {
     const auto want = parse3(parts_[i].second);
     double c = 0;
     for (int k = 0; k < 3; ++k) c += want[k] * j["direction"][k].get<double>();
-    EXPECT_GT(std::abs(c), std::cos(1.0 * M_PI / 180)) << name << " " << j["direction"];
-    EXPECT_EQ(j["direction_auto"]["candidates"][0]["side_core_groups"], 0) << name;
+    EXPECT_GT(std::abs(c), std::cos(1.0 * M_PI / 180))
+        << name << " " << j["direction"];
+    EXPECT_EQ(j["direction_auto"]["candidates"][0]["side_core_groups"], 0)
+        << name;
     // The ranking is by side cores, then undercut area.
     const auto& cands = j["direction_auto"]["candidates"];
     for (size_t k = 1; k < cands.size(); ++k)

@@ -14,8 +14,7 @@ namespace {
 AnalysisReport slot_report() {
   // The C profile of test_classify_accessibility (side slot, short arm).
   const PartData part = testing::extruded_part(
-      {{0, 0}, {10, 0}, {10, 3}, {3, 3}, {3, 7}, {6, 7}, {6, 10}, {0, 10}},
-      20);
+      {{0, 0}, {10, 0}, {10, 3}, {3, 3}, {3, 7}, {6, 7}, {6, 10}, {0, 10}}, 20);
   AnalysisReport r;
   r.input = "synthetic";
   r.format = "none";

@@ -1,10 +1,10 @@
 // `demold screen`, `merge` and `report` end to end: broken files give error
 // rows, killed workers and a killed screener lose nothing, shards merge to
 // the unsharded result, and resume skips what is done.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sqlite3.h>
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -30,8 +30,9 @@ std::string slurp(const fs::path& p) {
 
 int run(const std::string& args, std::string* out = nullptr,
         const std::string& env = "") {
-  const fs::path o = fs::temp_directory_path() /
-                     ("demold_screen_test_" + std::to_string(getpid()) + ".out");
+  const fs::path o =
+      fs::temp_directory_path() /
+      ("demold_screen_test_" + std::to_string(getpid()) + ".out");
   const std::string cmd = env + " " + DEMOLD_EXE + " " + args + " >" +
                           o.string() + " 2>&1 </dev/null";
   const int status = std::system(cmd.c_str());
@@ -44,7 +45,8 @@ int run(const std::string& args, std::string* out = nullptr,
 std::vector<std::string> query(const fs::path& db, const std::string& sql) {
   sqlite3* h = nullptr;
   std::vector<std::string> rows;
-  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) !=
+      SQLITE_OK) {
     sqlite3_close(h);
     return rows;
   }
@@ -54,7 +56,8 @@ std::vector<std::string> query(const fs::path& db, const std::string& sql) {
       std::string row;
       for (int c = 0; c < sqlite3_column_count(st); ++c) {
         const unsigned char* t = sqlite3_column_text(st, c);
-        row += (c ? "|" : "") + std::string(t ? reinterpret_cast<const char*>(t) : "NULL");
+        row += (c ? "|" : "") +
+               std::string(t ? reinterpret_cast<const char*>(t) : "NULL");
       }
       rows.push_back(row);
     }
@@ -67,7 +70,8 @@ std::vector<std::string> query(const fs::path& db, const std::string& sql) {
 class Screen : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    root_ = fs::temp_directory_path() / ("demold_screen_" + std::to_string(getpid()));
+    root_ = fs::temp_directory_path() /
+            ("demold_screen_" + std::to_string(getpid()));
     fs::create_directories(root_ / "parts");
     const std::string cmd = std::string(DEMOLD_DATASETS_EXE) + " " +
                             (root_ / "parts").string() + " 2>/dev/null";
@@ -75,12 +79,13 @@ class Screen : public ::testing::Test {
     fs::remove(root_ / "parts" / "catalogue.tsv");
     for (const auto& e : fs::directory_iterator(root_ / "parts"))
       if (e.path().extension() == ".json") fs::remove(e.path());
-    good_ = static_cast<int>(std::distance(fs::directory_iterator(root_ / "parts"),
-                                           fs::directory_iterator()));
+    good_ = static_cast<int>(std::distance(
+        fs::directory_iterator(root_ / "parts"), fs::directory_iterator()));
   }
   static void TearDownTestSuite() { fs::remove_all(root_); }
   void SetUp() override {
-    dir_ = root_ / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ =
+        root_ / ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::create_directories(dir_);
   }
   static fs::path root_;
@@ -113,13 +118,16 @@ TEST_F(Screen, GoodAndBrokenPartsEachGetARow) {
   const fs::path db = dir_ / "r.db";
   std::string out;
   // A folder as input: notes.txt is not a part and is not listed.
-  ASSERT_EQ(run("screen " + in.string() + " -o " + db.string() + " -j 2", &out), 0)
+  ASSERT_EQ(run("screen " + in.string() + " -o " + db.string() + " -j 2", &out),
+            0)
       << out;
-  EXPECT_NE(out.find(std::to_string(broken) + " failed"), std::string::npos) << out;
+  EXPECT_NE(out.find(std::to_string(broken) + " failed"), std::string::npos)
+      << out;
   const auto files = query(db, "SELECT COUNT(DISTINCT path) FROM part");
   ASSERT_EQ(files.size(), 1u);
   EXPECT_EQ(files[0], std::to_string(good_ + broken));
-  const auto errors = query(db,
+  const auto errors = query(
+      db,
       "SELECT path, error_code FROM part WHERE status = 'error' ORDER BY path");
   ASSERT_EQ(errors.size(), static_cast<size_t>(broken));
   for (const std::string& e : errors) {
@@ -129,9 +137,11 @@ TEST_F(Screen, GoodAndBrokenPartsEachGetARow) {
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status = 'ok'")[0],
             std::to_string(good_));
   // Faces of the good parts are in the face table.
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part p WHERE status = 'ok' AND "
-                      "faces != (SELECT COUNT(*) FROM face f WHERE f.part_id = p.id)")[0],
-            "0");
+  EXPECT_EQ(
+      query(db,
+            "SELECT COUNT(*) FROM part p WHERE status = 'ok' AND "
+            "faces != (SELECT COUNT(*) FROM face f WHERE f.part_id = p.id)")[0],
+      "0");
   // And the report summarises it.
   std::string report;
   ASSERT_EQ(run("report " + db.string(), &report), 0);
@@ -142,17 +152,30 @@ TEST_F(Screen, GoodAndBrokenPartsEachGetARow) {
 TEST_F(Screen, ResumeSkipsDonePartsAndForceRedoesThem) {
   const fs::path db = dir_ / "r.db";
   std::string out;
-  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string(), &out), 0);
-  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string(), &out), 0);
-  EXPECT_NE(out.find("0 ok, 0 failed, " + std::to_string(good_) + " already done"),
-            std::string::npos) << out;
+  ASSERT_EQ(
+      run("screen " + (root_ / "parts").string() + " -o " + db.string(), &out),
+      0);
+  ASSERT_EQ(
+      run("screen " + (root_ / "parts").string() + " -o " + db.string(), &out),
+      0);
+  EXPECT_NE(
+      out.find("0 ok, 0 failed, " + std::to_string(good_) + " already done"),
+      std::string::npos)
+      << out;
   // Another direction is another option set: all redone.
-  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string() + " -d -x", &out), 0);
+  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string() +
+                    " -d -x",
+                &out),
+            0);
   EXPECT_NE(out.find(std::to_string(good_) + " ok"), std::string::npos) << out;
-  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string() + " --force", &out), 0);
+  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string() +
+                    " --force",
+                &out),
+            0);
   EXPECT_NE(out.find(std::to_string(good_) + " ok"), std::string::npos) << out;
   // Still one row per part and option set.
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part")[0], std::to_string(2 * good_));
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part")[0],
+            std::to_string(2 * good_));
 }
 
 TEST_F(Screen, ManifestWithDirectionsAndExport) {
@@ -165,8 +188,11 @@ TEST_F(Screen, ManifestWithDirectionsAndExport) {
     m << "missing.step +z  # relative to the manifest, and missing\n";
   }
   const fs::path db = dir_ / "r.db";
-  ASSERT_EQ(run("screen " + manifest.string() + " -o " + db.string() + " --export csv"), 0);
-  const auto rows = query(db, "SELECT path, status, direction FROM part ORDER BY path");
+  ASSERT_EQ(run("screen " + manifest.string() + " -o " + db.string() +
+                " --export csv"),
+            0);
+  const auto rows =
+      query(db, "SELECT path, status, direction FROM part ORDER BY path");
   ASSERT_EQ(rows.size(), 3u);
   auto has = [&](const std::string& what) {
     return std::any_of(rows.begin(), rows.end(), [&](const std::string& r) {
@@ -188,14 +214,18 @@ TEST_F(Screen, ShardsMergeToTheUnshardedRun) {
   for (int i = 1; i <= 3; ++i) {
     const fs::path db = dir_ / ("s" + std::to_string(i) + ".db");
     ASSERT_EQ(run("screen " + in + " -o " + db.string() + " --shard " +
-                  std::to_string(i) + "/3"), 0);
+                  std::to_string(i) + "/3"),
+              0);
     merge_args += " " + db.string();
   }
   // SLURM_ARRAY_* picks the same shard as --shard.
   ASSERT_EQ(run("screen " + in + " -o " + (dir_ / "env.db").string(), nullptr,
-                "SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=4 SLURM_ARRAY_TASK_COUNT=3"), 0);
+                "SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=4 "
+                "SLURM_ARRAY_TASK_COUNT=3"),
+            0);
   const std::string cols =
-      "SELECT path, solid_index, status, faces, undercut_faces, side_cores FROM part ORDER BY path, solid_index";
+      "SELECT path, solid_index, status, faces, undercut_faces, side_cores "
+      "FROM part ORDER BY path, solid_index";
   EXPECT_EQ(query(dir_ / "env.db", cols), query(dir_ / "s2.db", cols));
   ASSERT_EQ(run("merge " + (dir_ / "merged.db").string() + merge_args), 0);
   const auto merged = query(dir_ / "merged.db", cols);
@@ -206,7 +236,8 @@ TEST_F(Screen, ShardsMergeToTheUnshardedRun) {
             query(dir_ / "all.db", "SELECT COUNT(*) FROM face")[0]);
   // Merging again adds nothing.
   std::string out;
-  ASSERT_EQ(run("merge " + (dir_ / "merged.db").string() + merge_args, &out), 0);
+  ASSERT_EQ(run("merge " + (dir_ / "merged.db").string() + merge_args, &out),
+            0);
   EXPECT_NE(out.find(": 0 part rows added"), std::string::npos) << out;
 }
 
@@ -249,7 +280,8 @@ pid_t start_screen(const std::string& args, double delay_s) {
 TEST_F(Screen, AKilledWorkerCostsOnlyItsPart) {
   const fs::path db = dir_ / "r.db";
   const pid_t screen = start_screen(
-      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2", 1.5);
+      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2",
+      1.5);
   std::vector<pid_t> workers;
   for (int i = 0; i < 200 && workers.empty(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -260,8 +292,10 @@ TEST_F(Screen, AKilledWorkerCostsOnlyItsPart) {
   int status = 0;
   waitpid(screen, &status, 0);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
-  EXPECT_EQ(query(db, "SELECT COUNT(DISTINCT path) FROM part")[0], std::to_string(good_));
-  const auto crashed = query(db, "SELECT error FROM part WHERE status = 'error'");
+  EXPECT_EQ(query(db, "SELECT COUNT(DISTINCT path) FROM part")[0],
+            std::to_string(good_));
+  const auto crashed =
+      query(db, "SELECT error FROM part WHERE status = 'error'");
   ASSERT_EQ(crashed.size(), 1u);
   EXPECT_NE(crashed[0].find("signal 9"), std::string::npos) << crashed[0];
 }
@@ -284,10 +318,16 @@ TEST_F(Screen, AKilledScreenerResumesWithEveryPartOnce) {
   EXPECT_LT(before, good_);
   std::string out;
   ASSERT_EQ(run(args, &out), 0) << out;
-  EXPECT_NE(out.find(std::to_string(before) + " already done"), std::string::npos) << out;
+  EXPECT_NE(out.find(std::to_string(before) + " already done"),
+            std::string::npos)
+      << out;
   EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part")[0], std::to_string(good_));
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM (SELECT path FROM part GROUP BY path HAVING COUNT(*) > 1)")[0], "0");
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status != 'ok'")[0], "0");
+  EXPECT_EQ(query(db,
+                  "SELECT COUNT(*) FROM (SELECT path FROM part GROUP BY path "
+                  "HAVING COUNT(*) > 1)")[0],
+            "0");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status != 'ok'")[0],
+            "0");
 }
 
 TEST_F(Screen, TimeoutGivesATimeoutRow) {
@@ -295,8 +335,10 @@ TEST_F(Screen, TimeoutGivesATimeoutRow) {
   const fs::path one = dir_ / "one";
   fs::create_directories(one);
   fs::copy(root_ / "parts" / "plain_box.step", one / "plain_box.step");
-  ASSERT_EQ(run("screen " + one.string() + " -o " + db.string() + " --timeout 0.3", nullptr,
-                "DEMOLD_TEST_DELAY_S=5"), 0);
+  ASSERT_EQ(
+      run("screen " + one.string() + " -o " + db.string() + " --timeout 0.3",
+          nullptr, "DEMOLD_TEST_DELAY_S=5"),
+      0);
   EXPECT_EQ(query(db, "SELECT status, error_code FROM part")[0], "error|7");
 }
 
@@ -307,7 +349,8 @@ namespace {
 TEST_F(Screen, CtrlCStopsCleanlyKeepingFinishedRows) {
   const fs::path db = dir_ / "r.db";
   const pid_t screen = start_screen(
-      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2", 0.4);
+      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2",
+      0.4);
   for (int i = 0; i < 500; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     const auto n = query(db, "SELECT COUNT(*) FROM part");
@@ -322,13 +365,15 @@ TEST_F(Screen, CtrlCStopsCleanlyKeepingFinishedRows) {
   EXPECT_GE(kept, 2);
   EXPECT_LT(kept, good_);
   // Every kept row is a finished part, none an error made by the stop.
-  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status != 'ok'")[0], "0");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE status != 'ok'")[0],
+            "0");
   // No worker is left behind: none still writes to this screener's folder.
   const std::string mark = "demold-screen-" + std::to_string(screen) + "/";
   for (const auto& e : fs::directory_iterator("/proc")) {
     const std::string name = e.path().filename();
     if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    EXPECT_EQ(slurp(e.path() / "cmdline").find(mark), std::string::npos) << name;
+    EXPECT_EQ(slurp(e.path() / "cmdline").find(mark), std::string::npos)
+        << name;
   }
 }
 
@@ -345,15 +390,18 @@ TEST_F(Screen, MergeKeepsThumbnails) {
   for (int i = 1; i <= 2; ++i) {
     const fs::path db = dir_ / ("s" + std::to_string(i) + ".db");
     ASSERT_EQ(run("screen " + two.string() + " -o " + db.string() +
-                  " --thumbnails --shard " + std::to_string(i) + "/2"), 0);
+                  " --thumbnails --shard " + std::to_string(i) + "/2"),
+              0);
     merge_args += " " + db.string();
   }
   const fs::path merged = dir_ / "merged.db";
   ASSERT_EQ(run("merge " + merged.string() + merge_args), 0);
   EXPECT_EQ(query(merged, "SELECT COUNT(*) FROM part")[0], "2");
   // Every part row keeps its picture, under its new id.
-  EXPECT_EQ(query(merged, "SELECT COUNT(*) FROM part p JOIN image i ON "
-                          "i.part_id = p.id WHERE length(i.png) > 100")[0], "2");
+  EXPECT_EQ(query(merged,
+                  "SELECT COUNT(*) FROM part p JOIN image i ON "
+                  "i.part_id = p.id WHERE length(i.png) > 100")[0],
+            "2");
 }
 
 }  // namespace
