@@ -79,10 +79,9 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   std::vector<std::string> args = {
       p.self_exe,      "analyze", r.job.entry.path, "--direction",
       r.job.direction, "--json",  r.json_path,      "-q"};
-  if (p.mode != "fast") {
-    args.push_back("--mode");
-    args.push_back(p.mode);
-  }
+  // Always explicit: analyze's own default (hybrid) is not screen's.
+  args.push_back("--mode");
+  args.push_back(p.mode);
   if (p.timeout_s > 0) {
     args.push_back("--timeout");
     args.push_back(std::to_string(p.timeout_s));

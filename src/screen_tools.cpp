@@ -244,17 +244,37 @@ std::string screening_report(const std::string& db_path) {
           << 100 * st.column_double(3) << "%  " << st.column_text(0) << " #"
           << st.column_int(1) << "\n";
   }
-  out << "\nfast vs exact\n";
-  {
-    const int64_t compared =
-        scalar("SELECT COUNT(*) FROM part WHERE mode = 'compare'");
-    if (compared == 0) {
-      out << "  no part was screened with --mode compare\n";
-    } else {
-      // Per face: the exact class (source) against the rays' one is in the
-      // compare report; the face table keeps the exact side.
-      out << "  " << compared << " solids compared (see the face table)\n";
+  out << "\nfast vs exact (parts screened in both modes, same file and "
+         "direction)\n";
+  for (const char* reference : {"exact", "hybrid"}) {
+    // Face by face: the fast row's classes against the reference row's.
+    SqliteStatement st(
+        db.handle(),
+        "SELECT COUNT(DISTINCT pa.id), COUNT(*), "
+        "SUM(a.access IS b.access AND a.element IS b.element), SUM(b.area), "
+        "SUM(CASE WHEN a.access IS b.access AND a.element IS b.element THEN "
+        "b.area ELSE 0 END), "
+        "SUM(a.element IS NOT 'side_core' AND b.element IS 'side_core'), "
+        "SUM(a.element IS 'side_core' AND b.element IS NOT 'side_core') "
+        "FROM part pa JOIN part pb ON pa.path = pb.path AND pa.content_hash "
+        "= pb.content_hash AND pa.solid_index = pb.solid_index AND "
+        "pa.direction = pb.direction JOIN face a ON a.part_id = pa.id JOIN "
+        "face b ON b.part_id = pb.id AND b.face_id = a.face_id WHERE pa.mode "
+        "= 'fast' AND pb.mode = ? AND pa.status = 'ok' AND pb.status = 'ok'");
+    st.bind(1, std::string(reference));
+    if (!st.step() || st.column_int(1) == 0) {
+      out << "  " << reference << ": no part screened both ways\n";
+      continue;
     }
+    const double faces = static_cast<double>(st.column_int(1));
+    const double area = st.column_double(3);
+    out << "  " << reference << ": " << st.column_int(0) << " solids, "
+        << st.column_int(1) << " faces, agreement " << std::setprecision(2)
+        << 100.0 * st.column_int(2) / faces << "% of faces, "
+        << (area > 0 ? 100.0 * st.column_double(4) / area : 100.0)
+        << "% of area; missed undercut faces (fast says core/cavity) "
+        << st.column_int(5) << ", false undercut faces " << st.column_int(6)
+        << "\n";
   }
   out << "\nslowest parts (worker wall time)\n";
   {

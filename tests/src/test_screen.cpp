@@ -405,3 +405,31 @@ TEST_F(Screen, MergeKeepsThumbnails) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Screen, ReportComparesFastAndExactRunsOfTheSameParts) {
+  const fs::path two = dir_ / "two";
+  fs::create_directories(two);
+  fs::copy(root_ / "parts" / "plain_box.step", two / "plain_box.step");
+  fs::copy(root_ / "parts" / "box_through_side_hole.step",
+           two / "box_through_side_hole.step");
+  const fs::path db = dir_ / "r.db";
+  ASSERT_EQ(run("screen " + two.string() + " -o " + db.string()), 0);
+  ASSERT_EQ(
+      run("screen " + two.string() + " -o " + db.string() + " --mode exact"),
+      0);
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part WHERE mode = 'exact'")[0],
+            "2");
+  std::string report;
+  ASSERT_EQ(run("report " + db.string(), &report), 0);
+  // 6 + 7 faces, on which fast and exact agree on these simple parts.
+  EXPECT_NE(
+      report.find("exact: 2 solids, 13 faces, agreement 100.00% of faces"),
+      std::string::npos)
+      << report;
+  EXPECT_NE(report.find("hybrid: no part screened both ways"),
+            std::string::npos);
+}
+
+}  // namespace
