@@ -34,6 +34,7 @@ void on_stop_signal(int) { g_stop = 1; }
 
 struct Job {
   CatalogueEntry entry;
+  uintmax_t bytes = 0;  ///< file size, for the order of the queue
   std::string hash, options_key, direction;
 };
 
@@ -180,6 +181,10 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     job.entry = e;
     job.direction = e.direction.empty() ? p.direction : e.direction;
     job.hash = content_hash(e.path);
+    std::error_code size_error;
+    job.bytes = fs::is_regular_file(e.path, size_error)
+                    ? fs::file_size(e.path, size_error)
+                    : 0;
     if (job.hash.empty()) job.hash = "unreadable";
     job.options_key = options_key(job.direction, p);
     if (!p.force && part_done(db, e.path, job.hash, job.options_key)) {
@@ -189,6 +194,11 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     if (p.force) forget_part(db, e.path, job.options_key);
     queue.push_back(std::move(job));
   }
+  // Largest files first: the long parts start early and the short ones
+  // fill in, so that no worker is left alone with one big part at the end.
+  std::stable_sort(queue.begin(), queue.end(), [](const Job& a, const Job& b) {
+    return a.bytes > b.bytes;
+  });
 
   const fs::path tmp =
       fs::temp_directory_path() / ("demold-screen-" + std::to_string(getpid()));
