@@ -22,7 +22,7 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
                    "default parting direction (x,y,z, +z, ... or auto)")
       ->capture_default_str();
   c.screen->add_option("--mode", p.mode, "analysis mode of every part")
-      ->check(CLI::IsMember({"fast", "hybrid", "exact"}))
+      ->check(CLI::IsMember({"fast", "hybrid", "exact", "compare"}))
       ->capture_default_str();
   c.screen->add_option("-o,--out", p.out, "SQLite results database")
       ->capture_default_str();

@@ -34,6 +34,7 @@ void on_stop_signal(int) { g_stop = 1; }
 
 struct Job {
   CatalogueEntry entry;
+  std::string mode;     ///< fast, hybrid or exact (compare: one job each)
   uintmax_t bytes = 0;  ///< file size, for the order of the queue
   std::string hash, options_key, direction;
 };
@@ -52,8 +53,9 @@ std::string last_line(const std::string& path) {
   return last;
 }
 
-std::string options_key(const std::string& direction, const ScreenParams& p) {
-  std::string key = "direction=" + direction + ";mode=" + p.mode + ";args=";
+std::string options_key(const std::string& direction, const std::string& mode,
+                        const ScreenParams& p) {
+  std::string key = "direction=" + direction + ";mode=" + mode + ";args=";
   for (const std::string& a : p.analyze_args) key += a + " ";
   // Short and stable: FNV-1a of the description, in hex.
   uint64_t h = 1469598103934665603ull;
@@ -66,13 +68,13 @@ std::string options_key(const std::string& direction, const ScreenParams& p) {
   return hex;
 }
 
-PartOutcome outcome_of(const Job& job, const ScreenParams& p) {
+PartOutcome outcome_of(const Job& job) {
   PartOutcome o;
   o.path = job.entry.path;
   o.hash = job.hash;
   o.options_key = job.options_key;
   o.direction = job.direction;
-  o.mode = p.mode;
+  o.mode = job.mode;
   return o;
 }
 
@@ -82,7 +84,7 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
       r.job.direction, "--json",  r.json_path,      "-q"};
   // Always explicit: analyze's own default (hybrid) is not screen's.
   args.push_back("--mode");
-  args.push_back(p.mode);
+  args.push_back(r.job.mode);
   if (p.timeout_s > 0) {
     args.push_back("--timeout");
     args.push_back(std::to_string(p.timeout_s));
@@ -176,24 +178,31 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
   const int64_t run_id = begin_run(db, options, shard, "screen");
 
   std::vector<Job> queue;
-  for (const CatalogueEntry& e : entries) {
-    Job job;
-    job.entry = e;
-    job.direction = e.direction.empty() ? p.direction : e.direction;
-    job.hash = content_hash(e.path);
-    std::error_code size_error;
-    job.bytes = fs::is_regular_file(e.path, size_error)
-                    ? fs::file_size(e.path, size_error)
-                    : 0;
-    if (job.hash.empty()) job.hash = "unreadable";
-    job.options_key = options_key(job.direction, p);
-    if (!p.force && part_done(db, e.path, job.hash, job.options_key)) {
-      ++summary.skipped;
-      continue;
+  // compare: every part twice, fast and exact, as two rows that `demold
+  // report` sets side by side face by face.
+  const std::vector<std::string> modes =
+      p.mode == "compare" ? std::vector<std::string>{"fast", "exact"}
+                          : std::vector<std::string>{p.mode};
+  for (const CatalogueEntry& e : entries)
+    for (const std::string& mode : modes) {
+      Job job;
+      job.entry = e;
+      job.mode = mode;
+      job.direction = e.direction.empty() ? p.direction : e.direction;
+      job.hash = content_hash(e.path);
+      std::error_code size_error;
+      job.bytes = fs::is_regular_file(e.path, size_error)
+                      ? fs::file_size(e.path, size_error)
+                      : 0;
+      if (job.hash.empty()) job.hash = "unreadable";
+      job.options_key = options_key(job.direction, job.mode, p);
+      if (!p.force && part_done(db, e.path, job.hash, job.options_key)) {
+        ++summary.skipped;
+        continue;
+      }
+      if (p.force) forget_part(db, e.path, job.options_key);
+      queue.push_back(std::move(job));
     }
-    if (p.force) forget_part(db, e.path, job.options_key);
-    queue.push_back(std::move(job));
-  }
   // Largest files first: the long parts start early and the short ones
   // fill in, so that no worker is left alone with one big part at the end.
   std::stable_sort(queue.begin(), queue.end(), [](const Job& a, const Job& b) {
@@ -232,7 +241,7 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
       ++next;
       const pid_t pid = spawn(p, r);
       if (pid < 0) {
-        PartOutcome o = outcome_of(r.job, p);
+        PartOutcome o = outcome_of(r.job);
         o.exit_code = static_cast<int>(ExitCode::kInternal);
         o.error = std::string("cannot start a worker: ") + std::strerror(errno);
         record_part(db, run_id, o, nullptr);
@@ -267,7 +276,7 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
       ++summary.not_run;
       continue;
     }
-    PartOutcome o = outcome_of(r.job, p);
+    PartOutcome o = outcome_of(r.job);
     o.wall_ms =
         std::chrono::duration<double, std::milli>(Clock::now() - r.start)
             .count();

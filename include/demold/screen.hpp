@@ -44,8 +44,9 @@ std::string content_hash(const std::string& path);
 struct ScreenParams {
   std::vector<std::string> inputs;
   std::string direction = "+z";  ///< default for entries without one
-  /// Passed to `demold analyze --mode` (fast, hybrid or exact). Default fast:
-  /// screening favours throughput; hybrid costs up to the exact budgets more.
+  /// Passed to `demold analyze --mode` (fast, hybrid or exact); "compare"
+  /// screens every part twice, fast and exact. Default fast: screening
+  /// favours throughput; hybrid costs up to the exact budgets more.
   std::string mode = "fast";
   std::string out = "results.db";
   int jobs = 0;              ///< worker processes; 0 = the core count
