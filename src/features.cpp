@@ -87,7 +87,8 @@ FeatureResult recognize_features(const PartData& part,
       all_free &= ctx.fa(x).access == Access::kFullyAccessible;
     if (!all_free) {
       Vec3 r;
-      if (appendix_b_direction(ctx, p.loop, p.faces, r)) {
+      if (appendix_b_direction(ctx, p.loop, p.faces, r,
+                               /*away_from_loop=*/true)) {
         f.loop_directions.push_back(r);
         // The protrusion's faces free along r: the concave loop is where
         // the side core shuts off against the base.

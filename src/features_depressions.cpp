@@ -3,14 +3,18 @@
 // protrusions (those become "additional" faces); each grows over adjacent
 // such faces. Fully accessible faces the growth missed are added when they
 // are enclosed by the depression and off the convex hull (§6.1.1). The
-// bounding edges are ordered into loops; each loop gets its Appendix B
-// release direction, checked with the rays (a nearby direction is searched
-// when it fails). A loop whose check fails and whose outer faces are molded
-// by the core or cavity (and are off the hull) is a Type-I shut-off (§6.2):
-// it is reported as a type_i_intersection feature and dropped from the
-// loops. The remaining loops and the faces visible along their directions
+// bounding edges are ordered into loops; a loop onto a protrusion standing
+// in the depression is that protrusion's base (the protrusion becomes a
+// child) and no bounding loop. Each loop gets its Appendix B release
+// direction, checked with the rays (a nearby direction is searched when it
+// fails). A loop whose outer faces are molded by the core or cavity (and
+// are off the hull) is a Type-I shut-off (§6.2) when the depression has an
+// opening onto the outside elsewhere, or when its own check fails: it is
+// reported as a type_i_intersection feature and dropped from the loops.
+// The remaining loops and the faces visible along their directions
 // classify the depression by the conditions i–vi of §6.3.
 #include <algorithm>
+#include <cmath>
 #include <queue>
 
 #include "features_internal.hpp"
@@ -21,6 +25,47 @@ namespace {
 bool inaccessible(const FaceAccess& a) {
   return a.access == Access::kFullyInaccessible ||
          a.access == Access::kPartiallyAccessible;
+}
+
+/// Whether face f would be accessible along ±d with the faces of `transparent`
+/// removed: every probe sample free along its own direction (+d for
+/// samples facing +d, -d for those facing -d, either for perpendicular
+/// ones), rays passing on through hits on `transparent`. A face under a
+/// lug and above a flange is shadowed only by the lug although its rays
+/// down meet the flange first (a perpendicular face needs one way out).
+bool freed_without(const Context& ctx, FaceId f, const FaceSet& transparent) {
+  // The classes' default band (the result does not keep the one used).
+  const double sin_band = std::sin(AccessParams{}.perpendicular_band_deg *
+                                   3.14159265358979 / 180.0);
+  const double offset = 2.0 * ctx.deflection;
+  const double perp = std::max(3.0 * ctx.deflection, 1e-3 * ctx.size);
+  const float step = static_cast<float>(1e-4 * ctx.size);
+  auto free_along = [&](const Vec3& origin, const Vec3& r) {
+    Ray ray{origin, r};
+    for (int k = 0; k < 64; ++k) {
+      const RayHit h = ctx.scene.intersect(ray);
+      if (!h.hit()) return true;
+      if (!transparent.count(h.face)) return false;
+      ray.t_near = h.t + step;
+    }
+    return false;
+  };
+  const auto& samples = ctx.probe_samples[f - 1];
+  if (samples.empty()) return false;
+  for (const FaceSample& s : samples) {
+    const double c = dot(s.normal, ctx.d);
+    bool ok;
+    if (c > sin_band) {
+      ok = free_along(s.point + s.normal * offset, ctx.d);
+    } else if (c < -sin_band) {
+      ok = free_along(s.point + s.normal * offset, -ctx.d);
+    } else {
+      const Vec3 o = s.point + s.normal * perp;
+      ok = free_along(o, ctx.d) || free_along(o, -ctx.d);
+    }
+    if (!ok) return false;
+  }
+  return true;
 }
 
 /// Connected components of `faces` by adjacency.
@@ -43,8 +88,12 @@ void recognize_depressions(const Context& ctx,
   const FaceGraph& g = part.graph;
   const FaceId n = static_cast<FaceId>(part.faces.size());
   FaceSet prot;
-  for (const Protrusion& p : protrusions)
-    prot.insert(p.faces.begin(), p.faces.end());
+  std::vector<int> prot_of(n + 1, -1);  // face -> index in protrusions
+  for (size_t i = 0; i < protrusions.size(); ++i)
+    for (FaceId f : protrusions[i].faces) {
+      prot.insert(f);
+      prot_of[f] = static_cast<int>(i);
+    }
 
   // Faces shadowed only by protrusions: "additional" (grouped later).
   for (FaceId f = 1; f <= n; ++f) {
@@ -52,11 +101,9 @@ void recognize_depressions(const Context& ctx,
     if (prot.count(f) || !inaccessible(a) || a.occluders.empty() ||
         prot.empty())
       continue;
-    bool only = true;
-    for (FaceId o : a.occluders) only &= prot.count(o) > 0 || o == f;
     bool any = false;
     for (FaceId o : a.occluders) any |= prot.count(o) > 0;
-    if (only && any) additional.insert(f);
+    if (any && freed_without(ctx, f, prot)) additional.insert(f);
   }
 
   std::vector<char> used(n + 1, 0);
@@ -105,13 +152,32 @@ void recognize_depressions(const Context& ctx,
     std::vector<std::vector<uint32_t>> kept;
     std::vector<Feature> type_i;
     const int depression_id = static_cast<int>(out.size()) + 1;
+    std::vector<int> standing;  // protrusions standing in U (indices)
+    FaceSet inner_prot;         // their faces
+    // The candidate loops (protrusion bases dropped), the faces across each
+    // and whether these are all molded by the core or cavity.
+    std::vector<const std::vector<uint32_t>*> cand;
+    std::vector<FaceSet> outers;
+    std::vector<char> cc_side;
     for (const auto& loop : loops) {
-      Vec3 r;
-      if (!appendix_b_direction(ctx, loop, U, r)) continue;
-      Vec3 searched = r;
-      const bool ok = verify_or_search(ctx, U, searched);
-      const FaceSet vis = ok ? U : free_faces_along(ctx, U, r);
-      // §6.2: a shut-off against the core or cavity?
+      // A loop along which U meets the faces of one protrusion alone is
+      // that protrusion's base: a protrusion standing in the depression
+      // (Fig. 7 FT2, Fig. 11 FT4), not an opening of it. The paper finds
+      // the depressions with the protrusions suppressed, so this is no
+      // bounding loop of U; the protrusion becomes U's child.
+      int k = -2;
+      for (uint32_t ei : loop) {
+        const GraphEdge& e = g.edges[ei];
+        const FaceId o = U.count(e.face_a) ? e.face_b : e.face_a;
+        k = (k == -2 || k == prot_of[o]) ? prot_of[o] : -1;
+      }
+      if (k >= 0) {
+        if (std::find(standing.begin(), standing.end(), k) == standing.end())
+          standing.push_back(k);
+        inner_prot.insert(protrusions[k].faces.begin(),
+                          protrusions[k].faces.end());
+        continue;
+      }
       FaceSet outer;
       bool core_cavity_side = true;
       for (uint32_t ei : loop) {
@@ -122,10 +188,28 @@ void recognize_depressions(const Context& ctx,
         core_cavity_side &= a.access == Access::kFullyAccessible &&
                             !hull[o - 1] && !prot.count(o);
       }
-      if (!ok && core_cavity_side && loops.size() > 1) {
+      cand.push_back(&loop);
+      outers.push_back(std::move(outer));
+      cc_side.push_back(core_cavity_side);
+    }
+    // §6.2: a loop onto faces the core or cavity molds (accessible, off the
+    // hull) is a shut-off, not an opening, when U has an opening elsewhere
+    // (a loop onto the outside): the side core leaves through that one,
+    // whether or not the loop's own direction happens to free U. With no
+    // such opening, only the loops whose direction fails are shut-offs.
+    const bool has_opening =
+        std::find(cc_side.begin(), cc_side.end(), 0) != cc_side.end();
+    for (size_t li = 0; li < cand.size(); ++li) {
+      const std::vector<uint32_t>& loop = *cand[li];
+      Vec3 r;
+      if (!appendix_b_direction(ctx, loop, U, r)) continue;
+      Vec3 searched = r;
+      const bool ok = verify_or_search(ctx, U, searched);
+      const FaceSet vis = ok ? U : free_faces_along(ctx, U, r);
+      if (cc_side[li] && cand.size() > 1 && (has_opening || !ok)) {
         Feature t;
         t.type = FeatureType::kTypeIIntersection;
-        for (FaceId o : outer)
+        for (FaceId o : outers[li])
           if (owner[o - 1] == 0 && !used[o]) t.faces.push_back(o);
         t.loops.push_back(loop_ids(g, loop));
         t.intersects.push_back(depression_id);
@@ -192,14 +276,15 @@ void recognize_depressions(const Context& ctx,
       FaceSet hidden;
       for (FaceId f : U)
         if (!uni.count(f)) hidden.insert(f);
-      bool split_core = !hidden.empty() && !prot.empty();
+      // §6.3 v: hidden only by the protrusions standing in U.
+      bool split_core = !hidden.empty() && !inner_prot.empty();
       if (split_core) {
         size_t best = 0;
         for (size_t i = 1; i < N; ++i)
           if (visible[i].size() > visible[best].size()) best = i;
         FaceSet occ;
         free_faces_along(ctx, hidden, dirs[best], {}, &occ);
-        for (FaceId o : occ) split_core &= prot.count(o) > 0;
+        for (FaceId o : occ) split_core &= inner_prot.count(o) > 0;
         if (occ.empty()) split_core = false;
       }
       if (split_core) {
@@ -229,6 +314,12 @@ void recognize_depressions(const Context& ctx,
       if (dep.has_release) measure(ctx, U, kept, dep.release_direction, dep);
       for (FaceId x : U) owner[x - 1] = dep.id;
       out.push_back(std::move(dep));
+    }
+    // The protrusions standing in U are children of its (parent) feature;
+    // they are the first features of `out`, in the order of `protrusions`.
+    for (int k : standing) {
+      out[k].parent = depression_id;
+      out[depression_id - 1].children.push_back(k + 1);
     }
     for (Feature& t : type_i) {
       t.id = static_cast<int>(out.size()) + 1;

@@ -50,10 +50,13 @@ std::vector<char> convex_hull_faces(const Context& ctx);
 
 // ---- release_direction.cpp ----
 /// Appendix B: the release direction of the loop (indices into graph
-/// edges) bounding the face set `inside`, oriented out of it. Returns false
-/// when the loop gives no direction.
+/// edges) bounding the face set `inside`, oriented out of it through the
+/// loop; with `away_from_loop` (a protrusion standing on its concave loop)
+/// from the loop out to the faces instead. Returns false when the loop
+/// gives no direction.
 bool appendix_b_direction(const Context& ctx, const std::vector<uint32_t>& loop,
-                          const FaceSet& inside, Vec3& direction);
+                          const FaceSet& inside, Vec3& direction,
+                          bool away_from_loop = false);
 /// Faces of `faces` fully free along unit r (rays; hits on faces in
 /// `ignore` do not block). `occluders` (optional) gets the faces hit.
 FaceSet free_faces_along(const Context& ctx, const FaceSet& faces,

@@ -90,19 +90,33 @@ bool recognize_type_ii(const Context& ctx, const FaceSet& U,
     FaceSet others;
     for (FaceId f : U)
       if (!grp.count(f)) others.insert(f);
+    // §6.4: a through child is checked along the release direction of the
+    // bounding loop of U it reaches (it leaves through that opening); a
+    // blind one along the direction of its convex loop.
+    bool released = false;
+    if (through)
+      for (size_t i = 0; i < loops.size() && !released; ++i) {
+        bool reaches = false;
+        for (uint32_t ei : loops[i])
+          reaches |= grp.count(g.edges[ei].face_a) > 0 ||
+                     grp.count(g.edges[ei].face_b) > 0;
+        Vec3 r = dirs[i];
+        if (!reaches || !verify_or_search(ctx, grp, r, others)) continue;
+        child.loop_directions.push_back(dirs[i]);
+        child.has_release = child.verified = released = true;
+        child.release_direction = r;
+        measure(ctx, grp, {loops[i]}, r, child);
+      }
     Vec3 r;
-    if (appendix_b_direction(ctx, sep_loops[0], grp, r)) {
+    if (!released && appendix_b_direction(ctx, sep_loops[0], grp, r)) {
       child.loop_directions.push_back(r);
       if (verify_or_search(ctx, grp, r, others)) {
-        child.has_release = child.verified = true;
+        child.has_release = child.verified = released = true;
         child.release_direction = r;
         measure(ctx, grp, sep_loops, r, child);
-      } else {
-        child.no_straight_release = true;
       }
-    } else {
-      child.no_straight_release = true;
     }
+    child.no_straight_release = !released;
     for (FaceId f : grp) parent.erase(f);
     for (FaceId f : grp)
       if (ctx.split[f - 1]) child.split_faces.push_back(f);

@@ -89,7 +89,8 @@ void prepare_probe_samples(Context& ctx) {
 }
 
 bool appendix_b_direction(const Context& ctx, const std::vector<uint32_t>& loop,
-                          const FaceSet& inside, Vec3& direction) {
+                          const FaceSet& inside, Vec3& direction,
+                          bool away_from_loop) {
   const FaceGraph& g = ctx.part.graph;
   std::vector<Vec3> normals;  // inside normals in loop order
   Vec3 loop_centre;
@@ -136,7 +137,10 @@ bool appendix_b_direction(const Context& ctx, const std::vector<uint32_t>& loop,
   if (norm(r) < 0.5) return false;
   r = normalized(r);
 
-  // Out of the faces inside, through the loop.
+  // Out of the faces inside, through the loop (a depression's side core
+  // leaves through its opening); for a protrusion from its base loop out
+  // to its faces (its side core slides off the protrusion). The faces'
+  // mean normal points that way in both cases.
   Vec3 centre, mean_normal;
   double weight = 0;
   for (FaceId f : inside) {
@@ -150,7 +154,8 @@ bool appendix_b_direction(const Context& ctx, const std::vector<uint32_t>& loop,
   double sense = 0;
   if (weight > 0) {
     centre = centre / weight;
-    sense = dot(r, loop_centre - centre);
+    sense =
+        dot(r, away_from_loop ? centre - loop_centre : loop_centre - centre);
     if (std::abs(sense) < 1e-3 * ctx.size) sense = dot(r, mean_normal);
   }
   direction = sense < 0 ? -r : r;
@@ -277,13 +282,23 @@ void measure(const Context& ctx, const FaceSet& faces,
   // to nothing by themselves).
   Vec3 u, v;
   basis(r, u, v);
+  auto shoelace = [&](const std::vector<Vec3>& pts, size_t from, size_t to) {
+    // Area of pts[from..to), closed by its chord, projected on (u, v).
+    double twice = 0;
+    for (size_t k = from; k < to; ++k) {
+      const Vec3& a = pts[k];
+      const Vec3& b = pts[k + 1 < to ? k + 1 : from];
+      twice += dot(a, u) * dot(b, v) - dot(b, u) * dot(a, v);
+    }
+    return 0.5 * std::abs(twice);
+  };
   for (const auto& loop : loops) {
     std::vector<Vec3> pts;
+    std::vector<size_t> starts;  // where each edge's points begin in pts
     for (uint32_t ei : loop) {
       const std::vector<Vec3>& pl = ctx.part.graph.edges[ei].polyline;
       if (pl.empty()) continue;
-      if (pts.size() == ctx.part.graph.edges[loop[0]].polyline.size() &&
-          ei != loop[0]) {
+      if (!pts.empty() && starts.size() == 1) {
         // Second edge: turn the first one round if it ran backwards.
         const double to_front = std::min(norm(pl.front() - pts.front()),
                                          norm(pl.back() - pts.front()));
@@ -291,6 +306,7 @@ void measure(const Context& ctx, const FaceSet& faces,
                                         norm(pl.back() - pts.back()));
         if (to_front < to_back) std::reverse(pts.begin(), pts.end());
       }
+      starts.push_back(pts.size());
       const bool reverse = !pts.empty() && norm(pl.back() - pts.back()) <
                                                norm(pl.front() - pts.back());
       if (reverse)
@@ -298,13 +314,42 @@ void measure(const Context& ctx, const FaceSet& faces,
       else
         pts.insert(pts.end(), pl.begin(), pl.end());
     }
-    double twice = 0;
-    for (size_t k = 0; k < pts.size(); ++k) {
-      const Vec3& a = pts[k];
-      const Vec3& b = pts[(k + 1) % pts.size()];
-      twice += dot(a, u) * dot(b, v) - dot(b, u) * dot(a, v);
+    area = std::max(area, shoelace(pts, 0, pts.size()));
+    // A saddle loop (a T-slot's: down one end of the slot, along an edge
+    // parallel to r, back up the other end) projects onto itself, to no
+    // area. Split at its edges along r (they project to points): each run
+    // of edges between them, closed by its chord (where the side core shuts
+    // off), is an outline of the core's cross-section.
+    std::vector<char> along(starts.size(), 0);
+    bool any_along = false;
+    for (size_t k = 0; k < starts.size(); ++k) {
+      const size_t b = starts[k],
+                   e = k + 1 < starts.size() ? starts[k + 1] : pts.size();
+      double length = 0, spread = 0;
+      for (size_t i = b; i + 1 < e; ++i) length += norm(pts[i + 1] - pts[i]);
+      for (size_t i = b; i < e; ++i) {
+        const Vec3 q = pts[i] - pts[b];
+        spread = std::max(spread, norm(q - r * dot(q, r)));
+      }
+      along[k] = length > 0 && spread < 0.02 * length;
+      any_along |= along[k];
     }
-    area = std::max(area, 0.5 * std::abs(twice));
+    if (!any_along) continue;
+    const size_t m = starts.size();
+    size_t first = 0;
+    while (!along[first]) ++first;
+    std::vector<Vec3> run;
+    for (size_t step = 1; step <= m; ++step) {
+      const size_t k = (first + step) % m;
+      if (along[k]) {
+        if (run.size() >= 3)
+          area = std::max(area, shoelace(run, 0, run.size()));
+        run.clear();
+        continue;
+      }
+      const size_t b = starts[k], e = k + 1 < m ? starts[k + 1] : pts.size();
+      run.insert(run.end(), pts.begin() + b, pts.begin() + e);
+    }
   }
   // Depth: extent of the faces along r. Stroke: from the deepest point of
   // the faces to the outermost point of the opening loops, which the side
