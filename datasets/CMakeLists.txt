@@ -4,6 +4,7 @@ add_library(demold_datasets STATIC
   part_builders.cpp
   parts_basic.cpp
   parts_features.cpp
+  parts_features_paper.cpp
   parts_paper.cpp
   parts_undercuts.cpp
   dataset_io.cpp)

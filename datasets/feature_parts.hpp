@@ -7,6 +7,7 @@
 
 #include <TopoDS_Shape.hxx>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "demold/geometry.hpp"
@@ -26,6 +27,15 @@ struct ExpectedFeature {
   /// Additional directions that must be among the feature's loop directions
   /// (unbounded Type-II: one per side core).
   std::vector<Vec3> loop_directions;
+  /// true: no feature of `type` may hold every probe face (a face group the
+  /// paper rejects, Fig. 8); nothing else of this entry is checked.
+  bool absent = false;
+  /// Probe points of faces that must be split (partial outer boundary
+  /// accessible, case study 3) and listed in the feature's split_faces.
+  std::vector<Vec3> split_probes;
+  /// When not empty: the feature's parent must be a feature of this type
+  /// (a protrusion or depression child inside a depression, Fig. 7).
+  std::string parent_type;
 };
 
 struct FeaturePart {
@@ -35,6 +45,9 @@ struct FeaturePart {
   Vec3 direction;      ///< unit parting direction d
   std::vector<ExpectedFeature> features;
   int side_cores = -1;  ///< expected number of side-core features, -1: any
+  /// Exact number of features of each listed type (case study 1: five
+  /// depressions, six protrusions).
+  std::vector<std::pair<std::string, int>> type_counts;
 };
 
 /// Names of every feature part, in build order (no OCCT call).

@@ -7,8 +7,10 @@
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepPrimAPI_MakeWedge.hxx>
 #include <GProp_GProps.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <TopExp_Explorer.hxx>
@@ -82,6 +84,25 @@ TopoDS_Shape cylinder(const Vec3& base, const Vec3& axis, const Vec3& seam,
                       double r, double h) {
   const gp_Ax2 ax(pnt(base), dir(axis), dir(seam));
   return single_solid(BRepPrimAPI_MakeCylinder(ax, r, h).Shape(), "cylinder");
+}
+
+TopoDS_Shape cone(const Vec3& base, const Vec3& axis, const Vec3& seam,
+                  double r1, double r2, double h) {
+  const gp_Ax2 ax(pnt(base), dir(axis), dir(seam));
+  return single_solid(BRepPrimAPI_MakeCone(ax, r1, r2, h).Shape(), "cone");
+}
+
+TopoDS_Shape frustum(const Vec3& lo, const Vec3& hi, double inset) {
+  // MakeWedge grows along its local y: local x = global x, local y = global
+  // z, local z = global -y, so the origin sits at the base's (lo.x, hi.y).
+  const double dx = hi.x - lo.x, dy = hi.z - lo.z, dz = hi.y - lo.y;
+  if (dx <= 2 * inset || dz <= 2 * inset || dy <= 0 || inset <= 0)
+    throw std::invalid_argument("frustum: bad size");
+  const gp_Ax2 ax(gp_Pnt(lo.x, hi.y, lo.z), gp_Dir(0, -1, 0), gp_Dir(1, 0, 0));
+  return single_solid(BRepPrimAPI_MakeWedge(ax, dx, dy, dz, inset, inset,
+                                            dx - inset, dz - inset)
+                          .Shape(),
+                      "frustum");
 }
 
 TopoDS_Shape fuse(const TopoDS_Shape& a, const TopoDS_Shape& b) {

@@ -33,6 +33,16 @@ TopoDS_Shape box(const Vec3& lo, const Vec3& hi);
 TopoDS_Shape cylinder(const Vec3& base, const Vec3& axis, const Vec3& seam,
                       double r, double h);
 
+/// A cone frustum on the base point `base` along the unit `axis`: radius r1
+/// at the base, r2 at height h (seam as for cylinder()).
+TopoDS_Shape cone(const Vec3& base, const Vec3& axis, const Vec3& seam,
+                  double r1, double r2, double h);
+
+/// A truncated pyramid standing on the z = lo.z plane: its base is the
+/// rectangle [lo.x, hi.x] x [lo.y, hi.y], its top (at z = hi.z) the base
+/// inset by `inset` on every side. Every face but the base faces +z.
+TopoDS_Shape frustum(const Vec3& lo, const Vec3& hi, double inset);
+
 /// Boolean union / difference, with coplanar and co-cylindrical faces merged
 /// (ShapeUpgrade_UnifySameDomain) so that the face list is the one a CAD
 /// user would draw. The result is the single solid of the operation; throws

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "feature_builders.hpp"
 #include "feature_parts.hpp"
 #include "part_builders.hpp"
 
@@ -199,6 +200,16 @@ constexpr Entry kParts[] = {
     {"feat_bounded_type_ii", bounded_type_ii},
     {"feat_unbounded_type_ii", unbounded_type_ii},
     {"feat_internal_groove", internal_groove},
+    // parts_features_paper.cpp
+    {"feat_fig7_children", detail::fig7_children},
+    {"feat_fig8_lug", detail::fig8_lug},
+    {"feat_fig8_bridge", detail::fig8_bridge},
+    {"feat_fig11_tapered_hole", detail::fig11_tapered_hole},
+    {"feat_fig11_split_core", detail::fig11_split_core},
+    {"feat_fig12_corner_child", detail::fig12_corner_child},
+    {"feat_case1_ye_benchmark", detail::case1_ye_benchmark},
+    {"feat_case3_knob", detail::case3_knob},
+    {"feat_case4_intersections", detail::case4_intersections},
 };
 
 }  // namespace

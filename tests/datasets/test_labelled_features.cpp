@@ -3,8 +3,10 @@
 // (within its tolerance, verified), and the invariants hold.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 
 #include "../src/feature_invariants.hpp"
 #include "brep/prepare.hpp"
@@ -32,7 +34,8 @@ std::string describe(const FeatureResult& fr) {
     if (f.no_straight_release) o << " no_straight_release";
     if (f.parent) o << " parent " << f.parent;
     if (!f.child_kind.empty()) o << " " << f.child_kind;
-    o << " stroke " << f.stroke << "\n";
+    for (FaceId x : f.split_faces) o << " split " << x;
+    o << " stroke " << f.stroke << " area " << f.projected_area << "\n";
   }
   return o.str();
 }
@@ -66,7 +69,31 @@ TEST_P(LabelledFeatures, RecognizesThePapersFeatures) {
                        angle_deg(f.release_direction, want.release)))
         found = found && !want.has_release ? found : &f;
     }
+    if (want.absent) {
+      EXPECT_EQ(found, nullptr)
+          << "a rejected face group is reported as " << want.type
+          << " (feature " << (found ? found->id : 0) << ")";
+      continue;
+    }
     ASSERT_NE(found, nullptr) << "no " << want.type << " feature";
+    for (const Vec3& p : want.split_probes) {
+      const FaceId x = datasets::face_at_probe(part.shape, p, 1e-3);
+      ASSERT_GT(x, 0) << "split probe off the part";
+      EXPECT_EQ(std::count(found->faces.begin(), found->faces.end(), x), 1)
+          << "split face " << x << " not in the feature";
+      EXPECT_EQ(
+          std::count(found->split_faces.begin(), found->split_faces.end(), x),
+          1)
+          << "face " << x << " not split";
+    }
+    if (!want.parent_type.empty()) {
+      ASSERT_GE(found->parent, 1) << "no parent";
+      EXPECT_EQ(feature_type_name(fr.features[found->parent - 1].type),
+                want.parent_type);
+      const std::vector<int>& kids = fr.features[found->parent - 1].children;
+      EXPECT_EQ(std::count(kids.begin(), kids.end(), found->id), 1)
+          << "not among its parent's children";
+    }
     if (want.has_release) {
       EXPECT_TRUE(found->has_release);
       EXPECT_TRUE(found->verified);
@@ -89,6 +116,33 @@ TEST_P(LabelledFeatures, RecognizesThePapersFeatures) {
   if (part.side_cores >= 0) {
     EXPECT_EQ(fr.side_cores, part.side_cores);
   }
+  for (const auto& [type, count] : part.type_counts) {
+    int n = 0;
+    for (const Feature& f : fr.features) n += feature_type_name(f.type) == type;
+    EXPECT_EQ(n, count) << type << " features";
+  }
+}
+
+// The T-slot of labelled part t_slot (an 80 x 40 block, slot x 20..60, z
+// 15..30, neck x 30..50, through along y) is bounded by one saddle loop:
+// down one end of the slot, along an edge parallel to the release, back up
+// the other end. Its projection folds onto itself; the side core's
+// cross-section is the slot's below the neck, 40 x 15.
+TEST(LabelledFeaturesTSlot, SaddleLoopGivesTheSlotCrossSection) {
+  const datasets::LabelledPart part = datasets::build_labelled_part("t_slot");
+  const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
+  const SolidReport r = analyze_solid(data, part.direction);
+  const FaceId floor = datasets::face_at_probe(part.shape, {40, 20, 15}, 1e-3);
+  ASSERT_GT(floor, 0);
+  const Feature* found = nullptr;
+  for (const Feature& f : r.features.features)
+    if (std::count(f.faces.begin(), f.faces.end(), floor)) found = &f;
+  ASSERT_NE(found, nullptr);
+  SCOPED_TRACE(describe(r.features));
+  ASSERT_TRUE(found->has_release);
+  const double a = angle_deg(found->release_direction, {0, 1, 0});
+  EXPECT_LE(std::min(a, 180 - a), 5) << "release along the slot";
+  EXPECT_NEAR(found->projected_area, 600, 600 * 0.02);
 }
 
 INSTANTIATE_TEST_SUITE_P(Datasets, LabelledFeatures,
