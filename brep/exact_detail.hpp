@@ -6,6 +6,7 @@
 #pragma once
 
 #include <BRepAlgoAPI_BooleanOperation.hxx>
+#include <BRepAlgoAPI_Splitter.hxx>
 #include <Bnd_Box.hxx>
 #include <Message_ProgressIndicator.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
@@ -121,6 +122,14 @@ class ExactContext {
   void run_boolean(BRepAlgoAPI_BooleanOperation& op,
                    const TopTools_ListOfShape& objects,
                    const TopTools_ListOfShape& tools, const char* name);
+  /// The same for a splitter (objects split by tools of any kind).
+  void run_builder(BRepAlgoAPI_Splitter& op,
+                   const TopTools_ListOfShape& objects,
+                   const TopTools_ListOfShape& tools, const char* name);
+  /// Box of face `id` itself (not swept), enlarged to cover its surface.
+  const Bnd_Box& face_box(FaceId id) const {
+    return raw_boxes_[static_cast<size_t>(id)];
+  }
 
  private:
   struct PieceCache {
@@ -138,6 +147,7 @@ class ExactContext {
   std::optional<double> volume_;
   std::vector<std::optional<PieceCache>> cache_;
   std::vector<Bnd_Box> face_boxes_;  ///< swept both ways, index = FaceId
+  std::vector<Bnd_Box> raw_boxes_;   ///< not swept, index = FaceId
   Clock::time_point deadline_ = Clock::time_point::max();
 };
 

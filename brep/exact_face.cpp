@@ -54,10 +54,12 @@ ExactContext::ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
   // Boxes of the faces (from their triangulations when meshed), enlarged by
   // twice the default deflection to cover the exact surface.
   face_boxes_.resize(cache_.size());
+  raw_boxes_.resize(cache_.size());
   for (int g = 1; g <= faces_.Extent(); ++g) {
     Bnd_Box fb;
     BRepBndLib::Add(faces_(g), fb);
     fb.Enlarge(2e-3 * size_);
+    raw_boxes_[static_cast<size_t>(g)] = fb;
     const gp_Pnt lo = fb.CornerMin(), hi = fb.CornerMax();
     const gp_Vec shift = gp_Vec(d_) * length_;
     fb.Add(lo.Translated(shift));
@@ -147,20 +149,39 @@ TopTools_ListOfShape ExactContext::shadow_tools(const Bnd_Box& box,
   return tools;
 }
 
-void ExactContext::run_boolean(BRepAlgoAPI_BooleanOperation& op,
-                               const TopTools_ListOfShape& objects,
-                               const TopTools_ListOfShape& tools,
-                               const char* name) {
+namespace {
+
+// Both OCCT algorithms take arguments and tools, and the same options.
+template <class Algo>
+void run_algo(Algo& op, const TopTools_ListOfShape& objects,
+              const TopTools_ListOfShape& tools, double fuzzy,
+              Clock::time_point deadline, const char* name) {
   op.SetArguments(objects);
   op.SetTools(tools);
   op.SetRunParallel(false);  // OCCT stays single-threaded in a process
   op.SetNonDestructive(true);
-  op.SetFuzzyValue(fuzzy_);
-  Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline_);
+  op.SetFuzzyValue(fuzzy);
+  Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline);
   op.Build(progress->Start());
-  if (Clock::now() > deadline_) throw ExactTimeout{};
+  if (Clock::now() > deadline) throw ExactTimeout{};
   if (op.HasErrors() || !op.IsDone())
     throw ExactFailure{std::string(name) + " failed"};
+}
+
+}  // namespace
+
+void ExactContext::run_boolean(BRepAlgoAPI_BooleanOperation& op,
+                               const TopTools_ListOfShape& objects,
+                               const TopTools_ListOfShape& tools,
+                               const char* name) {
+  run_algo(op, objects, tools, fuzzy_, deadline_, name);
+}
+
+void ExactContext::run_builder(BRepAlgoAPI_Splitter& op,
+                               const TopTools_ListOfShape& objects,
+                               const TopTools_ListOfShape& tools,
+                               const char* name) {
+  run_algo(op, objects, tools, fuzzy_, deadline_, name);
 }
 
 TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
@@ -172,24 +193,48 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     if (kept && edges) *kept = *edges;
     return objects.First();
   }
-  BRepAlgoAPI_Cut op;
-  run_boolean(op, objects, tools, "BRepAlgoAPI_Cut");
-  const TopoDS_Shape result = op.Shape();
-  if (kept && edges) {
-    // The images of `edges` that are still edges of the result.
-    TopTools_IndexedMapOfShape present;
-    TopExp::MapShapes(result, TopAbs_EDGE, present);
-    for (TopTools_ListOfShape::Iterator it(*edges); it.More(); it.Next()) {
-      const TopTools_ListOfShape& images = op.Modified(it.Value());
-      if (images.IsEmpty()) {
-        if (present.Contains(it.Value())) kept->Append(it.Value());
-      } else {
-        for (TopTools_ListOfShape::Iterator im(images); im.More(); im.Next())
-          if (present.Contains(im.Value())) kept->Append(im.Value());
+  // One tool at a time: a cut by several tools at once makes the General
+  // Fuse intersect the tools with each other too, and the sweeps of
+  // neighbouring faces share their walls (coincident faces, the slowest
+  // case of OCCT's face/face intersection). On ec_soapbox-A that made one
+  // cut of a face by 5 prisms take 3-5 s.
+  TopoDS_Shape current = objects.First();
+  TopTools_ListOfShape current_edges;
+  if (edges) current_edges = *edges;
+  for (TopTools_ListOfShape::Iterator t(tools); t.More(); t.Next()) {
+    // A tool whose box misses what is left cannot cut it.
+    Bnd_Box left, tool;
+    BRepBndLib::Add(current, left);
+    BRepBndLib::Add(t.Value(), tool);
+    if (left.IsVoid() || left.IsOut(tool)) continue;
+    BRepAlgoAPI_Cut op;
+    TopTools_ListOfShape object, one;
+    object.Append(current);
+    one.Append(t.Value());
+    run_boolean(op, object, one, "BRepAlgoAPI_Cut");
+    const TopoDS_Shape result = op.Shape();
+    if (kept && edges) {
+      // The images of the outer edges that are still edges of the result.
+      TopTools_IndexedMapOfShape present;
+      TopExp::MapShapes(result, TopAbs_EDGE, present);
+      TopTools_ListOfShape next;
+      for (TopTools_ListOfShape::Iterator it(current_edges); it.More();
+           it.Next()) {
+        const TopTools_ListOfShape& images = op.Modified(it.Value());
+        if (images.IsEmpty()) {
+          if (present.Contains(it.Value())) next.Append(it.Value());
+        } else {
+          for (TopTools_ListOfShape::Iterator im(images); im.More(); im.Next())
+            if (present.Contains(im.Value())) next.Append(im.Value());
+        }
       }
+      current_edges = next;
     }
+    current = result;
+    check_deadline();
   }
-  return result;
+  if (kept && edges) *kept = current_edges;
+  return current;
 }
 
 TopoDS_Shape ExactContext::boolean_common(const TopoDS_Shape& a,
@@ -208,23 +253,6 @@ TopoDS_Shape ExactContext::boolean_common(const TopoDS_Shape& a,
 namespace {
 
 using brep_detail::Clock;
-
-Element element_of(const RegionAccess& r) {
-  if (r.access != Access::kFullyAccessible) return Element::kSideCore;
-  switch (r.orientation) {
-    case Orientation::kPositive:
-      return Element::kCavity;
-    case Orientation::kNegative:
-      return Element::kCore;
-    default:
-      break;
-  }
-  const bool plus = r.free_plus_fraction >= 1 - 1e-6;
-  const bool minus = r.free_minus_fraction >= 1 - 1e-6;
-  if (plus && !minus) return Element::kCavity;
-  if (minus && !plus) return Element::kCore;
-  return Element::kCoreCavity;
-}
 
 }  // namespace
 
@@ -310,7 +338,8 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
       if (r.access == Access::kFullyInaccessible &&
           p.orientation == Orientation::kPerpendicular)
         any_perp_none = true;
-      r.element = element_of(r);
+      r.element = region_element(r, r.free_plus_fraction >= 1 - 1e-6,
+                                 r.free_minus_fraction >= 1 - 1e-6);
       orientations.insert(r.orientation);
       ++n_known;
       n_full += r.access == Access::kFullyAccessible;

@@ -83,7 +83,15 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
       ctx.shadow_tools(box, Orientation::kPositive, id, k, nullptr);
   const TopoDS_Shape free_up = ctx.boolean_cut(objects, up);
   const TopoDS_Shape free_down = ctx.boolean_cut(objects, down);
-  const double tol = ctx.params().volume_relative_tolerance;
+  // The body's volume is its area x the thickness: the sliver width rule
+  // of directed pieces applies to it as an area rule.
+  GProp_GProps lp;
+  BRepGProp::LinearProperties(BRepTools::OuterWire(p.face), lp);
+  const double tol = p.area > 0
+                         ? std::max(ctx.params().volume_relative_tolerance,
+                                    ctx.params().sliver_width_relative *
+                                        ctx.size() * lp.Mass() / p.area)
+                         : ctx.params().volume_relative_tolerance;
   auto fraction = [&](double v) {
     const double f = std::clamp(v / volume, 0.0, 1.0);
     return f >= 1 - tol ? 1.0 : f <= tol ? 0.0 : f;

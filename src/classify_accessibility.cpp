@@ -45,24 +45,6 @@ void add_reason(FaceAccess& f, const std::string& why) {
   f.ambiguous = true;
 }
 
-Element region_element(const RegionAccess& r, const Tally& t) {
-  if (r.access != Access::kFullyAccessible) return Element::kSideCore;
-  switch (r.orientation) {
-    case Orientation::kPositive:
-      return Element::kCavity;
-    case Orientation::kNegative:
-      return Element::kCore;
-    default:
-      break;
-  }
-  const bool all_plus = t.plus_free == t.probes;
-  const bool all_minus = t.minus_free == t.probes;
-  if (all_plus && !all_minus) return Element::kCavity;
-  if (all_minus && !all_plus) return Element::kCore;
-  // Free both ways, or split between the halves: molded by both.
-  return Element::kCoreCavity;
-}
-
 }  // namespace
 
 AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
@@ -80,6 +62,9 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   const double perp_offset =
       std::max(3.0 * deflection, params.perpendicular_offset_relative * size);
   const double near_hit = params.near_hit_deflections * deflection;
+  const double jitter_length = params.sideways_jitter_relative * size;
+  const double planar_offset = params.planar_offset_relative * size;
+  const Vec3 kJitterAxis = normalized(Vec3{0.5773, 0.2113, 0.7887});
   const double sin_band =
       std::sin(params.perpendicular_band_deg * M_PI / 180.0);
   const double sin_near =
@@ -170,15 +155,30 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       if (o != Orientation::kPerpendicular && std::abs(c) < sin_near)
         ++tallies[fi][r].near_perpendicular;
       const Probe p{fi, si, r, s.on_outer_wire, s.weight};
+      // Samples lie on grids, and CAD walls on round coordinates: a ray
+      // could run exactly in a wall's plane along d, where the scene skips
+      // the wall's (coplanar) facets and a blocker sharing the wall's edge
+      // may not report its hit either. A tiny sideways shift, in a
+      // direction aligned with no axis, keeps rays off such planes.
+      Vec3 jitter = cross(s.normal, kJitterAxis);
+      const double jl = norm(jitter);
+      jitter = jl > 1e-9 ? jitter * (jitter_length / jl) : Vec3{0, 0, 0};
       if (o == Orientation::kPerpendicular) {
-        const Vec3 origin = s.point + s.normal * perp_offset;
+        const Vec3 origin = s.point + s.normal * perp_offset + jitter;
         rays.push_back(Ray{origin, d});
         probes.push_back(p);
         rays.push_back(Ray{origin, -d});
         probes.push_back(p);
       } else {
         const Vec3 dir = o == Orientation::kPositive ? d : -d;
-        const Vec3 origin = s.point + s.normal * offset;
+        // A planar face's mesh is exact: its rays need not clear a chordal
+        // band, and a normal offset would shift them sideways off their
+        // column (by offset x sin of the face's tilt from d), past the edge
+        // of a blocker that ends right above the face's edge.
+        const double o_n = part.faces[fi].surface == SurfaceType::kPlane
+                               ? planar_offset
+                               : offset;
+        const Vec3 origin = s.point + s.normal * o_n + jitter;
         rays.push_back(Ray{origin, dir});
         probes.push_back(p);
       }
@@ -189,20 +189,66 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   const auto trace_start = std::chrono::steady_clock::now();
   std::vector<RayHit> hits;
   scene.intersect(rays, hits);
+  // A first hit on a facet's back means the ray started inside the meshed
+  // solid. When that facet is within the tessellation's chordal band of
+  // the origin (the offset plus a deflection, measured across the facet),
+  // the origin lies in a sliver between a neighbouring face's facets and
+  // its exact surface, which exact geometry does not have: the ray goes on
+  // past that facet, and what it meets next is what blocks it, if anything.
+  // `crossed_back` keeps the rays that needed it: when one of them is still
+  // blocked, the face is marked "inside_hit".
+  const double sin_back = std::sin(params.grazing_deg * M_PI / 180.0);
+  std::vector<char> crossed_back(rays.size(), 0);
+  const double band = (params.origin_offset_deflections + 1) * deflection;
+  for (int pass = 0; pass < params.max_back_crossings; ++pass) {
+    std::vector<Ray> again;
+    std::vector<size_t> which;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const RayHit& h = hits[i];
+      if (!h.hit()) continue;
+      const double cn =
+          dot(part.mesh.triangle_normal(h.triangle), rays[i].direction);
+      if (cn <= sin_back) continue;
+      // Only a thin band is a meshing artefact: an exit deeper than the
+      // band means the origin was pushed into real material (offset past a
+      // concave edge, right next to a blocker), and the ray stays blocked.
+      if (h.t * cn > band) continue;
+      crossed_back[i] = 1;
+      Ray r = rays[i];
+      r.t_near = h.t + static_cast<float>(1e-3 * deflection);
+      again.push_back(r);
+      which.push_back(i);
+    }
+    if (again.empty()) break;
+    std::vector<RayHit> next;
+    scene.intersect(again, next);
+    for (size_t k = 0; k < which.size(); ++k) hits[which[k]] = next[k];
+    result.ray_count += again.size();
+  }
   result.rays_ms = ms_since(trace_start);
-  result.ray_count = rays.size();
+  result.ray_count += rays.size();
 
   result.faces.resize(part.faces.size());
   // First-hit faces per face: what the report lists as occluders.
   std::vector<std::set<FaceId>> occluders(part.faces.size());
 
-  auto doubts_of = [&](const RayHit& h, const Vec3& dir) {
+  auto planar = [&](FaceId id) {
+    return id >= 1 && id <= part.faces.size() &&
+           part.faces[id - 1].surface == SurfaceType::kPlane;
+  };
+  auto doubts_of = [&](const RayHit& h, const Vec3& dir, uint32_t source) {
     HitDoubts doubt;
     if (!h.hit()) return doubt;
     const double cn = dot(part.mesh.triangle_normal(h.triangle), dir);
-    doubt.near = h.t < near_hit;
-    doubt.grazing = std::abs(cn) < sin_grazing;
-    doubt.inside = cn > sin_grazing;  // left through a facet's back
+    // A near hit is within the tessellation error only where a mesh is not
+    // exact: between two planar faces it is as sure as any other.
+    doubt.near = h.t < near_hit && !(planar(source + 1) && planar(h.face));
+    // A grazing hit inside a planar face's facet is a hit on the exact
+    // surface; on a curved face, or at a facet's edge, a small change could
+    // let the ray pass.
+    doubt.grazing = std::abs(cn) < sin_grazing &&
+                    (!planar(h.face) || h.edge_closeness < 1e-2f);
+    doubt.inside = cn > sin_grazing;  // still inside after every crossing
     return doubt;
   };
   auto note = [&](FaceAccess& f, const HitDoubts& doubt) {
@@ -234,8 +280,12 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         t.free_minus_weight += free_down ? p.weight : 0;
       }
       if (!free_sample) {
-        note(fa, doubts_of(up, d));
-        note(fa, doubts_of(down, -d));
+        HitDoubts du = doubts_of(up, d, p.face),
+                  dd = doubts_of(down, -d, p.face);
+        du.inside = du.inside || crossed_back[i - 1];
+        dd.inside = dd.inside || crossed_back[i];
+        note(fa, du);
+        note(fa, dd);
         record_occluder(p.face, up);
         record_occluder(p.face, down);
       }
@@ -244,7 +294,10 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       free_sample = !h.hit();
       ++t.probes;
       if (!free_sample) {
-        note(fa, doubts_of(h, o == Orientation::kPositive ? d : -d));
+        HitDoubts doubt =
+            doubts_of(h, o == Orientation::kPositive ? d : -d, p.face);
+        doubt.inside = doubt.inside || crossed_back[i];
+        note(fa, doubt);
         record_occluder(p.face, h);
       }
     }
@@ -295,10 +348,25 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         continue;
       }
       ++n_known;
-      if (total_free == total) {
+      // Samples just inside the outer wire weigh no area. Where only they
+      // disagree with every interior sample, the free (or blocked) part is
+      // a strip along the boundary narrower than the sample spacing, which
+      // the exact path, by area, calls none (mfcad parts: pocket floors
+      // under lips that end right above their edges): the interior decides
+      // and the face is marked "wire_only".
+      const int interior_blocked = t.interior - t.interior_free;
+      const int wire_blocked = t.wire - t.wire_free;
+      int counted = total, counted_free = total_free;
+      if (t.interior > 0 && ((t.interior_free == 0 && t.wire_free > 0) ||
+                             (interior_blocked == 0 && wire_blocked > 0))) {
+        counted = t.interior;
+        counted_free = t.interior_free;
+        add_reason(fa, "wire_only");
+      }
+      if (counted_free == counted) {
         reg.access = Access::kFullyAccessible;
         ++n_full;
-      } else if (total_free == 0) {
+      } else if (counted_free == 0) {
         reg.access = Access::kFullyInaccessible;
         ++n_none;
       } else {
@@ -327,10 +395,13 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       if (reg.orientation != Orientation::kPerpendicular) {
         nonperp_wire += t.wire;
         nonperp_wire_free += t.wire_free;
-        if (2 * t.near_perpendicular >= t.probes && t.probes > 0)
+        // A plane's normal is exact: its orientation cannot flip.
+        if (2 * t.near_perpendicular >= t.probes && t.probes > 0 &&
+            face.surface != SurfaceType::kPlane)
           add_reason(fa, "near_perpendicular");
       }
-      reg.element = region_element(reg, t);
+      reg.element = region_element(reg, t.plus_free == t.probes,
+                                   t.minus_free == t.probes);
       elements.insert(reg.element);
       weight += t.weight;
       free_weight += t.free_weight;

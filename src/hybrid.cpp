@@ -67,6 +67,10 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
     const bool pos = has_region(f, Orientation::kPositive);
     const bool neg = has_region(f, Orientation::kNegative);
     if (!pos && !neg) continue;
+    // A missed shadow only takes accessibility away: on a face the rays
+    // already find blocked somewhere, it could move the fraction, not the
+    // class (a free part wider than the samples' spacing stays free).
+    if (f.access != Access::kFullyAccessible) continue;
     const int samples = std::max(1, f.samples);
     const double spacing = std::sqrt(part.faces[i].area / samples);
     for (size_t j = 0; j < n && !(f.ambiguous && f.ambiguity.size() &&

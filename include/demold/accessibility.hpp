@@ -70,6 +70,21 @@ struct AccessParams {
   /// Hits on triangles within this angle of the ray are grazing
   /// ("grazing_hit"). Degrees. Default 2.
   double grazing_deg = 2.0;
+  /// A ray whose first hit is a facet's back (more than grazing_deg off its
+  /// plane) started inside the meshed solid; when the facet lies within
+  /// (origin_offset_deflections + 1) deflections of the origin across its
+  /// plane, that is the chordal band of a neighbouring face, and the ray is
+  /// traced on past the facet, at most this many times. A sample still blocked
+  /// after such a crossing marks its face "inside_hit". Default 4; 0 takes
+  /// back-facing hits as blocking.
+  int max_back_crossings = 4;
+  /// Ray origins are shifted sideways (along the face, in a direction
+  /// aligned with no axis) by this x the part's diagonal, so that no ray
+  /// runs exactly in the plane of a wall parallel to d. Default 1e-5.
+  double sideways_jitter_relative = 1e-5;
+  /// Origin offset of rays from planar faces (their mesh is exact), x the
+  /// diagonal. Default 1e-5.
+  double planar_offset_relative = 1e-5;
   /// A partial face with fewer samples than this on its minority side is
   /// ambiguous ("few_samples"). Default 3.
   int min_partial_samples = 3;
@@ -88,6 +103,22 @@ struct RegionAccess {
   Element element = Element::kSideCore;
   int samples = 0, wire_samples = 0;
 };
+
+/// The mold element that molds a region (the rule of both the rays and the
+/// exact path): a region not fully accessible needs a side core; a positive
+/// one is molded by the cavity, a negative one by the core; a perpendicular
+/// one by the half it is free towards (`free_plus`: free all along +d,
+/// `free_minus`: all along -d), or by both when free both ways or split
+/// between the halves.
+inline Element region_element(const RegionAccess& r, bool free_plus,
+                              bool free_minus) {
+  if (r.access != Access::kFullyAccessible) return Element::kSideCore;
+  if (r.orientation == Orientation::kPositive) return Element::kCavity;
+  if (r.orientation == Orientation::kNegative) return Element::kCore;
+  if (free_plus && !free_minus) return Element::kCavity;
+  if (free_minus && !free_plus) return Element::kCore;
+  return Element::kCoreCavity;
+}
 
 /// The classification of one face.
 struct FaceAccess {

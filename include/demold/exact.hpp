@@ -68,6 +68,13 @@ struct ExactParams {
   /// perpendicular faces) counts as none, and a free part that small as
   /// none. Default 1e-5.
   double volume_relative_tolerance = 1e-5;
+  /// A shadow (or a free part) narrower than this x diagonal counts as none:
+  /// its area is compared with width x the outer wire's length. Such strips
+  /// are what booleans leave where two faces share an edge (on an mfcad
+  /// part, shadows of 1.6e-5 of a face along its edge), and no mold can
+  /// tell them. Default 1e-5 (0.17 um on a 17 mm part; the 0.01 mm bridge
+  /// of the hybrid tests on a 100 mm part still casts its shadow).
+  double sliver_width_relative = 1e-5;
   /// |n.d| <= sin(band) is perpendicular (as AccessParams). Degrees.
   double perpendicular_band_deg = 0.5;
   /// Time budget of one face's check and of all exact checks of one part,

@@ -29,7 +29,9 @@ bool hybrid_sends(const FaceAccess& f);
 /// Adds the ambiguity reason "thin_occluder" to every positive (negative)
 /// face below (above) a face of the opposite orientation whose box, seen
 /// along d, overlaps it and is narrower than twice the face's sample spacing
-/// sqrt(area / samples): a shadow the rays could miss. apply_exact runs it in
+/// sqrt(area / samples): a shadow the rays could miss. Only faces the rays
+/// find fully accessible are marked: a missed shadow could not change the
+/// class of the others. apply_exact runs it in
 /// hybrid and exact modes (not in fast mode, whose output it would change).
 void mark_thin_occluders(const PartData& part, AccessResult& access);
 

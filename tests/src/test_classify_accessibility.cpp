@@ -185,7 +185,8 @@ TEST(ClassifyAccessibility, RotatingPartAndDirectionKeepsEveryClass) {
 TEST(ClassifyAccessibility, PerpendicularBandIsExplicit) {
   // A wedge whose right side leans 0.3 degrees off vertical: inside the
   // default 0.5 degree band it is perpendicular, with a 0.2 degree band it
-  // is negative (it overhangs), and so it is flagged near_perpendicular.
+  // is negative (it overhangs). It is a plane, whose normal is exact, so
+  // its orientation is not in doubt: it is not flagged near_perpendicular.
   const double lean = 10 * std::tan(0.3 * M_PI / 180);
   const PartData part =
       extruded_part({{0, 0}, {10, 0}, {10 + lean, 10}, {0, 10}}, 10);
@@ -196,8 +197,8 @@ TEST(ClassifyAccessibility, PerpendicularBandIsExplicit) {
   narrow.perpendicular_band_deg = 0.2;
   const AccessResult r = classify(part, {0, 0, 1}, narrow);
   EXPECT_EQ(face(r, 3).orientation, Orientation::kNegative);
-  EXPECT_TRUE(face(r, 3).ambiguous);
-  EXPECT_NE(std::find(face(r, 3).ambiguity.begin(), face(r, 3).ambiguity.end(),
+  EXPECT_EQ(face(r, 3).access, Access::kFullyAccessible);
+  EXPECT_EQ(std::find(face(r, 3).ambiguity.begin(), face(r, 3).ambiguity.end(),
                       "near_perpendicular"),
             face(r, 3).ambiguity.end());
 }
@@ -222,6 +223,36 @@ TEST(ClassifyAccessibility, SampleCountsAndFractionsAreConsistent) {
             (f.orientation == Orientation::kPerpendicular ? 2 : 1);
   }
   EXPECT_EQ(rays, r.ray_count);
+}
+
+// A notch open towards +x whose floor slopes down to the opening, under a
+// ceiling that ends right above the floor's edge (x = 10), as in mfcad
+// parts:
+//
+//   z=10  8 __________
+//        |   7|          face 4: the sloped floor, fully under the ceiling
+//   z=7  |    |___6___   face 6: the ceiling (x 3..10)
+//   z=4  |    |4
+//   z=3  |    ```---___|3
+//   z=0  |_______2_____|
+//        x=0  x=3     x=10
+//
+// Every point of the floor is shadowed. A ray origin pushed along the
+// floor's normal (which leans towards +x) would pass beside the ceiling's
+// edge, and samples just inside the floor's wire see past it: neither may
+// make the floor partially accessible.
+TEST(ClassifyAccessibility, SlopedFloorUnderACeilingEndingAboveItsEdge) {
+  const PartData part = extruded_part(
+      {{0, 0}, {10, 0}, {10, 3}, {3, 4}, {3, 7}, {10, 7}, {10, 10}, {0, 10}},
+      20, 12);
+  const AccessResult r = classify(part, {0, 0, 1});
+  EXPECT_EQ(face(r, 4).orientation, Orientation::kPositive);
+  EXPECT_EQ(face(r, 4).access, Access::kFullyInaccessible);
+  EXPECT_EQ(face(r, 4).accessible_fraction, 0.0);
+  // The ceiling looks down onto the floor: fully inaccessible too.
+  EXPECT_EQ(face(r, 6).orientation, Orientation::kNegative);
+  EXPECT_EQ(face(r, 6).access, Access::kFullyInaccessible);
+  EXPECT_EQ(face(r, 8).access, Access::kFullyAccessible);
 }
 
 }  // namespace
