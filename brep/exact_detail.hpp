@@ -15,11 +15,13 @@
 #include <TopoDS_Shape.hxx>
 #include <chrono>
 #include <gp_Dir.hxx>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "demold/exact.hpp"
+#include "projected_overlap.hpp"
 
 namespace demold {
 namespace brep_detail {
@@ -74,8 +76,11 @@ int count_solids(const TopoDS_Shape& s);
 /// The part-level cache of the exact path.
 class ExactContext {
  public:
+  /// `part` (optional; must outlive the context, its faces in the solid's
+  /// order): its mesh lets shadow_tools drop faces by their projections.
   ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
-               double diagonal, const ExactParams& params);
+               double diagonal, const ExactParams& params,
+               const PartData* part = nullptr);
 
   const TopoDS_Shape& solid() const { return solid_; }
   const gp_Dir& d() const { return d_; }
@@ -98,10 +103,18 @@ class ExactContext {
 
   /// Prisms of every non-perpendicular piece, of orientation `wanted`, of any
   /// face whose prism's box meets `box`, except the pieces of (`skip_face`,
-  /// `skip_piece`). Ids of the faces go to `owners` when not null.
+  /// `skip_piece`). Ids of the faces go to `owners` when not null. With
+  /// `prune_by_projection` (for a positive or negative source `skip_face`),
+  /// faces whose meshes, seen along d, do not overlap the source's are
+  /// left out too.
   TopTools_ListOfShape shadow_tools(const Bnd_Box& box, Orientation wanted,
                                     FaceId skip_face, size_t skip_piece,
-                                    std::vector<FaceId>* owners);
+                                    std::vector<FaceId>* owners,
+                                    bool prune_by_projection = false);
+  /// Whether face `id` is meshed exactly (a plane bounded by lines).
+  bool exact_mesh(FaceId id);
+  /// The depth tolerance of ProjectedFaces::overlap for faces a and b.
+  double overlap_depth(FaceId a, FaceId b);
 
   /// Deadline of the current face; throws ExactTimeout once it passed.
   void set_deadline(Clock::time_point t) { deadline_ = t; }
@@ -148,6 +161,9 @@ class ExactContext {
   std::vector<std::optional<PieceCache>> cache_;
   std::vector<Bnd_Box> face_boxes_;  ///< swept both ways, index = FaceId
   std::vector<Bnd_Box> raw_boxes_;   ///< not swept, index = FaceId
+  std::vector<int> exact_mesh_;      ///< -1 unknown, 0, 1; index = FaceId
+  std::unique_ptr<ProjectedFaces> projected_;
+  double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
 };
 

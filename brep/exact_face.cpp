@@ -1,16 +1,20 @@
 // The exact path's part-level cache (silhouette pieces, their sweeps and
 // boxes) and ExactAnalyzer, which classifies one face from its pieces under
 // the face and part time budgets. See include/demold/exact.hpp.
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
 #include <cmath>
 #include <set>
 #include <stdexcept>
@@ -41,12 +45,19 @@ int count_solids(const TopoDS_Shape& s) {
 }
 
 ExactContext::ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
-                           double diagonal, const ExactParams& params)
+                           double diagonal, const ExactParams& params,
+                           const PartData* part)
     : solid_(solid),
       d_(direction.x, direction.y, direction.z),
       params_(params),
       size_(diagonal > 0 ? diagonal : 1.0) {
   TopExp::MapShapes(solid_, TopAbs_FACE, faces_);
+  exact_mesh_.assign(static_cast<size_t>(faces_.Extent()) + 1, -1);
+  if (part && params_.prune_by_projection &&
+      part->faces.size() == static_cast<size_t>(faces_.Extent())) {
+    projected_ = std::make_unique<ProjectedFaces>(*part, direction);
+    deflection_ = part->deflection > 0 ? part->deflection : 1e-3 * size_;
+  }
   length_ = params_.sweep_length_factor * size_;
   fuzzy_ = params_.fuzzy_relative * size_;
   sin_band_ = std::sin(params_.perpendicular_band_deg * M_PI / 180.0);
@@ -68,6 +79,30 @@ ExactContext::ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
     fb.Add(hi.Translated(-shift));
     face_boxes_[static_cast<size_t>(g)] = fb;
   }
+}
+
+bool ExactContext::exact_mesh(FaceId id) {
+  const size_t i = static_cast<size_t>(id);
+  if (exact_mesh_[i] < 0) {
+    bool exact = BRepAdaptor_Surface(face(id)).GetType() == GeomAbs_Plane;
+    for (TopExp_Explorer ex(faces_(id), TopAbs_EDGE); exact && ex.More();
+         ex.Next()) {
+      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+      if (BRep_Tool::Degenerated(e)) continue;
+      exact = BRepAdaptor_Curve(e).GetType() == GeomAbs_Line;
+    }
+    exact_mesh_[i] = exact ? 1 : 0;
+  }
+  return exact_mesh_[i] == 1;
+}
+
+double ExactContext::overlap_depth(FaceId a, FaceId b) {
+  // Planes bounded by lines are meshed exactly: touching is no overlap, and
+  // an overlap thinner than a sliver is none. Otherwise each mesh may be off
+  // its surface by the deflection: only a gap of two of them is sure.
+  if (exact_mesh(a) && exact_mesh(b))
+    return params_.sliver_width_relative * size_;
+  return -2 * deflection_;
 }
 
 TopoDS_Face ExactContext::face(FaceId id) const {
@@ -121,17 +156,20 @@ const Bnd_Box& ExactContext::prism_box(FaceId id, size_t k) {
   return cache(id).boxes[k];
 }
 
-TopTools_ListOfShape ExactContext::shadow_tools(const Bnd_Box& box,
-                                                Orientation wanted,
-                                                FaceId skip_face,
-                                                size_t skip_piece,
-                                                std::vector<FaceId>* owners) {
+TopTools_ListOfShape ExactContext::shadow_tools(
+    const Bnd_Box& box, Orientation wanted, FaceId skip_face, size_t skip_piece,
+    std::vector<FaceId>* owners, bool prune_by_projection) {
   TopTools_ListOfShape tools;
   Bnd_Box probe = box;
   probe.Enlarge(1e-6 * size_);
   for (FaceId g = 1; g <= faces_.Extent(); ++g) {
     // The face's swept box first: a cheap reject before splitting it.
     if (face_boxes_[static_cast<size_t>(g)].IsOut(probe)) continue;
+    // Then the meshes seen along d: a face whose projection does not
+    // overlap the source's cannot shadow any point of it.
+    if (prune_by_projection && projected_ && g != skip_face &&
+        !projected_->overlap(skip_face, g, overlap_depth(skip_face, g)))
+      continue;
     const std::vector<SilhouettePiece>& ps = pieces(g);
     bool used = false;
     for (size_t k = 0; k < ps.size(); ++k) {
@@ -260,7 +298,7 @@ struct ExactAnalyzer::Impl {
   brep_detail::ExactContext ctx;
   Clock::time_point part_deadline;
   Impl(const PartData& part, const Vec3& d, const ExactParams& p)
-      : ctx(brep_shape(part), normalized(d), part.size(), p),
+      : ctx(brep_shape(part), normalized(d), part.size(), p, &part),
         part_deadline(
             p.part_timeout_s > 0
                 ? Clock::now() +

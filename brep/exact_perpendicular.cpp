@@ -3,6 +3,7 @@
 // +d and along -d leave free (Eq. 4, then Eqs. 1 and 2 on Bcombined, as
 // volumes). See include/demold/exact.hpp.
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepGProp.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
@@ -69,8 +70,27 @@ TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
 void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
                                   RegionAccess& r) {
   const SilhouettePiece& p = ctx.pieces(id)[k];
-  const TopoDS_Shape body = offset_body(ctx, p.face);
-  const double volume = volume_of(body);
+  // A planar piece is probed by the mid-surface of its offset body, the
+  // face moved out by half the thickness, and areas stand for volumes (the
+  // body is that face swept across its thickness, and the shadow columns
+  // run along d, parallel to it): face-by-solid cuts instead of
+  // solid-by-solid ones, several times cheaper. Curved pieces keep the body.
+  const bool planar = BRepAdaptor_Surface(p.face).GetType() == GeomAbs_Plane;
+  TopoDS_Shape body;
+  if (planar) {
+    Vec3 q, n;
+    if (!inner_point(p.face, q, n)) throw ExactFailure{"no point inside face"};
+    const double t = ctx.params().offset_relative * ctx.size();
+    gp_Trsf out;
+    out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
+    body = BRepBuilderAPI_Transform(p.face, out, true).Shape();
+  } else {
+    body = offset_body(ctx, p.face);
+  }
+  auto measure = [&](const TopoDS_Shape& s) {
+    return planar ? face_area_of(s) : volume_of(s);
+  };
+  const double volume = measure(body);
   if (volume <= 0) throw ExactFailure{"empty offset body"};
   Bnd_Box box;
   BRepBndLib::Add(body, box);
@@ -96,14 +116,14 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
     const double f = std::clamp(v / volume, 0.0, 1.0);
     return f >= 1 - tol ? 1.0 : f <= tol ? 0.0 : f;
   };
-  r.free_plus_fraction = fraction(volume_of(free_up));
-  r.free_minus_fraction = fraction(volume_of(free_down));
+  r.free_plus_fraction = fraction(measure(free_up));
+  r.free_minus_fraction = fraction(measure(free_down));
   double both = 0;
   if (r.free_plus_fraction > 0 && r.free_minus_fraction > 0) {
     if (r.free_plus_fraction == 1 || r.free_minus_fraction == 1)
       both = std::min(r.free_plus_fraction, r.free_minus_fraction);
     else
-      both = fraction(volume_of(ctx.boolean_common(free_up, free_down)));
+      both = fraction(measure(ctx.boolean_common(free_up, free_down)));
   }
   r.accessible_fraction =
       std::clamp(r.free_plus_fraction + r.free_minus_fraction - both, 0.0, 1.0);

@@ -99,7 +99,7 @@ int classify_directed_piece(ExactContext& ctx, FaceId id, size_t k,
   Bnd_Box box;
   BRepBndLib::Add(p.face, box);
   const TopTools_ListOfShape tools =
-      ctx.shadow_tools(box, against, id, k, nullptr);
+      ctx.shadow_tools(box, against, id, k, nullptr, true);
   TopTools_ListOfShape objects, outer, kept;
   objects.Append(p.face);
   const TopoDS_Wire wire = BRepTools::OuterWire(p.face);

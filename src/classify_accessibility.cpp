@@ -164,7 +164,18 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const double jl = norm(jitter);
       jitter = jl > 1e-9 ? jitter * (jitter_length / jl) : Vec3{0, 0, 0};
       if (o == Orientation::kPerpendicular) {
-        const Vec3 origin = s.point + s.normal * perp_offset + jitter;
+        // Off a plane, a short offset suffices too: rays along d clear its
+        // exact facets once they start as far out as the plane leans over
+        // its height (within the band); the long offset, near an acute
+        // concave corner, lands inside the neighbouring wall.
+        double o_n = perp_offset;
+        if (part.faces[fi].surface == SurfaceType::kPlane) {
+          const BBox& b = part.faces[fi].bbox;
+          const double height = std::abs(dot(b.hi - b.lo, d));
+          const double c = std::min(std::abs(dot(s.normal, d)), 0.5);
+          o_n = planar_offset + height * c / std::sqrt(1 - c * c);
+        }
+        const Vec3 origin = s.point + s.normal * o_n + jitter;
         rays.push_back(Ray{origin, d});
         probes.push_back(p);
         rays.push_back(Ray{origin, -d});

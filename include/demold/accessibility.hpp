@@ -61,7 +61,8 @@ struct AccessParams {
   double origin_offset_deflections = 2.0;
   /// Perpendicular faces are probed from points this far outside them (the
   /// ray version of the paper's offset body, §3.3), as a fraction of the
-  /// part's diagonal; at least 3 deflections. Default 1e-3.
+  /// part's diagonal; at least 3 deflections. Default 1e-3. Curved faces
+  /// only: planar ones use planar_offset_relative.
   double perpendicular_offset_relative = 1e-3;
   /// Hits closer than this many deflections are within the tessellation
   /// error: where such a hit decides that a sample is blocked, the face is
@@ -83,7 +84,7 @@ struct AccessParams {
   /// runs exactly in the plane of a wall parallel to d. Default 1e-5.
   double sideways_jitter_relative = 1e-5;
   /// Origin offset of rays from planar faces (their mesh is exact), x the
-  /// diagonal. Default 1e-5.
+  /// diagonal, for perpendicular ones too. Default 1e-5.
   double planar_offset_relative = 1e-5;
   /// A partial face with fewer samples than this on its minority side is
   /// ambiguous ("few_samples"). Default 3.

@@ -9,17 +9,23 @@
 // (n.v < 0). So the shadow of O on F is exactly
 //     F ∩ ∪_G prism(G, -v L)            over the single-orientation pieces
 // G of O's faces with n.v < 0 whose boxes meet F's sweep, and the accessible
-// part is F − that union (one face-by-solids BRepAlgoAPI_Cut). This is the
+// part is F − that union (BRepAlgoAPI_Cut, one sweep at a time: a cut by
+// all of them at once would intersect the sweeps with each other, whose
+// walls coincide where faces are neighbours). This is the
 // paper's Eqs. 1-3 computed per point instead of per body: Eq. 1 (volume of
 // O ∩ Bswept1 is zero) ⇔ the shadow has zero area; Eq. 3 (the iterative
 // sweeps of Bresult1's faces that face F, subtracted until the remaining body
 // is the free columns of height h) ⇔ the free part of F is not empty. Fully
-// inaccessible faces are then split into type 1 and 2 by Eq. 2 literally:
+// inaccessible faces are then split into type 1 and 2 by Eq. 2:
 // Bresult1 = prism(F, v L) − O; type 1 iff no solid of Bresult1 touches both
 // F and the far end of the sweep (the paper's "several solids", made robust
-// against slivers cut off a corner of the prism). §3.2.4: a partially
-// accessible face is partial_outer_boundary_accessible iff a part of its outer
-// wire of non-zero length lies outside the shadow, else
+// against slivers cut off a corner of the prism). Bresult1 is not computed
+// by a boolean against the whole solid: the prism is split by the faces of
+// O whose boxes meet it (BRepAlgoAPI_Splitter); each cell is wholly inside
+// or outside O, the cells holding a piece of the prism's base or of its far
+// cap are outside, so type 2 iff one cell holds pieces of both. §3.2.4: a
+// partially accessible face is partial_outer_boundary_accessible iff a part of
+// its outer wire of non-zero length lies outside the shadow, else
 // outer_boundary_inaccessible. accessible_fraction = free area / face area.
 //
 // Occluders are not computed (it would take one boolean per candidate).
@@ -86,6 +92,11 @@ struct ExactParams {
   /// Benchmark baseline only: per face, the prism of the face against the
   /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
   bool naive = false;
+  /// Before any boolean, drop the sweeps of faces whose meshes, projected
+  /// along d, do not overlap the face's (positive and negative faces): by
+  /// more than a sliver when both are planes bounded by lines (meshed
+  /// exactly), by a gap of two deflections otherwise. Default true.
+  bool prune_by_projection = true;
 };
 
 /// The exact classification of one face. Regions are its silhouette pieces

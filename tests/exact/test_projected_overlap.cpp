@@ -1,0 +1,55 @@
+// ProjectedFaces (brep/projected_overlap.hpp), the exact path's pruning of
+// sweeps by the faces' meshes seen along d, on a stepped block:
+//
+//   z=20           ______ upper top (x 10..20)
+//                 |      |
+//   z=10   _______|      |   lower top (x 0..10), touching the upper top
+//         |              |   along x = 10 when seen along z
+//   z=0   |______________|   bottom (x 0..20)
+//         x=0   x=10   x=20
+#include <gtest/gtest.h>
+
+#include "brep/prepare.hpp"
+#include "brep/projected_overlap.hpp"
+#include "labelled_parts.hpp"
+#include "part_builders.hpp"
+
+namespace demold {
+namespace {
+
+using datasets::detail::box;
+using datasets::detail::fuse;
+
+TEST(ProjectedOverlap, StepBlockAlongZ) {
+  const TopoDS_Shape shape =
+      fuse(box({0, 0, 0}, {20, 10, 10}), box({10, 0, 10}, {20, 10, 20}));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  auto at = [&](const Vec3& p) {
+    const FaceId id = datasets::face_at_probe(shape, p, 1e-3);
+    EXPECT_GT(id, 0);
+    return id;
+  };
+  const FaceId bottom = at({15, 5, 0}), lower_top = at({5, 5, 10}),
+               upper_top = at({15, 5, 20}), step_wall = at({10, 5, 15}),
+               side = at({5, 0, 5});
+  brep_detail::ProjectedFaces along_z(part, {0, 0, 1});
+  const double sliver = 1e-5 * part.size();
+  EXPECT_TRUE(along_z.overlap(bottom, lower_top, sliver));
+  EXPECT_TRUE(along_z.overlap(bottom, upper_top, sliver));
+  // Touching along a line is no overlap; within a gap tolerance it is.
+  EXPECT_FALSE(along_z.overlap(lower_top, upper_top, sliver));
+  EXPECT_TRUE(along_z.overlap(lower_top, upper_top, -0.1));
+  // Walls along d cover no area.
+  EXPECT_FALSE(along_z.overlap(step_wall, bottom, sliver));
+  EXPECT_FALSE(along_z.overlap(side, bottom, -0.1));
+  // Along x, the step wall (z 10..20) overlaps the x = 20 end (z 0..20)
+  // and only touches the x = 0 end (z 0..10); the tops cover nothing.
+  brep_detail::ProjectedFaces along_x(part, {1, 0, 0});
+  const FaceId end_x0 = at({0, 5, 5}), end_x20 = at({20, 5, 10});
+  EXPECT_TRUE(along_x.overlap(step_wall, end_x20, sliver));
+  EXPECT_FALSE(along_x.overlap(step_wall, end_x0, sliver));
+  EXPECT_FALSE(along_x.overlap(lower_top, upper_top, -0.1));
+}
+
+}  // namespace
+}  // namespace demold
