@@ -1,16 +1,22 @@
 // Perpendicular pieces (paper §3.3): the offset body Boffset (the piece
 // thickened outward), and what of it the sweeps of the faces facing it along
 // +d and along -d leave free (Eq. 4, then Eqs. 1 and 2 on Bcombined, as
-// volumes). See include/demold/exact.hpp.
+// volumes, or areas of the mid-surface). See include/demold/exact.hpp.
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepGProp.hxx>
+#include <BRepOffsetAPI_MakeOffsetShape.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <GProp_GProps.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <algorithm>
 
 #include "exact_detail.hpp"
@@ -67,28 +73,50 @@ TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
   throw ExactFailure{"offset body failed"};
 }
 
+TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face) {
+  const double t = ctx.params().offset_relative * ctx.size();
+  Vec3 q, n;
+  if (!inner_point(face, q, n)) return {};
+  if (BRepAdaptor_Surface(face).GetType() == GeomAbs_Plane) {
+    gp_Trsf out;
+    out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
+    return BRepBuilderAPI_Transform(face, out, true).Shape();
+  }
+  // The simple offset moves along the surface's normal, which may point
+  // inward: the side whose result passes through q + n t/2 is outward.
+  const Vec3 target = q + n * (0.5 * t);
+  const TopoDS_Vertex probe =
+      BRepBuilderAPI_MakeVertex(gp_Pnt(target.x, target.y, target.z));
+  for (double sign : {1.0, -1.0}) {
+    try {
+      BRepOffsetAPI_MakeOffsetShape mk;
+      mk.PerformBySimple(face, sign * 0.5 * t);
+      if (!mk.IsDone()) continue;
+      TopExp_Explorer ex(mk.Shape(), TopAbs_FACE);
+      if (!ex.More()) continue;
+      const TopoDS_Shape moved = ex.Current();
+      BRepExtrema_DistShapeShape dist(probe, moved);
+      if (dist.IsDone() && dist.Value() <= 0.05 * t) return moved;
+    } catch (const Standard_Failure&) {
+    }
+  }
+  return {};
+}
+
 void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
                                   RegionAccess& r) {
   const SilhouettePiece& p = ctx.pieces(id)[k];
-  // A planar piece is probed by the mid-surface of its offset body, the
-  // face moved out by half the thickness, and areas stand for volumes (the
-  // body is that face swept across its thickness, and the shadow columns
-  // run along d, parallel to it): face-by-solid cuts instead of
-  // solid-by-solid ones, several times cheaper. Curved pieces keep the body.
-  const bool planar = BRepAdaptor_Surface(p.face).GetType() == GeomAbs_Plane;
-  TopoDS_Shape body;
-  if (planar) {
-    Vec3 q, n;
-    if (!inner_point(p.face, q, n)) throw ExactFailure{"no point inside face"};
-    const double t = ctx.params().offset_relative * ctx.size();
-    gp_Trsf out;
-    out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
-    body = BRepBuilderAPI_Transform(p.face, out, true).Shape();
-  } else {
-    body = offset_body(ctx, p.face);
-  }
+  // The piece is probed by the mid-surface of its offset body, the face
+  // moved out by half the thickness, and areas stand for volumes (the body
+  // is that face swept across its thickness, and the shadow columns run
+  // along d, parallel to it): face-by-solid cuts instead of solid-by-solid
+  // ones, several times cheaper. Where OCCT cannot offset the face, the
+  // body itself is cut and volumes are compared.
+  TopoDS_Shape body = mid_face(ctx, p.face);
+  const bool by_area = !body.IsNull();
+  if (!by_area) body = offset_body(ctx, p.face);
   auto measure = [&](const TopoDS_Shape& s) {
-    return planar ? face_area_of(s) : volume_of(s);
+    return by_area ? face_area_of(s) : volume_of(s);
   };
   const double volume = measure(body);
   if (volume <= 0) throw ExactFailure{"empty offset body"};

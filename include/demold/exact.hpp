@@ -35,7 +35,11 @@
 // sweeps along ±d united with it (Eq. 4) meet O exactly where Boffset lies
 // in the shadow columns ∪_G prism(G, ∓d L) (G facing against ±d), so
 // free_plus = Boffset − ∪ prism(G, −d L), likewise free_minus, and the
-// fractions are volume ratios (Eqs. 1 and 2 on Bcombined). Material of O
+// fractions are volume ratios (Eqs. 1 and 2 on Bcombined). Since Boffset is
+// its mid-surface swept across the thickness and the columns run along d,
+// the ratios are taken as area ratios of the mid-surface (the face offset
+// outward by half the thickness): face cuts, not solid cuts. The body itself
+// is used only where OCCT cannot offset the face. Material of O
 // inside Boffset itself (a gap narrower than the thickness) is ignored.
 // inaccessible_type is left 0 for perpendicular faces (not computed; the
 // hybrid mode keeps the rays' type).
