@@ -92,7 +92,7 @@ FeatureResult recognize_features(const PartData& part,
         f.loop_directions.push_back(r);
         // The protrusion's faces free along r: the concave loop is where
         // the side core shuts off against the base.
-        if (verify_or_search(ctx, p.faces, r)) {
+        if (verify_or_search(ctx, p.faces, r, {}, /*single_opening=*/true)) {
           f.has_release = f.verified = true;
           f.release_direction = r;
           measure(ctx, p.faces, {p.loop}, r, f);

@@ -204,7 +204,7 @@ void recognize_depressions(const Context& ctx,
       Vec3 r;
       if (!appendix_b_direction(ctx, loop, U, r)) continue;
       Vec3 searched = r;
-      const bool ok = verify_or_search(ctx, U, searched);
+      const bool ok = verify_or_search(ctx, U, searched, {}, cand.size() == 1);
       const FaceSet vis = ok ? U : free_faces_along(ctx, U, r);
       if (cc_side[li] && cand.size() > 1 && (has_opening || !ok)) {
         Feature t;
@@ -265,7 +265,7 @@ void recognize_depressions(const Context& ctx,
         for (const FaceSample& s : part.face(f).samples)
           mean += s.normal * s.weight;
       Vec3 r = normalized(mean);
-      if (norm(r) > 0.5 && verify_or_search(ctx, U, r)) {
+      if (norm(r) > 0.5 && verify_or_search(ctx, U, r, {}, true)) {
         dep.has_release = dep.verified = true;
         dep.release_direction = r;
       } else {

@@ -68,10 +68,13 @@ FaceSet free_faces_along(const Context& ctx, const FaceSet& faces,
 bool samples_covered(const Context& ctx, const FaceSet& faces,
                      const std::vector<Vec3>& dirs);
 /// Verifies r and, if it fails, searches the cones around it for the
-/// nearest direction that frees every face of `faces`. Returns true with
-/// the passing direction in r.
+/// nearest direction that frees every face of `faces`, then the part's axes
+/// and their diagonals: on r's side only, unless `single_opening` (the
+/// faces open through one loop, so no direction can leave through another
+/// opening, and a loop whose Appendix B sign came out wrong still gets its
+/// release). Returns true with the passing direction in r.
 bool verify_or_search(const Context& ctx, const FaceSet& faces, Vec3& r,
-                      const FaceSet& ignore = {});
+                      const FaceSet& ignore = {}, bool single_opening = false);
 /// Stroke, projected area and depth of `faces` along r, opening at `loops`.
 void measure(const Context& ctx, const FaceSet& faces,
              const std::vector<std::vector<uint32_t>>& loops, const Vec3& r,

@@ -228,7 +228,7 @@ bool samples_covered(const Context& ctx, const FaceSet& faces,
 }
 
 bool verify_or_search(const Context& ctx, const FaceSet& faces, Vec3& r,
-                      const FaceSet& ignore) {
+                      const FaceSet& ignore, bool single_opening) {
   if (free_faces_along(ctx, faces, r, ignore).size() == faces.size())
     return true;
   Vec3 u, v;
@@ -247,6 +247,33 @@ bool verify_or_search(const Context& ctx, const FaceSet& faces, Vec3& r,
         r = c;
         return true;
       }
+    }
+  }
+  if (!ctx.params.search_axes) return false;
+  // Last, the directions side cores are usually built along: the part's
+  // axes and the diagonals between them (26 directions) on the Appendix B
+  // direction's side, nearest first. They reach features whose loops give a
+  // poor first direction (a loop over several walls at odd angles).
+  std::vector<Vec3> axes;
+  for (int x = -1; x <= 1; ++x)
+    for (int y = -1; y <= 1; ++y)
+      for (int z = -1; z <= 1; ++z)
+        if (x || y || z)
+          axes.push_back(normalized(Vec3{double(x), double(y), double(z)}));
+  const Vec3 first = r;
+  std::sort(axes.begin(), axes.end(), [&](const Vec3& a, const Vec3& b) {
+    return dot(a, first) > dot(b, first);
+  });
+  for (const Vec3& c : axes) {
+    // Out through the loop the search started from, not back through
+    // another opening (which that opening's own direction covers).
+    if (!single_opening && dot(c, first) <= 0) break;
+    if (free_faces_along(ctx, faces, c, ignore, nullptr, 12).size() !=
+        faces.size())
+      continue;
+    if (free_faces_along(ctx, faces, c, ignore).size() == faces.size()) {
+      r = c;
+      return true;
     }
   }
   return false;

@@ -49,6 +49,9 @@ struct FeatureParams {
   /// half-angles (degrees) around it, `search_azimuths` directions each.
   std::vector<double> search_angles_deg = {3, 6, 10, 15, 20, 30, 45};
   int search_azimuths = 12;
+  /// Then the part's axes and the diagonals between them (26 directions)
+  /// within 90 degrees of the first direction, nearest first. Default true.
+  bool search_axes = true;
   /// Appendix A: a part point more than this far (relative to the part's
   /// diagonal, at least 2 deflections) outside a face's tangent plane
   /// keeps it off the convex hull. Default 1e-4.
