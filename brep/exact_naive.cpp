@@ -17,19 +17,16 @@ namespace demold {
 namespace brep_detail {
 namespace {
 
+// Through ExactContext::run_boolean, non-destructive like the exact path:
+// a destructive boolean updates the tolerances of the solid's own edges,
+// which the instances of an assembly share (as1-oc-214: 18 solids), so the
+// baseline changed the later solids' exact results.
 TopoDS_Shape run(BRepAlgoAPI_BooleanOperation& op, const TopoDS_Shape& a,
                  const TopTools_ListOfShape& b, ExactContext& ctx) {
   ctx.check_deadline();
   TopTools_ListOfShape args;
   args.Append(a);
-  op.SetArguments(args);
-  op.SetTools(b);
-  op.SetRunParallel(false);
-  op.SetFuzzyValue(ctx.fuzzy());
-  Handle(DeadlineIndicator) progress = new DeadlineIndicator(ctx.deadline());
-  op.Build(progress->Start());
-  ctx.check_deadline();
-  if (op.HasErrors()) throw ExactFailure{"naive boolean failed"};
+  ctx.run_boolean(op, args, b, "naive boolean");
   return op.Shape();
 }
 
