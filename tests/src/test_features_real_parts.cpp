@@ -57,9 +57,10 @@ TEST(FeaturesRealParts, EveryValidPartRecognizesWithTheInvariants) {
   std::cout << parts << " solid runs, " << side_cores << " side cores, "
             << verified << " verified release directions, " << rechecked
             << " re-checked, " << failed << " did not\n";
-  // The recognizer probes a stride of each face's samples; the re-check
-  // uses all of them, so a rare sliver of a face may still be caught.
-  EXPECT_LE(failed, std::max(1, verified / 50));
+  // The recognizer verifies with every interior sample, as the re-check
+  // does: every verified direction must hold.
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(rechecked, verified);
 }
 
 }  // namespace
