@@ -181,8 +181,8 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
 /// The perpendicular face thickened outward by offset_relative x size
 /// (Boffset of §3.3). Throws ExactFailure.
 TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face);
-/// The face moved outward by half that thickness (the body's mid-surface);
-/// null when OCCT cannot offset it.
+/// A planar face moved outward by half that thickness (the body's
+/// mid-surface); null for curved faces.
 TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face);
 
 /// The benchmark baseline (exact_naive.cpp): prism of the whole face along

@@ -3,20 +3,14 @@
 // +d and along -d leave free (Eq. 4, then Eqs. 1 and 2 on Bcombined, as
 // volumes, or areas of the mid-surface). See include/demold/exact.hpp.
 #include <BRepBndLib.hxx>
-#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
-#include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepGProp.hxx>
-#include <BRepOffsetAPI_MakeOffsetShape.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <GProp_GProps.hxx>
-#include <Standard_Failure.hxx>
-#include <TopExp_Explorer.hxx>
-#include <TopoDS_Vertex.hxx>
 #include <algorithm>
 
 #include "exact_detail.hpp"
@@ -82,24 +76,10 @@ TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face) {
     out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
     return BRepBuilderAPI_Transform(face, out, true).Shape();
   }
-  // The simple offset moves along the surface's normal, which may point
-  // inward: the side whose result passes through q + n t/2 is outward.
-  const Vec3 target = q + n * (0.5 * t);
-  const TopoDS_Vertex probe =
-      BRepBuilderAPI_MakeVertex(gp_Pnt(target.x, target.y, target.z));
-  for (double sign : {1.0, -1.0}) {
-    try {
-      BRepOffsetAPI_MakeOffsetShape mk;
-      mk.PerformBySimple(face, sign * 0.5 * t);
-      if (!mk.IsDone()) continue;
-      TopExp_Explorer ex(mk.Shape(), TopAbs_FACE);
-      if (!ex.More()) continue;
-      const TopoDS_Shape moved = ex.Current();
-      BRepExtrema_DistShapeShape dist(probe, moved);
-      if (dist.IsDone() && dist.Value() <= 0.05 * t) return moved;
-    } catch (const Standard_Failure&) {
-    }
-  }
+  // Curved faces: OCCT's simple offset of a face (BRepOffsetAPI_
+  // MakeOffsetShape::PerformBySimple) gave a wrong answer on a small
+  // cylinder of occt/Bottom.brep (blocked both ways where the offset body
+  // is free), so they keep the offset body.
   return {};
 }
 
@@ -110,8 +90,8 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   // moved out by half the thickness, and areas stand for volumes (the body
   // is that face swept across its thickness, and the shadow columns run
   // along d, parallel to it): face-by-solid cuts instead of solid-by-solid
-  // ones, several times cheaper. Where OCCT cannot offset the face, the
-  // body itself is cut and volumes are compared.
+  // ones, several times cheaper. Curved pieces (see mid_face) use the body
+  // itself, and volumes are compared.
   TopoDS_Shape body = mid_face(ctx, p.face);
   const bool by_area = !body.IsNull();
   if (!by_area) body = offset_body(ctx, p.face);

@@ -64,6 +64,15 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   const double near_hit = params.near_hit_deflections * deflection;
   const double jitter_length = params.sideways_jitter_relative * size;
   const double planar_offset = params.planar_offset_relative * size;
+  // Curved perpendicular faces: the offset, but no more than a twentieth of
+  // the face's width (a small hole's probe points must stay in the hole),
+  // and at least a deflection (the chordal band; facets along d run
+  // parallel to the rays, and back-facing hits within the band are crossed).
+  auto curved_perp_offset = [&](const FaceData& face) {
+    return std::min(
+        perp_offset,
+        std::max(deflection, 0.05 * std::sqrt(std::max(face.area, 0.0))));
+  };
   const Vec3 kJitterAxis = normalized(Vec3{0.5773, 0.2113, 0.7887});
   const double sin_band =
       std::sin(params.perpendicular_band_deg * M_PI / 180.0);
@@ -168,7 +177,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         // exact facets once they start as far out as the plane leans over
         // its height (within the band); the long offset, near an acute
         // concave corner, lands inside the neighbouring wall.
-        double o_n = perp_offset;
+        double o_n = curved_perp_offset(part.faces[fi]);
         if (part.faces[fi].surface == SurfaceType::kPlane) {
           const BBox& b = part.faces[fi].bbox;
           const double height = std::abs(dot(b.hi - b.lo, d));
@@ -411,6 +420,13 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
             face.surface != SurfaceType::kPlane)
           add_reason(fa, "near_perpendicular");
       }
+      // A curved perpendicular face is probed from points
+      // curved_perp_offset out; on a face not much larger than that (a tiny
+      // hole's wall), those points can lie off the face's own columns.
+      if (reg.orientation == Orientation::kPerpendicular &&
+          face.surface != SurfaceType::kPlane &&
+          curved_perp_offset(face) > 0.1 * std::sqrt(std::max(face.area, 0.0)))
+        add_reason(fa, "small_face");
       reg.element = region_element(reg, t.plus_free == t.probes,
                                    t.minus_free == t.probes);
       elements.insert(reg.element);

@@ -62,7 +62,8 @@ struct AccessParams {
   /// Perpendicular faces are probed from points this far outside them (the
   /// ray version of the paper's offset body, §3.3), as a fraction of the
   /// part's diagonal; at least 3 deflections. Default 1e-3. Curved faces
-  /// only: planar ones use planar_offset_relative.
+  /// only, and at most a twentieth of the face's width sqrt(area) (but at
+  /// least a deflection); planar ones use planar_offset_relative.
   double perpendicular_offset_relative = 1e-3;
   /// Hits closer than this many deflections are within the tessellation
   /// error: where such a hit decides that a sample is blocked, the face is
