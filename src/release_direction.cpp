@@ -233,6 +233,13 @@ bool verify_or_search(const Context& ctx, const FaceSet& faces, Vec3& r,
     return true;
   Vec3 u, v;
   basis(r, u, v);
+  // A candidate frees the faces: first on 12 samples a face (cheap
+  // rejection), then on all of them.
+  auto frees = [&](const Vec3& c) {
+    return free_faces_along(ctx, faces, c, ignore, nullptr, 12).size() ==
+               faces.size() &&
+           free_faces_along(ctx, faces, c, ignore).size() == faces.size();
+  };
   for (double deg : ctx.params.search_angles_deg) {
     const double a = deg * kPi / 180.0;
     for (int k = 0; k < ctx.params.search_azimuths; ++k) {
@@ -240,10 +247,7 @@ bool verify_or_search(const Context& ctx, const FaceSet& faces, Vec3& r,
       const Vec3 c =
           normalized(r * std::cos(a) +
                      (u * std::cos(az) + v * std::sin(az)) * std::sin(a));
-      if (free_faces_along(ctx, faces, c, ignore, nullptr, 12).size() !=
-          faces.size())
-        continue;
-      if (free_faces_along(ctx, faces, c, ignore).size() == faces.size()) {
+      if (frees(c)) {
         r = c;
         return true;
       }
@@ -268,10 +272,7 @@ bool verify_or_search(const Context& ctx, const FaceSet& faces, Vec3& r,
     // Out through the loop the search started from, not back through
     // another opening (which that opening's own direction covers).
     if (!single_opening && dot(c, first) <= 0) break;
-    if (free_faces_along(ctx, faces, c, ignore, nullptr, 12).size() !=
-        faces.size())
-      continue;
-    if (free_faces_along(ctx, faces, c, ignore).size() == faces.size()) {
+    if (frees(c)) {
       r = c;
       return true;
     }
