@@ -68,19 +68,17 @@ TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
 }
 
 TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face) {
-  const double t = ctx.params().offset_relative * ctx.size();
-  Vec3 q, n;
-  if (!inner_point(face, q, n)) return {};
-  if (BRepAdaptor_Surface(face).GetType() == GeomAbs_Plane) {
-    gp_Trsf out;
-    out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
-    return BRepBuilderAPI_Transform(face, out, true).Shape();
-  }
   // Curved faces: OCCT's simple offset of a face (BRepOffsetAPI_
   // MakeOffsetShape::PerformBySimple) gave a wrong answer on a small
   // cylinder of occt/Bottom.brep (blocked both ways where the offset body
   // is free), so they keep the offset body.
-  return {};
+  if (BRepAdaptor_Surface(face).GetType() != GeomAbs_Plane) return {};
+  const double t = ctx.params().offset_relative * ctx.size();
+  Vec3 q, n;
+  if (!inner_point(face, q, n)) return {};
+  gp_Trsf out;
+  out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
+  return BRepBuilderAPI_Transform(face, out, true).Shape();
 }
 
 void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,

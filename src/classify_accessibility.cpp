@@ -217,7 +217,6 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // past that facet, and what it meets next is what blocks it, if anything.
   // `crossed_back` keeps the rays that needed it: when one of them is still
   // blocked, the face is marked "inside_hit".
-  const double sin_back = std::sin(params.grazing_deg * M_PI / 180.0);
   std::vector<char> crossed_back(rays.size(), 0);
   const double band = (params.origin_offset_deflections + 1) * deflection;
   for (int pass = 0; pass < params.max_back_crossings; ++pass) {
@@ -228,7 +227,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       if (!h.hit()) continue;
       const double cn =
           dot(part.mesh.triangle_normal(h.triangle), rays[i].direction);
-      if (cn <= sin_back) continue;
+      if (cn <= sin_grazing) continue;
       // Only a thin band is a meshing artefact: an exit deeper than the
       // band means the origin was pushed into real material (offset past a
       // concave edge, right next to a blocker), and the ray stays blocked.
