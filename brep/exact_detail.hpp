@@ -69,6 +69,10 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
                                               const gp_Dir& d, double sin_band,
                                               double fuzzy);
 
+/// DEMOLD_EXACT_TRACE: 0 (unset), 1 (a line per face on stderr), 2 (also
+/// every sweep used and the area left after every cut).
+int trace_level();
+
 double face_area_of(const TopoDS_Shape& s);
 double volume_of(const TopoDS_Shape& s);
 int count_solids(const TopoDS_Shape& s);
@@ -115,6 +119,9 @@ class ExactContext {
   bool exact_mesh(FaceId id);
   /// The depth tolerance of ProjectedFaces::overlap for faces a and b.
   double overlap_depth(FaceId a, FaceId b);
+  /// Whether faces a and b, seen along d, may overlap (by their meshes,
+  /// within overlap_depth); true when the context has no mesh.
+  bool may_overlap_along_d(FaceId a, FaceId b);
 
   /// Deadline of the current face; throws ExactTimeout once it passed.
   void set_deadline(Clock::time_point t) { deadline_ = t; }
@@ -144,6 +151,14 @@ class ExactContext {
     return raw_boxes_[static_cast<size_t>(id)];
   }
 
+  /// Work counters of the current face, for DEMOLD_EXACT_TRACE.
+  struct Counters {
+    int tools = 0;     ///< sweeps listed by shadow_tools
+    int booleans = 0;  ///< booleans and splitters run
+    double boolean_ms = 0;
+  };
+  Counters& counters() { return counters_; }
+
  private:
   struct PieceCache {
     std::vector<SilhouettePiece> pieces;
@@ -165,13 +180,16 @@ class ExactContext {
   std::unique_ptr<ProjectedFaces> projected_;
   double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
+  Counters counters_;
 };
 
-/// Access of one positive or negative piece (exact_sweep.cpp): fills
-/// region.access, .accessible_fraction, .boundary; returns the inaccessible
-/// type (0, 1 or 2).
-int classify_directed_piece(ExactContext& ctx, FaceId id, size_t k,
-                            RegionAccess& region);
+/// Access of the positive or negative pieces `ks` of face `id`, all of one
+/// orientation, taken together (exact_sweep.cpp): fills region.orientation,
+/// .area, .access, .accessible_fraction, .boundary; returns the inaccessible
+/// type (0 when accessible, 1 or 2, -1 when Eq. 2 ran out of its budget).
+int classify_directed_pieces(ExactContext& ctx, FaceId id,
+                             const std::vector<size_t>& ks,
+                             RegionAccess& region);
 
 /// Access of one perpendicular piece (exact_perpendicular.cpp): fills
 /// region.access, .accessible_fraction, .free_plus/minus_fraction.

@@ -15,7 +15,10 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Edge.hxx>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <set>
 #include <stdexcept>
 
@@ -24,6 +27,14 @@
 
 namespace demold {
 namespace brep_detail {
+
+int trace_level() {
+  static const int level = [] {
+    const char* v = std::getenv("DEMOLD_EXACT_TRACE");
+    return v ? std::max(1, std::atoi(v)) : 0;
+  }();
+  return level;
+}
 
 double face_area_of(const TopoDS_Shape& s) {
   GProp_GProps props;
@@ -105,6 +116,11 @@ double ExactContext::overlap_depth(FaceId a, FaceId b) {
   return -2 * deflection_;
 }
 
+bool ExactContext::may_overlap_along_d(FaceId a, FaceId b) {
+  if (!projected_ || a == b) return true;
+  return projected_->overlap(a, b, overlap_depth(a, b));
+}
+
 TopoDS_Face ExactContext::face(FaceId id) const {
   return TopoDS::Face(faces_(id));
 }
@@ -167,9 +183,7 @@ TopTools_ListOfShape ExactContext::shadow_tools(
     if (face_boxes_[static_cast<size_t>(g)].IsOut(probe)) continue;
     // Then the meshes seen along d: a face whose projection does not
     // overlap the source's cannot shadow any point of it.
-    if (prune_by_projection && projected_ && g != skip_face &&
-        !projected_->overlap(skip_face, g, overlap_depth(skip_face, g)))
-      continue;
+    if (prune_by_projection && !may_overlap_along_d(skip_face, g)) continue;
     const std::vector<SilhouettePiece>& ps = pieces(g);
     bool used = false;
     for (size_t k = 0; k < ps.size(); ++k) {
@@ -179,6 +193,8 @@ TopTools_ListOfShape ExactContext::shadow_tools(
       if (pr.IsNull()) continue;
       if (prism_box(g, k).IsOut(probe)) continue;
       tools.Append(pr);
+      ++counters_.tools;
+      if (trace_level() >= 2) std::fprintf(stderr, "  tool %d.%zu\n", g, k);
       used = true;
     }
     if (used && owners) owners->push_back(g);
@@ -188,6 +204,19 @@ TopTools_ListOfShape ExactContext::shadow_tools(
 }
 
 namespace {
+
+// Counts one boolean and its time, also when it throws (a timeout).
+struct TimeInto {
+  explicit TimeInto(ExactContext::Counters& c) : c_(c), t0_(Clock::now()) {
+    ++c_.booleans;
+  }
+  ~TimeInto() {
+    c_.boolean_ms +=
+        std::chrono::duration<double, std::milli>(Clock::now() - t0_).count();
+  }
+  ExactContext::Counters& c_;
+  Clock::time_point t0_;
+};
 
 // Both OCCT algorithms take arguments and tools, and the same options.
 template <class Algo>
@@ -212,6 +241,7 @@ void ExactContext::run_boolean(BRepAlgoAPI_BooleanOperation& op,
                                const TopTools_ListOfShape& objects,
                                const TopTools_ListOfShape& tools,
                                const char* name) {
+  const TimeInto timer(counters_);
   run_algo(op, objects, tools, fuzzy_, deadline_, name);
 }
 
@@ -219,6 +249,7 @@ void ExactContext::run_builder(BRepAlgoAPI_Splitter& op,
                                const TopTools_ListOfShape& objects,
                                const TopTools_ListOfShape& tools,
                                const char* name) {
+  const TimeInto timer(counters_);
   run_algo(op, objects, tools, fuzzy_, deadline_, name);
 }
 
@@ -269,6 +300,9 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       current_edges = next;
     }
     current = result;
+    if (trace_level() >= 2)
+      std::fprintf(stderr, "  cut: area %g volume %g\n", face_area_of(current),
+                   volume_of(current));
     check_deadline();
   }
   if (kept && edges) *kept = current_edges;
@@ -331,9 +365,22 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
   ctx.set_deadline(deadline);
   ExactFaceResult out;
   out.id = id;
+  ctx.counters() = {};
   auto finish = [&]() {
     out.ms =
         std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    // A per-face profile for tuning the exact path (stderr, off by default).
+    if (brep_detail::trace_level() >= 1)
+      std::fprintf(
+          stderr,
+          "exact face %d: orientation %d, %zu pieces, %d sweeps, %d booleans "
+          "(%.0f ms), %.0f ms%s\n",
+          id, static_cast<int>(out.orientation), ctx.pieces(id).size(),
+          ctx.counters().tools, ctx.counters().booleans,
+          ctx.counters().boolean_ms, out.ms,
+          out.timed_out ? " timed out"
+          : out.failed  ? " failed"
+                        : "");
     return out;
   };
   if (id < 1 || id > ctx.face_count()) {
@@ -354,19 +401,32 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
     std::set<Orientation> orientations;
     double area = 0, free_area = 0;
     int n_full = 0, n_none = 0, n_known = 0, type = 1;
-    bool any_type2 = false, any_perp_none = false;
+    bool any_type2 = false, any_perp_none = false, type_unknown = false;
     bool wire_free = false, any_partial_directed = false;
-    for (size_t k = 0; k < pieces.size(); ++k) {
-      const brep_detail::SilhouettePiece& p = pieces[k];
+    // Regions: one per orientation of the positive and negative pieces
+    // (classified together), one per perpendicular piece.
+    std::vector<std::vector<size_t>> groups;
+    for (Orientation o : {Orientation::kPositive, Orientation::kNegative}) {
+      std::vector<size_t> ks;
+      for (size_t k = 0; k < pieces.size(); ++k)
+        if (pieces[k].orientation == o && pieces[k].area > 0) ks.push_back(k);
+      if (!ks.empty()) groups.push_back(ks);
+    }
+    for (size_t k = 0; k < pieces.size(); ++k)
+      if (pieces[k].orientation == Orientation::kPerpendicular &&
+          pieces[k].area > 0)
+        groups.push_back({k});
+    for (const std::vector<size_t>& ks : groups) {
+      const brep_detail::SilhouettePiece& p = pieces[ks.front()];
       RegionAccess r;
       r.orientation = p.orientation;
       r.area = p.area;
-      if (p.area <= 0) continue;
       if (p.orientation == Orientation::kPerpendicular) {
-        brep_detail::classify_perpendicular_piece(ctx, id, k, r);
+        brep_detail::classify_perpendicular_piece(ctx, id, ks.front(), r);
       } else {
-        const int t = brep_detail::classify_directed_piece(ctx, id, k, r);
+        const int t = brep_detail::classify_directed_pieces(ctx, id, ks, r);
         if (t == 2) any_type2 = true;
+        if (t < 0) type_unknown = true;
         if (r.access == Access::kPartiallyAccessible) {
           any_partial_directed = true;
           if (r.boundary == Boundary::kPartialOuterBoundaryAccessible)
@@ -400,8 +460,9 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
                                      : Access::kPartiallyAccessible;
     out.accessible_fraction = area > 0 ? free_area / area : 0;
     if (out.access == Access::kFullyInaccessible) {
-      type = any_type2 ? 2 : 1;
+      type = any_type2 ? 2 : type_unknown ? 0 : 1;
       out.inaccessible_type = any_perp_none ? 0 : type;
+      out.type_timed_out = type_unknown && !any_type2;
     }
     if (out.access == Access::kPartiallyAccessible &&
         out.orientation != Orientation::kPerpendicular) {

@@ -7,9 +7,11 @@
 #include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Wire.hxx>
 #include <algorithm>
 
@@ -73,8 +75,14 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   BRepBndLib::Add(swept, box);
   TopTools_ListOfShape objects, tools;
   objects.Append(swept);
+  // Only faces that, seen along d, overlap the piece can reach into its
+  // sweep and divide it (a face beside the sweep at most touches its
+  // walls). On a torus of occt/Bottom.brep spanning the part, splitting by
+  // every face in the sweep's box took 28 s.
   for (FaceId g = 1; g <= ctx.face_count(); ++g)
-    if (g != id && !ctx.face_box(g).IsOut(box)) tools.Append(ctx.face(g));
+    if (g != id && !ctx.face_box(g).IsOut(box) &&
+        (!ctx.params().prune_by_projection || ctx.may_overlap_along_d(id, g)))
+      tools.Append(ctx.face(g));
   if (tools.IsEmpty()) return 2;
   BRepAlgoAPI_Splitter op;
   ctx.run_builder(op, objects, tools, "BRepAlgoAPI_Splitter");
@@ -88,32 +96,81 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   return 1;
 }
 
+// Eq. 2 for the pieces `ks` under its own share of the face's budget: the
+// split of a sweep by the faces in it is the dearest step (28 s for a torus
+// spanning occt/Bottom.brep), and it only tells type 1 from type 2 of a face
+// whose class is already known. Type 2 when any piece is; when the share
+// runs out first the type is unknown (-1): the hybrid mode keeps the rays'
+// type, and the face its exact class.
+int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
+                                    const std::vector<size_t>& ks) {
+  const Clock::time_point face_deadline = ctx.deadline();
+  const double share =
+      ctx.params().face_timeout_s * ctx.params().type_budget_fraction;
+  Clock::time_point deadline = face_deadline;
+  if (share > 0)
+    deadline = std::min(
+        deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                     std::chrono::duration<double>(share)));
+  ctx.set_deadline(deadline);
+  int type = 1;
+  try {
+    for (size_t k : ks)
+      if (inaccessible_type(ctx, id, k) == 2) {
+        type = 2;
+        break;
+      }
+  } catch (const ExactTimeout&) {
+    ctx.set_deadline(face_deadline);
+    ctx.check_deadline();  // the face's own budget: a timeout of the face
+    type = -1;
+  }
+  ctx.set_deadline(face_deadline);
+  return type;
+}
+
 }  // namespace
 
-int classify_directed_piece(ExactContext& ctx, FaceId id, size_t k,
-                            RegionAccess& r) {
-  const SilhouettePiece& p = ctx.pieces(id)[k];
-  const Orientation against = p.orientation == Orientation::kPositive
+int classify_directed_pieces(ExactContext& ctx, FaceId id,
+                             const std::vector<size_t>& ks, RegionAccess& r) {
+  const std::vector<SilhouettePiece>& pieces = ctx.pieces(id);
+  const Orientation own = pieces.at(ks.front()).orientation;
+  const Orientation against = own == Orientation::kPositive
                                   ? Orientation::kNegative
                                   : Orientation::kPositive;
+  // All pieces of one orientation are cut together: one boolean per sweep
+  // instead of one per sweep and piece (a B-spline face of occt/Bottom.brep
+  // has 53 pieces, most under the same sweeps).
   Bnd_Box box;
-  BRepBndLib::Add(p.face, box);
-  const TopTools_ListOfShape tools =
-      ctx.shadow_tools(box, against, id, k, nullptr, true);
+  TopoDS_Compound group;
+  BRep_Builder builder;
+  builder.MakeCompound(group);
   TopTools_ListOfShape objects, outer, kept;
-  objects.Append(p.face);
-  const TopoDS_Wire wire = BRepTools::OuterWire(p.face);
-  for (TopExp_Explorer ex(wire, TopAbs_EDGE); ex.More(); ex.Next())
-    outer.Append(ex.Current());
+  double area = 0;
+  for (size_t k : ks) {
+    const SilhouettePiece& p = pieces[k];
+    BRepBndLib::Add(p.face, box);
+    builder.Add(group, p.face);
+    area += p.area;
+    const TopoDS_Wire wire = BRepTools::OuterWire(p.face);
+    for (TopExp_Explorer ex(wire, TopAbs_EDGE); ex.More(); ex.Next())
+      outer.Append(ex.Current());
+  }
+  // Sweeps of the wanted orientation: never one of these pieces.
+  const TopTools_ListOfShape tools =
+      ctx.shadow_tools(box, against, id, ks.front(), nullptr, true);
+  objects.Append(ks.size() == 1 ? TopoDS_Shape(pieces[ks.front()].face)
+                                : TopoDS_Shape(group));
   const TopoDS_Shape free = ctx.boolean_cut(objects, tools, &kept, &outer);
   const double wire_length = length_of(outer);
-  const double tol = p.area > 0
-                         ? std::max(ctx.params().volume_relative_tolerance,
-                                    ctx.params().sliver_width_relative *
-                                        ctx.size() * wire_length / p.area)
-                         : 0.0;
+  const double tol = area > 0 ? std::max(ctx.params().volume_relative_tolerance,
+                                         ctx.params().sliver_width_relative *
+                                             ctx.size() * wire_length / area)
+                              : 0.0;
   const double fraction =
-      p.area > 0 ? std::clamp(face_area_of(free) / p.area, 0.0, 1.0) : 1.0;
+      area > 0 ? std::clamp(face_area_of(free) / area, 0.0, 1.0) : 1.0;
+  r.orientation = own;
+  r.area = area;
   r.boundary = Boundary::kNone;
   if (fraction >= 1 - tol) {
     r.access = Access::kFullyAccessible;
@@ -123,7 +180,7 @@ int classify_directed_piece(ExactContext& ctx, FaceId id, size_t k,
   if (fraction <= tol) {
     r.access = Access::kFullyInaccessible;
     r.accessible_fraction = 0;
-    return inaccessible_type(ctx, id, k);
+    return inaccessible_type_within_budget(ctx, id, ks);
   }
   r.access = Access::kPartiallyAccessible;
   r.accessible_fraction = fraction;

@@ -179,10 +179,16 @@ void bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
       if (!outward.evaluate(u, v, p, n)) return 0.0;
       return n.x * d.X() + n.y * d.Y() + n.z * d.Z();
     };
-    // Zero of n.d on [a, b] along one parameter, the other fixed.
+    // Zero of n.d on [a, b] along one parameter, the other fixed: of the
+    // sign changes the scan sees, the one nearest the middle, and none near
+    // the ends (slivers would use up the depth). Taking the first change
+    // only, a torus fillet of occt/Bottom.brep whose silhouette starts just
+    // past u = 0 never got its cut at the second one, mid-face.
     auto crossing = [&](bool along_u, double a, double b, double fixed,
                         double& at) {
       constexpr int kScan = 16;
+      const double mid = 0.5 * (a + b);
+      bool found = false;
       double prev = along_u ? dot_at(a, fixed) : dot_at(fixed, a);
       for (int i = 1; i <= kScan; ++i) {
         const double x = a + (b - a) * i / kScan;
@@ -197,13 +203,16 @@ void bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
             else
               hi_x = m;
           }
-          at = 0.5 * (lo_x + hi_x);
-          // Not near the ends: slivers would use up the depth.
-          return at > a + 0.2 * (b - a) && at < b - 0.2 * (b - a);
+          const double z = 0.5 * (lo_x + hi_x);
+          if (z > a + 0.2 * (b - a) && z < b - 0.2 * (b - a) &&
+              (!found || std::abs(z - mid) < std::abs(at - mid))) {
+            at = z;
+            found = true;
+          }
         }
         prev = cur;
       }
-      return false;
+      return found;
     };
     // Cuts to try in turn: at a crossing, then the middles.
     std::vector<std::pair<bool, double>> cuts;

@@ -158,6 +158,7 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
     } else {
       ++stats.replaced;
       merge_exact(r, f);
+      if (r.type_timed_out) add_reason(f, "exact_type_timeout");
     }
   }
   stats.ms = ms_since(start);

@@ -49,8 +49,10 @@
 // first (Fig. 3): exactly by a plane for cylinders, cones, spheres and tori
 // whose axis is parallel to d; by a recursive UV subdivision along
 // iso-parametric lines for every other surface, whose pieces straddling the
-// silhouette are at most a small fraction of the face wide. Each piece is
-// classified on its own and reported as a region of the original face id.
+// silhouette are at most a small fraction of the face wide. The positive
+// pieces are classified together (one boolean per sweep for all of them),
+// and so are the negative ones; each orientation, and each perpendicular
+// piece, is a region of the original face id.
 #pragma once
 
 #include <memory>
@@ -94,6 +96,11 @@ struct ExactParams {
   /// (--exact-timeout, --exact-part-timeout) for a reference run.
   double face_timeout_s = 1.0;
   double part_timeout_s = 3.0;
+  /// Eq. 2 (type 1 or 2 of a fully inaccessible piece) may use at most this
+  /// fraction of face_timeout_s; past it the type is left to the rays
+  /// (ExactFaceResult::type_timed_out) and the face keeps its exact class.
+  /// Default 0.25.
+  double type_budget_fraction = 0.25;
   /// Benchmark baseline only: per face, the prism of the face against the
   /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
   bool naive = false;
@@ -116,6 +123,9 @@ struct ExactFaceResult {
   Element element = Element::kUnknown;
   std::vector<RegionAccess> regions;
   bool timed_out = false;
+  /// Fully inaccessible, but Eq. 2 ran out of its budget:
+  /// inaccessible_type is 0 (unknown).
+  bool type_timed_out = false;
   bool failed = false;  ///< an OCCT operation failed; `error` says which
   std::string error;
   double ms = 0;

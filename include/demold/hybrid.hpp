@@ -47,7 +47,9 @@ void mark_edge_partials(AccessResult& access);
 /// replaces their classes with the exact ones: source becomes "exact",
 /// `ambiguity` keeps the reasons the face was sent (exact mode adds none). A
 /// face whose check times out or fails keeps the rays' result and gains the
-/// reason "exact_timeout" or "exact_failed". Parts without a B-rep solid
+/// reason "exact_timeout" or "exact_failed"; a face whose exact type test
+/// ran out of its budget takes the exact class, the rays' type and the
+/// reason "exact_type_timeout". Parts without a B-rep solid
 /// (procedural test data) are left as they are.
 ExactStats apply_exact(const PartData& part, AccessResult& access,
                        const std::string& mode, const ExactParams& params);

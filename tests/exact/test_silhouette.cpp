@@ -24,8 +24,8 @@ namespace {
 constexpr double kSinBand = 0.0087265;  // sin(0.5 deg)
 
 // Pieces of the first non-planar face of `shape` along d.
-void check_split(const TopoDS_Shape& shape, const gp_Dir& d,
-                 size_t min_pieces) {
+void check_split(const TopoDS_Shape& shape, const gp_Dir& d, size_t min_pieces,
+                 size_t max_pieces = 1000) {
   for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
     const TopoDS_Face face = TopoDS::Face(ex.Current());
     const BRepAdaptor_Surface s(face);
@@ -33,6 +33,7 @@ void check_split(const TopoDS_Shape& shape, const gp_Dir& d,
     const std::vector<SilhouettePiece> pieces =
         silhouette_split(face, d, kSinBand, 1e-7);
     ASSERT_GE(pieces.size(), min_pieces);
+    EXPECT_LE(pieces.size(), max_pieces);
     double total = 0, straddling = 0;
     for (const SilhouettePiece& p : pieces) {
       total += p.area;
@@ -93,6 +94,19 @@ TEST(SilhouetteSplit, TorusAlongItsAxis) {
 
 TEST(SilhouetteSplit, TorusAcrossItsAxisNumerically) {
   check_split(BRepPrimAPI_MakeTorus(10, 3).Shape(), gp::DX(), 2);
+}
+
+// A fillet (a quarter of the minor circle, the whole major one) seen across
+// its axis, its frame turned so that n.d first changes sign at 14% of the
+// major circle (too near the end to cut at) and again at 64%: the bisection
+// must cut at the second, not slice the face in hundreds of straddling
+// strips across the minor circle (511 on such a fillet of occt/Bottom.brep).
+TEST(SilhouetteSplit, TorusFilletAcrossItsAxisInFewPieces) {
+  const gp_Ax2 frame(gp::Origin(), gp::DZ(),
+                     gp_Dir(std::cos(-0.9), std::sin(-0.9), 0));
+  const TopoDS_Shape fillet =
+      BRepPrimAPI_MakeTorus(frame, 4.7, 0.5, -M_PI / 2, 0).Shape();
+  check_split(fillet, gp::DY(), 2, 6);
 }
 
 TEST(SilhouetteSplit, BSplineBump) {
