@@ -252,7 +252,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   std::vector<std::set<FaceId>> occluders(part.faces.size());
 
   auto planar = [&](FaceId id) {
-    return id >= 1 && id <= part.faces.size() &&
+    return id >= 1 && static_cast<size_t>(id) <= part.faces.size() &&
            part.faces[id - 1].surface == SurfaceType::kPlane;
   };
   auto doubts_of = [&](const RayHit& h, const Vec3& dir, uint32_t source) {

@@ -33,6 +33,41 @@ TEST_P(ExactLabelled, ExactPathGivesTheExpectedClasses) {
   }
 }
 
+// Eq. 2 with no budget of its own: every positive or negative face labelled
+// fully inaccessible keeps its exact class, its type is left to the rays (0,
+// flagged); with the default share the type is the expected one.
+TEST(ExactTypeBudget, ClassStaysWhenTheTypeTestRunsOut) {
+  int checked = 0;
+  for (const std::string& name : datasets::labelled_part_names()) {
+    const datasets::LabelledPart part = datasets::build_labelled_part(name);
+    const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
+    ExactParams starved;
+    starved.face_timeout_s = 60;
+    starved.type_budget_fraction = 1e-12;
+    ExactAnalyzer exact(data, part.direction, starved);
+    ExactAnalyzer normal(data, part.direction);
+    for (const datasets::ExpectedFace& want : part.faces) {
+      if (want.access != "fully_inaccessible" || !want.inaccessible_type ||
+          *want.inaccessible_type == 0 || want.orientation == "perpendicular")
+        continue;
+      const FaceId id = datasets::face_at_probe(part.shape, want.probe, 1e-3);
+      ASSERT_GT(id, 0);
+      SCOPED_TRACE(name + " face " + std::to_string(id) + " (" + want.name +
+                   ")");
+      const ExactFaceResult got = exact.face(id);
+      ASSERT_FALSE(got.timed_out);
+      EXPECT_EQ(got.access, Access::kFullyInaccessible);
+      EXPECT_TRUE(got.type_timed_out);
+      EXPECT_EQ(got.inaccessible_type, 0);
+      const ExactFaceResult full = normal.face(id);
+      EXPECT_FALSE(full.type_timed_out);
+      EXPECT_EQ(full.inaccessible_type, *want.inaccessible_type);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3);
+}
+
 INSTANTIATE_TEST_SUITE_P(Datasets, ExactLabelled,
                          ::testing::ValuesIn(datasets::labelled_part_names()),
                          [](const ::testing::TestParamInfo<std::string>& info) {

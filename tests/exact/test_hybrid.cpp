@@ -15,6 +15,7 @@
 #include "brep/prepare.hpp"
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
+#include "demold/hybrid.hpp"
 #include "labelled_parts.hpp"
 
 namespace demold {
@@ -75,6 +76,44 @@ TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
     SCOPED_TRACE("face " + std::to_string(i + 1));
     EXPECT_EQ(hybrid.access.faces[i].access, exact.access.faces[i].access);
   }
+}
+
+// A face whose Eq. 2 runs out of its share of the budget takes the exact
+// class, the rays' type and the reason exact_type_timeout.
+TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
+  int checked = 0;
+  for (const std::string& name : datasets::labelled_part_names()) {
+    const datasets::LabelledPart lp = datasets::build_labelled_part(name);
+    const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
+    AnalyzeParams fast_p;
+    fast_p.mode = "fast";
+    fast_p.recognize_features = false;
+    const SolidReport fast = analyze_solid(part, lp.direction, fast_p);
+    AccessResult access = fast.access;
+    ExactParams starved;
+    starved.face_timeout_s = 60;
+    starved.type_budget_fraction = 1e-12;
+    apply_exact(part, access, "exact", starved);
+    for (size_t i = 0; i < access.faces.size(); ++i) {
+      const FaceAccess& f = access.faces[i];
+      const bool flagged = std::find(f.ambiguity.begin(), f.ambiguity.end(),
+                                     "exact_type_timeout") != f.ambiguity.end();
+      SCOPED_TRACE(name + " face " + std::to_string(i + 1));
+      if (f.access != Access::kFullyInaccessible ||
+          f.orientation == Orientation::kPerpendicular) {
+        EXPECT_FALSE(flagged);
+        continue;
+      }
+      EXPECT_TRUE(flagged);
+      EXPECT_EQ(f.source, "exact");
+      const FaceAccess& ray = fast.access.faces[i];
+      if (ray.access == Access::kFullyInaccessible) {
+        EXPECT_EQ(f.inaccessible_type, ray.inaccessible_type);
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3);
 }
 
 class FastExactAgree : public ::testing::TestWithParam<std::string> {};
