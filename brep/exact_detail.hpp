@@ -28,6 +28,15 @@ namespace brep_detail {
 
 using Clock = std::chrono::steady_clock;
 
+/// `from` + `seconds`, or Clock::time_point::max() when seconds <= 0 (no
+/// budget).
+inline Clock::time_point deadline_after(Clock::time_point from,
+                                        double seconds) {
+  if (!(seconds > 0)) return Clock::time_point::max();
+  return from + std::chrono::duration_cast<Clock::duration>(
+                    std::chrono::duration<double>(seconds));
+}
+
 /// OCCT user break at a deadline: pass `Start()` to an algorithm's Build.
 class DeadlineIndicator : public Message_ProgressIndicator {
  public:
@@ -99,6 +108,8 @@ class ExactContext {
 
   /// The silhouette pieces of face `id` (cached).
   const std::vector<SilhouettePiece>& pieces(FaceId id);
+  /// How many pieces face `id` has, 0 when not split yet (or no such face).
+  size_t piece_count(FaceId id) const;
   /// Prism of piece `k` of face `id` along its outward side of d (+d for a
   /// positive piece, -d for a negative one) by the sweep length: the
   /// paper's Bswept of that piece. Null for perpendicular pieces. Cached.

@@ -142,6 +142,12 @@ ExactContext::PieceCache& ExactContext::cache(FaceId id) {
   return *c;
 }
 
+size_t ExactContext::piece_count(FaceId id) const {
+  if (id < 1 || static_cast<size_t>(id) >= cache_.size()) return 0;
+  const std::optional<PieceCache>& c = cache_[static_cast<size_t>(id)];
+  return c ? c->pieces.size() : 0;
+}
+
 const std::vector<SilhouettePiece>& ExactContext::pieces(FaceId id) {
   return cache(id).pieces;
 }
@@ -334,11 +340,7 @@ struct ExactAnalyzer::Impl {
   Impl(const PartData& part, const Vec3& d, const ExactParams& p)
       : ctx(brep_shape(part), normalized(d), part.size(), p, &part),
         part_deadline(
-            p.part_timeout_s > 0
-                ? Clock::now() +
-                      std::chrono::duration_cast<Clock::duration>(
-                          std::chrono::duration<double>(p.part_timeout_s))
-                : Clock::time_point::max()) {}
+            brep_detail::deadline_after(Clock::now(), p.part_timeout_s)) {}
 };
 
 ExactAnalyzer::ExactAnalyzer(const PartData& part, const Vec3& direction,
@@ -356,13 +358,9 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
   const auto start = Clock::now();
   brep_detail::ExactContext& ctx = impl_->ctx;
   const ExactParams& params = ctx.params();
-  Clock::time_point deadline = impl_->part_deadline;
-  if (params.face_timeout_s > 0)
-    deadline = std::min(
-        deadline,
-        start + std::chrono::duration_cast<Clock::duration>(
-                    std::chrono::duration<double>(params.face_timeout_s)));
-  ctx.set_deadline(deadline);
+  ctx.set_deadline(
+      std::min(impl_->part_deadline,
+               brep_detail::deadline_after(start, params.face_timeout_s)));
   ExactFaceResult out;
   out.id = id;
   ctx.counters() = {};
@@ -375,7 +373,7 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
           stderr,
           "exact face %d: orientation %d, %zu pieces, %d sweeps, %d booleans "
           "(%.0f ms), %.0f ms%s\n",
-          id, static_cast<int>(out.orientation), ctx.pieces(id).size(),
+          id, static_cast<int>(out.orientation), ctx.piece_count(id),
           ctx.counters().tools, ctx.counters().booleans,
           ctx.counters().boolean_ms, out.ms,
           out.timed_out ? " timed out"

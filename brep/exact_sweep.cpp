@@ -107,12 +107,8 @@ int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
   const Clock::time_point face_deadline = ctx.deadline();
   const double share =
       ctx.params().face_timeout_s * ctx.params().type_budget_fraction;
-  Clock::time_point deadline = face_deadline;
-  if (share > 0)
-    deadline = std::min(
-        deadline, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                     std::chrono::duration<double>(share)));
-  ctx.set_deadline(deadline);
+  ctx.set_deadline(
+      std::min(face_deadline, deadline_after(Clock::now(), share)));
   int type = 1;
   try {
     for (size_t k : ks)

@@ -105,9 +105,10 @@ struct ExactParams {
   /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
   bool naive = false;
   /// Before any boolean, drop the sweeps of faces whose meshes, projected
-  /// along d, do not overlap the face's (positive and negative faces): by
-  /// more than a sliver when both are planes bounded by lines (meshed
-  /// exactly), by a gap of two deflections otherwise. Default true.
+  /// along d, do not overlap the face's (positive and negative faces), and
+  /// the same faces from the split of Eq. 2: by more than a sliver when both
+  /// are planes bounded by lines (meshed exactly), by a gap of two
+  /// deflections otherwise. Default true.
   bool prune_by_projection = true;
 };
 
