@@ -131,7 +131,8 @@ class ExactContext {
   /// The depth tolerance of ProjectedFaces::overlap for faces a and b.
   double overlap_depth(FaceId a, FaceId b);
   /// Whether faces a and b, seen along d, may overlap (by their meshes,
-  /// within overlap_depth); true when the context has no mesh.
+  /// within overlap_depth); true when the context has no mesh or
+  /// params().prune_by_projection is off.
   bool may_overlap_along_d(FaceId a, FaceId b);
 
   /// Deadline of the current face; throws ExactTimeout once it passed.

@@ -81,7 +81,7 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   // every face in the sweep's box took 28 s.
   for (FaceId g = 1; g <= ctx.face_count(); ++g)
     if (g != id && !ctx.face_box(g).IsOut(box) &&
-        (!ctx.params().prune_by_projection || ctx.may_overlap_along_d(id, g)))
+        ctx.may_overlap_along_d(id, g))
       tools.Append(ctx.face(g));
   if (tools.IsEmpty()) return 2;
   BRepAlgoAPI_Splitter op;
