@@ -149,6 +149,10 @@ class ExactContext {
                            TopTools_ListOfShape* outer_edges_kept = nullptr,
                            const TopTools_ListOfShape* outer_edges = nullptr);
   TopoDS_Shape boolean_common(const TopoDS_Shape& a, const TopoDS_Shape& b);
+  /// True when a cut of `before` by a tool with box `tool` left nothing,
+  /// though some of `before` lies outside that box (an OCCT failure).
+  bool emptied_outside(const TopoDS_Shape& before, const Bnd_Box& tool,
+                       const TopoDS_Shape& result) const;
   /// Runs `op` single-threaded with the fuzzy value, under the deadline;
   /// throws ExactTimeout or ExactFailure.
   void run_boolean(BRepAlgoAPI_BooleanOperation& op,
@@ -211,8 +215,8 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
 /// The perpendicular face thickened outward by offset_relative x size
 /// (Boffset of §3.3). Throws ExactFailure.
 TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face);
-/// A planar face moved outward by half that thickness (the body's
-/// mid-surface); null for curved faces.
+/// The body's mid-surface: the face moved (planes) or offset (curved faces)
+/// outward by half that thickness; null when OCCT cannot offset it.
 TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face);
 
 /// The benchmark baseline (exact_naive.cpp): prism of the whole face along

@@ -259,6 +259,25 @@ void ExactContext::run_builder(BRepAlgoAPI_Splitter& op,
   run_algo(op, objects, tools, fuzzy_, deadline_, name);
 }
 
+bool ExactContext::emptied_outside(const TopoDS_Shape& before,
+                                   const Bnd_Box& tool,
+                                   const TopoDS_Shape& result) const {
+  if (TopExp_Explorer(result, TopAbs_FACE).More()) return false;
+  // Nothing is left: right only if all of `before` lay in the tool's box.
+  // Boxes of curved faces are loose: the tight one decides.
+  Bnd_Box tight;
+  BRepBndLib::AddOptimal(before, tight, false, false);
+  if (tight.IsVoid()) return false;
+  Bnd_Box room = tool;
+  room.Enlarge(params_.sliver_width_relative * size_);
+  double a[6], b[6];
+  tight.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
+  room.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
+  for (int i = 0; i < 3; ++i)
+    if (a[i] < b[i] || a[i + 3] > b[i + 3]) return true;
+  return false;
+}
+
 TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
                                        const TopTools_ListOfShape& tools,
                                        TopTools_ListOfShape* kept,
@@ -282,11 +301,17 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     BRepBndLib::Add(current, left);
     BRepBndLib::Add(t.Value(), tool);
     if (left.IsVoid() || left.IsOut(tool)) continue;
-    BRepAlgoAPI_Cut op;
     TopTools_ListOfShape object, one;
     object.Append(current);
     one.Append(t.Value());
+    BRepAlgoAPI_Cut op;
     run_boolean(op, object, one, "BRepAlgoAPI_Cut");
+    // OCCT's cut can drop a whole face that a tiny tool only touches (a
+    // 0.004 mm2 piece of a B-spline of occt/bug33398.step emptied a 550 mm2
+    // cylinder it meets at one end; a fuzzy value did not help): the face
+    // is then left to the rays.
+    if (emptied_outside(current, tool, op.Shape()))
+      throw ExactFailure{"BRepAlgoAPI_Cut lost what lies outside its tool"};
     const TopoDS_Shape result = op.Shape();
     if (kept && edges) {
       // The images of the outer edges that are still edges of the result.

@@ -3,10 +3,13 @@
 // +d and along -d leave free (Eq. 4, then Eqs. 1 and 2 on Bcombined, as
 // volumes, or areas of the mid-surface). See include/demold/exact.hpp.
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepGProp.hxx>
+#include <BRepOffsetAPI_MakeOffsetShape.hxx>
 #include <BRepOffsetAPI_MakeThickSolid.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
@@ -68,17 +71,35 @@ TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
 }
 
 TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face) {
-  // Curved faces: OCCT's simple offset of a face (BRepOffsetAPI_
-  // MakeOffsetShape::PerformBySimple) gave a wrong answer on a small
-  // cylinder of occt/Bottom.brep (blocked both ways where the offset body
-  // is free), so they keep the offset body.
-  if (BRepAdaptor_Surface(face).GetType() != GeomAbs_Plane) return {};
   const double t = ctx.params().offset_relative * ctx.size();
   Vec3 q, n;
   if (!inner_point(face, q, n)) return {};
-  gp_Trsf out;
-  out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
-  return BRepBuilderAPI_Transform(face, out, true).Shape();
+  if (BRepAdaptor_Surface(face).GetType() == GeomAbs_Plane) {
+    gp_Trsf out;
+    out.SetTranslation(gp_Vec(n.x, n.y, n.z) * (0.5 * t));
+    return BRepBuilderAPI_Transform(face, out, true).Shape();
+  }
+  // Curved faces: the face offset along its normal (an analytic surface
+  // stays analytic). OCCT's simple offset does not say which side it took,
+  // so the side is checked: the offset must pass through the point half
+  // the thickness out of an inner point. The thick solid (offset_body)
+  // was the first choice here, but where OCCT builds it inside-out, cuts
+  // of the reversed solid leave it whole where sweeps cover it (a cylinder
+  // of sparkfun/Power_Jack_PTH.step came out free where every ray is
+  // blocked), and its solid-by-solid cuts cost several times more.
+  const Vec3 want = q + n * (0.5 * t);
+  const TopoDS_Vertex probe =
+      BRepBuilderAPI_MakeVertex(gp_Pnt(want.x, want.y, want.z));
+  for (double sign : {1.0, -1.0}) {
+    BRepOffsetAPI_MakeOffsetShape mk;
+    mk.PerformBySimple(face, sign * 0.5 * t);
+    if (!mk.IsDone()) continue;
+    const TopoDS_Shape off = mk.Shape();
+    BRepExtrema_DistShapeShape dist(off, probe);
+    if (dist.IsDone() && dist.NbSolution() > 0 && dist.Value() < 0.1 * t)
+      return off;
+  }
+  return {};  // the caller falls back to the thick solid
 }
 
 void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
@@ -88,8 +109,8 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   // moved out by half the thickness, and areas stand for volumes (the body
   // is that face swept across its thickness, and the shadow columns run
   // along d, parallel to it): face-by-solid cuts instead of solid-by-solid
-  // ones, several times cheaper. Curved pieces (see mid_face) use the body
-  // itself, and volumes are compared.
+  // ones, several times cheaper. Where OCCT cannot offset a curved piece
+  // (see mid_face), the body itself is cut, and volumes are compared.
   TopoDS_Shape body = mid_face(ctx, p.face);
   const bool by_area = !body.IsNull();
   if (!by_area) body = offset_body(ctx, p.face);

@@ -38,9 +38,10 @@
 // fractions are volume ratios (Eqs. 1 and 2 on Bcombined). Since Boffset is
 // its mid-surface swept across the thickness and the columns run along d,
 // the ratios are taken as area ratios of the mid-surface (the face offset
-// outward by half the thickness) for planar faces: face cuts, not solid
-// cuts. Curved faces keep the body (OCCT's simple face offset gave a wrong
-// result on a small cylinder of occt/Bottom.brep). Material of O
+// outward by half the thickness, or for curved faces offset by it): face
+// cuts, not solid cuts. Only where OCCT cannot offset a curved face is the
+// body itself cut (OCCT's thick solid comes out inside-out on some
+// cylinders, and cuts of the reversed solid are wrong). Material of O
 // inside Boffset itself (a gap narrower than the thickness) is ignored.
 // inaccessible_type is left 0 for perpendicular faces (not computed; the
 // hybrid mode keeps the rays' type).

@@ -3,12 +3,13 @@
 # parts of datasets/ and on procedural shapes.
 # names.cpp directly: demold_core is not needed for the exact path itself.
 add_executable(test_exact test_exact.cpp test_silhouette.cpp test_projected_overlap.cpp
-               ${PROJECT_SOURCE_DIR}/src/names.cpp)
+               test_perpendicular.cpp ${PROJECT_SOURCE_DIR}/src/names.cpp)
 target_include_directories(test_exact SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_include_directories(test_exact PRIVATE ${PROJECT_SOURCE_DIR}/tests/datasets
                            ${PROJECT_SOURCE_DIR}/datasets)
 target_link_libraries(test_exact PRIVATE demold_brep demold_datasets
                       GTest::gtest_main ${DEMOLD_OCCT_LIBS})
+target_compile_definitions(test_exact PRIVATE DEMOLD_SHARED_DIR="${DEMOLD_SHARED_DIR}")
 target_compile_options(test_exact PRIVATE ${DEMOLD_WARNINGS})
 gtest_discover_tests(test_exact DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

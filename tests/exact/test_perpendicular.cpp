@@ -1,0 +1,107 @@
+// Curved perpendicular faces (brep/exact_perpendicular.cpp, §3.3): the
+// offset mid-surface, cut by the shadow columns both ways.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+
+#include "brep/prepare.hpp"
+#include "demold/brep.hpp"
+#include "demold/exact.hpp"
+#include "part_builders.hpp"
+
+namespace demold {
+namespace {
+
+// A rod lying along d between two end walls on a plate: its exposed
+// lateral face is perpendicular and walled in both ways.
+TEST(ExactPerpendicular, RodBetweenWallsIsBlockedBothWays) {
+  using datasets::detail::box;
+  using datasets::detail::cylinder;
+  using datasets::detail::fuse;
+  TopoDS_Shape shape = box({-4, 0, 0}, {4, 4, 2});
+  shape = fuse(shape, box({-4, 0, 0}, {-3, 4, 5}));
+  shape = fuse(shape, box({3, 0, 0}, {4, 4, 5}));
+  shape = fuse(shape, cylinder({-3, 2, 2}, {1, 0, 0}, {0, 0, -1}, 1, 6));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  int rods = 0;
+  for (const FaceData& f : part.faces) {
+    if (f.surface != SurfaceType::kCylinder) continue;
+    ++rods;
+    for (const Vec3 d : {Vec3{1, 0, 0}, Vec3{-1, 0, 0}}) {
+      const ExactFaceResult r = exact_face_access(part, f.id, d);
+      ASSERT_FALSE(r.failed) << r.error;
+      ASSERT_FALSE(r.timed_out);
+      EXPECT_EQ(r.orientation, Orientation::kPerpendicular);
+      EXPECT_EQ(r.access, Access::kFullyInaccessible);
+      ASSERT_EQ(r.regions.size(), 1u);
+      EXPECT_EQ(r.regions[0].free_plus_fraction, 0);
+      EXPECT_EQ(r.regions[0].free_minus_fraction, 0);
+    }
+    // Along z the walls do not cover it: free upwards.
+    const ExactFaceResult up = exact_face_access(part, f.id, {0, 0, 1});
+    EXPECT_NE(up.access, Access::kFullyInaccessible);
+  }
+  EXPECT_EQ(rods, 1);
+}
+
+std::string real_part_or_empty(const std::string& relative) {
+  const std::string path =
+      std::string(DEMOLD_SHARED_DIR) + "/datasets/real/" + relative;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return "";
+  std::fclose(f);
+  return path;
+}
+
+// sparkfun/Power_Jack_PTH.step, face 96: a 141° strip of a rod of radius
+// 1 mm along x, between walls at x = -3 (face 113) and x = 3 (face 117).
+// Every ray from it, and OCCT's own line intersections, meet a wall both
+// ways, but for a sliver at its edge that the walls miss by 0.01 mm. The
+// thick solid OCCT builds outward of it is inside-out; cut as a reversed
+// solid, it came out 77 % free along +x and wholly free along -x.
+TEST(ExactPerpendicular, PowerJackRodStripIsWalledIn) {
+  const std::string path = real_part_or_empty("sparkfun/Power_Jack_PTH.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const PartData& part = loaded.solids[0];
+  ASSERT_EQ(part.face(96).surface, SurfaceType::kCylinder);
+  ExactAnalyzer plus(part, {1, 0, 0}), minus(part, {-1, 0, 0});
+  for (ExactAnalyzer* exact : {&plus, &minus}) {
+    const ExactFaceResult r = exact->face(96);
+    ASSERT_FALSE(r.failed) << r.error;
+    ASSERT_FALSE(r.timed_out);
+    EXPECT_EQ(r.orientation, Orientation::kPerpendicular);
+    EXPECT_NE(r.access, Access::kFullyAccessible);
+    EXPECT_LT(r.accessible_fraction, 0.05);
+  }
+}
+
+// occt/bug33398.step, solid 3, face 26: half a cylinder of radius 21 mm
+// along x, free along -x (every ray from it, and OCCT's line intersections,
+// leave the part that way). One cut of its mid-surface by the sweep of a
+// 0.004 mm2 piece of face 268, which touches it at one end, leaves nothing
+// of it: the exact path must not take that for a shadow (it said 22 %
+// accessible, all of it along +x), and leaves the face to the rays.
+TEST(ExactPerpendicular, Bug33398HalfCylinderIsNotCutAway) {
+  const std::string path = real_part_or_empty("occt/bug33398.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_GE(loaded.solids.size(), 3u);
+  const PartData& part = loaded.solids[2];
+  ASSERT_EQ(part.face(26).surface, SurfaceType::kCylinder);
+  ExactParams params;
+  params.face_timeout_s = 120;
+  params.part_timeout_s = 120;
+  const ExactFaceResult r = exact_face_access(part, 26, {1, 0, 0}, params);
+  ASSERT_FALSE(r.timed_out);
+  if (!r.failed) {
+    EXPECT_EQ(r.access, Access::kFullyAccessible);
+    ASSERT_EQ(r.regions.size(), 1u);
+    EXPECT_EQ(r.regions[0].free_minus_fraction, 1);
+  }
+}
+
+}  // namespace
+}  // namespace demold
