@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "demold/exact.hpp"
@@ -83,6 +84,9 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
 int trace_level();
 
 double face_area_of(const TopoDS_Shape& s);
+/// A point inside the face (on a grid of its UV box) and the outward
+/// normal there; false when no grid point is inside.
+bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n);
 double volume_of(const TopoDS_Shape& s);
 int count_solids(const TopoDS_Shape& s);
 
@@ -153,6 +157,16 @@ class ExactContext {
   /// though some of `before` lies outside that box (an OCCT failure).
   bool emptied_outside(const TopoDS_Shape& before, const Bnd_Box& tool,
                        const TopoDS_Shape& result) const;
+  /// `result` of a cut of the faces `before` by `tool` (box `tool_box`),
+  /// less the faces that lie inside the tool though the cut kept them
+  /// (when it took nothing at all).
+  TopoDS_Shape drop_faces_inside(const TopoDS_Shape& before,
+                                 const TopoDS_Shape& tool,
+                                 const Bnd_Box& tool_box,
+                                 const TopoDS_Shape& result);
+  /// `solid`, or a mended copy when BRepCheck finds it invalid, for point
+  /// classification (cached by the solid's TShape).
+  const TopoDS_Shape& classifiable(const TopoDS_Shape& solid);
   /// Runs `op` single-threaded with the fuzzy value, under the deadline;
   /// throws ExactTimeout or ExactFailure.
   void run_boolean(BRepAlgoAPI_BooleanOperation& op,
@@ -194,6 +208,9 @@ class ExactContext {
   std::vector<Bnd_Box> raw_boxes_;   ///< not swept, index = FaceId
   std::vector<int> exact_mesh_;      ///< -1 unknown, 0, 1; index = FaceId
   std::unique_ptr<ProjectedFaces> projected_;
+  /// classifiable() copies, by the TShape of the sweep they stand for.
+  std::unordered_map<const void*, std::pair<TopoDS_Shape, TopoDS_Shape>>
+      classifiable_;
   double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
   Counters counters_;

@@ -7,9 +7,16 @@
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
+#include <BRepCheck_Analyzer.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepTools.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
+#include <ShapeFix_Shape.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -24,6 +31,7 @@
 
 #include "brep/prepare.hpp"
 #include "exact_detail.hpp"
+#include "stages.hpp"
 
 namespace demold {
 namespace brep_detail {
@@ -41,6 +49,24 @@ double face_area_of(const TopoDS_Shape& s) {
   BRepGProp::SurfaceProperties(s, props);
   return std::abs(props.Mass());
 }
+
+bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  const OutwardSurface surface(face);
+  BRepTopAdaptor_FClass2d classifier(face, 1e-9);
+  for (int grid = 1; grid <= 9; grid += 2)
+    for (int i = 0; i < grid; ++i)
+      for (int j = 0; j < grid; ++j) {
+        const double u = u0 + (u1 - u0) * (i + 0.5) / grid;
+        const double v = v0 + (v1 - v0) * (j + 0.5) / grid;
+        if (classifier.Perform(gp_Pnt2d(u, v)) == TopAbs_IN &&
+            surface.evaluate(u, v, p, n))
+          return true;
+      }
+  return false;
+}
+
 
 double volume_of(const TopoDS_Shape& s) {
   if (s.IsNull()) return 0;
@@ -278,6 +304,67 @@ bool ExactContext::emptied_outside(const TopoDS_Shape& before,
   return false;
 }
 
+const TopoDS_Shape& ExactContext::classifiable(const TopoDS_Shape& solid) {
+  auto it = classifiable_.find(solid.TShape().get());
+  if (it != classifiable_.end()) return it->second.second;
+  // A piece bounded by its face's seam edge (two p-curves) sweeps to an
+  // invalid solid, in which OCCT's classifier finds inner points ON (half
+  // of a hole of Bottom.brep, face 313). The booleans keep the sweep as it
+  // is.
+  TopoDS_Shape shape = solid;
+  if (!BRepCheck_Analyzer(solid).IsValid()) {
+    // On a deep copy: ShapeFix changes tolerances in place, and the sweep
+    // shares its edges with the part (a fix in place made a later cut of
+    // Power_Jack_PTH hang).
+    ShapeFix_Shape fix(BRepBuilderAPI_Copy(solid).Shape());
+    fix.Perform();
+    shape = fix.Shape();
+  }
+  // The key's shape is kept too, so that its address is not reused.
+  return classifiable_
+      .emplace(solid.TShape().get(), std::make_pair(solid, shape))
+      .first->second.second;
+}
+
+TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
+                                             const TopoDS_Shape& tool,
+                                             const Bnd_Box& tool_box,
+                                             const TopoDS_Shape& result) {
+  if (TopExp_Explorer(before, TopAbs_SOLID).More()) return result;
+  const double area = face_area_of(before);
+  if (area <= 0 ||
+      face_area_of(result) <
+          area * (1 - params_.volume_relative_tolerance))
+    return result;  // the cut took something: it saw the tool
+  // The cut took nothing: every face is wholly in the tool or wholly out of
+  // it, and a point of each tells which. OCCT's cut keeps a face the tool
+  // holds but only touches along its boundary (half of a hole across d,
+  // whose edges lie on the walls of the other half's sweep: Bottom.brep
+  // face 313 came out free).
+  BRep_Builder builder;
+  TopoDS_Compound kept;
+  builder.MakeCompound(kept);
+  bool dropped = false;
+  const double tol = params_.sliver_width_relative * size_;
+  for (TopExp_Explorer ex(result, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& f = TopoDS::Face(ex.Current());
+    Vec3 p, n;
+    bool inside = false;
+    if (inner_point(f, p, n)) {
+      const gp_Pnt q(p.x, p.y, p.z);
+      if (!tool_box.IsOut(q)) {
+        BRepClass3d_SolidClassifier cls(classifiable(tool), q, tol);
+        inside = cls.State() == TopAbs_IN;
+      }
+    }
+    if (inside)
+      dropped = true;
+    else
+      builder.Add(kept, f);
+  }
+  return dropped ? TopoDS_Shape(kept) : result;
+}
+
 TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
                                        const TopTools_ListOfShape& tools,
                                        TopTools_ListOfShape* kept,
@@ -304,6 +391,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     TopTools_ListOfShape object, one;
     object.Append(current);
     one.Append(t.Value());
+    const auto cut_start = Clock::now();
     BRepAlgoAPI_Cut op;
     run_boolean(op, object, one, "BRepAlgoAPI_Cut");
     // OCCT's cut can drop a whole face that a tiny tool only touches (a
@@ -312,7 +400,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     // is then left to the rays.
     if (emptied_outside(current, tool, op.Shape()))
       throw ExactFailure{"BRepAlgoAPI_Cut lost what lies outside its tool"};
-    const TopoDS_Shape result = op.Shape();
+    const TopoDS_Shape result =
+        drop_faces_inside(current, t.Value(), tool, op.Shape());
     if (kept && edges) {
       // The images of the outer edges that are still edges of the result.
       TopTools_IndexedMapOfShape present;
@@ -332,8 +421,11 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     }
     current = result;
     if (trace_level() >= 2)
-      std::fprintf(stderr, "  cut: area %g volume %g\n", face_area_of(current),
-                   volume_of(current));
+      std::fprintf(
+          stderr, "  cut: area %g volume %g, %.0f ms\n", face_area_of(current),
+          volume_of(current),
+          std::chrono::duration<double, std::milli>(Clock::now() - cut_start)
+              .count());
     check_deadline();
   }
   if (kept && edges) *kept = current_edges;
@@ -428,16 +520,27 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
     bool wire_free = false, any_partial_directed = false;
     // Regions: one per orientation of the positive and negative pieces
     // (classified together), one per perpendicular piece.
+    // A piece narrower on average than a sliver is none (a split along a
+    // silhouette that runs on the face's seam leaves a strip of no width:
+    // Bottom.brep face 313).
+    auto counts = [&](const brep_detail::SilhouettePiece& p) {
+      if (p.area <= 0) return false;
+      GProp_GProps lp;
+      BRepGProp::LinearProperties(p.face, lp);
+      return p.area > 0.5 * params.sliver_width_relative * ctx.size() *
+                          lp.Mass();
+    };
+    std::vector<char> counted(pieces.size());
+    for (size_t k = 0; k < pieces.size(); ++k) counted[k] = counts(pieces[k]);
     std::vector<std::vector<size_t>> groups;
     for (Orientation o : {Orientation::kPositive, Orientation::kNegative}) {
       std::vector<size_t> ks;
       for (size_t k = 0; k < pieces.size(); ++k)
-        if (pieces[k].orientation == o && pieces[k].area > 0) ks.push_back(k);
+        if (pieces[k].orientation == o && counted[k]) ks.push_back(k);
       if (!ks.empty()) groups.push_back(ks);
     }
     for (size_t k = 0; k < pieces.size(); ++k)
-      if (pieces[k].orientation == Orientation::kPerpendicular &&
-          pieces[k].area > 0)
+      if (pieces[k].orientation == Orientation::kPerpendicular && counted[k])
         groups.push_back({k});
     for (const std::vector<size_t>& ks : groups) {
       const brep_detail::SilhouettePiece& p = pieces[ks.front()];

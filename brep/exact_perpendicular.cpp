@@ -21,28 +21,6 @@
 
 namespace demold {
 namespace brep_detail {
-namespace {
-
-// A point inside the face and its outward normal.
-bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n) {
-  double u0, u1, v0, v1;
-  BRepTools::UVBounds(face, u0, u1, v0, v1);
-  const OutwardSurface surface(face);
-  BRepTopAdaptor_FClass2d classifier(face, 1e-9);
-  for (int grid = 1; grid <= 9; grid += 2)
-    for (int i = 0; i < grid; ++i)
-      for (int j = 0; j < grid; ++j) {
-        const double u = u0 + (u1 - u0) * (i + 0.5) / grid;
-        const double v = v0 + (v1 - v0) * (j + 0.5) / grid;
-        if (classifier.Perform(gp_Pnt2d(u, v)) == TopAbs_IN &&
-            surface.evaluate(u, v, p, n))
-          return true;
-      }
-  return false;
-}
-
-}  // namespace
-
 TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
   const double t = ctx.params().offset_relative * ctx.size();
   Vec3 p, n;
