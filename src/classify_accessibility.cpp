@@ -244,6 +244,43 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     for (size_t k = 0; k < which.size(); ++k) hits[which[k]] = next[k];
     result.ray_count += again.size();
   }
+  // Off a curved face the rays start a few deflections out, clear of its
+  // chords. Near an edge that start can lie past the neighbouring face's
+  // plane, outside the part (the rim of a hole's fillet on
+  // Power_Jack_PTH: its rays passed under the part, while the fillet's
+  // far side blocks every point of it). A free ray is cast again from a
+  // quarter of that offset: when it then meets a face from the front,
+  // farther than a near hit, the face's result depends on the offset and
+  // it is marked "offset_sensitive".
+  std::vector<char> offset_sensitive(rays.size(), 0);
+  {
+    constexpr double kCloseFraction = 0.25;
+    std::vector<Ray> close;
+    std::vector<size_t> which;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      const Probe& p = probes[i];
+      if (hits[i].hit() || p.wire ||
+          part.faces[p.face].surface == SurfaceType::kPlane ||
+          regions[p.face][p.region].orientation ==
+              Orientation::kPerpendicular)
+        continue;
+      const FaceSample& s = sample_at(p.face, p.sample);
+      Ray r = rays[i];
+      r.origin = r.origin - s.normal * ((1 - kCloseFraction) * offset);
+      close.push_back(r);
+      which.push_back(i);
+    }
+    std::vector<RayHit> close_hits;
+    scene.intersect(close, close_hits);
+    result.ray_count += close.size();
+    for (size_t k = 0; k < which.size(); ++k) {
+      const RayHit& h = close_hits[k];
+      if (!h.hit() || h.t <= near_hit) continue;
+      const double cn =
+          dot(part.mesh.triangle_normal(h.triangle), close[k].direction);
+      if (cn < -sin_grazing) offset_sensitive[which[k]] = 1;
+    }
+  }
   result.rays_ms = ms_since(trace_start);
   result.ray_count += rays.size();
 
@@ -312,6 +349,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const RayHit& h = hits[i];
       free_sample = !h.hit();
       ++t.probes;
+      if (offset_sensitive[i]) add_reason(fa, "offset_sensitive");
       if (!free_sample) {
         HitDoubts doubt =
             doubts_of(h, o == Orientation::kPositive ? d : -d, p.face);

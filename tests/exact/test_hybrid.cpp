@@ -5,8 +5,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -75,6 +81,54 @@ TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
   for (size_t i = 0; i < exact.access.faces.size(); ++i) {
     SCOPED_TRACE("face " + std::to_string(i + 1));
     EXPECT_EQ(hybrid.access.faces[i].access, exact.access.faces[i].access);
+  }
+}
+
+// A 20 x 20 x 4 plate with a hole of radius r along z, its bottom rim
+// rounded by a fillet of radius f (a torus).
+TopoDS_Shape plate_with_filleted_hole(double r, double f) {
+  TopoDS_Shape s = box(-10, -10, 0, 10, 10, 4);
+  s = BRepAlgoAPI_Cut(
+          s, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -1), gp_Dir(0, 0, 1)),
+                                      r, 6)
+                 .Shape())
+          .Shape();
+  BRepFilletAPI_MakeFillet fillet(s);
+  for (TopExp_Explorer e(s, TopAbs_EDGE); e.More(); e.Next()) {
+    const BRepAdaptor_Curve c(TopoDS::Edge(e.Current()));
+    if (c.GetType() == GeomAbs_Circle && c.Value(c.FirstParameter()).Z() < 0.1)
+      fillet.Add(f, TopoDS::Edge(e.Current()));
+  }
+  return fillet.Shape();
+}
+
+// Across the hole (d = +x) every point of the rim fillet looks at the
+// fillet's far side. Rays that start a few deflections off it near the rim
+// start below the plate and pass under it: the rays call it partially
+// accessible, but mark it offset_sensitive, and hybrid gives the exact
+// class.
+TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
+  for (const auto& [r, f] : {std::pair{1.5, 0.5}, std::pair{0.7, 0.4}}) {
+    SCOPED_TRACE("hole r " + std::to_string(r) + ", fillet " +
+                 std::to_string(f));
+    const PartData part =
+        prepare_solid(plate_with_filleted_hole(r, f), 1, LoadParams{}, nullptr);
+    FaceId torus = 0;
+    for (const FaceData& face : part.faces)
+      if (face.surface == SurfaceType::kTorus) torus = face.id;
+    ASSERT_GT(torus, 0);
+    AnalyzeParams hybrid_p;
+    hybrid_p.recognize_features = false;
+    hybrid_p.mode = "hybrid";
+    hybrid_p.exact.face_timeout_s = 60;
+    hybrid_p.exact.part_timeout_s = 120;
+    const SolidReport hybrid = analyze_solid(part, {1, 0, 0}, hybrid_p);
+    const FaceAccess& h = hybrid.access.faces[torus - 1];
+    EXPECT_NE(std::find(h.ambiguity.begin(), h.ambiguity.end(),
+                        "offset_sensitive"),
+              h.ambiguity.end());
+    EXPECT_EQ(h.source, "exact");
+    EXPECT_EQ(h.access, Access::kFullyInaccessible);
   }
 }
 
