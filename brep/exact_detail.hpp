@@ -8,6 +8,7 @@
 #include <BRepAlgoAPI_BooleanOperation.hxx>
 #include <BRepAlgoAPI_Splitter.hxx>
 #include <Bnd_Box.hxx>
+#include <IntCurvesFace_ShapeIntersector.hxx>
 #include <Message_ProgressIndicator.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopTools_ListOfShape.hxx>
@@ -87,6 +88,9 @@ double face_area_of(const TopoDS_Shape& s);
 /// A point inside the face (on a grid of its UV box) and the outward
 /// normal there; false when no grid point is inside.
 bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n);
+/// True when one of the face's edges is its surface's seam (an edge with
+/// two p-curves on the face).
+bool has_seam_edge(const TopoDS_Face& face);
 double volume_of(const TopoDS_Shape& s);
 int count_solids(const TopoDS_Shape& s);
 
@@ -164,9 +168,9 @@ class ExactContext {
                                  const TopoDS_Shape& tool,
                                  const Bnd_Box& tool_box,
                                  const TopoDS_Shape& result);
-  /// `solid`, or a mended copy when BRepCheck finds it invalid, for point
-  /// classification (cached by the solid's TShape).
-  const TopoDS_Shape& classifiable(const TopoDS_Shape& solid);
+  /// True when `p` lies in `sweep`, one of the sweeps prism() made (false
+  /// for any other shape).
+  bool in_sweep(const TopoDS_Shape& sweep, const Vec3& p);
   /// Runs `op` single-threaded with the fuzzy value, under the deadline;
   /// throws ExactTimeout or ExactFailure.
   void run_boolean(BRepAlgoAPI_BooleanOperation& op,
@@ -208,9 +212,14 @@ class ExactContext {
   std::vector<Bnd_Box> raw_boxes_;   ///< not swept, index = FaceId
   std::vector<int> exact_mesh_;      ///< -1 unknown, 0, 1; index = FaceId
   std::unique_ptr<ProjectedFaces> projected_;
-  /// classifiable() copies, by the TShape of the sweep they stand for.
-  std::unordered_map<const void*, std::pair<TopoDS_Shape, TopoDS_Shape>>
-      classifiable_;
+  /// What each sweep of prism() swept, by the sweep's TShape (the sweeps
+  /// live in cache_, so no address is reused).
+  struct SweepSource {
+    TopoDS_Face face;
+    double sign = 1;
+    std::unique_ptr<IntCurvesFace_ShapeIntersector> intersector;
+  };
+  std::unordered_map<const void*, SweepSource> sweep_sources_;
   double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
   Counters counters_;

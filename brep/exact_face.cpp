@@ -6,16 +6,17 @@
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBndLib.hxx>
-#include <BRepGProp.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
 #include <BRepCheck_Analyzer.hxx>
-#include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepGProp.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
+#include <IntCurvesFace_ShapeIntersector.hxx>
+#include <gp_Lin.hxx>
 #include <ShapeFix_Shape.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
@@ -50,6 +51,12 @@ double face_area_of(const TopoDS_Shape& s) {
   return std::abs(props.Mass());
 }
 
+bool has_seam_edge(const TopoDS_Face& face) {
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
+    if (BRep_Tool::IsClosed(TopoDS::Edge(ex.Current()), face)) return true;
+  return false;
+}
+
 bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n) {
   double u0, u1, v0, v1;
   BRepTools::UVBounds(face, u0, u1, v0, v1);
@@ -66,7 +73,6 @@ bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n) {
       }
   return false;
 }
-
 
 double volume_of(const TopoDS_Shape& s) {
   if (s.IsNull()) return 0;
@@ -190,7 +196,24 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
       BRepPrimAPI_MakePrism mk(p.face, gp_Vec(d_) * (sign * length_), true);
       if (mk.IsDone()) {
         shape = mk.Shape();
+        // A piece bounded by its face's seam edge (which keeps both
+        // p-curves) sweeps to an unorientable solid, and cuts by it go wrong
+        // (Bottom.brep: the sweep of half of the cone, face 93, emptied a
+        // small cylinder, face 15, that nothing lies under). The sweep of a
+        // mended copy of the piece is valid. Mended on a copy: ShapeFix
+        // changes tolerances in place, and the piece shares its edges with
+        // the part (a fix in place made a later cut of Power_Jack_PTH hang).
+        if (has_seam_edge(p.face) && !BRepCheck_Analyzer(shape).IsValid()) {
+          ShapeFix_Shape fix(BRepBuilderAPI_Copy(p.face).Shape());
+          fix.Perform();
+          BRepPrimAPI_MakePrism mended(fix.Shape(),
+                                       gp_Vec(d_) * (sign * length_), true);
+          if (mended.IsDone() && BRepCheck_Analyzer(mended.Shape()).IsValid())
+            shape = mended.Shape();
+        }
         BRepBndLib::Add(shape, box);
+        sweep_sources_[shape.TShape().get()].face = p.face;
+        sweep_sources_[shape.TShape().get()].sign = sign;
       }
     }
     c.prisms[k] = shape;
@@ -304,26 +327,22 @@ bool ExactContext::emptied_outside(const TopoDS_Shape& before,
   return false;
 }
 
-const TopoDS_Shape& ExactContext::classifiable(const TopoDS_Shape& solid) {
-  auto it = classifiable_.find(solid.TShape().get());
-  if (it != classifiable_.end()) return it->second.second;
-  // A piece bounded by its face's seam edge (two p-curves) sweeps to an
-  // invalid solid, in which OCCT's classifier finds inner points ON (half
-  // of a hole of Bottom.brep, face 313). The booleans keep the sweep as it
-  // is.
-  TopoDS_Shape shape = solid;
-  if (!BRepCheck_Analyzer(solid).IsValid()) {
-    // On a deep copy: ShapeFix changes tolerances in place, and the sweep
-    // shares its edges with the part (a fix in place made a later cut of
-    // Power_Jack_PTH hang).
-    ShapeFix_Shape fix(BRepBuilderAPI_Copy(solid).Shape());
-    fix.Perform();
-    shape = fix.Shape();
+bool ExactContext::in_sweep(const TopoDS_Shape& sweep, const Vec3& p) {
+  auto it = sweep_sources_.find(sweep.TShape().get());
+  if (it == sweep_sources_.end()) return false;
+  SweepSource& src = it->second;
+  // p lies in the sweep of face G along s d (length L) exactly when the
+  // line from p back along -s d meets G within L: no solid to classify
+  // (sweeps of pieces bounded by a seam edge are invalid solids, in which
+  // OCCT's classifier finds inner points ON).
+  if (!src.intersector) {
+    src.intersector = std::make_unique<IntCurvesFace_ShapeIntersector>();
+    src.intersector->Load(src.face, params_.sliver_width_relative * size_);
   }
-  // The key's shape is kept too, so that its address is not reused.
-  return classifiable_
-      .emplace(solid.TShape().get(), std::make_pair(solid, shape))
-      .first->second.second;
+  const gp_Dir back = src.sign > 0 ? d_.Reversed() : d_;
+  src.intersector->Perform(gp_Lin(gp_Pnt(p.x, p.y, p.z), back),
+                           params_.sliver_width_relative * size_, length_);
+  return src.intersector->IsDone() && src.intersector->NbPnt() > 0;
 }
 
 TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
@@ -333,8 +352,7 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
   if (TopExp_Explorer(before, TopAbs_SOLID).More()) return result;
   const double area = face_area_of(before);
   if (area <= 0 ||
-      face_area_of(result) <
-          area * (1 - params_.volume_relative_tolerance))
+      face_area_of(result) < area * (1 - params_.volume_relative_tolerance))
     return result;  // the cut took something: it saw the tool
   // The cut took nothing: every face is wholly in the tool or wholly out of
   // it, and a point of each tells which. OCCT's cut keeps a face the tool
@@ -345,23 +363,23 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
   TopoDS_Compound kept;
   builder.MakeCompound(kept);
   bool dropped = false;
-  const double tol = params_.sliver_width_relative * size_;
+  if (sweep_sources_.find(tool.TShape().get()) == sweep_sources_.end())
+    return result;
   for (TopExp_Explorer ex(result, TopAbs_FACE); ex.More(); ex.Next()) {
     const TopoDS_Face& f = TopoDS::Face(ex.Current());
     Vec3 p, n;
     bool inside = false;
     if (inner_point(f, p, n)) {
       const gp_Pnt q(p.x, p.y, p.z);
-      if (!tool_box.IsOut(q)) {
-        BRepClass3d_SolidClassifier cls(classifiable(tool), q, tol);
-        inside = cls.State() == TopAbs_IN;
-      }
+      inside = !tool_box.IsOut(q) && in_sweep(tool, p);
     }
     if (inside)
       dropped = true;
     else
       builder.Add(kept, f);
   }
+  if (dropped && trace_level() >= 2)
+    std::fprintf(stderr, "  dropped faces the cut kept inside its tool\n");
   return dropped ? TopoDS_Shape(kept) : result;
 }
 
@@ -518,8 +536,6 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
     int n_full = 0, n_none = 0, n_known = 0, type = 1;
     bool any_type2 = false, any_perp_none = false, type_unknown = false;
     bool wire_free = false, any_partial_directed = false;
-    // Regions: one per orientation of the positive and negative pieces
-    // (classified together), one per perpendicular piece.
     // A piece narrower on average than a sliver is none (a split along a
     // silhouette that runs on the face's seam leaves a strip of no width:
     // Bottom.brep face 313).
@@ -527,11 +543,13 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
       if (p.area <= 0) return false;
       GProp_GProps lp;
       BRepGProp::LinearProperties(p.face, lp);
-      return p.area > 0.5 * params.sliver_width_relative * ctx.size() *
-                          lp.Mass();
+      return p.area >
+             0.5 * params.sliver_width_relative * ctx.size() * lp.Mass();
     };
     std::vector<char> counted(pieces.size());
     for (size_t k = 0; k < pieces.size(); ++k) counted[k] = counts(pieces[k]);
+    // Regions: one per orientation of the positive and negative pieces
+    // (classified together), one per perpendicular piece.
     std::vector<std::vector<size_t>> groups;
     for (Orientation o : {Orientation::kPositive, Orientation::kNegative}) {
       std::vector<size_t> ks;

@@ -5,7 +5,9 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Standard_Failure.hxx>
+#include <Standard_OutOfMemory.hxx>
 #include <mutex>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +37,8 @@ std::vector<FileSolid> read_solids(const std::string& path,
     solids = make_solids(shape, info.warnings);
   } catch (const Error& error) {
     throw Error(error.code(), "'" + path + "': " + error.what());
+  } catch (const Standard_OutOfMemory&) {
+    throw std::bad_alloc();
   } catch (const Standard_Failure& failure) {
     throw Error(ExitCode::kNoSolid, "cannot collect the solids of '" + path +
                                         "': " + failure.GetMessageString());
@@ -93,6 +97,8 @@ LoadResult load_part(const std::string& path, const LoadParams& params) {
     } catch (const Error& error) {
       result.solid_errors.push_back(
           {solid.solid_index, error.code(), prefix + error.what()});
+    } catch (const Standard_OutOfMemory&) {
+      throw std::bad_alloc();
     } catch (const Standard_Failure& failure) {
       result.solid_errors.push_back(
           {solid.solid_index, ExitCode::kInvalidShape,

@@ -8,6 +8,7 @@
 #include <Interface_Static.hxx>
 #include <STEPControl_Reader.hxx>
 #include <Standard_Failure.hxx>
+#include <Standard_OutOfMemory.hxx>
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -15,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <new>
 #include <streambuf>
 #include <string>
 #include <system_error>
@@ -157,6 +159,10 @@ TopoDS_Shape read_shape(const std::string& path, const std::string& format,
     if (format == "brep") return read_brep(path);
   } catch (const Error&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const Standard_OutOfMemory&) {
+    throw std::bad_alloc();
   } catch (const Standard_Failure& failure) {
     fail_to_read(path,
                  std::string("OCCT failed: ") + failure.GetMessageString());

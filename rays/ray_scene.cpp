@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -87,7 +88,13 @@ RayScene::RayScene(const TaggedMesh& mesh, const SceneParams& params)
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
     impl_->normals[t] = mesh.triangle_normal(t);
   impl_->device = rtcNewDevice(nullptr);
-  if (!impl_->device) throw std::runtime_error("cannot create Embree device");
+  if (!impl_->device) {
+    // Under an address-space cap (--max-memory) this is where memory runs
+    // out first: Embree reserves its thread pool's stacks.
+    if (rtcGetDeviceError(nullptr) == RTC_ERROR_OUT_OF_MEMORY)
+      throw std::bad_alloc();
+    throw std::runtime_error("cannot create Embree device");
+  }
   rtcSetDeviceErrorFunction(impl_->device, embree_error, nullptr);
   impl_->packets8 =
       rtcGetDeviceProperty(impl_->device,

@@ -36,6 +36,7 @@ struct Tally {
   int plus_free = 0, minus_free = 0, probes = 0;
   int near_perpendicular = 0;
   int skipped_across_silhouette = 0;
+  double max_abs_nd = 0;  // over the samples' exact normals
 };
 
 void add_reason(FaceAccess& f, const std::string& why) {
@@ -163,6 +164,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       }
       if (o != Orientation::kPerpendicular && std::abs(c) < sin_near)
         ++tallies[fi][r].near_perpendicular;
+      tallies[fi][r].max_abs_nd =
+          std::max(tallies[fi][r].max_abs_nd, std::abs(c));
       const Probe p{fi, si, r, s.on_outer_wire, s.weight};
       // Samples lie on grids, and CAD walls on round coordinates: a ray
       // could run exactly in a wall's plane along d, where the scene skips
@@ -261,8 +264,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const Probe& p = probes[i];
       if (hits[i].hit() || p.wire ||
           part.faces[p.face].surface == SurfaceType::kPlane ||
-          regions[p.face][p.region].orientation ==
-              Orientation::kPerpendicular)
+          regions[p.face][p.region].orientation == Orientation::kPerpendicular)
         continue;
       const FaceSample& s = sample_at(p.face, p.sample);
       Ray r = rays[i];
@@ -464,6 +466,15 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
           face.surface != SurfaceType::kPlane &&
           curved_perp_offset(face) > 0.1 * std::sqrt(std::max(face.area, 0.0)))
         add_reason(fa, "small_face");
+      // A curved face within the band but not ruled along d (its normal
+      // swings across half the band or more: a wall of 5 m radius on
+      // ec_soapbox-A) can curve into its own rays, at grazing angles, over
+      // a depth near the offsets. The exact path takes it as ruled (no face
+      // shadows itself); the rays see its curvature. Which answer a sample
+      // gets then hangs on the offset.
+      if (reg.orientation == Orientation::kPerpendicular &&
+          face.surface != SurfaceType::kPlane && t.max_abs_nd >= 0.5 * sin_band)
+        add_reason(fa, "curved_in_band");
       reg.element = region_element(reg, t.plus_free == t.probes,
                                    t.minus_free == t.probes);
       elements.insert(reg.element);

@@ -1,4 +1,5 @@
 // The demold command line.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <mutex>
+#include <new>
 #include <thread>
 
 #include "cli_render.hpp"
@@ -63,6 +65,15 @@ class Watchdog {
   bool done_ = false;
 };
 
+// Caps the address space at `mb` megabytes (0: no cap), so that a part
+// that would take the machine down fails alone with kOutOfMemory instead.
+void cap_memory(double mb) {
+  if (mb <= 0) return;
+  rlimit lim;
+  lim.rlim_cur = lim.rlim_max = static_cast<rlim_t>(mb * 1024.0 * 1024.0);
+  setrlimit(RLIMIT_AS, &lim);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -74,7 +85,7 @@ int main(int argc, char** argv) {
 
   demold::AnalyzeParams params;
   std::string part_path, direction_text, json_path;
-  double timeout_s = 0;
+  double timeout_s = 0, max_memory_mb = 0;
   bool quiet = false, no_heal = false;
   CLI::App* analyze =
       app.add_subcommand("analyze", "classify every face of a part along ±d");
@@ -108,6 +119,11 @@ int main(int argc, char** argv) {
   analyze
       ->add_option("--timeout", timeout_s,
                    "give up after this many seconds (exit code 7)")
+      ->check(CLI::NonNegativeNumber);
+  analyze
+      ->add_option("--max-memory", max_memory_mb,
+                   "cap the address space at this many MB (exit code 8 when "
+                   "it runs out)")
       ->check(CLI::NonNegativeNumber);
   analyze->add_flag("-q,--quiet", quiet, "print no table");
   bool no_features = false;
@@ -160,6 +176,11 @@ int main(int argc, char** argv) {
       ->add_option("--timeout", timeout_s,
                    "give up after this many seconds (exit code 7)")
       ->check(CLI::NonNegativeNumber);
+  compare
+      ->add_option("--max-memory", max_memory_mb,
+                   "cap the address space at this many MB (exit code 8 when "
+                   "it runs out)")
+      ->check(CLI::NonNegativeNumber);
   compare->add_flag("-q,--quiet", compare_quiet, "print no table");
   // Benchmark only: also time the naive per-face prism-and-boolean.
   compare->add_flag("--exact-naive", compare_naive)->group("");
@@ -186,6 +207,7 @@ int main(int argc, char** argv) {
   }
   params.load.heal = !no_heal;
   params.recognize_features = !no_features;
+  cap_memory(max_memory_mb);
 
   try {
     char self[4096];
@@ -197,6 +219,8 @@ int main(int argc, char** argv) {
     if (rendered >= 0) return rendered;
   } catch (const Error& e) {
     return fail(e.code(), e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(ExitCode::kOutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     return fail(ExitCode::kInternal, e.what());
   }
@@ -225,6 +249,8 @@ int main(int argc, char** argv) {
       return 0;
     } catch (const Error& e) {
       return fail(e.code(), e.what());
+    } catch (const std::bad_alloc&) {
+      return fail(ExitCode::kOutOfMemory, "out of memory");
     } catch (const std::exception& e) {
       return fail(ExitCode::kInternal, e.what());
     }
@@ -265,6 +291,8 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const Error& e) {
     return fail(e.code(), e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(ExitCode::kOutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     return fail(ExitCode::kInternal, e.what());
   }

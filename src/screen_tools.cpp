@@ -140,7 +140,7 @@ std::string csv_field(const std::string& v) {
 }
 
 std::string error_name(int64_t code) {
-  if (code >= 0 && code <= 7)
+  if (code >= 0 && code <= static_cast<int64_t>(ExitCode::kOutOfMemory))
     return exit_code_name(static_cast<ExitCode>(code));
   if (code > 128) return "crashed (signal " + std::to_string(code - 128) + ")";
   return "exit " + std::to_string(code);

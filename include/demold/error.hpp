@@ -17,6 +17,7 @@ enum class ExitCode : int {
   kInvalidShape = 5,      ///< the solid fails the validity check after healing
   kInvalidDirection = 6,  ///< zero, NaN or unparsable parting direction
   kTimeout = 7,           ///< a time budget ran out
+  kOutOfMemory = 8,       ///< memory ran out (--max-memory, or the machine's)
 };
 
 /// Short machine name of an exit code ("no_solid", ...), used in reports.
@@ -38,6 +39,8 @@ inline const char* exit_code_name(ExitCode code) {
       return "invalid_direction";
     case ExitCode::kTimeout:
       return "timeout";
+    case ExitCode::kOutOfMemory:
+      return "out_of_memory";
   }
   return "internal_error";
 }

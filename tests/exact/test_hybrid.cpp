@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
@@ -19,9 +20,11 @@
 #include <sstream>
 
 #include "brep/prepare.hpp"
+#include "demold/accessibility.hpp"
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
 #include "demold/hybrid.hpp"
+#include "demold/rays.hpp"
 #include "labelled_parts.hpp"
 
 namespace demold {
@@ -88,10 +91,9 @@ TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
 // rounded by a fillet of radius f (a torus).
 TopoDS_Shape plate_with_filleted_hole(double r, double f) {
   TopoDS_Shape s = box(-10, -10, 0, 10, 10, 4);
-  s = BRepAlgoAPI_Cut(
-          s, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -1), gp_Dir(0, 0, 1)),
-                                      r, 6)
-                 .Shape())
+  s = BRepAlgoAPI_Cut(s, BRepPrimAPI_MakeCylinder(
+                             gp_Ax2(gp_Pnt(0, 0, -1), gp_Dir(0, 0, 1)), r, 6)
+                             .Shape())
           .Shape();
   BRepFilletAPI_MakeFillet fillet(s);
   for (TopExp_Explorer e(s, TopAbs_EDGE); e.More(); e.Next()) {
@@ -124,12 +126,41 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     hybrid_p.exact.part_timeout_s = 120;
     const SolidReport hybrid = analyze_solid(part, {1, 0, 0}, hybrid_p);
     const FaceAccess& h = hybrid.access.faces[torus - 1];
-    EXPECT_NE(std::find(h.ambiguity.begin(), h.ambiguity.end(),
-                        "offset_sensitive"),
-              h.ambiguity.end());
+    EXPECT_NE(
+        std::find(h.ambiguity.begin(), h.ambiguity.end(), "offset_sensitive"),
+        h.ambiguity.end());
     EXPECT_EQ(h.source, "exact");
     EXPECT_EQ(h.access, Access::kFullyInaccessible);
   }
+}
+
+// A 20 x 60 x 10 block whose x = 0 side is a cylinder of radius 5 m about
+// an axis along z: along y its normal swings by ±0.35°, inside the 0.5°
+// band but not ruled along y. Along z it is ruled (n.d = 0 everywhere).
+TEST(Hybrid, CurvedWallWithinTheBandIsSentOnlyWhenNotRuledAlongD) {
+  const TopoDS_Shape block = box(0, -30, 0, 20, 30, 10);
+  const TopoDS_Shape drum =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5000, 0, -1), gp_Dir(0, 0, 1)),
+                               5000, 12)
+          .Shape();
+  const PartData part = prepare_solid(BRepAlgoAPI_Common(block, drum).Shape(),
+                                      1, LoadParams{}, nullptr);
+  FaceId wall = 0;
+  for (const FaceData& f : part.faces)
+    if (f.surface == SurfaceType::kCylinder) wall = f.id;
+  ASSERT_GT(wall, 0);
+  RayScene scene(part.mesh);
+  auto reasons = [&](const Vec3& d) {
+    const AccessResult r = classify_accessibility(part, scene, d);
+    EXPECT_EQ(r.faces[wall - 1].orientation, Orientation::kPerpendicular);
+    return r.faces[wall - 1].ambiguity;
+  };
+  const std::vector<std::string> along_y = reasons({0, 1, 0});
+  EXPECT_NE(std::find(along_y.begin(), along_y.end(), "curved_in_band"),
+            along_y.end());
+  const std::vector<std::string> along_z = reasons({0, 0, 1});
+  EXPECT_EQ(std::find(along_z.begin(), along_z.end(), "curved_in_band"),
+            along_z.end());
 }
 
 // A face whose Eq. 2 runs out of its share of the budget takes the exact
