@@ -121,6 +121,13 @@ TEST_F(Cli, EachKindOfBadInputHasItsExitCode) {
   EXPECT_EQ(run("analyze " + part(0)).code, 2);  // direction is required
   EXPECT_EQ(run("").code, 2);                    // no subcommand
   EXPECT_EQ(run("analyze " + part(0) + " -d +z --timeout 0.0001").code, 7);
+  // An address-space cap far below what reading a part takes (it applies
+  // once the process runs): out of memory, not an internal error.
+  const CliRun oom = run("analyze " + part(0) + " -d +z --max-memory 1");
+  EXPECT_EQ(oom.code, 8) << oom.err;
+  EXPECT_NE(oom.err.find("out_of_memory"), std::string::npos) << oom.err;
+  EXPECT_EQ(run("compare " + part(0) + " -d +z -q --max-memory 1").code, 8);
+  EXPECT_EQ(run("analyze " + part(0) + " -d +z -q --max-memory 4000").code, 0);
 }
 
 TEST_F(Cli, BrokenFilesGetAnErrorNotACrash) {
