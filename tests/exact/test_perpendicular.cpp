@@ -103,5 +103,37 @@ TEST(ExactPerpendicular, Bug33398HalfCylinderIsNotCutAway) {
   }
 }
 
+// occt/Bottom.brep. Face 313 is a hole of radius 12.8 mm along y; across
+// it (d = +x) each half faces the other: fully inaccessible. OCCT's cut
+// kept one half whole though the other half's sweep holds it (they touch
+// along the silhouette edges), and the sweep of the half bounded by the
+// seam edge is an unorientable solid; the face came out fully accessible.
+// Face 15, a quarter cylinder along z with nothing under it, is free along
+// -z; the unorientable sweep of half of the cone (face 93) emptied it.
+TEST(ExactSeamSweeps, BottomHoleAcrossDAndCylinderUnderACone) {
+  const std::string path = real_part_or_empty("occt/Bottom.brep");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const PartData& part = loaded.solids[0];
+  ExactParams params;
+  params.face_timeout_s = 120;
+  params.part_timeout_s = 240;
+  const ExactFaceResult hole = exact_face_access(part, 313, {1, 0, 0}, params);
+  ASSERT_FALSE(hole.failed) << hole.error;
+  ASSERT_FALSE(hole.timed_out);
+  EXPECT_EQ(hole.orientation, Orientation::kDual);
+  EXPECT_EQ(hole.access, Access::kFullyInaccessible);
+  // Two halves, no sliver region along the seam.
+  EXPECT_EQ(hole.regions.size(), 2u);
+  const ExactFaceResult under = exact_face_access(part, 15, {0, 0, 1}, params);
+  ASSERT_FALSE(under.failed) << under.error;
+  ASSERT_FALSE(under.timed_out);
+  EXPECT_EQ(under.orientation, Orientation::kPerpendicular);
+  EXPECT_EQ(under.access, Access::kFullyAccessible);
+  ASSERT_EQ(under.regions.size(), 1u);
+  EXPECT_EQ(under.regions[0].free_minus_fraction, 1);
+}
+
 }  // namespace
 }  // namespace demold
