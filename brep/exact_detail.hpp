@@ -168,9 +168,6 @@ class ExactContext {
                                  const TopoDS_Shape& tool,
                                  const Bnd_Box& tool_box,
                                  const TopoDS_Shape& result);
-  /// True when `p` lies in `sweep`, one of the sweeps prism() made (false
-  /// for any other shape).
-  bool in_sweep(const TopoDS_Shape& sweep, const Vec3& p);
   /// Runs `op` single-threaded with the fuzzy value, under the deadline;
   /// throws ExactTimeout or ExactFailure.
   void run_boolean(BRepAlgoAPI_BooleanOperation& op,
@@ -220,6 +217,8 @@ class ExactContext {
     std::unique_ptr<IntCurvesFace_ShapeIntersector> intersector;
   };
   std::unordered_map<const void*, SweepSource> sweep_sources_;
+  /// True when `p` lies in the sweep `src` stands for.
+  bool in_sweep(SweepSource& src, const Vec3& p);
   double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
   Counters counters_;

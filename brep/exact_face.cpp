@@ -212,8 +212,9 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
             shape = mended.Shape();
         }
         BRepBndLib::Add(shape, box);
-        sweep_sources_[shape.TShape().get()].face = p.face;
-        sweep_sources_[shape.TShape().get()].sign = sign;
+        SweepSource& source = sweep_sources_[shape.TShape().get()];
+        source.face = p.face;
+        source.sign = sign;
       }
     }
     c.prisms[k] = shape;
@@ -319,18 +320,10 @@ bool ExactContext::emptied_outside(const TopoDS_Shape& before,
   if (tight.IsVoid()) return false;
   Bnd_Box room = tool;
   room.Enlarge(params_.sliver_width_relative * size_);
-  double a[6], b[6];
-  tight.Get(a[0], a[1], a[2], a[3], a[4], a[5]);
-  room.Get(b[0], b[1], b[2], b[3], b[4], b[5]);
-  for (int i = 0; i < 3; ++i)
-    if (a[i] < b[i] || a[i + 3] > b[i + 3]) return true;
-  return false;
+  return room.IsOut(tight.CornerMin()) || room.IsOut(tight.CornerMax());
 }
 
-bool ExactContext::in_sweep(const TopoDS_Shape& sweep, const Vec3& p) {
-  auto it = sweep_sources_.find(sweep.TShape().get());
-  if (it == sweep_sources_.end()) return false;
-  SweepSource& src = it->second;
+bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   // p lies in the sweep of face G along s d (length L) exactly when the
   // line from p back along -s d meets G within L: no solid to classify
   // (sweeps of pieces bounded by a seam edge are invalid solids, in which
@@ -349,7 +342,11 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
                                              const TopoDS_Shape& tool,
                                              const Bnd_Box& tool_box,
                                              const TopoDS_Shape& result) {
-  if (TopExp_Explorer(before, TopAbs_SOLID).More()) return result;
+  // Only the sweeps of prism() are known well enough to test points in.
+  auto source = sweep_sources_.find(tool.TShape().get());
+  if (source == sweep_sources_.end() ||
+      TopExp_Explorer(before, TopAbs_SOLID).More())
+    return result;
   const double area = face_area_of(before);
   if (area <= 0 ||
       face_area_of(result) < area * (1 - params_.volume_relative_tolerance))
@@ -363,16 +360,13 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
   TopoDS_Compound kept;
   builder.MakeCompound(kept);
   bool dropped = false;
-  if (sweep_sources_.find(tool.TShape().get()) == sweep_sources_.end())
-    return result;
   for (TopExp_Explorer ex(result, TopAbs_FACE); ex.More(); ex.Next()) {
     const TopoDS_Face& f = TopoDS::Face(ex.Current());
     Vec3 p, n;
     bool inside = false;
-    if (inner_point(f, p, n)) {
-      const gp_Pnt q(p.x, p.y, p.z);
-      inside = !tool_box.IsOut(q) && in_sweep(tool, p);
-    }
+    if (inner_point(f, p, n))
+      inside =
+          !tool_box.IsOut(gp_Pnt(p.x, p.y, p.z)) && in_sweep(source->second, p);
     if (inside)
       dropped = true;
     else
