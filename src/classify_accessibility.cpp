@@ -388,6 +388,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       continue;
     }
     double weight = 0, free_weight = 0;
+    double face_region_area = 0;
+    for (const RegionAccess& reg : rs) face_region_area += reg.area;
     int nonperp_wire = 0, nonperp_wire_free = 0;
     int n_full = 0, n_none = 0, n_known = 0;
     std::set<Orientation> orientations;
@@ -471,9 +473,14 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // ec_soapbox-A) can curve into its own rays, at grazing angles, over
       // a depth near the offsets. The exact path takes it as ruled (no face
       // shadows itself); the rays see its curvature. Which answer a sample
-      // gets then hangs on the offset.
+      // gets then hangs on the offset. Only where the band holds most of the
+      // face: the strip along a dual face's silhouette always spans the
+      // band, but is a sliver the exact split does not even keep, and
+      // sending every dual cylinder, cone and torus for it cost most of the
+      // exact time on Bottom.brep.
       if (reg.orientation == Orientation::kPerpendicular &&
-          face.surface != SurfaceType::kPlane && t.max_abs_nd >= 0.5 * sin_band)
+          face.surface != SurfaceType::kPlane &&
+          t.max_abs_nd >= 0.5 * sin_band && 2 * reg.area >= face_region_area)
         add_reason(fa, "curved_in_band");
       reg.element = region_element(reg, t.plus_free == t.probes,
                                    t.minus_free == t.probes);

@@ -163,6 +163,41 @@ TEST(Hybrid, CurvedWallWithinTheBandIsSentOnlyWhenNotRuledAlongD) {
             along_z.end());
 }
 
+// A rod across d (axis along y, d = x) is dual: the strips along its
+// silhouettes lie within the band, and their normals swing across it, but
+// they are slivers of a face the exact split cuts into two halves. They do
+// not send the rod (on occt/Bottom.brep such strips sent every dual
+// cylinder, cone and torus, most of the exact time).
+TEST(Hybrid, SilhouetteStripsOfADualFaceAreNotCurvedInBand) {
+  const TopoDS_Shape rod =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 1, 0)), 5, 40)
+          .Shape();
+  const PartData part = prepare_solid(rod, 1, LoadParams{}, nullptr);
+  FaceId side = 0;
+  for (const FaceData& f : part.faces)
+    if (f.surface == SurfaceType::kCylinder) side = f.id;
+  ASSERT_GT(side, 0);
+  const Vec3 d{1, 0, 0};
+  AccessParams wide;
+  // Wide enough that the strips hold triangles of any tessellation.
+  wide.perpendicular_band_deg = 10;
+  for (const AccessParams& ap : {AccessParams{}, wide}) {
+    RayScene scene(part.mesh);
+    const AccessResult r = classify_accessibility(part, scene, d, ap);
+    const FaceAccess& f = r.faces[side - 1];
+    EXPECT_EQ(f.orientation, Orientation::kDual);
+    EXPECT_EQ(
+        std::find(f.ambiguity.begin(), f.ambiguity.end(), "curved_in_band"),
+        f.ambiguity.end());
+    if (ap.perpendicular_band_deg > 1) {
+      int strips = 0;
+      for (const RegionAccess& g : f.regions)
+        strips += g.orientation == Orientation::kPerpendicular;
+      EXPECT_GE(strips, 2);
+    }
+  }
+}
+
 // A face whose Eq. 2 runs out of its share of the budget takes the exact
 // class, the rays' type and the reason exact_type_timeout.
 TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
