@@ -12,6 +12,7 @@ add_library(demold_core STATIC
   features_groups.cpp
   features_protrusions.cpp
   features_type_ii.cpp
+  exact_worker.cpp
   hybrid.cpp
   inaccessible_type.cpp
   names.cpp

@@ -180,11 +180,12 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       ExactParams np = params.exact;
       np.naive = true;
       const auto start = Clock::now();
-      ExactAnalyzer analyzer(part, report.direction, np);
-      for (const FaceAccess& f : exact.faces) {
-        const ExactFaceResult r = analyzer.face(f.id);
+      // Under the same hard budgets as the exact mode.
+      std::vector<ExactJob> jobs;
+      for (const FaceAccess& f : exact.faces) jobs.push_back({f.id, nullptr});
+      for (const ExactFaceResult& r :
+           run_exact_checks(part, report.direction, np, jobs))
         report.naive_unresolved += r.timed_out || r.failed;
-      }
       report.naive_ms += ms_since(start);
     }
   }

@@ -144,11 +144,22 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
   const auto start = std::chrono::steady_clock::now();
   mark_thin_occluders(part, access);
   mark_edge_partials(access);
-  ExactAnalyzer analyzer(part, access.direction, params);
+  std::vector<ExactJob> jobs;
+  std::vector<FaceAccess*> sent;
   for (FaceAccess& f : access.faces) {
     if (mode == "hybrid" && !hybrid_sends(f)) continue;
+    jobs.push_back({f.id, &f.occluders});
+    sent.push_back(&f);
+  }
+  ExactRunStats run;
+  const std::vector<ExactFaceResult> results =
+      run_exact_checks(part, access.direction, params, jobs, &run);
+  stats.killed = run.killed;
+  stats.crashed = run.crashed;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    FaceAccess& f = *sent[i];
+    const ExactFaceResult& r = results[i];
     ++stats.sent;
-    const ExactFaceResult r = analyzer.face(f.id, &f.occluders);
     if (r.timed_out) {
       ++stats.timed_out;
       add_reason(f, "exact_timeout");

@@ -140,6 +140,10 @@ int main(int argc, char** argv) {
                     "time budget of all exact checks of one solid, seconds")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    cmd->add_flag_callback(
+        "--exact-in-process", [&params] { params.exact.isolate = false; },
+        "run the exact checks in this process (for a debugger): budgets are "
+        "then only polled by OCCT, which can overrun them");
   };
   params.mode = "hybrid";  // the command line's default (issue 3)
   analyze

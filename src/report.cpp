@@ -135,10 +135,10 @@ std::string report_json(const AnalysisReport& r, int indent) {
     js["rays"] = s.access.ray_count;
     js["warnings"] = s.part.warnings;
     js["summary"] = summary_json(s.summary);
-    js["exact"] = {{"sent", s.exact.sent},
-                   {"replaced", s.exact.replaced},
-                   {"timed_out", s.exact.timed_out},
-                   {"failed", s.exact.failed}};
+    js["exact"] = {
+        {"sent", s.exact.sent},           {"replaced", s.exact.replaced},
+        {"timed_out", s.exact.timed_out}, {"failed", s.exact.failed},
+        {"killed", s.exact.killed},       {"crashed", s.exact.crashed}};
     json faces = json::array();
     for (const FaceAccess& f : s.access.faces) faces.push_back(face_json(f));
     add_features_json(js, faces, s.features);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "demold/accessibility.hpp"
 #include "demold/exact.hpp"
@@ -19,6 +20,8 @@ struct ExactStats {
   int replaced = 0;   ///< faces whose classes now come from it
   int timed_out = 0;  ///< kept the rays' result ("exact_timeout")
   int failed = 0;     ///< kept the rays' result ("exact_failed")
+  int killed = 0;     ///< of timed_out: stopped past the hard budget
+  int crashed = 0;    ///< of failed: their exact worker process died
   double ms = 0;      ///< wall time of the exact checks
 };
 
@@ -41,6 +44,31 @@ void mark_thin_occluders(const PartData& part, AccessResult& access);
 /// fast and exact disagree most (bench-compare). apply_exact runs it in
 /// hybrid and exact modes.
 void mark_edge_partials(AccessResult& access);
+
+/// One face to check and the rays' occluders of it (ordering hint, may be
+/// null; see ExactAnalyzer::face).
+struct ExactJob {
+  FaceId id = 0;
+  const std::vector<FaceId>* occluder_hint = nullptr;
+};
+
+/// What run_exact_checks had to do beyond the checks themselves.
+struct ExactRunStats {
+  int children = 0;  ///< worker processes started (0: ran in process)
+  int killed = 0;    ///< faces whose worker was killed past the hard budget
+  int crashed = 0;   ///< faces whose worker died on its own
+};
+
+/// ExactAnalyzer::face on every job, in order, under the hard budgets of
+/// `params` (isolate, overrun_*): results[i] is jobs[i]'s. Implemented in
+/// src/exact_worker.cpp (POSIX fork and pipes), so that a stuck or crashing
+/// OCCT operation costs one face, never the analysis. Without isolation, or
+/// with no budget at all, the checks run in this process.
+std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
+                                              const Vec3& direction,
+                                              const ExactParams& params,
+                                              const std::vector<ExactJob>& jobs,
+                                              ExactRunStats* stats = nullptr);
 
 /// Runs the exact path on the faces of `access` that `mode` selects (none
 /// for "fast", the ambiguous ones for "hybrid", all for "exact") and

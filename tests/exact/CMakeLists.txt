@@ -15,12 +15,13 @@ gtest_discover_tests(test_exact DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The hybrid mode and compare on the labelled parts, a shadow thinner than
 # the ray sampling, and the CLI's --mode and compare.
-add_executable(test_hybrid test_hybrid.cpp)
+add_executable(test_hybrid test_hybrid.cpp test_exact_worker.cpp)
 target_include_directories(test_hybrid SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(test_hybrid PRIVATE demold_core demold_datasets
                       nlohmann_json::nlohmann_json GTest::gtest_main
                       ${DEMOLD_OCCT_LIBS})
 target_compile_definitions(test_hybrid PRIVATE
+  DEMOLD_SHARED_DIR="${DEMOLD_SHARED_DIR}"
   DEMOLD_EXE="$<TARGET_FILE:demold>"
   DEMOLD_DATASETS_EXE="$<TARGET_FILE:demold-datasets>")
 add_dependencies(test_hybrid demold demold-datasets)
