@@ -162,8 +162,8 @@ class ExactContext {
   bool emptied_outside(const TopoDS_Shape& before, const Bnd_Box& tool,
                        const TopoDS_Shape& result) const;
   /// `result` of a cut of the faces `before` by `tool` (box `tool_box`),
-  /// less the faces that lie inside the tool though the cut kept them
-  /// (when it took nothing at all).
+  /// less the faces that lie inside the tool though the cut kept them (by
+  /// a point inside each face).
   TopoDS_Shape drop_faces_inside(const TopoDS_Shape& before,
                                  const TopoDS_Shape& tool,
                                  const Bnd_Box& tool_box,

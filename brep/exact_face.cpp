@@ -285,7 +285,13 @@ void run_algo(Algo& op, const TopTools_ListOfShape& objects,
   op.SetNonDestructive(true);
   op.SetFuzzyValue(fuzzy);
   Handle(DeadlineIndicator) progress = new DeadlineIndicator(deadline);
+  const auto t0 = Clock::now();
   op.Build(progress->Start());
+  if (trace_level() >= 2)
+    std::fprintf(
+        stderr, "  %s: %d + %d shapes, %.0f ms\n", name, objects.Extent(),
+        tools.Extent(),
+        std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   if (Clock::now() > deadline) throw ExactTimeout{};
   if (op.HasErrors() || !op.IsDone())
     throw ExactFailure{std::string(name) + " failed"};
@@ -335,7 +341,12 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   const gp_Dir back = src.sign > 0 ? d_.Reversed() : d_;
   src.intersector->Perform(gp_Lin(gp_Pnt(p.x, p.y, p.z), back),
                            params_.sliver_width_relative * size_, length_);
-  return src.intersector->IsDone() && src.intersector->NbPnt() > 0;
+  if (!src.intersector->IsDone()) return false;
+  // Inside the piece, not on its boundary: a face kept beside the sweep
+  // has points whose lines graze the piece's edge.
+  for (int k = 1; k <= src.intersector->NbPnt(); ++k)
+    if (src.intersector->State(k) == TopAbs_IN) return true;
+  return false;
 }
 
 TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
@@ -347,15 +358,12 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
   if (source == sweep_sources_.end() ||
       TopExp_Explorer(before, TopAbs_SOLID).More())
     return result;
-  const double area = face_area_of(before);
-  if (area <= 0 ||
-      face_area_of(result) < area * (1 - params_.volume_relative_tolerance))
-    return result;  // the cut took something: it saw the tool
-  // The cut took nothing: every face is wholly in the tool or wholly out of
-  // it, and a point of each tells which. OCCT's cut keeps a face the tool
+  // A face the cut kept is outside its tool, or OCCT missed part of the
+  // tool: a point of the face tells which. OCCT's cut keeps a face the tool
   // holds but only touches along its boundary (half of a hole across d,
   // whose edges lie on the walls of the other half's sweep: Bottom.brep
-  // face 313 came out free).
+  // face 313 came out free), or cuts a sliver off it and keeps the rest
+  // (Bottom.brep face 317 along x, a hole across d: 22 % free).
   BRep_Builder builder;
   TopoDS_Compound kept;
   builder.MakeCompound(kept);
@@ -392,6 +400,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   // case of OCCT's face/face intersection). On ec_soapbox-A that made one
   // cut of a face by 5 prisms take 3-5 s.
   TopoDS_Shape current = objects.First();
+  const bool of_faces = !TopExp_Explorer(current, TopAbs_SOLID).More();
+  double current_area = -1;  // measured once a tool reaches it
   TopTools_ListOfShape current_edges;
   if (edges) current_edges = *edges;
   for (TopTools_ListOfShape::Iterator t(tools); t.More(); t.Next()) {
@@ -414,6 +424,16 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       throw ExactFailure{"BRepAlgoAPI_Cut lost what lies outside its tool"};
     const TopoDS_Shape result =
         drop_faces_inside(current, t.Value(), tool, op.Shape());
+    if (of_faces) {
+      // A cut never adds area. Where it did (by a quarter, on a hole of
+      // Bottom.brep: a cylinder half cut by the sweep of a face tangent to
+      // it), the faces it made are not to be trusted: left to the rays.
+      if (current_area < 0) current_area = face_area_of(current);
+      const double result_area = face_area_of(result);
+      if (result_area > current_area * (1 + 1e-3) + 1e-9 * size_ * size_)
+        throw ExactFailure{"BRepAlgoAPI_Cut added area"};
+      current_area = result_area;
+    }
     if (kept && edges) {
       // The images of the outer edges that are still edges of the result.
       TopTools_IndexedMapOfShape present;
@@ -434,8 +454,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     current = result;
     if (trace_level() >= 2)
       std::fprintf(
-          stderr, "  cut: area %g volume %g, %.0f ms\n", face_area_of(current),
-          volume_of(current),
+          stderr, "  cut: area %g volume %g, %.0f ms\n",
+          of_faces ? current_area : face_area_of(current), volume_of(current),
           std::chrono::duration<double, std::milli>(Clock::now() - cut_start)
               .count());
     check_deadline();
@@ -513,6 +533,12 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
   if (id < 1 || id > ctx.face_count()) {
     out.failed = true;
     out.error = "no face " + std::to_string(id);
+    return finish();
+  }
+  // Once the part's budget is spent, not even the silhouette split (up to
+  // 0.6 s a face on occt/Bottom.brep, and no deadline inside) is started.
+  if (part_budget_spent()) {
+    out.timed_out = true;
     return finish();
   }
   try {

@@ -135,5 +135,29 @@ TEST(ExactSeamSweeps, BottomHoleAcrossDAndCylinderUnderACone) {
   EXPECT_EQ(under.regions[0].free_minus_fraction, 1);
 }
 
+// occt/Bottom.brep, face 317: a hole of radius 16.8 mm along z, across it
+// d = +x, so each half faces the other (every line from it along its
+// direction meets the other half: fully inaccessible). One cut of a half by
+// the other half's sweep took 0.3 mm2 of its 1359 mm2 and kept the rest,
+// a later cut added 312 mm2, and the face came out 22 % free.
+TEST(ExactSeamSweeps, BottomHoleWhoseCutKeepsWhatItHolds) {
+  const std::string path = real_part_or_empty("occt/Bottom.brep");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  ExactParams params;
+  params.face_timeout_s = 120;
+  params.part_timeout_s = 240;
+  // Type 1 or 2 (a 4 s split of the sweep) is not what this is about.
+  params.type_budget_fraction = 1e-6;
+  const ExactFaceResult hole =
+      exact_face_access(loaded.solids[0], 317, {1, 0, 0}, params);
+  ASSERT_FALSE(hole.failed) << hole.error;
+  ASSERT_FALSE(hole.timed_out);
+  EXPECT_EQ(hole.orientation, Orientation::kDual);
+  EXPECT_EQ(hole.access, Access::kFullyInaccessible);
+  EXPECT_EQ(hole.accessible_fraction, 0);
+}
+
 }  // namespace
 }  // namespace demold
