@@ -51,6 +51,19 @@ bool has_region(const FaceAccess& f, Orientation o) {
 
 }  // namespace
 
+int exact_cost_rank(const FaceAccess& f) {
+  const bool plane = f.surface == SurfaceType::kPlane;
+  const bool analytic = plane || f.surface == SurfaceType::kCylinder ||
+                        f.surface == SurfaceType::kCone ||
+                        f.surface == SurfaceType::kSphere ||
+                        f.surface == SurfaceType::kTorus;
+  const bool dual = f.orientation == Orientation::kDual;
+  if (!analytic) return dual ? 5 : 4;
+  if (f.orientation == Orientation::kPerpendicular) return 0;
+  if (dual) return 3;
+  return plane ? 1 : 2;
+}
+
 void mark_thin_occluders(const PartData& part, AccessResult& access) {
   const Vec3 d = normalized(access.direction);
   const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
@@ -148,9 +161,15 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
   std::vector<FaceAccess*> sent;
   for (FaceAccess& f : access.faces) {
     if (mode == "hybrid" && !hybrid_sends(f)) continue;
-    jobs.push_back({f.id, &f.occluders});
     sent.push_back(&f);
   }
+  // Cheapest kind first: under a part budget, one dear face no longer
+  // uses up the time of many cheap ones.
+  std::stable_sort(sent.begin(), sent.end(),
+                   [](const FaceAccess* a, const FaceAccess* b) {
+                     return exact_cost_rank(*a) < exact_cost_rank(*b);
+                   });
+  for (FaceAccess* f : sent) jobs.push_back({f->id, &f->occluders});
   ExactRunStats run;
   const std::vector<ExactFaceResult> results =
       run_exact_checks(part, access.direction, params, jobs, &run);

@@ -70,9 +70,18 @@ std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
                                               const std::vector<ExactJob>& jobs,
                                               ExactRunStats* stats = nullptr);
 
+/// How dear a face's exact check is, by the rays' orientation and the
+/// surface, from cheap to dear (mean ms on four real parts along x):
+/// 0 perpendicular analytic (60), 1 directed plane (145), 2 directed
+/// cylinder, cone, sphere or torus (260), 3 dual analytic (430), 4 directed
+/// free-form (600), 5 dual free-form (1050): dual faces are split at their
+/// silhouettes first, free-form ones numerically.
+int exact_cost_rank(const FaceAccess& f);
+
 /// Runs the exact path on the faces of `access` that `mode` selects (none
 /// for "fast", the ambiguous ones for "hybrid", all for "exact") and
-/// replaces their classes with the exact ones: source becomes "exact",
+/// replaces their classes with the exact ones, cheapest first by
+/// exact_cost_rank (ties in id order): source becomes "exact",
 /// `ambiguity` keeps the reasons the face was sent (exact mode adds none). A
 /// face whose check times out or fails keeps the rays' result and gains the
 /// reason "exact_timeout" or "exact_failed"; a face whose exact type test

@@ -96,5 +96,32 @@ TEST(ExactWorker, KillsAFaceStuckInsideABoolean) {
   EXPECT_NE(r[1].access, Access::kUnknown);
 }
 
+// apply_exact checks the cheap kinds first: a perpendicular plane before a
+// directed one, analytic before free-form, single-orientation before dual.
+TEST(ExactWorker, CostRankOrdersTheKindsOfFaces) {
+  auto rank = [](SurfaceType s, Orientation o) {
+    FaceAccess f;
+    f.surface = s;
+    f.orientation = o;
+    return exact_cost_rank(f);
+  };
+  using O = Orientation;
+  using S = SurfaceType;
+  const int perp_plane = rank(S::kPlane, O::kPerpendicular);
+  const int perp_cylinder = rank(S::kCylinder, O::kPerpendicular);
+  const int plane = rank(S::kPlane, O::kPositive);
+  const int cone = rank(S::kCone, O::kNegative);
+  const int torus_dual = rank(S::kTorus, O::kDual);
+  const int bspline = rank(S::kBSpline, O::kPositive);
+  const int bspline_dual = rank(S::kBSpline, O::kDual);
+  EXPECT_EQ(perp_plane, perp_cylinder);
+  EXPECT_LT(perp_plane, plane);
+  EXPECT_LT(plane, cone);
+  EXPECT_LT(cone, torus_dual);
+  EXPECT_LT(torus_dual, bspline);
+  EXPECT_LT(bspline, bspline_dual);
+  EXPECT_EQ(rank(S::kOffset, O::kDual), bspline_dual);
+}
+
 }  // namespace
 }  // namespace demold
