@@ -127,13 +127,16 @@ class ExactContext {
   /// Prisms of every non-perpendicular piece, of orientation `wanted`, of any
   /// face whose prism's box meets `box`, except the pieces of (`skip_face`,
   /// `skip_piece`). Ids of the faces go to `owners` when not null. With
-  /// `prune_by_projection` (for a positive or negative source `skip_face`),
+  /// Prune::kOverlap (for a positive or negative source `skip_face`),
   /// faces whose meshes, seen along d, do not overlap the source's are
-  /// left out too.
+  /// left out too; with Prune::kNear (a perpendicular source), faces whose
+  /// meshes, seen along d, stay farther than the offset body's thickness
+  /// from the source's outline (may_reach_along_d).
+  enum class Prune { kBoxes, kOverlap, kNear };
   TopTools_ListOfShape shadow_tools(const Bnd_Box& box, Orientation wanted,
                                     FaceId skip_face, size_t skip_piece,
                                     std::vector<FaceId>* owners,
-                                    bool prune_by_projection = false);
+                                    Prune prune = Prune::kBoxes);
   /// Whether face `id` is meshed exactly (a plane bounded by lines).
   bool exact_mesh(FaceId id);
   /// The depth tolerance of ProjectedFaces::overlap for faces a and b.
@@ -142,6 +145,11 @@ class ExactContext {
   /// within overlap_depth); true when the context has no mesh or
   /// params().prune_by_projection is off.
   bool may_overlap_along_d(FaceId a, FaceId b);
+  /// Whether face b, seen along d, comes within the offset body's
+  /// thickness (plus the meshes' error) of the outline of face a, a face
+  /// along d: only then can b's sweep meet a's offset body (§3.3). True
+  /// when the context has no mesh or params().prune_by_projection is off.
+  bool may_reach_along_d(FaceId a, FaceId b);
 
   /// Deadline of the current face; throws ExactTimeout once it passed.
   void set_deadline(Clock::time_point t) { deadline_ = t; }

@@ -153,6 +153,16 @@ bool ExactContext::may_overlap_along_d(FaceId a, FaceId b) {
   return projected_->overlap(a, b, overlap_depth(a, b));
 }
 
+bool ExactContext::may_reach_along_d(FaceId a, FaceId b) {
+  if (!projected_ || a == b) return true;
+  // The body reaches the offset thickness out (the mid-surface half of it),
+  // and each mesh may be a deflection off its surface.
+  const double error = exact_mesh(a) && exact_mesh(b)
+                           ? params_.sliver_width_relative * size_
+                           : 2 * deflection_;
+  return projected_->near(a, b, params_.offset_relative * size_ + error);
+}
+
 TopoDS_Face ExactContext::face(FaceId id) const {
   return TopoDS::Face(faces_(id));
 }
@@ -230,7 +240,7 @@ const Bnd_Box& ExactContext::prism_box(FaceId id, size_t k) {
 
 TopTools_ListOfShape ExactContext::shadow_tools(
     const Bnd_Box& box, Orientation wanted, FaceId skip_face, size_t skip_piece,
-    std::vector<FaceId>* owners, bool prune_by_projection) {
+    std::vector<FaceId>* owners, Prune prune) {
   TopTools_ListOfShape tools;
   Bnd_Box probe = box;
   probe.Enlarge(1e-6 * size_);
@@ -239,7 +249,9 @@ TopTools_ListOfShape ExactContext::shadow_tools(
     if (face_boxes_[static_cast<size_t>(g)].IsOut(probe)) continue;
     // Then the meshes seen along d: a face whose projection does not
     // overlap the source's cannot shadow any point of it.
-    if (prune_by_projection && !may_overlap_along_d(skip_face, g)) continue;
+    if (prune == Prune::kOverlap && !may_overlap_along_d(skip_face, g))
+      continue;
+    if (prune == Prune::kNear && !may_reach_along_d(skip_face, g)) continue;
     const std::vector<SilhouettePiece>& ps = pieces(g);
     bool used = false;
     for (size_t k = 0; k < ps.size(); ++k) {

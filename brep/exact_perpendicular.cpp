@@ -102,10 +102,12 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   TopTools_ListOfShape objects;
   objects.Append(body);
   // Along +d the body meets O where faces facing -d lie above it.
-  const TopTools_ListOfShape up =
-      ctx.shadow_tools(box, Orientation::kNegative, id, k, nullptr);
-  const TopTools_ListOfShape down =
-      ctx.shadow_tools(box, Orientation::kPositive, id, k, nullptr);
+  // Only faces that, seen along d, come near the face's outline can reach
+  // its body (on occt/Bottom.brep along y, a wall's box met 91 sweeps).
+  const TopTools_ListOfShape up = ctx.shadow_tools(
+      box, Orientation::kNegative, id, k, nullptr, ExactContext::Prune::kNear);
+  const TopTools_ListOfShape down = ctx.shadow_tools(
+      box, Orientation::kPositive, id, k, nullptr, ExactContext::Prune::kNear);
   const TopoDS_Shape free_up = ctx.boolean_cut(objects, up);
   const TopoDS_Shape free_down = ctx.boolean_cut(objects, down);
   // The body's volume is its area x the thickness: the sliver width rule

@@ -153,8 +153,8 @@ int classify_directed_pieces(ExactContext& ctx, FaceId id,
       outer.Append(ex.Current());
   }
   // Sweeps of the wanted orientation: never one of these pieces.
-  const TopTools_ListOfShape tools =
-      ctx.shadow_tools(box, against, id, ks.front(), nullptr, true);
+  const TopTools_ListOfShape tools = ctx.shadow_tools(
+      box, against, id, ks.front(), nullptr, ExactContext::Prune::kOverlap);
   objects.Append(ks.size() == 1 ? TopoDS_Shape(pieces[ks.front()].face)
                                 : TopoDS_Shape(group));
   const TopoDS_Shape free = ctx.boolean_cut(objects, tools, &kept, &outer);

@@ -67,7 +67,7 @@ const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {
     }
     const double area2 = (p.x[1] - p.x[0]) * (p.y[2] - p.y[0]) -
                          (p.x[2] - p.x[0]) * (p.y[1] - p.y[0]);
-    if (std::abs(area2) <= min_area) continue;
+    p.flat = std::abs(area2) <= min_area;
     p.lo_x = std::min({p.x[0], p.x[1], p.x[2]});
     p.hi_x = std::max({p.x[0], p.x[1], p.x[2]});
     p.lo_y = std::min({p.y[0], p.y[1], p.y[2]});
@@ -85,10 +85,32 @@ bool ProjectedFaces::overlap(FaceId a, FaceId b, double depth) {
   const std::vector<Tri2>& tb = of(b);
   for (const Tri2& p : ta)
     for (const Tri2& q : tb) {
+      if (p.flat || q.flat) continue;
       if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
           std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth)
         continue;
       if (triangles_overlap(p, q, depth)) return true;
+    }
+  return false;
+}
+
+bool ProjectedFaces::near(FaceId a, FaceId b, double gap) {
+  if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
+      static_cast<size_t>(b) >= tris_.size())
+    return true;  // unknown faces: keep them
+  const std::vector<Tri2>& ta = of(a);
+  const std::vector<Tri2>& tb = of(b);
+  // A flat triangle is a segment (or a point): the separating axes of a
+  // segment and a triangle are the normals of the segment and of the
+  // triangle's edges, which triangles_overlap tries (zero-length edges
+  // give no axis).
+  for (const Tri2& p : ta)
+    for (const Tri2& q : tb) {
+      if (q.flat) continue;
+      if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= -gap ||
+          std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= -gap)
+        continue;
+      if (triangles_overlap(p, q, -gap)) return true;
     }
   return false;
 }

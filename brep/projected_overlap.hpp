@@ -26,11 +26,17 @@ class ProjectedFaces {
   /// corner (the test uses the triangles' edge normals only), never false
   /// for a pair that overlaps.
   bool overlap(FaceId a, FaceId b, double depth);
+  /// Whether the projection of face `b` comes within `gap` mm of that of
+  /// face `a`, whose triangles of no projected area count too (as the
+  /// segments they project to): for a face `a` along d, whose projection
+  /// is its outline, what `overlap` cannot tell. Conservative like overlap.
+  bool near(FaceId a, FaceId b, double gap);
 
  private:
   struct Tri2 {
     double x[3], y[3];
     double lo_x, hi_x, lo_y, hi_y;
+    bool flat;  ///< of no projected area
   };
   const std::vector<Tri2>& of(FaceId id);
 

@@ -51,5 +51,30 @@ TEST(ProjectedOverlap, StepBlockAlongZ) {
   EXPECT_FALSE(along_x.overlap(lower_top, upper_top, -0.1));
 }
 
+// `near` for a wall along d, whose projection is its outline: along z the
+// step wall (x = 10) projects to a segment, which the lower top (x 0..10)
+// and the upper top (x 10..20) touch, and the bottom covers; the top of a
+// pillar on the lower top (x 2..9) stays 1 mm away.
+TEST(ProjectedOverlap, NearTheOutlineOfAWallAlongD) {
+  const TopoDS_Shape shape =
+      fuse(box({0, 0, 0}, {20, 10, 10}), box({10, 0, 10}, {20, 10, 20}));
+  const TopoDS_Shape whole = fuse(shape, box({2, 2, 10}, {9, 8, 15}));
+  const PartData part = prepare_solid(whole, 1, LoadParams{}, nullptr);
+  auto at = [&](const Vec3& p) {
+    const FaceId id = datasets::face_at_probe(whole, p, 1e-3);
+    EXPECT_GT(id, 0);
+    return id;
+  };
+  const FaceId bottom = at({15, 5, 0}), lower_top = at({1, 1, 10}),
+               step_wall = at({10, 5, 15}), pillar_top = at({5, 5, 15});
+  brep_detail::ProjectedFaces along_z(part, {0, 0, 1});
+  EXPECT_TRUE(along_z.near(step_wall, bottom, 0.01));
+  EXPECT_TRUE(along_z.near(step_wall, lower_top, 0.01));
+  EXPECT_FALSE(along_z.near(step_wall, pillar_top, 0.5));
+  EXPECT_TRUE(along_z.near(step_wall, pillar_top, 1.5));
+  // overlap cannot see the wall at all.
+  EXPECT_FALSE(along_z.overlap(step_wall, bottom, -0.5));
+}
+
 }  // namespace
 }  // namespace demold
