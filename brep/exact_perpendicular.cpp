@@ -111,13 +111,21 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   const TopoDS_Shape free_up = ctx.boolean_cut(objects, up);
   const TopoDS_Shape free_down = ctx.boolean_cut(objects, down);
   // The body's volume is its area x the thickness: the sliver width rule
-  // of directed pieces applies to it as an area rule.
+  // of directed pieces applies to it as an area rule, with the thickness
+  // as the width. The body stands out of the face by that much, so a strip
+  // that wide along the face's edge is free or held by how the body ends
+  // there, not by the part: chamfers of
+  // sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp held both ways came out 3 %
+  // free along x, in strips along their edges, where every ray and every
+  // line from the face is blocked.
   GProp_GProps lp;
   BRepGProp::LinearProperties(BRepTools::OuterWire(p.face), lp);
+  const double strip = std::max(ctx.params().sliver_width_relative,
+                                ctx.params().offset_relative) *
+                       ctx.size();
   const double tol = p.area > 0
                          ? std::max(ctx.params().volume_relative_tolerance,
-                                    ctx.params().sliver_width_relative *
-                                        ctx.size() * lp.Mass() / p.area)
+                                    strip * lp.Mass() / p.area)
                          : ctx.params().volume_relative_tolerance;
   auto fraction = [&](double v) {
     const double f = std::clamp(v / volume, 0.0, 1.0);

@@ -135,6 +135,27 @@ TEST(ExactSeamSweeps, BottomHoleAcrossDAndCylinderUnderACone) {
   EXPECT_EQ(under.regions[0].free_minus_fraction, 1);
 }
 
+// sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp, faces 3 and 35: chamfers of
+// 0.74 mm2 along x (n = (0, 0.71, 0.71)), held both ways by the walls at
+// their ends; every ray and every OCCT line from them is blocked. The
+// offset body came out 3 % free, in a strip along their edges no wider than
+// the body is thick.
+TEST(ExactPerpendicular, ChamferHeldBothWaysHasNoFreeStrip) {
+  const std::string path =
+      real_part_or_empty("sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());  // the first of its 21 solids
+  ExactAnalyzer analyzer(loaded.solids[0], {1, 0, 0});
+  for (FaceId id : {3, 35}) {
+    const ExactFaceResult r = analyzer.face(id);
+    ASSERT_FALSE(r.failed || r.timed_out) << id << " " << r.error;
+    EXPECT_EQ(r.orientation, Orientation::kPerpendicular) << id;
+    EXPECT_EQ(r.access, Access::kFullyInaccessible) << id;
+    EXPECT_EQ(r.accessible_fraction, 0) << id;
+  }
+}
+
 // occt/Bottom.brep, face 317: a hole of radius 16.8 mm along z, across it
 // d = +x, so each half faces the other (every line from it along its
 // direction meets the other half: fully inaccessible). One cut of a half by
