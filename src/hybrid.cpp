@@ -163,11 +163,16 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
     if (mode == "hybrid" && !hybrid_sends(f)) continue;
     sent.push_back(&f);
   }
-  // Cheapest kind first: under a part budget, one dear face no longer
-  // uses up the time of many cheap ones.
+  // Faces the rays find fully accessible first: if they are wrong there,
+  // hybrid misses an undercut, the costly error. Then the cheapest kind
+  // first: under a part budget, one dear face no longer uses up the time
+  // of many cheap ones.
+  auto order = [](const FaceAccess& f) {
+    return 10 * (f.access != Access::kFullyAccessible) + exact_cost_rank(f);
+  };
   std::stable_sort(sent.begin(), sent.end(),
-                   [](const FaceAccess* a, const FaceAccess* b) {
-                     return exact_cost_rank(*a) < exact_cost_rank(*b);
+                   [&](const FaceAccess* a, const FaceAccess* b) {
+                     return order(*a) < order(*b);
                    });
   for (FaceAccess* f : sent) jobs.push_back({f->id, &f->occluders});
   ExactRunStats run;

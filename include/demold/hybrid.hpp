@@ -80,8 +80,10 @@ int exact_cost_rank(const FaceAccess& f);
 
 /// Runs the exact path on the faces of `access` that `mode` selects (none
 /// for "fast", the ambiguous ones for "hybrid", all for "exact") and
-/// replaces their classes with the exact ones, cheapest first by
-/// exact_cost_rank (ties in id order): source becomes "exact",
+/// replaces their classes with the exact ones: first the faces the rays
+/// find fully accessible (where a wrong ray result is a missed undercut),
+/// each group cheapest first by exact_cost_rank, ties in id order. Source
+/// becomes "exact",
 /// `ambiguity` keeps the reasons the face was sent (exact mode adds none). A
 /// face whose check times out or fails keeps the rays' result and gains the
 /// reason "exact_timeout" or "exact_failed"; a face whose exact type test
