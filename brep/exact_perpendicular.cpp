@@ -111,25 +111,27 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   const TopoDS_Shape free_up = ctx.boolean_cut(objects, up);
   const TopoDS_Shape free_down = ctx.boolean_cut(objects, down);
   // The body's volume is its area x the thickness: the sliver width rule
-  // of directed pieces applies to it as an area rule, with the thickness
-  // as the width. The body stands out of the face by that much, so a strip
-  // that wide along the face's edge is free or held by how the body ends
-  // there, not by the part: chamfers of
-  // sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp held both ways came out 3 %
-  // free along x, in strips along their edges, where every ray and every
-  // line from the face is blocked.
+  // of directed pieces applies to it as an area rule.
   GProp_GProps lp;
   BRepGProp::LinearProperties(BRepTools::OuterWire(p.face), lp);
-  const double strip = std::max(ctx.params().sliver_width_relative,
-                                ctx.params().offset_relative) *
-                       ctx.size();
-  const double tol = p.area > 0
-                         ? std::max(ctx.params().volume_relative_tolerance,
-                                    strip * lp.Mass() / p.area)
-                         : ctx.params().volume_relative_tolerance;
+  const double perimeter_ratio = p.area > 0 ? lp.Mass() / p.area : 0;
+  const double tol = std::max(
+      ctx.params().volume_relative_tolerance,
+      ctx.params().sliver_width_relative * ctx.size() * perimeter_ratio);
+  // The body stands out of the face by its thickness, so a free strip that
+  // wide along the face's edge comes from how the body ends there, not
+  // from the part: chamfers of sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp held
+  // both ways came out 3 % free along x, where every ray and every line
+  // from them is blocked. Such a strip, when it is also at most a twentieth
+  // of the face, is no free part. Only towards none: on a narrow face the
+  // strip is most of it (snapping real free parts of M.2-E's walls to
+  // fully free, both ways, broke a quarter of its area).
+  const double strip_tol =
+      std::max(tol, std::min(0.05, ctx.params().offset_relative * ctx.size() *
+                                       perimeter_ratio));
   auto fraction = [&](double v) {
     const double f = std::clamp(v / volume, 0.0, 1.0);
-    return f >= 1 - tol ? 1.0 : f <= tol ? 0.0 : f;
+    return f >= 1 - tol ? 1.0 : f <= strip_tol ? 0.0 : f;
   };
   r.free_plus_fraction = fraction(measure(free_up));
   r.free_minus_fraction = fraction(measure(free_down));

@@ -8,6 +8,7 @@
 #include "brep/prepare.hpp"
 #include "demold/brep.hpp"
 #include "demold/exact.hpp"
+#include "labelled_parts.hpp"
 #include "part_builders.hpp"
 
 namespace demold {
@@ -133,6 +134,32 @@ TEST(ExactSeamSweeps, BottomHoleAcrossDAndCylinderUnderACone) {
   EXPECT_EQ(under.access, Access::kFullyAccessible);
   ASSERT_EQ(under.regions.size(), 1u);
   EXPECT_EQ(under.regions[0].free_minus_fraction, 1);
+}
+
+// A fin 100 mm long and 1 mm tall on a base, under a roof over its first
+// 5 mm: its sides are perpendicular to z, held along -z by the base, free
+// along +z but under the roof: 95 % accessible. The sides are narrow (the
+// offset body's thickness x their perimeter is a quarter of their area),
+// and a free strip that wide must not make them fully free.
+TEST(ExactPerpendicular, NarrowWallMostlyFreeStaysPartial) {
+  using datasets::detail::box;
+  using datasets::detail::fuse;
+  TopoDS_Shape shape = box({0, 0, 0}, {100, 50, 10});
+  shape = fuse(shape, box({0, 20, 10}, {100, 22, 11}));
+  shape = fuse(shape, box({0, 30, 10}, {5, 50, 20}));
+  shape = fuse(shape, box({0, 15, 20}, {5, 50, 21}));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  for (const Vec3 probe : {Vec3{50, 22, 10.5}, Vec3{50, 20, 10.5}}) {
+    const int side = datasets::face_at_probe(shape, probe, 1e-3);
+    ASSERT_GT(side, 0);
+    const ExactFaceResult r = exact_face_access(part, side, {0, 0, 1});
+    ASSERT_FALSE(r.failed || r.timed_out) << r.error;
+    EXPECT_EQ(r.orientation, Orientation::kPerpendicular);
+    EXPECT_EQ(r.access, Access::kPartiallyAccessible);
+    EXPECT_NEAR(r.accessible_fraction, 0.95, 0.01);
+    ASSERT_EQ(r.regions.size(), 1u);
+    EXPECT_EQ(r.regions[0].free_minus_fraction, 0);
+  }
 }
 
 // sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp, faces 3 and 35: chamfers of
