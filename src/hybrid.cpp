@@ -119,7 +119,12 @@ void check_mode(const std::string& mode) {
                 "unknown mode '" + mode + "' (fast, exact or hybrid)");
 }
 
-bool hybrid_sends(const FaceAccess& f) { return f.ambiguous; }
+bool hybrid_sends(const FaceAccess& f) {
+  if (!f.ambiguous) return false;
+  for (const std::string& why : f.ambiguity)
+    if (why != "small_face") return true;
+  return false;
+}
 
 void merge_exact(const ExactFaceResult& exact, FaceAccess& face) {
   face.source = "exact";

@@ -123,5 +123,19 @@ TEST(ExactWorker, CostRankOrdersTheKindsOfFaces) {
   EXPECT_EQ(rank(S::kOffset, O::kDual), bspline_dual);
 }
 
+// Hybrid sends every ambiguous face but one whose only reason is
+// small_face.
+TEST(ExactWorker, HybridSendsAmbiguousFacesButSmallOnes) {
+  FaceAccess f;
+  EXPECT_FALSE(hybrid_sends(f));
+  f.ambiguous = true;
+  f.ambiguity = {"small_face"};
+  EXPECT_FALSE(hybrid_sends(f));
+  f.ambiguity = {"small_face", "near_hit"};
+  EXPECT_TRUE(hybrid_sends(f));
+  f.ambiguity = {"thin_occluder"};
+  EXPECT_TRUE(hybrid_sends(f));
+}
+
 }  // namespace
 }  // namespace demold
