@@ -27,8 +27,8 @@ struct ExactStats {
 
 /// Whether hybrid mode sends face `f` to the exact path: every face the rays
 /// mark ambiguous ("thin_occluder" included), except those whose only
-/// reason is "small_face": of 453 such faces that exact checked on 13 real
-/// parts (+x, +y, +z) it changed the class of none, while they were a
+/// reason is "small_face": of 453 such faces that exact checked on 16 real
+/// parts (+x and +z) it changed the class of none, while they were a
 /// quarter of all faces sent (60 % on M.2-E +x). The reason stays in the
 /// report.
 bool hybrid_sends(const FaceAccess& f);
