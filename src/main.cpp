@@ -1,5 +1,4 @@
 // The demold command line.
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +12,7 @@
 #include <new>
 #include <thread>
 
+#include "address_space.hpp"
 #include "cli_render.hpp"
 #include "cli_screen.hpp"
 #include "demold/analyze.hpp"
@@ -65,15 +65,6 @@ class Watchdog {
   bool done_ = false;
 };
 
-// Caps the address space at `mb` megabytes (0: no cap), so that a part
-// that would take the machine down fails alone with kOutOfMemory instead.
-void cap_memory(double mb) {
-  if (mb <= 0) return;
-  rlimit lim;
-  lim.rlim_cur = lim.rlim_max = static_cast<rlim_t>(mb * 1024.0 * 1024.0);
-  setrlimit(RLIMIT_AS, &lim);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,15 +107,17 @@ int main(int argc, char** argv) {
   analyze->add_flag("--allow-invalid", params.load.allow_invalid,
                     "analyze solids that fail the validity check");
   analyze->add_flag("--no-heal", no_heal, "skip ShapeFix healing");
-  analyze
-      ->add_option("--timeout", timeout_s,
-                   "give up after this many seconds (exit code 7)")
-      ->check(CLI::NonNegativeNumber);
-  analyze
-      ->add_option("--max-memory", max_memory_mb,
-                   "cap the address space at this many MB (exit code 8 when "
-                   "it runs out)")
-      ->check(CLI::NonNegativeNumber);
+  // Limits of one run, shared by compare.
+  auto add_limit_options = [&timeout_s, &max_memory_mb](CLI::App* cmd) {
+    cmd->add_option("--timeout", timeout_s,
+                    "give up after this many seconds (exit code 7)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--max-memory", max_memory_mb,
+                    "cap the address space at this many MB (exit code 8 when "
+                    "it runs out)")
+        ->check(CLI::NonNegativeNumber);
+  };
+  add_limit_options(analyze);
   analyze->add_flag("-q,--quiet", quiet, "print no table");
   bool no_features = false;
   analyze->add_flag("--no-features", no_features,
@@ -176,15 +169,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   compare->add_flag("--allow-invalid", params.load.allow_invalid,
                     "analyze solids that fail the validity check");
-  compare
-      ->add_option("--timeout", timeout_s,
-                   "give up after this many seconds (exit code 7)")
-      ->check(CLI::NonNegativeNumber);
-  compare
-      ->add_option("--max-memory", max_memory_mb,
-                   "cap the address space at this many MB (exit code 8 when "
-                   "it runs out)")
-      ->check(CLI::NonNegativeNumber);
+  add_limit_options(compare);
   compare->add_flag("-q,--quiet", compare_quiet, "print no table");
   // Benchmark only: also time the naive per-face prism-and-boolean.
   compare->add_flag("--exact-naive", compare_naive)->group("");
@@ -211,7 +196,7 @@ int main(int argc, char** argv) {
   }
   params.load.heal = !no_heal;
   params.recognize_features = !no_features;
-  cap_memory(max_memory_mb);
+  demold::cap_address_space(max_memory_mb);
 
   try {
     char self[4096];

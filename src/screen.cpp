@@ -5,7 +5,6 @@
 #include "demold/screen.hpp"
 
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +18,7 @@
 #include <sstream>
 #include <thread>
 
+#include "address_space.hpp"
 #include "demold/error.hpp"
 #include "results_db.hpp"
 #include "results_images.hpp"
@@ -99,12 +99,7 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   // Child: its own process group (a Ctrl-C reaches the screener, which
   // stops the workers itself), bounded memory, no stdout.
   setpgid(0, 0);
-  if (p.max_memory_mb > 0) {
-    rlimit lim;
-    lim.rlim_cur = lim.rlim_max =
-        static_cast<rlim_t>(p.max_memory_mb * 1024.0 * 1024.0);
-    setrlimit(RLIMIT_AS, &lim);
-  }
+  cap_address_space(p.max_memory_mb);
   FILE* devnull = std::fopen("/dev/null", "w");
   if (devnull) dup2(fileno(devnull), STDOUT_FILENO);
   FILE* err = std::fopen(r.err_path.c_str(), "w");
