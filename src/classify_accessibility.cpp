@@ -252,29 +252,52 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // plane, outside the part (the rim of a hole's fillet on
   // Power_Jack_PTH: its rays passed under the part, while the fillet's
   // far side blocks every point of it). A free ray is cast again from a
-  // quarter of that offset: when it then meets a face from the front,
-  // farther than a near hit, the face's result depends on the offset and
-  // it is marked "offset_sensitive".
+  // quarter and from a sixteenth of that offset: when it then meets a face
+  // from the front, farther than a near hit, the face's result depends on
+  // the offset and it is marked "offset_sensitive". The sixteenth catches
+  // fillets smaller than the offset (a torus of occt/r103ec.stp, 1 mm
+  // across, whose rays from a quarter still passed over the part's top);
+  // from so close the ray may start behind its own facets, so back hits
+  // within the chordal band are crossed as above.
   std::vector<char> offset_sensitive(rays.size(), 0);
-  {
-    constexpr double kCloseFraction = 0.25;
+  for (const double fraction : {0.25, 0.0625}) {
     std::vector<Ray> close;
     std::vector<size_t> which;
     for (size_t i = 0; i < rays.size(); ++i) {
       const Probe& p = probes[i];
-      if (hits[i].hit() || p.wire ||
+      if (hits[i].hit() || p.wire || offset_sensitive[i] ||
           part.faces[p.face].surface == SurfaceType::kPlane ||
           regions[p.face][p.region].orientation == Orientation::kPerpendicular)
         continue;
       const FaceSample& s = sample_at(p.face, p.sample);
       Ray r = rays[i];
-      r.origin = r.origin - s.normal * ((1 - kCloseFraction) * offset);
+      r.origin = r.origin - s.normal * ((1 - fraction) * offset);
       close.push_back(r);
       which.push_back(i);
     }
     std::vector<RayHit> close_hits;
     scene.intersect(close, close_hits);
     result.ray_count += close.size();
+    for (int pass = 0; pass < params.max_back_crossings; ++pass) {
+      std::vector<Ray> again;
+      std::vector<size_t> at;
+      for (size_t k = 0; k < close.size(); ++k) {
+        const RayHit& h = close_hits[k];
+        if (!h.hit()) continue;
+        const double cn =
+            dot(part.mesh.triangle_normal(h.triangle), close[k].direction);
+        if (cn <= sin_grazing || h.t * cn > band) continue;
+        Ray r = close[k];
+        r.t_near = h.t + static_cast<float>(1e-3 * deflection);
+        again.push_back(r);
+        at.push_back(k);
+      }
+      if (again.empty()) break;
+      std::vector<RayHit> next;
+      scene.intersect(again, next);
+      result.ray_count += again.size();
+      for (size_t m = 0; m < at.size(); ++m) close_hits[at[m]] = next[m];
+    }
     for (size_t k = 0; k < which.size(); ++k) {
       const RayHit& h = close_hits[k];
       if (!h.hit() || h.t <= near_hit) continue;

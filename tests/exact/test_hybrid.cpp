@@ -108,9 +108,11 @@ TopoDS_Shape plate_with_filleted_hole(double r, double f) {
 // fillet's far side. Rays that start a few deflections off it near the rim
 // start below the plate and pass under it: the rays call it partially
 // accessible, but mark it offset_sensitive, and hybrid gives the exact
-// class.
+// class. A fillet of 0.025 mm is narrower than the rays' offset (0.057 mm
+// here): only the cast from a sixteenth of it sees the far side.
 TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
-  for (const auto& [r, f] : {std::pair{1.5, 0.5}, std::pair{0.7, 0.4}}) {
+  for (const auto& [r, f] : {std::pair{1.5, 0.5}, std::pair{0.7, 0.4},
+                             std::pair{1.0, 0.04}, std::pair{1.0, 0.025}}) {
     SCOPED_TRACE("hole r " + std::to_string(r) + ", fillet " +
                  std::to_string(f));
     const PartData part =
