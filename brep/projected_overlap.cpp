@@ -78,39 +78,31 @@ const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {
 }
 
 bool ProjectedFaces::overlap(FaceId a, FaceId b, double depth) {
-  if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
-      static_cast<size_t>(b) >= tris_.size())
-    return true;  // unknown faces: keep them
-  const std::vector<Tri2>& ta = of(a);
-  const std::vector<Tri2>& tb = of(b);
-  for (const Tri2& p : ta)
-    for (const Tri2& q : tb) {
-      if (p.flat || q.flat) continue;
-      if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
-          std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth)
-        continue;
-      if (triangles_overlap(p, q, depth)) return true;
-    }
-  return false;
+  return any_pair_overlaps(a, b, depth, false);
 }
 
 bool ProjectedFaces::near(FaceId a, FaceId b, double gap) {
-  if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
-      static_cast<size_t>(b) >= tris_.size())
-    return true;  // unknown faces: keep them
-  const std::vector<Tri2>& ta = of(a);
-  const std::vector<Tri2>& tb = of(b);
   // A flat triangle is a segment (or a point): the separating axes of a
   // segment and a triangle are the normals of the segment and of the
   // triangle's edges, which triangles_overlap tries (zero-length edges
   // give no axis).
+  return any_pair_overlaps(a, b, -gap, true);
+}
+
+bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
+                                       bool flat_a) {
+  if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
+      static_cast<size_t>(b) >= tris_.size())
+    return true;  // unknown faces: keep them
+  const std::vector<Tri2>& ta = of(a);
+  const std::vector<Tri2>& tb = of(b);
   for (const Tri2& p : ta)
     for (const Tri2& q : tb) {
-      if (q.flat) continue;
-      if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= -gap ||
-          std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= -gap)
+      if ((p.flat && !flat_a) || q.flat) continue;
+      if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
+          std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth)
         continue;
-      if (triangles_overlap(p, q, -gap)) return true;
+      if (triangles_overlap(p, q, depth)) return true;
     }
   return false;
 }

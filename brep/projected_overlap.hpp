@@ -39,6 +39,9 @@ class ProjectedFaces {
     bool flat;  ///< of no projected area
   };
   const std::vector<Tri2>& of(FaceId id);
+  /// Whether a triangle of a and one of b overlap by more than `depth`
+  /// (see overlap); a's flat triangles count when `flat_a`.
+  bool any_pair_overlaps(FaceId a, FaceId b, double depth, bool flat_a);
 
   const PartData& part_;
   Vec3 e1_, e2_;

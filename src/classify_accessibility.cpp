@@ -220,33 +220,41 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // past that facet, and what it meets next is what blocks it, if anything.
   // `crossed_back` keeps the rays that needed it: when one of them is still
   // blocked, the face is marked "inside_hit".
-  std::vector<char> crossed_back(rays.size(), 0);
   const double band = (params.origin_offset_deflections + 1) * deflection;
-  for (int pass = 0; pass < params.max_back_crossings; ++pass) {
-    std::vector<Ray> again;
-    std::vector<size_t> which;
-    for (size_t i = 0; i < rays.size(); ++i) {
-      const RayHit& h = hits[i];
-      if (!h.hit()) continue;
-      const double cn =
-          dot(part.mesh.triangle_normal(h.triangle), rays[i].direction);
-      if (cn <= sin_grazing) continue;
-      // Only a thin band is a meshing artefact: an exit deeper than the
-      // band means the origin was pushed into real material (offset past a
-      // concave edge, right next to a blocker), and the ray stays blocked.
-      if (h.t * cn > band) continue;
-      crossed_back[i] = 1;
-      Ray r = rays[i];
-      r.t_near = h.t + static_cast<float>(1e-3 * deflection);
-      again.push_back(r);
-      which.push_back(i);
+  // Traces the rays of `cast` on past such facets, in place; `crossed`
+  // (optional) flags the rays that needed it.
+  auto cross_backs = [&](const std::vector<Ray>& cast,
+                         std::vector<RayHit>& cast_hits,
+                         std::vector<char>* crossed) {
+    for (int pass = 0; pass < params.max_back_crossings; ++pass) {
+      std::vector<Ray> again;
+      std::vector<size_t> which;
+      for (size_t i = 0; i < cast.size(); ++i) {
+        const RayHit& h = cast_hits[i];
+        if (!h.hit()) continue;
+        const double cn =
+            dot(part.mesh.triangle_normal(h.triangle), cast[i].direction);
+        if (cn <= sin_grazing) continue;
+        // Only a thin band is a meshing artefact: an exit deeper than the
+        // band means the origin was pushed into real material (offset past
+        // a concave edge, right next to a blocker), and the ray stays
+        // blocked.
+        if (h.t * cn > band) continue;
+        if (crossed) (*crossed)[i] = 1;
+        Ray r = cast[i];
+        r.t_near = h.t + static_cast<float>(1e-3 * deflection);
+        again.push_back(r);
+        which.push_back(i);
+      }
+      if (again.empty()) break;
+      std::vector<RayHit> next;
+      scene.intersect(again, next);
+      for (size_t k = 0; k < which.size(); ++k) cast_hits[which[k]] = next[k];
+      result.ray_count += again.size();
     }
-    if (again.empty()) break;
-    std::vector<RayHit> next;
-    scene.intersect(again, next);
-    for (size_t k = 0; k < which.size(); ++k) hits[which[k]] = next[k];
-    result.ray_count += again.size();
-  }
+  };
+  std::vector<char> crossed_back(rays.size(), 0);
+  cross_backs(rays, hits, &crossed_back);
   // Off a curved face the rays start a few deflections out, clear of its
   // chords. Near an edge that start can lie past the neighbouring face's
   // plane, outside the part (the rim of a hole's fillet on
@@ -278,26 +286,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     std::vector<RayHit> close_hits;
     scene.intersect(close, close_hits);
     result.ray_count += close.size();
-    for (int pass = 0; pass < params.max_back_crossings; ++pass) {
-      std::vector<Ray> again;
-      std::vector<size_t> at;
-      for (size_t k = 0; k < close.size(); ++k) {
-        const RayHit& h = close_hits[k];
-        if (!h.hit()) continue;
-        const double cn =
-            dot(part.mesh.triangle_normal(h.triangle), close[k].direction);
-        if (cn <= sin_grazing || h.t * cn > band) continue;
-        Ray r = close[k];
-        r.t_near = h.t + static_cast<float>(1e-3 * deflection);
-        again.push_back(r);
-        at.push_back(k);
-      }
-      if (again.empty()) break;
-      std::vector<RayHit> next;
-      scene.intersect(again, next);
-      result.ray_count += again.size();
-      for (size_t m = 0; m < at.size(); ++m) close_hits[at[m]] = next[m];
-    }
+    cross_backs(close, close_hits, nullptr);
     for (size_t k = 0; k < which.size(); ++k) {
       const RayHit& h = close_hits[k];
       if (!h.hit() || h.t <= near_hit) continue;
