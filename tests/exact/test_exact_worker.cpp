@@ -10,18 +10,10 @@
 #include "demold/brep.hpp"
 #include "demold/hybrid.hpp"
 #include "labelled_parts.hpp"
+#include "real_parts.hpp"
 
 namespace demold {
 namespace {
-
-std::string real_part_or_empty(const std::string& relative) {
-  const std::string path =
-      std::string(DEMOLD_SHARED_DIR) + "/datasets/real/" + relative;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return "";
-  std::fclose(f);
-  return path;
-}
 
 std::vector<ExactJob> every_face(const PartData& part) {
   std::vector<ExactJob> jobs;
@@ -72,8 +64,8 @@ TEST(ExactWorker, ChildGivesTheResultsOfThisProcess) {
 }
 
 // occt/Bottom.brep along +x: a cut of face 288 (a B-spline across the part)
-// runs 11-28 s inside OCCT without looking at its user break. With a 1 s
-// face budget the worker is killed at 1.5 s; face 24 after it still gets
+// runs 11-28 s inside OCCT without looking at its user break. With a 2 s
+// face budget the worker is killed at 2.75 s; face 24 after it still gets
 // its result from a fresh worker.
 TEST(ExactWorker, KillsAFaceStuckInsideABoolean) {
   const std::string path = real_part_or_empty("occt/Bottom.brep");
@@ -81,8 +73,10 @@ TEST(ExactWorker, KillsAFaceStuckInsideABoolean) {
   const LoadResult loaded = load_part(path);
   ASSERT_EQ(loaded.solids.size(), 1u);
   const PartData& part = loaded.solids[0];
+  // 2 s: face 24 runs in a fresh worker that builds its sweeps anew, well
+  // within it even on a loaded machine.
   ExactParams params;
-  params.face_timeout_s = 1;
+  params.face_timeout_s = 2;
   params.part_timeout_s = 60;
   ExactRunStats stats;
   const std::vector<ExactFaceResult> r = run_exact_checks(

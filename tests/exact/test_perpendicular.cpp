@@ -10,6 +10,7 @@
 #include "demold/exact.hpp"
 #include "labelled_parts.hpp"
 #include "part_builders.hpp"
+#include "real_parts.hpp"
 
 namespace demold {
 namespace {
@@ -44,15 +45,6 @@ TEST(ExactPerpendicular, RodBetweenWallsIsBlockedBothWays) {
     EXPECT_NE(up.access, Access::kFullyInaccessible);
   }
   EXPECT_EQ(rods, 1);
-}
-
-std::string real_part_or_empty(const std::string& relative) {
-  const std::string path =
-      std::string(DEMOLD_SHARED_DIR) + "/datasets/real/" + relative;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return "";
-  std::fclose(f);
-  return path;
 }
 
 // sparkfun/Power_Jack_PTH.step, face 96: a 141° strip of a rod of radius
