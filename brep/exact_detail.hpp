@@ -169,11 +169,10 @@ class ExactContext {
   /// though some of `before` lies outside that box (an OCCT failure).
   bool emptied_outside(const TopoDS_Shape& before, const Bnd_Box& tool,
                        const TopoDS_Shape& result) const;
-  /// `result` of a cut of the faces `before` by `tool` (box `tool_box`),
+  /// `result` of a cut of faces (not solids) by `tool` (box `tool_box`),
   /// less the faces that lie inside the tool though the cut kept them (by
   /// a point inside each face).
-  TopoDS_Shape drop_faces_inside(const TopoDS_Shape& before,
-                                 const TopoDS_Shape& tool,
+  TopoDS_Shape drop_faces_inside(const TopoDS_Shape& tool,
                                  const Bnd_Box& tool_box,
                                  const TopoDS_Shape& result);
   /// Runs `op` single-threaded with the fuzzy value, under the deadline;

@@ -361,15 +361,12 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   return false;
 }
 
-TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& before,
-                                             const TopoDS_Shape& tool,
+TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& tool,
                                              const Bnd_Box& tool_box,
                                              const TopoDS_Shape& result) {
   // Only the sweeps of prism() are known well enough to test points in.
   auto source = sweep_sources_.find(tool.TShape().get());
-  if (source == sweep_sources_.end() ||
-      TopExp_Explorer(before, TopAbs_SOLID).More())
-    return result;
+  if (source == sweep_sources_.end()) return result;
   // A face the cut kept is outside its tool, or OCCT missed part of the
   // tool: a point of the face tells which. OCCT's cut keeps a face the tool
   // holds but only touches along its boundary (half of a hole across d,
@@ -434,9 +431,9 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     // is then left to the rays.
     if (emptied_outside(current, tool, op.Shape()))
       throw ExactFailure{"BRepAlgoAPI_Cut lost what lies outside its tool"};
-    const TopoDS_Shape result =
-        drop_faces_inside(current, t.Value(), tool, op.Shape());
+    TopoDS_Shape result = op.Shape();
     if (of_faces) {
+      result = drop_faces_inside(t.Value(), tool, result);
       // A cut never adds area. Where it did (by a quarter, on a hole of
       // Bottom.brep: a cylinder half cut by the sweep of a face tangent to
       // it), the faces it made are not to be trusted: left to the rays.
