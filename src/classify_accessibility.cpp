@@ -266,14 +266,17 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // fillets smaller than the offset (a torus of occt/r103ec.stp, 1 mm
   // across, whose rays from a quarter still passed over the part's top);
   // from so close the ray may start behind its own facets, so back hits
-  // within the chordal band are crossed as above.
+  // within the chordal band are crossed as above. Samples on the outer wire
+  // too: a shadow along a face's edge thinner than the offset may hold only
+  // them (fillets of occt/bug33398.step solid 3 along +y, 6 mm under face
+  // 98, shadowed 1-4 % in a strip along one edge).
   std::vector<char> offset_sensitive(rays.size(), 0);
   for (const double fraction : {0.25, 0.0625}) {
     std::vector<Ray> close;
     std::vector<size_t> which;
     for (size_t i = 0; i < rays.size(); ++i) {
       const Probe& p = probes[i];
-      if (hits[i].hit() || p.wire || offset_sensitive[i] ||
+      if (hits[i].hit() || offset_sensitive[i] ||
           part.faces[p.face].surface == SurfaceType::kPlane ||
           regions[p.face][p.region].orientation == Orientation::kPerpendicular)
         continue;

@@ -26,6 +26,7 @@
 #include "demold/hybrid.hpp"
 #include "demold/rays.hpp"
 #include "labelled_parts.hpp"
+#include "real_parts.hpp"
 
 namespace demold {
 namespace {
@@ -134,6 +135,39 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     EXPECT_EQ(h.source, "exact");
     EXPECT_EQ(h.access, Access::kFullyInaccessible);
   }
+}
+
+// occt/bug33398.step, solid 3, d = +y: faces 5, 259 (tori) and 260 (a
+// cylinder) lie 6 mm under face 98, which shadows a strip of each along its
+// edge, 1-4 % of it. The strip is thinner than the rays' offset (0.32 mm):
+// only samples on the outer wire lie in it, and only their casts from a
+// sixteenth of the offset meet face 98. The rays call the faces fully
+// accessible, so hybrid must send them: a missed undercut otherwise.
+TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
+  const std::string path = real_part_or_empty("occt/bug33398.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_GE(loaded.solids.size(), 3u);
+  const PartData& part = loaded.solids[2];
+  const Vec3 d{0, 1, 0};
+  const RayScene scene(part.mesh);
+  const AccessResult rays = classify_accessibility(part, scene, d);
+  for (const FaceId id : {5, 259, 260}) {
+    const FaceAccess& f = rays.faces[id - 1];
+    EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
+    EXPECT_TRUE(hybrid_sends(f)) << id;
+    EXPECT_NE(
+        std::find(f.ambiguity.begin(), f.ambiguity.end(), "offset_sensitive"),
+        f.ambiguity.end())
+        << id;
+  }
+  ExactParams params;
+  params.face_timeout_s = 60;
+  params.part_timeout_s = 120;
+  const ExactFaceResult e = exact_face_access(part, 5, d, params);
+  ASSERT_FALSE(e.failed || e.timed_out) << e.error;
+  EXPECT_EQ(e.access, Access::kPartiallyAccessible);
+  EXPECT_GT(e.accessible_fraction, 0.9);
 }
 
 // A 20 x 60 x 10 block whose x = 0 side is a cylinder of radius 5 m about
