@@ -13,7 +13,7 @@ add_library(demold_brep STATIC
   heal.cpp
   load_part.cpp
   make_solids.cpp
-  projected_overlap.cpp
+  projected_faces.cpp
   prepare_solid.cpp
   read_shape.cpp
   silhouette_split.cpp

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "demold/exact.hpp"
-#include "projected_overlap.hpp"
+#include "demold/projected_faces.hpp"
 
 namespace demold {
 namespace brep_detail {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "demold/error.hpp"
+#include "demold/projected_faces.hpp"
 #include "stopwatch.hpp"
 
 namespace demold {
@@ -71,6 +72,9 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
   const Vec3 e2 = cross(d, e1);
   const size_t n = std::min(part.faces.size(), access.faces.size());
   std::vector<Footprint> fp(n);
+  ProjectedFaces projected(part, d);
+  const double size = part.size() > 0 ? part.size() : 1.0;
+  const double deflection = part.deflection > 0 ? part.deflection : 1e-3 * size;
   for (size_t i = 0; i < n; ++i)
     fp[i] = footprint(part.faces[i].bbox, d, e1, e2);
   // Faces narrower than the sample spacing of the face below them (their
@@ -98,9 +102,25 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       if (w1 < 0 || w2 < 0) continue;  // no overlap across d
       const double narrow = std::min(b.hi1 - b.lo1, b.hi2 - b.lo2);
       if (narrow >= 2 * spacing) continue;
-      const bool above = b.hi_d > a.lo_d, below = b.lo_d < a.hi_d;
-      if ((pos && above && has_region(g, Orientation::kNegative)) ||
-          (neg && below && has_region(g, Orientation::kPositive)))
+      const bool above =
+          pos && b.hi_d > a.lo_d && has_region(g, Orientation::kNegative);
+      const bool below =
+          neg && b.lo_d < a.hi_d && has_region(g, Orientation::kPositive);
+      if (!above && !below) continue;
+      // Boxes overlap far more often than faces do: a narrow face standing
+      // beside f, or its box's corner over f, casts no shadow on it. Only a
+      // face whose triangles overlap f's, seen along d, and lie in front of
+      // them, can. By any depth: the shadows the rays miss are thinner than
+      // the deflection (0.04 mm along an edge of r0901_ec.stp face 45, +y,
+      // cast by a torus 10 mm away), and of 429 faces sent for boxes alone,
+      // exact changed 4.
+      const FaceId fid = static_cast<FaceId>(i + 1);
+      const FaceId gid = static_cast<FaceId>(j + 1);
+      const double depth = 1e-7 * size;
+      if ((above &&
+           projected.overlap_in_front(fid, gid, depth, +1, deflection)) ||
+          (below &&
+           projected.overlap_in_front(fid, gid, depth, -1, deflection)))
         add_reason(f, "thin_occluder");
     }
   }

@@ -36,7 +36,11 @@ bool hybrid_sends(const FaceAccess& f);
 /// Adds the ambiguity reason "thin_occluder" to every positive (negative)
 /// face below (above) a face of the opposite orientation whose box, seen
 /// along d, overlaps it and is narrower than twice the face's sample spacing
-/// sqrt(area / samples): a shadow the rays could miss. Only faces the rays
+/// sqrt(area / samples), and whose triangles, seen along d, overlap the
+/// face's (by more than 1e-7 of the part's size) while lying more than a
+/// deflection in front of them
+/// (ProjectedFaces::overlap_in_front): a shadow the rays could miss. Only
+/// faces the rays
 /// find fully accessible are marked: a missed shadow could not change the
 /// class of the others. apply_exact runs it in
 /// hybrid and exact modes (not in fast mode, whose output it would change).

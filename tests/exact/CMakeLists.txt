@@ -2,7 +2,7 @@
 # hybrid mode and compare (src/hybrid.cpp, src/compare.cpp) on the labelled
 # parts of datasets/ and on procedural shapes.
 # names.cpp directly: demold_core is not needed for the exact path itself.
-add_executable(test_exact test_exact.cpp test_silhouette.cpp test_projected_overlap.cpp
+add_executable(test_exact test_exact.cpp test_silhouette.cpp test_projected_faces.cpp
                test_perpendicular.cpp ${PROJECT_SOURCE_DIR}/src/names.cpp)
 target_include_directories(test_exact SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_include_directories(test_exact PRIVATE ${PROJECT_SOURCE_DIR}/tests/datasets

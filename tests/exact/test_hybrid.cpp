@@ -88,6 +88,65 @@ TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
   }
 }
 
+// The same beam beside the block instead of over it: a 20 x 20 x 5 block
+// on a 30 x 20 x 2 plate, the beam (0.01 mm wide, underside at z = 8) from a
+// pillar on the block's edge (x 19..20) to one at the plate's end
+// (x 29..30). The beam's underside hangs over the plate's top (x 20..30),
+// and its box ends at x = 20, where the block's top ends too.
+TopoDS_Shape beam_beside_block() {
+  TopoDS_Shape s = box(0, 0, 0, 30, 20, 2);
+  s = BRepAlgoAPI_Fuse(s, box(0, 0, 0, 20, 20, 5)).Shape();
+  s = BRepAlgoAPI_Fuse(s, box(19, 10, 5, 20, 10.01, 9)).Shape();
+  s = BRepAlgoAPI_Fuse(s, box(29, 10, 2, 30, 10.01, 9)).Shape();
+  s = BRepAlgoAPI_Fuse(s, box(19, 10, 8, 30, 10.01, 9)).Shape();
+  return s;
+}
+
+// A thin face whose box only touches a face's, seen along d, casts no
+// shadow on it: the block's top is not sent for the beam (it was, when
+// boxes decided), the plate's top under the beam is, and hybrid equals
+// exact on both.
+TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
+  LoadParams load;
+  load.samples_per_solid = 2000;
+  const TopoDS_Shape shape = beam_beside_block();
+  const PartData part = prepare_solid(shape, 1, load, nullptr);
+  const Vec3 d{0, 0, 1};
+  const FaceId block_top = datasets::face_at_probe(shape, {5, 5, 5}, 1e-3);
+  const FaceId plate_top = datasets::face_at_probe(shape, {25, 5, 2}, 1e-3);
+  ASSERT_GT(block_top, 0);
+  ASSERT_GT(plate_top, 0);
+  AnalyzeParams fast_p;
+  fast_p.mode = "fast";
+  fast_p.recognize_features = false;
+  AnalyzeParams hybrid_p = fast_p;
+  hybrid_p.mode = "hybrid";
+  AnalyzeParams exact_p = fast_p;
+  exact_p.mode = "exact";
+  const SolidReport fast = analyze_solid(part, d, fast_p);
+  ASSERT_EQ(fast.access.faces[block_top - 1].access, Access::kFullyAccessible);
+  ASSERT_EQ(fast.access.faces[plate_top - 1].access, Access::kFullyAccessible);
+  AccessResult marked = fast.access;
+  mark_thin_occluders(part, marked);
+  auto has_thin = [](const FaceAccess& f) {
+    return std::find(f.ambiguity.begin(), f.ambiguity.end(), "thin_occluder") !=
+           f.ambiguity.end();
+  };
+  EXPECT_FALSE(has_thin(marked.faces[block_top - 1]));
+  EXPECT_TRUE(has_thin(marked.faces[plate_top - 1]));
+
+  const SolidReport hybrid = analyze_solid(part, d, hybrid_p);
+  const SolidReport exact = analyze_solid(part, d, exact_p);
+  EXPECT_EQ(exact.access.faces[block_top - 1].access, Access::kFullyAccessible);
+  EXPECT_EQ(exact.access.faces[plate_top - 1].access,
+            Access::kPartiallyAccessible);
+  EXPECT_EQ(hybrid.access.faces[block_top - 1].source, "rays");
+  for (const FaceId id : {block_top, plate_top})
+    EXPECT_EQ(hybrid.access.faces[id - 1].access,
+              exact.access.faces[id - 1].access)
+        << "face " << id;
+}
+
 // A 20 x 20 x 4 plate with a hole of radius r along z, its bottom rim
 // rounded by a fillet of radius f (a torus).
 TopoDS_Shape plate_with_filleted_hole(double r, double f) {

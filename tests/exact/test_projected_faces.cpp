@@ -1,5 +1,6 @@
-// ProjectedFaces (brep/projected_overlap.hpp), the exact path's pruning of
-// sweeps by the faces' meshes seen along d, on a stepped block:
+// ProjectedFaces (demold/projected_faces.hpp): the faces' meshes seen along
+// d, which prune the exact path's sweeps and the hybrid's thin occluders, on
+// a stepped block:
 //
 //   z=20           ______ upper top (x 10..20)
 //                 |      |
@@ -10,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "brep/prepare.hpp"
-#include "brep/projected_overlap.hpp"
+#include "demold/projected_faces.hpp"
 #include "labelled_parts.hpp"
 #include "part_builders.hpp"
 
@@ -32,7 +33,7 @@ TEST(ProjectedOverlap, StepBlockAlongZ) {
   const FaceId bottom = at({15, 5, 0}), lower_top = at({5, 5, 10}),
                upper_top = at({15, 5, 20}), step_wall = at({10, 5, 15}),
                side = at({5, 0, 5});
-  brep_detail::ProjectedFaces along_z(part, {0, 0, 1});
+  ProjectedFaces along_z(part, {0, 0, 1});
   const double sliver = 1e-5 * part.size();
   EXPECT_TRUE(along_z.overlap(bottom, lower_top, sliver));
   EXPECT_TRUE(along_z.overlap(bottom, upper_top, sliver));
@@ -44,11 +45,42 @@ TEST(ProjectedOverlap, StepBlockAlongZ) {
   EXPECT_FALSE(along_z.overlap(side, bottom, -0.1));
   // Along x, the step wall (z 10..20) overlaps the x = 20 end (z 0..20)
   // and only touches the x = 0 end (z 0..10); the tops cover nothing.
-  brep_detail::ProjectedFaces along_x(part, {1, 0, 0});
+  ProjectedFaces along_x(part, {1, 0, 0});
   const FaceId end_x0 = at({0, 5, 5}), end_x20 = at({20, 5, 10});
   EXPECT_TRUE(along_x.overlap(step_wall, end_x20, sliver));
   EXPECT_FALSE(along_x.overlap(step_wall, end_x0, sliver));
   EXPECT_FALSE(along_x.overlap(lower_top, upper_top, -0.1));
+}
+
+// overlap_in_front: along +z the lower top lies 10 mm in front of the
+// bottom, the upper top 20 mm; nothing lies in front of the bottom along
+// -z; the tops only touch, so neither hangs over the other.
+TEST(ProjectedOverlap, InFrontAlongEitherSense) {
+  const TopoDS_Shape shape =
+      fuse(box({0, 0, 0}, {20, 10, 10}), box({10, 0, 10}, {20, 10, 20}));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  auto at = [&](const Vec3& p) {
+    const FaceId id = datasets::face_at_probe(shape, p, 1e-3);
+    EXPECT_GT(id, 0);
+    return id;
+  };
+  const FaceId bottom = at({15, 5, 0}), lower_top = at({5, 5, 10}),
+               upper_top = at({15, 5, 20});
+  ProjectedFaces along_z(part, {0, 0, 1});
+  const double sliver = 1e-5 * part.size();
+  EXPECT_TRUE(along_z.overlap_in_front(bottom, lower_top, sliver, +1, 1.0));
+  EXPECT_TRUE(along_z.overlap_in_front(bottom, upper_top, sliver, +1, 15.0));
+  EXPECT_FALSE(along_z.overlap_in_front(bottom, lower_top, sliver, +1, 11.0));
+  EXPECT_FALSE(along_z.overlap_in_front(bottom, lower_top, sliver, -1, 0.0));
+  EXPECT_TRUE(along_z.overlap_in_front(lower_top, bottom, sliver, -1, 1.0));
+  EXPECT_FALSE(along_z.overlap_in_front(lower_top, upper_top, sliver, +1, 0));
+  EXPECT_FALSE(along_z.overlap_in_front(upper_top, lower_top, sliver, -1, 0));
+  // The same sense along -d is the other sense along d.
+  ProjectedFaces along_minus_z(part, {0, 0, -1});
+  EXPECT_TRUE(
+      along_minus_z.overlap_in_front(lower_top, bottom, sliver, +1, 1.0));
+  EXPECT_FALSE(
+      along_minus_z.overlap_in_front(bottom, lower_top, sliver, +1, 0.0));
 }
 
 // `near` for a wall along d, whose projection is its outline: along z the
@@ -67,7 +99,7 @@ TEST(ProjectedOverlap, NearTheOutlineOfAWallAlongD) {
   };
   const FaceId bottom = at({15, 5, 0}), lower_top = at({1, 1, 10}),
                step_wall = at({10, 5, 15}), pillar_top = at({5, 5, 15});
-  brep_detail::ProjectedFaces along_z(part, {0, 0, 1});
+  ProjectedFaces along_z(part, {0, 0, 1});
   EXPECT_TRUE(along_z.near(step_wall, bottom, 0.01));
   EXPECT_TRUE(along_z.near(step_wall, lower_top, 0.01));
   EXPECT_FALSE(along_z.near(step_wall, pillar_top, 0.5));

@@ -1,12 +1,11 @@
-// Projected overlap of two faces' meshes (projected_overlap.hpp), by the
-// separating axis test on pairs of triangles with a depth tolerance.
-#include "projected_overlap.hpp"
+// Projected overlap of two faces' meshes (demold/projected_faces.hpp), by
+// the separating axis test on pairs of triangles with a depth tolerance.
+#include "demold/projected_faces.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace demold {
-namespace brep_detail {
 namespace {
 
 // Overlap length of the two triangles' projections on axis (ax, ay).
@@ -45,10 +44,10 @@ ProjectedFaces::ProjectedFaces(const PartData& part, const Vec3& d)
     : part_(part),
       tris_(part.faces.size() + 1),
       done_(part.faces.size() + 1, 0) {
-  const Vec3 n = normalized(d);
-  const Vec3 helper = std::abs(n.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  e1_ = normalized(cross(n, helper));
-  e2_ = cross(n, e1_);
+  d_ = normalized(d);
+  const Vec3 helper = std::abs(d_.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  e1_ = normalized(cross(d_, helper));
+  e2_ = cross(d_, e1_);
 }
 
 const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {
@@ -60,10 +59,14 @@ const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {
   for (uint32_t t : part_.faces[i - 1].triangles) {
     const auto& tri = part_.mesh.triangles[t];
     Tri2 p;
+    p.lo_d = 1e300;
+    p.hi_d = -1e300;
     for (int k = 0; k < 3; ++k) {
       const Vec3& v = part_.mesh.vertices[tri[k]];
       p.x[k] = dot(v, e1_);
       p.y[k] = dot(v, e2_);
+      p.lo_d = std::min(p.lo_d, dot(v, d_));
+      p.hi_d = std::max(p.hi_d, dot(v, d_));
     }
     const double area2 = (p.x[1] - p.x[0]) * (p.y[2] - p.y[0]) -
                          (p.x[2] - p.x[0]) * (p.y[1] - p.y[0]);
@@ -89,8 +92,13 @@ bool ProjectedFaces::near(FaceId a, FaceId b, double gap) {
   return any_pair_overlaps(a, b, -gap, true);
 }
 
+bool ProjectedFaces::overlap_in_front(FaceId a, FaceId b, double depth,
+                                      int toward, double lead) {
+  return any_pair_overlaps(a, b, depth, false, toward >= 0 ? 1 : -1, lead);
+}
+
 bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
-                                       bool flat_a) {
+                                       bool flat_a, int toward, double lead) {
   if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
       static_cast<size_t>(b) >= tris_.size())
     return true;  // unknown faces: keep them
@@ -99,6 +107,9 @@ bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
   for (const Tri2& p : ta)
     for (const Tri2& q : tb) {
       if ((p.flat && !flat_a) || q.flat) continue;
+      if ((toward > 0 && q.hi_d <= p.lo_d + lead) ||
+          (toward < 0 && q.lo_d >= p.hi_d - lead))
+        continue;
       if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
           std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth)
         continue;
@@ -107,5 +118,4 @@ bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
   return false;
 }
 
-}  // namespace brep_detail
 }  // namespace demold

@@ -1,7 +1,9 @@
-// Private to brep/: whether two faces' meshes, projected along d on the
-// plane across it, overlap. The exact path uses it to drop sweeps that
-// cannot shadow a face before any boolean runs (ExactContext::shadow_tools).
-// Plain C++ on the tagged mesh: no OCCT.
+// Whether two faces' meshes, projected along d on the plane across it,
+// overlap, and whether one lies in front of the other there. The exact path
+// uses it to drop sweeps that cannot shadow a face before any boolean runs
+// (shadow_tools), the hybrid policy to tell a thin face that hangs over a
+// face from one that only stands beside it (mark_thin_occluders). Plain C++
+// on the tagged mesh.
 #pragma once
 
 #include <vector>
@@ -9,7 +11,6 @@
 #include "demold/part.hpp"
 
 namespace demold {
-namespace brep_detail {
 
 /// The triangles of every face of a part, projected along the unit `d`.
 /// Built lazily per face; not thread-safe.
@@ -31,23 +32,33 @@ class ProjectedFaces {
   /// segments they project to): for a face `a` along d, whose projection
   /// is its outline, what `overlap` cannot tell. Conservative like overlap.
   bool near(FaceId a, FaceId b, double gap);
+  /// Whether a triangle of `b` overlaps one of `a` by more than `depth` mm
+  /// (as in overlap) and reaches more than `lead` mm beyond it along
+  /// `toward` (+d or -d): b's farthest corner along `toward` passes a's
+  /// nearest by `lead`. Only such a b can shadow a along `toward`; a face
+  /// that rises beside a, touching its outline, does not overlap it.
+  /// Conservative: a pair whose triangles span each other's depths counts.
+  bool overlap_in_front(FaceId a, FaceId b, double depth, int toward,
+                        double lead);
 
  private:
   struct Tri2 {
     double x[3], y[3];
     double lo_x, hi_x, lo_y, hi_y;
-    bool flat;  ///< of no projected area
+    double lo_d, hi_d;  ///< span along d
+    bool flat;          ///< of no projected area
   };
   const std::vector<Tri2>& of(FaceId id);
   /// Whether a triangle of a and one of b overlap by more than `depth`
-  /// (see overlap); a's flat triangles count when `flat_a`.
-  bool any_pair_overlaps(FaceId a, FaceId b, double depth, bool flat_a);
+  /// (see overlap); a's flat triangles count when `flat_a`; with `toward`
+  /// (+1 or -1), b's triangle must also pass a's by `lead` along toward x d.
+  bool any_pair_overlaps(FaceId a, FaceId b, double depth, bool flat_a,
+                         int toward = 0, double lead = 0);
 
   const PartData& part_;
-  Vec3 e1_, e2_;
+  Vec3 d_, e1_, e2_;
   std::vector<std::vector<Tri2>> tris_;
   std::vector<char> done_;
 };
 
-}  // namespace brep_detail
 }  // namespace demold
