@@ -128,10 +128,10 @@ class ExactContext {
   /// face whose prism's box meets `box`, except the pieces of (`skip_face`,
   /// `skip_piece`). Ids of the faces go to `owners` when not null. With
   /// Prune::kOverlap (for a positive or negative source `skip_face`),
-  /// faces whose meshes, seen along d, do not overlap the source's are
-  /// left out too; with Prune::kNear (a perpendicular source), faces whose
-  /// meshes, seen along d, stay farther than the offset body's thickness
-  /// from the source's outline (may_reach_along_d).
+  /// faces whose meshes, seen along d, do not overlap the source's, or lie
+  /// behind it there, are left out too; with Prune::kNear (a perpendicular
+  /// source), faces whose meshes, seen along d, stay farther than the offset
+  /// body's thickness from the source's outline (may_reach_along_d).
   enum class Prune { kBoxes, kOverlap, kNear };
   TopTools_ListOfShape shadow_tools(const Bnd_Box& box, Orientation wanted,
                                     FaceId skip_face, size_t skip_piece,
@@ -142,9 +142,11 @@ class ExactContext {
   /// The depth tolerance of ProjectedFaces::overlap for faces a and b.
   double overlap_depth(FaceId a, FaceId b);
   /// Whether faces a and b, seen along d, may overlap (by their meshes,
-  /// within overlap_depth); true when the context has no mesh or
+  /// within overlap_depth), with b in front of a along toward x d (+1 or
+  /// -1), within twice the deflection: only such a b, swept back along d,
+  /// can reach a. True when the context has no mesh or
   /// params().prune_by_projection is off.
-  bool may_overlap_along_d(FaceId a, FaceId b);
+  bool may_overlap_along_d(FaceId a, FaceId b, int toward);
   /// Whether face b, seen along d, comes within the offset body's
   /// thickness (plus the meshes' error) of the outline of face a, a face
   /// along d: only then can b's sweep meet a's offset body (§3.3). True

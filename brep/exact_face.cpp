@@ -148,9 +148,10 @@ double ExactContext::overlap_depth(FaceId a, FaceId b) {
   return -2 * deflection_;
 }
 
-bool ExactContext::may_overlap_along_d(FaceId a, FaceId b) {
+bool ExactContext::may_overlap_along_d(FaceId a, FaceId b, int toward) {
   if (!projected_ || a == b) return true;
-  return projected_->overlap(a, b, overlap_depth(a, b));
+  return projected_->overlap_in_front(a, b, overlap_depth(a, b), toward,
+                                      -2 * deflection_);
 }
 
 bool ExactContext::may_reach_along_d(FaceId a, FaceId b) {
@@ -249,7 +250,11 @@ TopTools_ListOfShape ExactContext::shadow_tools(
     if (face_boxes_[static_cast<size_t>(g)].IsOut(probe)) continue;
     // Then the meshes seen along d: a face whose projection does not
     // overlap the source's cannot shadow any point of it.
-    if (prune == Prune::kOverlap && !may_overlap_along_d(skip_face, g))
+    // Sweeps of negative faces come down onto a positive source: they must
+    // lie in front of it along +d; those of positive faces, along -d.
+    if (prune == Prune::kOverlap &&
+        !may_overlap_along_d(skip_face, g,
+                             wanted == Orientation::kNegative ? +1 : -1))
       continue;
     if (prune == Prune::kNear && !may_reach_along_d(skip_face, g)) continue;
     const std::vector<SilhouettePiece>& ps = pieces(g);

@@ -77,11 +77,12 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   objects.Append(swept);
   // Only faces that, seen along d, overlap the piece can reach into its
   // sweep and divide it (a face beside the sweep at most touches its
-  // walls). On a torus of occt/Bottom.brep spanning the part, splitting by
-  // every face in the sweep's box took 28 s.
+  // walls), and only in front of it along the sweep. On a torus of
+  // occt/Bottom.brep spanning the part, splitting by every face in the
+  // sweep's box took 28 s.
   for (FaceId g = 1; g <= ctx.face_count(); ++g)
     if (g != id && !ctx.face_box(g).IsOut(box) &&
-        ctx.may_overlap_along_d(id, g))
+        ctx.may_overlap_along_d(id, g, sign > 0 ? +1 : -1))
       tools.Append(ctx.face(g));
   if (tools.IsEmpty()) return 2;
   BRepAlgoAPI_Splitter op;

@@ -1,5 +1,5 @@
 // The exact path gives every labelled part of datasets/ its expected
-// classes, dual faces included.
+// classes, dual faces included, and named faces of real parts theirs.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include "demold/accessibility.hpp"
 #include "demold/exact.hpp"
 #include "labelled_parts.hpp"
+#include "real_parts.hpp"
 
 namespace demold {
 namespace {
@@ -73,6 +74,28 @@ INSTANTIATE_TEST_SUITE_P(Datasets, ExactLabelled,
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param;
                          });
+
+// occt/r0901_ec.stp, face 118, d = +x: a negative plane of 882 mm2 at
+// x = 25.65. Every OCCT line from it along -x is free (a 30 x 30 grid) and
+// so is every ray. Faces 133 and 286 span x 18..41, but where they lie over
+// face 118, seen along x, they are above it: their sweeps along +x start
+// past it. OCCT's cuts by those sweeps still took 15 % of the face (they
+// touch its edges). Such sweeps are no longer used.
+TEST(ExactDirected, SweepsFromBehindAFaceDoNotCutIt) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  ExactParams params;
+  params.face_timeout_s = 60;
+  params.part_timeout_s = 120;
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 118, {1, 0, 0}, params);
+  ASSERT_FALSE(r.failed || r.timed_out) << r.error;
+  EXPECT_EQ(r.orientation, Orientation::kNegative);
+  EXPECT_EQ(r.access, Access::kFullyAccessible);
+  EXPECT_EQ(r.accessible_fraction, 1);
+}
 
 }  // namespace
 }  // namespace demold
