@@ -274,12 +274,18 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
     SilhouettePiece p;
     p.face = face;
     p.area = face_area_of(face);
-    double lo, hi;
-    p.orientation = normal_dot_range(face, d, 3, lo, hi)
-                        ? orientation_of(lo, hi, sin_band)
-                        : Orientation::kPerpendicular;
-    if (p.orientation == Orientation::kDual)  // cannot happen on a plane
-      p.orientation = Orientation::kPerpendicular;
+    // A plane's normal is the same everywhere, inside the face or not: no
+    // point need be found in it (a grid missed every point of a ring 0.06
+    // mm wide on Power_Jack_PTH.step, face 122, which came out
+    // perpendicular and free instead of facing face 124).
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    Vec3 at, n;
+    const double c =
+        OutwardSurface(face).evaluate(0.5 * (u0 + u1), 0.5 * (v0 + v1), at, n)
+            ? n.x * d.X() + n.y * d.Y() + n.z * d.Z()
+            : 0.0;
+    p.orientation = orientation_of(c, c, sin_band);
     out.push_back(p);
     return out;
   }

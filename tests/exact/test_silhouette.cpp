@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
@@ -15,6 +17,9 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <cmath>
+#include <gp_Circ.hxx>
+#include <gp_Pln.hxx>
+#include <utility>
 
 #include "brep/exact_detail.hpp"
 
@@ -75,6 +80,36 @@ TEST(SilhouetteSplit, CylinderAlongTheDirectionIsOnePerpendicularPiece) {
     const auto pieces = silhouette_split(f, gp::DZ(), kSinBand, 1e-7);
     ASSERT_EQ(pieces.size(), 1u);
     EXPECT_EQ(pieces[0].orientation, Orientation::kPerpendicular);
+  }
+}
+
+// A ring 0.05 mm wide in the plane z = 0 (radii 1 and 1.05): no point of a
+// coarse grid over its UV box lies in it, yet it faces +z (and -z when
+// reversed), never across d.
+TEST(SilhouetteSplit, ThinPlanarRingKeepsItsSide) {
+  const gp_Pln plane(gp::Origin(), gp::DZ());
+  BRepBuilderAPI_MakeFace mk(
+      plane,
+      BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Circ(gp::XOY(), 1.05)))
+          .Wire());
+  mk.Add(TopoDS::Wire(
+      BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Circ(gp::XOY(), 1.0)))
+          .Wire()
+          .Reversed()));
+  ASSERT_TRUE(mk.IsDone());
+  const TopoDS_Face ring = mk.Face();
+  ASSERT_NEAR(face_area_of(ring), M_PI * (1.05 * 1.05 - 1.0), 1e-6);
+  double lo, hi;
+  EXPECT_FALSE(normal_dot_range(ring, gp::DZ(), 3, lo, hi));
+  for (const auto& [face, side] :
+       {std::pair{ring, Orientation::kPositive},
+        std::pair{TopoDS::Face(ring.Reversed()), Orientation::kNegative}}) {
+    const auto pieces = silhouette_split(face, gp::DZ(), kSinBand, 1e-7);
+    ASSERT_EQ(pieces.size(), 1u);
+    EXPECT_EQ(pieces[0].orientation, side);
+    const auto across = silhouette_split(face, gp::DX(), kSinBand, 1e-7);
+    ASSERT_EQ(across.size(), 1u);
+    EXPECT_EQ(across[0].orientation, Orientation::kPerpendicular);
   }
 }
 
