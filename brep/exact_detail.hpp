@@ -69,7 +69,8 @@ struct SilhouettePiece {
 };
 
 /// Min and max of n.d (outward unit normal) over a grid of points inside
-/// `face`; false when no grid point falls inside.
+/// `face` and over the nodes of its triangulation, if it has one; false
+/// when no grid point falls inside and it has none.
 bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
                       double& lo, double& hi);
 

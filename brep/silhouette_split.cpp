@@ -17,7 +17,9 @@
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Tool.hxx>
 #include <Geom2d_Line.hxx>
+#include <Poly_Triangulation.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopLoc_Location.hxx>
 #include <TopoDS.hxx>
 #include <cmath>
 #include <gp_Pln.hxx>
@@ -256,6 +258,25 @@ bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
       if (classifier.Perform(gp_Pnt2d(u, v)) != TopAbs_IN) continue;
       Vec3 p, n;
       if (!surface.evaluate(u, v, p, n)) continue;
+      const double c = n.x * d.X() + n.y * d.Y() + n.z * d.Z();
+      lo = std::min(lo, c);
+      hi = std::max(hi, c);
+      any = true;
+    }
+  }
+  // And the nodes of the face's mesh, on its edges too: a strip past the
+  // silhouette narrower than the grid's spacing holds some (a hole's face of
+  // Power_Jack_PTH.step, face 92 along +z, reaches 0.07 mm below its axis:
+  // taken for negative, its strip facing +z was swept down through the
+  // part's material, and the face came out 6 % free where every OCCT line
+  // from it is blocked).
+  TopLoc_Location loc;
+  const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, loc);
+  if (!mesh.IsNull() && mesh->HasUVNodes()) {
+    for (int i = 1; i <= mesh->NbNodes(); ++i) {
+      const gp_Pnt2d uv = mesh->UVNode(i);
+      Vec3 p, n;
+      if (!surface.evaluate(uv.X(), uv.Y(), p, n)) continue;
       const double c = n.x * d.X() + n.y * d.Y() + n.z * d.Z();
       lo = std::min(lo, c);
       hi = std::max(hi, c);

@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
@@ -111,6 +114,42 @@ TEST(SilhouetteSplit, ThinPlanarRingKeepsItsSide) {
     ASSERT_EQ(across.size(), 1u);
     EXPECT_EQ(across[0].orientation, Orientation::kPerpendicular);
   }
+}
+
+// A hole of radius 2 along x through a 10 mm block, axis at z = 5, under a
+// slot from the bottom up to z = 4.93: the hole's face runs from 0.07 mm
+// below its axis on one side, over the top, to the same height on the
+// other. Along +z it is mostly negative, with a strip 0.07 mm high along
+// each edge that faces +z: no point of an 11 x 11 grid lies in them, but
+// the nodes of the face's mesh on its edges do.
+TEST(SilhouetteSplit, StripsPastTheSilhouetteNarrowerThanTheGrid) {
+  TopoDS_Shape s = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape();
+  s = BRepAlgoAPI_Cut(
+          s, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-1, 5, 5), gp::DX()), 2, 12)
+                 .Shape())
+          .Shape();
+  s = BRepAlgoAPI_Cut(
+          s,
+          BRepPrimAPI_MakeBox(gp_Pnt(-1, 3, -1), gp_Pnt(11, 7, 4.93)).Shape())
+          .Shape();
+  BRepMesh_IncrementalMesh(s, 0.01, false, 0.3, false);
+  // The hole may come as one face or as two (at its seam): all of them.
+  double positive = 0, negative = 0, area = 0;
+  for (TopExp_Explorer ex(s, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face f = TopoDS::Face(ex.Current());
+    if (BRepAdaptor_Surface(f).GetType() != GeomAbs_Cylinder) continue;
+    area += face_area_of(f);
+    for (const SilhouettePiece& p :
+         silhouette_split(f, gp::DZ(), kSinBand, 1e-7)) {
+      if (p.orientation == Orientation::kPositive) positive += p.area;
+      if (p.orientation == Orientation::kNegative) negative += p.area;
+    }
+  }
+  ASSERT_GT(area, 0) << "no hole face";
+  // Each strip: 2 mm x asin(0.035) of arc, 10 mm long.
+  const double strips = 2 * 10 * 2 * std::asin(0.07 / 2);
+  EXPECT_NEAR(positive, strips, 0.05 * strips);
+  EXPECT_NEAR(positive + negative, area, 1e-6 * area);
 }
 
 TEST(SilhouetteSplit, ObliqueCone) {
