@@ -157,12 +157,20 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // A sample whose own normal lies across the silhouette from its
       // triangle's label belongs to the next region: probing it along this
       // region's direction would see its own surface curve back.
-      if ((o == Orientation::kPositive && c <= sin_band) ||
-          (o == Orientation::kNegative && c >= -sin_band)) {
+      // Samples on the outer wire within the band still face their region's
+      // way: along a silhouette edge, where a shadow of a face above may
+      // end, they are the only samples (occt/bug33398.step solid 3, +y:
+      // face 294's corner under face 98).
+      const double across = s.on_outer_wire ? 0.0 : sin_band;
+      if ((o == Orientation::kPositive && c <= across) ||
+          (o == Orientation::kNegative && c >= -across)) {
         ++tallies[fi][r].skipped_across_silhouette;
         continue;
       }
-      if (o != Orientation::kPerpendicular && std::abs(c) < sin_near)
+      // (Those wire samples within the band do not count here: a face's
+      // edge along its silhouette is no sign that the face is near it.)
+      if (o != Orientation::kPerpendicular && std::abs(c) < sin_near &&
+          !(s.on_outer_wire && std::abs(c) <= sin_band))
         ++tallies[fi][r].near_perpendicular;
       tallies[fi][r].max_abs_nd =
           std::max(tallies[fi][r].max_abs_nd, std::abs(c));

@@ -196,12 +196,14 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
   }
 }
 
-// occt/bug33398.step, solid 3, d = +y: faces 5, 259 (tori) and 260 (a
-// cylinder) lie 6 mm under face 98, which shadows a strip of each along its
-// edge, 1-4 % of it. The strip is thinner than the rays' offset (0.32 mm):
-// only samples on the outer wire lie in it, and only their casts from a
-// sixteenth of the offset meet face 98. The rays call the faces fully
-// accessible, so hybrid must send them: a missed undercut otherwise.
+// occt/bug33398.step, solid 3, d = +y: faces 5, 259, 294 (tori), 260 (a
+// cylinder) and 296 (a B-spline) lie 6-7 mm under face 98, which shadows a
+// strip of each along its edge, 1-4 % of it (a corner by the silhouette
+// edge, within the perpendicular band, on 294 and 296). The strip is
+// thinner than the rays' offset (0.32 mm): only samples on the outer wire
+// lie in it, and only their casts from a sixteenth of the offset meet face
+// 98. The rays call the faces fully accessible, so hybrid must send them: a
+// missed undercut otherwise.
 TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
   const std::string path = real_part_or_empty("occt/bug33398.step");
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
@@ -211,7 +213,7 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
   const Vec3 d{0, 1, 0};
   const RayScene scene(part.mesh);
   const AccessResult rays = classify_accessibility(part, scene, d);
-  for (const FaceId id : {5, 259, 260}) {
+  for (const FaceId id : {5, 259, 260, 294, 296}) {
     const FaceAccess& f = rays.faces[id - 1];
     EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
     EXPECT_TRUE(hybrid_sends(f)) << id;
