@@ -49,6 +49,23 @@ TopoDS_Shape thin_bridge() {
   return s;
 }
 
+// The part along d in each mode, without features.
+struct ThreeModes {
+  SolidReport fast, hybrid, exact;
+};
+ThreeModes analyze_three_ways(const PartData& part, const Vec3& d) {
+  AnalyzeParams p;
+  p.recognize_features = false;
+  ThreeModes out;
+  for (const auto& [mode, report] :
+       {std::pair{"fast", &out.fast}, std::pair{"hybrid", &out.hybrid},
+        std::pair{"exact", &out.exact}}) {
+    p.mode = mode;
+    *report = analyze_solid(part, d, p);
+  }
+  return out;
+}
+
 TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
   LoadParams load;
   load.samples_per_solid = 2000;
@@ -62,16 +79,7 @@ TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
         (top == 0 || f.area > part.face(top).area))
       top = f.id;
   ASSERT_GT(top, 0);
-  AnalyzeParams fast_p;
-  fast_p.mode = "fast";
-  fast_p.recognize_features = false;
-  AnalyzeParams hybrid_p = fast_p;
-  hybrid_p.mode = "hybrid";
-  AnalyzeParams exact_p = fast_p;
-  exact_p.mode = "exact";
-  const SolidReport fast = analyze_solid(part, d, fast_p);
-  const SolidReport hybrid = analyze_solid(part, d, hybrid_p);
-  const SolidReport exact = analyze_solid(part, d, exact_p);
+  const auto [fast, hybrid, exact] = analyze_three_ways(part, d);
   const FaceAccess& e = exact.access.faces[top - 1];
   EXPECT_EQ(e.source, "exact");
   EXPECT_EQ(e.access, Access::kPartiallyAccessible);
@@ -116,14 +124,7 @@ TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
   const FaceId plate_top = datasets::face_at_probe(shape, {25, 5, 2}, 1e-3);
   ASSERT_GT(block_top, 0);
   ASSERT_GT(plate_top, 0);
-  AnalyzeParams fast_p;
-  fast_p.mode = "fast";
-  fast_p.recognize_features = false;
-  AnalyzeParams hybrid_p = fast_p;
-  hybrid_p.mode = "hybrid";
-  AnalyzeParams exact_p = fast_p;
-  exact_p.mode = "exact";
-  const SolidReport fast = analyze_solid(part, d, fast_p);
+  const auto [fast, hybrid, exact] = analyze_three_ways(part, d);
   ASSERT_EQ(fast.access.faces[block_top - 1].access, Access::kFullyAccessible);
   ASSERT_EQ(fast.access.faces[plate_top - 1].access, Access::kFullyAccessible);
   AccessResult marked = fast.access;
@@ -135,8 +136,6 @@ TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
   EXPECT_FALSE(has_thin(marked.faces[block_top - 1]));
   EXPECT_TRUE(has_thin(marked.faces[plate_top - 1]));
 
-  const SolidReport hybrid = analyze_solid(part, d, hybrid_p);
-  const SolidReport exact = analyze_solid(part, d, exact_p);
   EXPECT_EQ(exact.access.faces[block_top - 1].access, Access::kFullyAccessible);
   EXPECT_EQ(exact.access.faces[plate_top - 1].access,
             Access::kPartiallyAccessible);

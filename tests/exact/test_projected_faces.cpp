@@ -21,15 +21,22 @@ namespace {
 using datasets::detail::box;
 using datasets::detail::fuse;
 
+// The stepped block of the header.
+TopoDS_Shape step_block() {
+  return fuse(box({0, 0, 0}, {20, 10, 10}), box({10, 0, 10}, {20, 10, 20}));
+}
+
+// The id of the face of `shape` at p (within 1e-3 mm), checked to exist.
+FaceId face_at(const TopoDS_Shape& shape, const Vec3& p) {
+  const FaceId id = datasets::face_at_probe(shape, p, 1e-3);
+  EXPECT_GT(id, 0) << "no face at " << p.x << " " << p.y << " " << p.z;
+  return id;
+}
+
 TEST(ProjectedOverlap, StepBlockAlongZ) {
-  const TopoDS_Shape shape =
-      fuse(box({0, 0, 0}, {20, 10, 10}), box({10, 0, 10}, {20, 10, 20}));
+  const TopoDS_Shape shape = step_block();
   const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
-  auto at = [&](const Vec3& p) {
-    const FaceId id = datasets::face_at_probe(shape, p, 1e-3);
-    EXPECT_GT(id, 0);
-    return id;
-  };
+  auto at = [&](const Vec3& p) { return face_at(shape, p); };
   const FaceId bottom = at({15, 5, 0}), lower_top = at({5, 5, 10}),
                upper_top = at({15, 5, 20}), step_wall = at({10, 5, 15}),
                side = at({5, 0, 5});
@@ -56,14 +63,9 @@ TEST(ProjectedOverlap, StepBlockAlongZ) {
 // bottom, the upper top 20 mm; nothing lies in front of the bottom along
 // -z; the tops only touch, so neither hangs over the other.
 TEST(ProjectedOverlap, InFrontAlongEitherSense) {
-  const TopoDS_Shape shape =
-      fuse(box({0, 0, 0}, {20, 10, 10}), box({10, 0, 10}, {20, 10, 20}));
+  const TopoDS_Shape shape = step_block();
   const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
-  auto at = [&](const Vec3& p) {
-    const FaceId id = datasets::face_at_probe(shape, p, 1e-3);
-    EXPECT_GT(id, 0);
-    return id;
-  };
+  auto at = [&](const Vec3& p) { return face_at(shape, p); };
   const FaceId bottom = at({15, 5, 0}), lower_top = at({5, 5, 10}),
                upper_top = at({15, 5, 20});
   ProjectedFaces along_z(part, {0, 0, 1});
@@ -88,15 +90,10 @@ TEST(ProjectedOverlap, InFrontAlongEitherSense) {
 // and the upper top (x 10..20) touch, and the bottom covers; the top of a
 // pillar on the lower top (x 2..9) stays 1 mm away.
 TEST(ProjectedOverlap, NearTheOutlineOfAWallAlongD) {
-  const TopoDS_Shape shape =
-      fuse(box({0, 0, 0}, {20, 10, 10}), box({10, 0, 10}, {20, 10, 20}));
+  const TopoDS_Shape shape = step_block();
   const TopoDS_Shape whole = fuse(shape, box({2, 2, 10}, {9, 8, 15}));
   const PartData part = prepare_solid(whole, 1, LoadParams{}, nullptr);
-  auto at = [&](const Vec3& p) {
-    const FaceId id = datasets::face_at_probe(whole, p, 1e-3);
-    EXPECT_GT(id, 0);
-    return id;
-  };
+  auto at = [&](const Vec3& p) { return face_at(whole, p); };
   const FaceId bottom = at({15, 5, 0}), lower_top = at({1, 1, 10}),
                step_wall = at({10, 5, 15}), pillar_top = at({5, 5, 15});
   ProjectedFaces along_z(part, {0, 0, 1});
