@@ -99,7 +99,7 @@ ExactContext::ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
   if (part && params_.prune_by_projection &&
       part->faces.size() == static_cast<size_t>(faces_.Extent())) {
     projected_ = std::make_unique<ProjectedFaces>(*part, direction);
-    deflection_ = part->deflection > 0 ? part->deflection : 1e-3 * size_;
+    deflection_ = part->deflection_or_default();
   }
   length_ = params_.sweep_length_factor * size_;
   fuzzy_ = params_.fuzzy_relative * size_;

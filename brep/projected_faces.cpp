@@ -54,7 +54,7 @@ const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {
   const size_t i = static_cast<size_t>(id);
   if (done_[i]) return tris_[i];
   done_[i] = 1;
-  const double size = part_.size() > 0 ? part_.size() : 1.0;
+  const double size = part_.scale();
   const double min_area = 1e-14 * size * size;
   for (uint32_t t : part_.faces[i - 1].triangles) {
     const auto& tri = part_.mesh.triangles[t];

@@ -56,8 +56,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   const Vec3 d = normalized(direction);
   result.direction = d;
 
-  const double size = part.size() > 0 ? part.size() : 1.0;
-  const double deflection = part.deflection > 0 ? part.deflection : 1e-3 * size;
+  const double size = part.scale();
+  const double deflection = part.deflection_or_default();
   const double offset =
       std::max(params.origin_offset_deflections * deflection, 1e-7 * size);
   const double perp_offset =

@@ -63,8 +63,8 @@ FeatureResult recognize_features(const PartData& part,
   const auto start = std::chrono::steady_clock::now();
   Context ctx{part, access, scene, params, normalized(access.direction),
               1,    1e-3,   {},    {}};
-  ctx.size = part.size() > 0 ? part.size() : 1.0;
-  ctx.deflection = part.deflection > 0 ? part.deflection : 1e-3 * ctx.size;
+  ctx.size = part.scale();
+  ctx.deflection = part.deflection_or_default();
   prepare_probe_samples(ctx);
 
   FeatureResult result;

@@ -73,8 +73,8 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
   const size_t n = std::min(part.faces.size(), access.faces.size());
   std::vector<Footprint> fp(n);
   ProjectedFaces projected(part, d);
-  const double size = part.size() > 0 ? part.size() : 1.0;
-  const double deflection = part.deflection > 0 ? part.deflection : 1e-3 * size;
+  const double size = part.scale();
+  const double deflection = part.deflection_or_default();
   for (size_t i = 0; i < n; ++i)
     fp[i] = footprint(part.faces[i].bbox, d, e1, e2);
   // Faces narrower than the sample spacing of the face below them (their

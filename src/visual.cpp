@@ -67,8 +67,8 @@ std::vector<uint8_t> blocked_triangles(const SolidReport& solid,
   if (!any) return blocked;
   const Vec3 d = normalized(direction);
   const AccessParams ap{};
-  const double size = part.size() > 0 ? part.size() : 1.0;
-  const double deflection = part.deflection > 0 ? part.deflection : 1e-3 * size;
+  const double size = part.scale();
+  const double deflection = part.deflection_or_default();
   const double offset =
       std::max(ap.origin_offset_deflections * deflection, 1e-7 * size);
   const double perp_offset =
@@ -248,9 +248,8 @@ Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
           any_blocked = true;
         }
     }
-    const double size = s.part.size() > 0 ? s.part.size() : 1.0;
-    const double deflection =
-        s.part.deflection > 0 ? s.part.deflection : 1e-3 * size;
+    const double size = s.part.scale();
+    const double deflection = s.part.deflection_or_default();
     probe_offset =
         std::max(probe_offset, std::max(3.0 * deflection, 1e-3 * size));
     const std::vector<Rgb> colours = triangle_colours(s, d, blocked);

@@ -229,6 +229,12 @@ struct PartData {
   std::shared_ptr<const BrepSolid> solid;
 
   double size() const { return bbox.diagonal(); }
+  /// size(), or 1 mm for a part of no extent: a length scale never zero.
+  double scale() const { return size() > 0 ? size() : 1.0; }
+  /// `deflection`, or 1e-3 of scale() when it is unknown (not meshed).
+  double deflection_or_default() const {
+    return deflection > 0 ? deflection : 1e-3 * scale();
+  }
   const FaceData& face(FaceId id) const { return faces.at(id - 1); }
 };
 
