@@ -36,6 +36,9 @@ struct Tally {
   int plus_free = 0, minus_free = 0, probes = 0;
   int near_perpendicular = 0;
   int skipped_across_silhouette = 0;
+  // Samples whose rays all started inside the part (see `hold`).
+  int held_interior = 0, held_wire = 0;
+  double held_weight = 0;
   double max_abs_nd = 0;  // over the samples' exact normals
 };
 
@@ -263,6 +266,51 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   };
   std::vector<char> crossed_back(rays.size(), 0);
   cross_backs(rays, hits, &crossed_back);
+  // A ray still stopped by a facet's back after the crossings started in
+  // real material: its origin, pushed out along the normal, went past a
+  // concave edge into the wall next to the face. Such a ray says nothing of
+  // the face; it is cast again from a quarter, then a sixteenth, of its
+  // offset, and the first cast that does not start inside stands for the
+  // sample (occt/r0901_ec.stp along +z: 6 of 1900 samples of face 278, a
+  // wall of 10 000 mm2, started 0.67 mm out inside ribs that stand on it,
+  // and the face came out partially accessible where exact finds it fully
+  // accessible). From so close a ray may start behind its own facets:
+  // those are crossed as above. The face stays marked "inside_hit", so
+  // hybrid still checks it.
+  auto starts_inside = [&](const Ray& r, const RayHit& h) {
+    return h.hit() && dot(part.mesh.triangle_normal(h.triangle), r.direction) >
+                          sin_grazing;
+  };
+  std::vector<char> recast(rays.size(), 0);
+  for (const double fraction : {0.25, 0.0625}) {
+    std::vector<Ray> again;
+    std::vector<size_t> which;
+    for (size_t i = 0; i < rays.size(); ++i) {
+      if (recast[i] || !starts_inside(rays[i], hits[i])) continue;
+      const Probe& p = probes[i];
+      const FaceSample& s = sample_at(p.face, p.sample);
+      // The jitter lies across the normal: this is the offset itself.
+      const double o_n = dot(rays[i].origin - s.point, s.normal);
+      if (!(o_n > 0)) continue;
+      Ray r = rays[i];
+      r.origin = r.origin - s.normal * ((1 - fraction) * o_n);
+      again.push_back(r);
+      which.push_back(i);
+    }
+    if (again.empty()) break;
+    std::vector<RayHit> again_hits;
+    scene.intersect(again, again_hits);
+    result.ray_count += again.size();
+    cross_backs(again, again_hits, nullptr);
+    for (size_t k = 0; k < which.size(); ++k) {
+      if (starts_inside(again[k], again_hits[k])) continue;
+      const size_t i = which[k];
+      rays[i] = again[k];
+      hits[i] = again_hits[k];
+      recast[i] = 1;
+      crossed_back[i] = 1;
+    }
+  }
   // Off a curved face the rays start a few deflections out, clear of its
   // chords. Near an edge that start can lie past the neighbouring face's
   // plane, outside the part (the rim of a hole's fillet on
@@ -284,7 +332,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     std::vector<size_t> which;
     for (size_t i = 0; i < rays.size(); ++i) {
       const Probe& p = probes[i];
-      if (hits[i].hit() || offset_sensitive[i] ||
+      if (hits[i].hit() || offset_sensitive[i] || recast[i] ||
           part.faces[p.face].surface == SurfaceType::kPlane ||
           regions[p.face][p.region].orientation == Orientation::kPerpendicular)
         continue;
@@ -341,6 +389,21 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     if (h.hit()) occluders[fi].insert(h.face);
   };
 
+  // A sample whose every cast started inside the part (within the
+  // tessellation's error of a concave edge, where the facets of the wall
+  // beside the face cover the face's own points: ec_soapbox-A.stp face 70
+  // along +z, whose samples within 0.1 mm of the foot of a rim all met the
+  // rim's inside) is held back: the other samples decide. Only where a
+  // region has no other sample do the held ones count, as blocked.
+  auto hold = [&](FaceAccess& fa, Tally& t, const Probe& p) {
+    add_reason(fa, "inside_hit");
+    if (p.wire) {
+      ++t.held_wire;
+    } else {
+      ++t.held_interior;
+      t.held_weight += p.weight;
+    }
+  };
   for (size_t i = 0; i < probes.size(); ++i) {
     const Probe& p = probes[i];
     FaceAccess& fa = result.faces[p.face];
@@ -352,7 +415,16 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const RayHit& down = hits[i + 1];
       ++i;
       const bool free_up = !up.hit(), free_down = !down.hit();
+      // A recast decides the sample only where the other ray is blocked.
+      if ((recast[i - 1] || recast[i]) && !(!recast[i - 1] && free_up) &&
+          !(!recast[i] && free_down))
+        add_reason(fa, "inside_hit");
       free_sample = free_up || free_down;
+      if (!free_sample &&
+          (starts_inside(rays[i - 1], up) || starts_inside(rays[i], down))) {
+        hold(fa, t, p);
+        continue;
+      }
       t.plus_free += free_up;
       t.minus_free += free_down;
       ++t.probes;
@@ -373,8 +445,13 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     } else {
       const RayHit& h = hits[i];
       free_sample = !h.hit();
-      ++t.probes;
       if (offset_sensitive[i]) add_reason(fa, "offset_sensitive");
+      if (recast[i]) add_reason(fa, "inside_hit");
+      if (starts_inside(rays[i], h)) {
+        hold(fa, t, p);
+        continue;
+      }
+      ++t.probes;
       if (!free_sample) {
         HitDoubts doubt =
             doubts_of(h, o == Orientation::kPositive ? d : -d, p.face);
@@ -419,7 +496,14 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     std::set<Element> elements;
     for (size_t r = 0; r < rs.size(); ++r) {
       RegionAccess& reg = rs[r];
-      const Tally& t = tallies[fi][r];
+      Tally t = tallies[fi][r];
+      if (t.interior + t.wire == 0) {
+        // Only held samples: blocked, as they were hit.
+        t.interior = t.held_interior;
+        t.wire = t.held_wire;
+        t.weight = t.held_weight;
+        t.probes = t.held_interior + t.held_wire;
+      }
       orientations.insert(reg.orientation);
       reg.samples = t.interior;
       reg.wire_samples = t.wire;

@@ -146,6 +146,54 @@ TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
         << "face " << id;
 }
 
+// Two upright cylinders of radius 10 and height 20, 19 mm apart, fused: where
+// their walls meet, the gap between them closes at 36 degrees.
+TopoDS_Shape two_bosses() {
+  const gp_Dir z(0, 0, 1);
+  return BRepAlgoAPI_Fuse(
+             BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), z), 10, 20)
+                 .Shape(),
+             BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(19, 0, 0), z), 10, 20)
+                 .Shape())
+      .Shape();
+}
+
+// Along z both walls are open at both ends: fully accessible. Their rays
+// start 1.5 mm out (a large offset, to make the case common): near the
+// closing gap that is inside the other boss, and such rays say nothing of
+// the wall. Cast again from closer, or held back, they leave both walls
+// fully accessible, as exact finds them, and mark them inside_hit. Counted
+// as blocked, they made the walls partially accessible.
+TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
+  LoadParams load;
+  load.samples_per_solid = 4000;
+  const TopoDS_Shape shape = two_bosses();
+  const PartData part = prepare_solid(shape, 1, load, nullptr);
+  const Vec3 d{0, 0, 1};
+  const FaceId wall_a = datasets::face_at_probe(shape, {-10, 0, 10}, 1e-3);
+  const FaceId wall_b = datasets::face_at_probe(shape, {29, 0, 10}, 1e-3);
+  ASSERT_GT(wall_a, 0);
+  ASSERT_GT(wall_b, 0);
+  AccessParams access;
+  access.perpendicular_offset_relative = 1.5 / part.size();
+  RayScene scene(part.mesh);
+  const AccessResult fast = classify_accessibility(part, scene, d, access);
+  AnalyzeParams p;
+  p.recognize_features = false;
+  p.mode = "exact";
+  const SolidReport exact = analyze_solid(part, d, p);
+  for (const FaceId id : {wall_a, wall_b}) {
+    const FaceAccess& f = fast.faces[id - 1];
+    EXPECT_EQ(f.orientation, Orientation::kPerpendicular) << id;
+    EXPECT_EQ(exact.access.faces[id - 1].access, Access::kFullyAccessible)
+        << id;
+    EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
+    EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), "inside_hit"),
+              f.ambiguity.end())
+        << id;
+  }
+}
+
 // A 20 x 20 x 4 plate with a hole of radius r along z, its bottom rim
 // rounded by a fillet of radius f (a torus).
 TopoDS_Shape plate_with_filleted_hole(double r, double f) {
