@@ -266,27 +266,50 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   };
   std::vector<char> crossed_back(rays.size(), 0);
   cross_backs(rays, hits, &crossed_back);
-  // A ray still stopped by a facet's back after the crossings started in
-  // real material: its origin, pushed out along the normal, went past a
-  // concave edge into the wall next to the face. Such a ray says nothing of
-  // the face; it is cast again from a quarter, then a sixteenth, of its
-  // offset, and the first cast that does not start inside stands for the
-  // sample (occt/r0901_ec.stp along +z: 6 of 1900 samples of face 278, a
-  // wall of 10 000 mm2, started 0.67 mm out inside ribs that stand on it,
-  // and the face came out partially accessible where exact finds it fully
-  // accessible). From so close a ray may start behind its own facets:
-  // those are crossed as above. The face stays marked "inside_hit", so
-  // hybrid still checks it.
+  // Two first hits say nothing of the face, and the sample is cast again
+  // from a quarter, then a sixteenth, of its offset; the first cast that
+  // says more stands for it:
+  // - A ray still stopped by a facet's back after the crossings started in
+  //   real material: its origin, pushed out along the normal, went past a
+  //   concave edge into the wall next to the face (occt/r0901_ec.stp along
+  //   +z: 6 of 1900 samples of face 278, a wall of 10 000 mm2, started
+  //   0.67 mm out inside ribs that stand on it, and the face came out
+  //   partially accessible where exact finds it fully accessible).
+  // - A ray that grazes a curved face: near a concave edge the offset can
+  //   put the origin inside the exact surface of the wall next to the face
+  //   but outside its chords, and the ray runs down along the facets until
+  //   one of them, tilted by the triangulation, stops it (trj10_b2-oc-214
+  //   along +z: face 128, a horizontal cylinder, meets an upright one, face
+  //   168; its samples by their common edge grazed 168 10-18 mm down).
+  // From so close a ray may start behind its own facets: those are crossed
+  // as above. The face stays marked (inside_hit, grazing_hit), so hybrid
+  // still checks it.
   auto starts_inside = [&](const Ray& r, const RayHit& h) {
     return h.hit() && dot(part.mesh.triangle_normal(h.triangle), r.direction) >
                           sin_grazing;
   };
-  std::vector<char> recast(rays.size(), 0);
+  auto grazes_curved = [&](const Ray& r, const RayHit& h) {
+    return h.hit() &&
+           std::abs(dot(part.mesh.triangle_normal(h.triangle), r.direction)) <
+               sin_grazing &&
+           h.face >= 1 && static_cast<size_t>(h.face) <= part.faces.size() &&
+           part.faces[h.face - 1].surface != SurfaceType::kPlane;
+  };
+  enum Recast : char { kNotRecast, kFromInside, kFromGrazing };
+  auto doubt_of = [&](const Ray& r, const RayHit& h) {
+    return starts_inside(r, h)   ? kFromInside
+           : grazes_curved(r, h) ? kFromGrazing
+                                 : kNotRecast;
+  };
+  std::vector<char> recast(rays.size(), kNotRecast);
+  std::vector<char> first_doubt(rays.size(), kNotRecast);
+  for (size_t i = 0; i < rays.size(); ++i)
+    first_doubt[i] = doubt_of(rays[i], hits[i]);
   for (const double fraction : {0.25, 0.0625}) {
     std::vector<Ray> again;
     std::vector<size_t> which;
     for (size_t i = 0; i < rays.size(); ++i) {
-      if (recast[i] || !starts_inside(rays[i], hits[i])) continue;
+      if (recast[i] || !first_doubt[i]) continue;
       const Probe& p = probes[i];
       const FaceSample& s = sample_at(p.face, p.sample);
       // The jitter lies across the normal: this is the offset itself.
@@ -303,12 +326,12 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     result.ray_count += again.size();
     cross_backs(again, again_hits, nullptr);
     for (size_t k = 0; k < which.size(); ++k) {
-      if (starts_inside(again[k], again_hits[k])) continue;
+      if (doubt_of(again[k], again_hits[k]) != kNotRecast) continue;
       const size_t i = which[k];
       rays[i] = again[k];
       hits[i] = again_hits[k];
-      recast[i] = 1;
-      crossed_back[i] = 1;
+      recast[i] = first_doubt[i];
+      if (recast[i] == kFromInside) crossed_back[i] = 1;
     }
   }
   // Off a curved face the rays start a few deflections out, clear of its
@@ -395,6 +418,10 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // along +z, whose samples within 0.1 mm of the foot of a rim all met the
   // rim's inside) is held back: the other samples decide. Only where a
   // region has no other sample do the held ones count, as blocked.
+  auto note_recast = [&](FaceAccess& fa, char why) {
+    if (why == kFromInside) add_reason(fa, "inside_hit");
+    if (why == kFromGrazing) add_reason(fa, "grazing_hit");
+  };
   auto hold = [&](FaceAccess& fa, Tally& t, const Probe& p) {
     add_reason(fa, "inside_hit");
     if (p.wire) {
@@ -417,8 +444,10 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const bool free_up = !up.hit(), free_down = !down.hit();
       // A recast decides the sample only where the other ray is blocked.
       if ((recast[i - 1] || recast[i]) && !(!recast[i - 1] && free_up) &&
-          !(!recast[i] && free_down))
-        add_reason(fa, "inside_hit");
+          !(!recast[i] && free_down)) {
+        note_recast(fa, recast[i - 1]);
+        note_recast(fa, recast[i]);
+      }
       free_sample = free_up || free_down;
       if (!free_sample &&
           (starts_inside(rays[i - 1], up) || starts_inside(rays[i], down))) {
@@ -446,7 +475,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const RayHit& h = hits[i];
       free_sample = !h.hit();
       if (offset_sensitive[i]) add_reason(fa, "offset_sensitive");
-      if (recast[i]) add_reason(fa, "inside_hit");
+      note_recast(fa, recast[i]);
       if (starts_inside(rays[i], h)) {
         hold(fa, t, p);
         continue;

@@ -194,6 +194,36 @@ TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
   }
 }
 
+// occt/trj10_b2-oc-214.stp along +z: face 128, a horizontal cylinder,
+// meets face 168, an upright one (radius 28). By their common edge the
+// offset puts the origins of 128's rays inside 168's exact surface but
+// outside its chords, and the rays ran down along 168's facets until one,
+// tilted by the triangulation, stopped them at a grazing angle, 10-18 mm
+// down: 0.1 % of 128 came out blocked. Cast again from closer they pass, as
+// every OCCT line does: fully accessible, as exact finds it, and still
+// sent (grazing_hit).
+TEST(Fast, RaysThatGrazeTheNextWallAreCastAgainFromCloser) {
+  const std::string path = real_part_or_empty("occt/trj10_b2-oc-214.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{0, 0, 1};
+  const RayScene scene(part.mesh);
+  const AccessResult rays = classify_accessibility(part, scene, d);
+  const FaceAccess& f = rays.faces[128 - 1];
+  EXPECT_EQ(f.access, Access::kFullyAccessible);
+  EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), "grazing_hit"),
+            f.ambiguity.end());
+  EXPECT_TRUE(hybrid_sends(f));
+  ExactParams params;
+  params.face_timeout_s = 60;
+  params.part_timeout_s = 120;
+  const ExactFaceResult e = exact_face_access(part, 128, d, params);
+  ASSERT_FALSE(e.failed || e.timed_out) << e.error;
+  EXPECT_EQ(e.access, Access::kFullyAccessible);
+}
+
 // A 20 x 20 x 4 plate with a hole of radius r along z, its bottom rim
 // rounded by a fillet of radius f (a torus).
 TopoDS_Shape plate_with_filleted_hole(double r, double f) {
