@@ -83,6 +83,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   const double sin_near =
       std::sin(params.near_perpendicular_deg * M_PI / 180.0);
   const double sin_grazing = std::sin(params.grazing_deg * M_PI / 180.0);
+  const double sin_close_hit = std::sin(params.close_hit_deg * M_PI / 180.0);
 
   std::vector<std::vector<RegionAccess>> regions =
       split_regions(part, d, params);
@@ -348,7 +349,11 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // within the chordal band are crossed as above. Samples on the outer wire
   // too: a shadow along a face's edge thinner than the offset may hold only
   // them (fillets of occt/bug33398.step solid 3 along +y, 6 mm under face
-  // 98, shadowed 1-4 % in a strip along one edge).
+  // 98, shadowed 1-4 % in a strip along one edge). Where the closer cast
+  // meets its blocker head-on (params.close_hit_deg), the sample takes that
+  // hit: over 48 reference runs that gave 52 faces exact's class and took
+  // it from 2 (small tori of bug33398 with 2 % free), and fast's missed
+  // undercuts went from 65 faces to 42.
   std::vector<char> offset_sensitive(rays.size(), 0);
   for (const double fraction : {0.25, 0.0625}) {
     std::vector<Ray> close;
@@ -374,7 +379,17 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       if (!h.hit() || h.t <= near_hit) continue;
       const double cn =
           dot(part.mesh.triangle_normal(h.triangle), close[k].direction);
-      if (cn < -sin_grazing) offset_sensitive[which[k]] = 1;
+      if (cn < -sin_grazing) {
+        offset_sensitive[which[k]] = 1;
+        // Met head-on, the blocker is sure: the full offset started the ray
+        // beside it (past a neighbouring face's plane), and the sample is
+        // blocked. A near-grazing hit on a wall along d (ec_soapbox-A face
+        // 45, whose facets the triangulation tilts by 2 degrees) is not.
+        if (cn < -sin_close_hit) {
+          hits[which[k]] = h;
+          rays[which[k]] = close[k];
+        }
+      }
     }
   }
   result.rays_ms = ms_since(trace_start);

@@ -72,6 +72,11 @@ struct AccessParams {
   /// Hits on triangles within this angle of the ray are grazing
   /// ("grazing_hit"). Degrees. Default 2.
   double grazing_deg = 2.0;
+  /// A free ray from a curved face is cast again from closer (see
+  /// "offset_sensitive"); when such a cast meets a face more than this angle
+  /// off the face's plane, the hit is taken and the sample is blocked.
+  /// Degrees. Default 10.
+  double close_hit_deg = 10.0;
   /// A ray whose first hit is a facet's back (more than grazing_deg off its
   /// plane) started inside the meshed solid; when the facet lies within
   /// (origin_offset_deflections + 1) deflections of the origin across its

@@ -243,10 +243,10 @@ TopoDS_Shape plate_with_filleted_hole(double r, double f) {
 
 // Across the hole (d = +x) every point of the rim fillet looks at the
 // fillet's far side. Rays that start a few deflections off it near the rim
-// start below the plate and pass under it: the rays call it partially
-// accessible, but mark it offset_sensitive, and hybrid gives the exact
-// class. A fillet of 0.025 mm is narrower than the rays' offset (0.057 mm
-// here): only the cast from a sixteenth of it sees the far side.
+// start below the plate and pass under it; they are marked
+// offset_sensitive, and hybrid gives the exact class. A fillet of 0.025 mm is
+// narrower than the rays' offset (0.057 mm here): only the cast from a
+// sixteenth of it sees the far side.
 TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
   for (const auto& [r, f] : {std::pair{1.5, 0.5}, std::pair{0.7, 0.4},
                              std::pair{1.0, 0.04}, std::pair{1.0, 0.025}}) {
@@ -264,6 +264,12 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     hybrid_p.exact.face_timeout_s = 60;
     hybrid_p.exact.part_timeout_s = 120;
     const SolidReport hybrid = analyze_solid(part, {1, 0, 0}, hybrid_p);
+    // The casts from closer that meet the far side head-on block their
+    // samples: fast alone no longer calls the fillet fully accessible.
+    const RayScene scene(part.mesh);
+    const FaceAccess& fast =
+        classify_accessibility(part, scene, {1, 0, 0}).faces[torus - 1];
+    EXPECT_NE(fast.access, Access::kFullyAccessible);
     const FaceAccess& h = hybrid.access.faces[torus - 1];
     EXPECT_NE(
         std::find(h.ambiguity.begin(), h.ambiguity.end(), "offset_sensitive"),
