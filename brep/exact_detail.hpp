@@ -161,12 +161,24 @@ class ExactContext {
     if (Clock::now() > deadline_) throw ExactTimeout{};
   }
 
+  /// One cut of boolean_cut on faces: the tool and the area left after it.
+  struct CutStep {
+    TopoDS_Shape tool;
+    double area_after = 0;
+  };
   /// Runs a boolean of `object` by `tools` (op: cut or common) with the
   /// fuzzy value, non-destructive, single-threaded, under the deadline.
+  /// `steps` (optional, faces only) gets every cut that ran, in order.
   TopoDS_Shape boolean_cut(const TopTools_ListOfShape& objects,
                            const TopTools_ListOfShape& tools,
                            TopTools_ListOfShape* outer_edges_kept = nullptr,
-                           const TopTools_ListOfShape* outer_edges = nullptr);
+                           const TopTools_ListOfShape* outer_edges = nullptr,
+                           std::vector<CutStep>* steps = nullptr);
+  /// Whether `tool` is a sweep of prism() whose piece lies on a plane,
+  /// cylinder, cone, sphere or torus: a piece of one orientation of such a
+  /// surface is a graph over its projection along d (it never lies over
+  /// itself, as a helicoid's can).
+  bool sweeps_a_graph(const TopoDS_Shape& tool) const;
   TopoDS_Shape boolean_common(const TopoDS_Shape& a, const TopoDS_Shape& b);
   /// True when a cut of `before` by a tool with box `tool` left nothing,
   /// though some of `before` lies outside that box (an OCCT failure).

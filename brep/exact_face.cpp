@@ -399,10 +399,26 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& tool,
   return dropped ? TopoDS_Shape(kept) : result;
 }
 
+bool ExactContext::sweeps_a_graph(const TopoDS_Shape& tool) const {
+  const auto source = sweep_sources_.find(tool.TShape().get());
+  if (source == sweep_sources_.end()) return false;
+  switch (BRepAdaptor_Surface(source->second.face, false).GetType()) {
+    case GeomAbs_Plane:
+    case GeomAbs_Cylinder:
+    case GeomAbs_Cone:
+    case GeomAbs_Sphere:
+    case GeomAbs_Torus:
+      return true;
+    default:
+      return false;
+  }
+}
+
 TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
                                        const TopTools_ListOfShape& tools,
                                        TopTools_ListOfShape* kept,
-                                       const TopTools_ListOfShape* edges) {
+                                       const TopTools_ListOfShape* edges,
+                                       std::vector<CutStep>* steps) {
   check_deadline();
   if (tools.IsEmpty()) {
     if (kept && edges) *kept = *edges;
@@ -447,6 +463,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       if (result_area > current_area * (1 + 1e-3) + 1e-9 * size_ * size_)
         throw ExactFailure{"BRepAlgoAPI_Cut added area"};
       current_area = result_area;
+      if (steps) steps->push_back({t.Value(), result_area});
     }
     if (kept && edges) {
       // The images of the outer edges that are still edges of the result.

@@ -126,6 +126,36 @@ int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
   return type;
 }
 
+// Eq. 2 without the split, where one sheet of the part covers the pieces:
+// when the sweep of one piece of one face G alone cuts away all of them,
+// and G's piece is a graph over its projection (sweeps_a_graph), G is a
+// sheet of the part's boundary across the whole of their sweep, in front of
+// them, with the part just behind it: every path from the pieces to the far
+// end of their sweep crosses G, into the part. The sweep is cut off: type 1.
+// (The split costs 130-190 ms a face on sparkfun/Power_Jack_PTH.step, the
+// extra cut, where one is needed, 5-30 ms.) `steps`: the cuts that emptied
+// the pieces, of total area `area`; `tol`: the emptiness tolerance.
+bool covered_by_one_sheet(ExactContext& ctx,
+                          const TopTools_ListOfShape& objects,
+                          const std::vector<ExactContext::CutStep>& steps,
+                          double area, double tol) {
+  size_t last = 0;
+  while (last < steps.size() && steps[last].area_after > tol * area) ++last;
+  if (last == steps.size() || !ctx.sweeps_a_graph(steps[last].tool))
+    return false;
+  bool alone = true;  // no earlier cut took anything
+  for (size_t k = 0; k < last; ++k)
+    alone = alone && steps[k].area_after >= (1 - tol) * area;
+  if (alone) return true;
+  TopTools_ListOfShape one;
+  one.Append(steps[last].tool);
+  try {
+    return face_area_of(ctx.boolean_cut(objects, one)) <= tol * area;
+  } catch (const ExactFailure&) {
+    return false;
+  }
+}
+
 }  // namespace
 
 int classify_directed_pieces(ExactContext& ctx, FaceId id,
@@ -158,7 +188,9 @@ int classify_directed_pieces(ExactContext& ctx, FaceId id,
       box, against, id, ks.front(), nullptr, ExactContext::Prune::kOverlap);
   objects.Append(ks.size() == 1 ? TopoDS_Shape(pieces[ks.front()].face)
                                 : TopoDS_Shape(group));
-  const TopoDS_Shape free = ctx.boolean_cut(objects, tools, &kept, &outer);
+  std::vector<ExactContext::CutStep> steps;
+  const TopoDS_Shape free =
+      ctx.boolean_cut(objects, tools, &kept, &outer, &steps);
   const double wire_length = length_of(outer);
   const double tol = area > 0 ? std::max(ctx.params().volume_relative_tolerance,
                                          ctx.params().sliver_width_relative *
@@ -177,6 +209,9 @@ int classify_directed_pieces(ExactContext& ctx, FaceId id,
   if (fraction <= tol) {
     r.access = Access::kFullyInaccessible;
     r.accessible_fraction = 0;
+    if (ctx.params().type_by_covering_sheet &&
+        covered_by_one_sheet(ctx, objects, steps, area, tol))
+      return 1;
     return inaccessible_type_within_budget(ctx, id, ks);
   }
   r.access = Access::kPartiallyAccessible;

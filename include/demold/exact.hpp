@@ -102,6 +102,12 @@ struct ExactParams {
   /// (ExactFaceResult::type_timed_out) and the face keeps its exact class.
   /// Default 0.25.
   double type_budget_fraction = 0.25;
+  /// Type 1 without Eq. 2's split when the sweep of a single piece of a
+  /// plane, cylinder, cone, sphere or torus alone cuts away a fully
+  /// inaccessible face: that piece is a sheet of the part across the face's
+  /// whole sweep (exact_sweep.cpp, covered_by_one_sheet). Off: the split
+  /// decides every type (tests compare the two). Default true.
+  bool type_by_covering_sheet = true;
   /// Benchmark baseline only: per face, the prism of the face against the
   /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
   bool naive = false;

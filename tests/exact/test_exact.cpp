@@ -45,6 +45,7 @@ TEST(ExactTypeBudget, ClassStaysWhenTheTypeTestRunsOut) {
     ExactParams starved;
     starved.face_timeout_s = 60;
     starved.type_budget_fraction = 1e-12;
+    starved.type_by_covering_sheet = false;  // the split decides every type
     ExactAnalyzer exact(data, part.direction, starved);
     ExactAnalyzer normal(data, part.direction);
     for (const datasets::ExpectedFace& want : part.faces) {
@@ -67,6 +68,46 @@ TEST(ExactTypeBudget, ClassStaysWhenTheTypeTestRunsOut) {
     }
   }
   EXPECT_GE(checked, 3);
+}
+
+// Eq. 2 without the split: a face that one plane, cylinder, cone, sphere or
+// torus covers alone is type 1 with no budget for the split at all; the
+// floor under two separate overhangs (type 2) still needs the split, and
+// runs out. Every type so found is the labelled one.
+TEST(ExactTypeBySheet, CoveredFacesNeedNoSplit) {
+  int by_sheet = 0, split = 0;
+  for (const std::string& name : datasets::labelled_part_names()) {
+    const datasets::LabelledPart part = datasets::build_labelled_part(name);
+    const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
+    ExactParams starved;
+    starved.face_timeout_s = 60;
+    starved.type_budget_fraction = 1e-12;
+    ExactAnalyzer exact(data, part.direction, starved);
+    for (const datasets::ExpectedFace& want : part.faces) {
+      if (want.access != "fully_inaccessible" || !want.inaccessible_type ||
+          *want.inaccessible_type == 0 || want.orientation == "perpendicular")
+        continue;
+      const FaceId id = datasets::face_at_probe(part.shape, want.probe, 1e-3);
+      ASSERT_GT(id, 0);
+      SCOPED_TRACE(name + " face " + std::to_string(id) + " (" + want.name +
+                   ")");
+      const ExactFaceResult got = exact.face(id);
+      ASSERT_FALSE(got.timed_out);
+      EXPECT_EQ(got.access, Access::kFullyInaccessible);
+      if (got.type_timed_out) {
+        ++split;
+      } else {
+        EXPECT_EQ(got.inaccessible_type, 1);
+        EXPECT_EQ(got.inaccessible_type, *want.inaccessible_type);
+        ++by_sheet;
+      }
+      if (*want.inaccessible_type == 2) {
+        EXPECT_TRUE(got.type_timed_out);
+      }
+    }
+  }
+  EXPECT_GE(by_sheet, 2);
+  EXPECT_GE(split, 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(Datasets, ExactLabelled,

@@ -393,6 +393,7 @@ TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
     ExactParams starved;
     starved.face_timeout_s = 60;
     starved.type_budget_fraction = 1e-12;
+    starved.type_by_covering_sheet = false;  // the split decides every type
     apply_exact(part, access, "exact", starved);
     for (size_t i = 0; i < access.faces.size(); ++i) {
       const FaceAccess& f = access.faces[i];
