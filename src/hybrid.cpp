@@ -141,8 +141,19 @@ void check_mode(const std::string& mode) {
 
 bool hybrid_sends(const FaceAccess& f) {
   if (!f.ambiguous) return false;
-  for (const std::string& why : f.ambiguity)
-    if (why != "small_face") return true;
+  // On a face the rays find fully accessible, inside_hit means only that
+  // some samples started inside the part and were held back, or decided by
+  // a cast from closer: every other sample is free. Over 48 reference runs
+  // exact agreed on all 229 such faces it resolved (a shadow hidden in the
+  // held samples alone would be thinner than a deflection: thin_occluder
+  // still sends the face under such a lip). Sending them cost 5 % of the
+  // exact time, spent on faces that need every cut.
+  const bool free = f.access == Access::kFullyAccessible;
+  for (const std::string& why : f.ambiguity) {
+    if (why == "small_face") continue;
+    if (why == "inside_hit" && free) continue;
+    return true;
+  }
   return false;
 }
 

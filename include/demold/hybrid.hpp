@@ -29,8 +29,10 @@ struct ExactStats {
 /// mark ambiguous ("thin_occluder" included), except those whose only
 /// reason is "small_face": of 453 such faces that exact checked on 16 real
 /// parts (+x and +z) it changed the class of none, while they were a
-/// quarter of all faces sent (60 % on M.2-E +x). The reason stays in the
-/// report.
+/// quarter of all faces sent (60 % on M.2-E +x); nor "inside_hit" on a face
+/// the rays find fully accessible (samples held back, every other one free:
+/// exact agreed on all 229 such faces it resolved over 48 reference runs).
+/// The reasons stay in the report.
 bool hybrid_sends(const FaceAccess& f);
 
 /// Adds the ambiguity reason "thin_occluder" to every positive (negative)

@@ -194,6 +194,27 @@ TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
   }
 }
 
+// inside_hit alone does not send a face the rays find fully accessible
+// (its other samples are all free); on any other face, or beside another
+// reason, it does.
+TEST(Hybrid, InsideHitAloneSendsOnlyFacesNotFullyAccessible) {
+  auto face = [](Access access, std::vector<std::string> why) {
+    FaceAccess f;
+    f.access = access;
+    f.ambiguity = std::move(why);
+    f.ambiguous = !f.ambiguity.empty();
+    return f;
+  };
+  EXPECT_FALSE(hybrid_sends(face(Access::kFullyAccessible, {"inside_hit"})));
+  EXPECT_FALSE(hybrid_sends(
+      face(Access::kFullyAccessible, {"inside_hit", "small_face"})));
+  EXPECT_TRUE(
+      hybrid_sends(face(Access::kFullyAccessible, {"inside_hit", "near_hit"})));
+  EXPECT_TRUE(hybrid_sends(face(Access::kPartiallyAccessible, {"inside_hit"})));
+  EXPECT_TRUE(hybrid_sends(face(Access::kFullyInaccessible, {"inside_hit"})));
+  EXPECT_TRUE(hybrid_sends(face(Access::kFullyAccessible, {"thin_occluder"})));
+}
+
 // occt/trj10_b2-oc-214.stp along +z: face 128, a horizontal cylinder,
 // meets face 168, an upright one (radius 28). By their common edge the
 // offset puts the origins of 128's rays inside 168's exact surface but
