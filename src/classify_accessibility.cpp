@@ -427,16 +427,17 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     if (h.hit()) occluders[fi].insert(h.face);
   };
 
+  // A sample decided by a cast again from closer keeps its face marked.
+  auto note_recast = [&](FaceAccess& fa, char why) {
+    if (why == kFromInside) add_reason(fa, "inside_hit");
+    if (why == kFromGrazing) add_reason(fa, "grazing_hit");
+  };
   // A sample whose every cast started inside the part (within the
   // tessellation's error of a concave edge, where the facets of the wall
   // beside the face cover the face's own points: ec_soapbox-A.stp face 70
   // along +z, whose samples within 0.1 mm of the foot of a rim all met the
   // rim's inside) is held back: the other samples decide. Only where a
   // region has no other sample do the held ones count, as blocked.
-  auto note_recast = [&](FaceAccess& fa, char why) {
-    if (why == kFromInside) add_reason(fa, "inside_hit");
-    if (why == kFromGrazing) add_reason(fa, "grazing_hit");
-  };
   auto hold = [&](FaceAccess& fa, Tally& t, const Probe& p) {
     add_reason(fa, "inside_hit");
     if (p.wire) {
