@@ -34,6 +34,22 @@ TEST_P(ExactLabelled, ExactPathGivesTheExpectedClasses) {
   }
 }
 
+// The positive and negative faces of `part` labelled fully inaccessible
+// with a type (1 or 2), with their ids.
+std::vector<std::pair<FaceId, datasets::ExpectedFace>> typed_inaccessible_faces(
+    const datasets::LabelledPart& part) {
+  std::vector<std::pair<FaceId, datasets::ExpectedFace>> out;
+  for (const datasets::ExpectedFace& want : part.faces) {
+    if (want.access != "fully_inaccessible" || !want.inaccessible_type ||
+        *want.inaccessible_type == 0 || want.orientation == "perpendicular")
+      continue;
+    const FaceId id = datasets::face_at_probe(part.shape, want.probe, 1e-3);
+    EXPECT_GT(id, 0) << part.name << ": " << want.name;
+    if (id > 0) out.emplace_back(id, want);
+  }
+  return out;
+}
+
 // Eq. 2 with no budget of its own: every positive or negative face labelled
 // fully inaccessible keeps its exact class, its type is left to the rays (0,
 // flagged); with the default share the type is the expected one.
@@ -48,12 +64,7 @@ TEST(ExactTypeBudget, ClassStaysWhenTheTypeTestRunsOut) {
     starved.type_by_covering_sheet = false;  // the split decides every type
     ExactAnalyzer exact(data, part.direction, starved);
     ExactAnalyzer normal(data, part.direction);
-    for (const datasets::ExpectedFace& want : part.faces) {
-      if (want.access != "fully_inaccessible" || !want.inaccessible_type ||
-          *want.inaccessible_type == 0 || want.orientation == "perpendicular")
-        continue;
-      const FaceId id = datasets::face_at_probe(part.shape, want.probe, 1e-3);
-      ASSERT_GT(id, 0);
+    for (const auto& [id, want] : typed_inaccessible_faces(part)) {
       SCOPED_TRACE(name + " face " + std::to_string(id) + " (" + want.name +
                    ")");
       const ExactFaceResult got = exact.face(id);
@@ -83,12 +94,7 @@ TEST(ExactTypeBySheet, CoveredFacesNeedNoSplit) {
     starved.face_timeout_s = 60;
     starved.type_budget_fraction = 1e-12;
     ExactAnalyzer exact(data, part.direction, starved);
-    for (const datasets::ExpectedFace& want : part.faces) {
-      if (want.access != "fully_inaccessible" || !want.inaccessible_type ||
-          *want.inaccessible_type == 0 || want.orientation == "perpendicular")
-        continue;
-      const FaceId id = datasets::face_at_probe(part.shape, want.probe, 1e-3);
-      ASSERT_GT(id, 0);
+    for (const auto& [id, want] : typed_inaccessible_faces(part)) {
       SCOPED_TRACE(name + " face " + std::to_string(id) + " (" + want.name +
                    ")");
       const ExactFaceResult got = exact.face(id);
