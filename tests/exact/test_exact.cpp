@@ -50,6 +50,14 @@ std::vector<std::pair<FaceId, datasets::ExpectedFace>> typed_inaccessible_faces(
   return out;
 }
 
+// Time enough for every face, none for Eq. 2's split.
+ExactParams no_type_budget() {
+  ExactParams p;
+  p.face_timeout_s = 60;
+  p.type_budget_fraction = 1e-12;
+  return p;
+}
+
 // Eq. 2 with no budget of its own: every positive or negative face labelled
 // fully inaccessible keeps its exact class, its type is left to the rays (0,
 // flagged); with the default share the type is the expected one.
@@ -58,9 +66,7 @@ TEST(ExactTypeBudget, ClassStaysWhenTheTypeTestRunsOut) {
   for (const std::string& name : datasets::labelled_part_names()) {
     const datasets::LabelledPart part = datasets::build_labelled_part(name);
     const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
-    ExactParams starved;
-    starved.face_timeout_s = 60;
-    starved.type_budget_fraction = 1e-12;
+    ExactParams starved = no_type_budget();
     starved.type_by_covering_sheet = false;  // the split decides every type
     ExactAnalyzer exact(data, part.direction, starved);
     ExactAnalyzer normal(data, part.direction);
@@ -90,9 +96,7 @@ TEST(ExactTypeBySheet, CoveredFacesNeedNoSplit) {
   for (const std::string& name : datasets::labelled_part_names()) {
     const datasets::LabelledPart part = datasets::build_labelled_part(name);
     const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
-    ExactParams starved;
-    starved.face_timeout_s = 60;
-    starved.type_budget_fraction = 1e-12;
+    ExactParams starved = no_type_budget();
     ExactAnalyzer exact(data, part.direction, starved);
     for (const auto& [id, want] : typed_inaccessible_faces(part)) {
       SCOPED_TRACE(name + " face " + std::to_string(id) + " (" + want.name +

@@ -49,6 +49,13 @@ TopoDS_Shape thin_bridge() {
   return s;
 }
 
+// `shape` prepared as one solid with `samples` interior ray samples.
+PartData prepare_with_samples(const TopoDS_Shape& shape, int samples) {
+  LoadParams load;
+  load.samples_per_solid = samples;
+  return prepare_solid(shape, 1, load, nullptr);
+}
+
 // The part along d in each mode, without features.
 struct ThreeModes {
   SolidReport fast, hybrid, exact;
@@ -67,10 +74,8 @@ ThreeModes analyze_three_ways(const PartData& part, const Vec3& d) {
 }
 
 TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
-  LoadParams load;
-  load.samples_per_solid = 2000;
   const TopoDS_Shape shape = thin_bridge();
-  const PartData part = prepare_solid(shape, 1, load, nullptr);
+  const PartData part = prepare_with_samples(shape, 2000);
   const Vec3 d{0, 0, 1};
   // The top face of the block: the largest positive face.
   FaceId top = 0;
@@ -115,10 +120,8 @@ TopoDS_Shape beam_beside_block() {
 // boxes decided), the plate's top under the beam is, and hybrid equals
 // exact on both.
 TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
-  LoadParams load;
-  load.samples_per_solid = 2000;
   const TopoDS_Shape shape = beam_beside_block();
-  const PartData part = prepare_solid(shape, 1, load, nullptr);
+  const PartData part = prepare_with_samples(shape, 2000);
   const Vec3 d{0, 0, 1};
   const FaceId block_top = datasets::face_at_probe(shape, {5, 5, 5}, 1e-3);
   const FaceId plate_top = datasets::face_at_probe(shape, {25, 5, 2}, 1e-3);
@@ -165,10 +168,8 @@ TopoDS_Shape two_bosses() {
 // fully accessible, as exact finds them, and mark them inside_hit. Counted
 // as blocked, they made the walls partially accessible.
 TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
-  LoadParams load;
-  load.samples_per_solid = 4000;
   const TopoDS_Shape shape = two_bosses();
-  const PartData part = prepare_solid(shape, 1, load, nullptr);
+  const PartData part = prepare_with_samples(shape, 4000);
   const Vec3 d{0, 0, 1};
   const FaceId wall_a = datasets::face_at_probe(shape, {-10, 0, 10}, 1e-3);
   const FaceId wall_b = datasets::face_at_probe(shape, {29, 0, 10}, 1e-3);
