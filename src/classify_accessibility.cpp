@@ -49,6 +49,19 @@ void add_reason(FaceAccess& f, const std::string& why) {
   f.ambiguous = true;
 }
 
+// The exact surface normal at each mesh triangle's centroid (FaceData::
+// triangle_normals), the facet's own where a face has none.
+std::vector<Vec3> exact_triangle_normals(const PartData& part) {
+  std::vector<Vec3> out(part.mesh.triangle_count());
+  for (size_t t = 0; t < out.size(); ++t) out[t] = part.mesh.triangle_normal(t);
+  for (const FaceData& f : part.faces)
+    for (size_t k = 0; k < f.triangles.size() && k < f.triangle_normals.size();
+         ++k)
+      if (f.triangles[k] < out.size())
+        out[f.triangles[k]] = f.triangle_normals[k];
+  return out;
+}
+
 }  // namespace
 
 AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
@@ -349,11 +362,18 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // within the chordal band are crossed as above. Samples on the outer wire
   // too: a shadow along a face's edge thinner than the offset may hold only
   // them (fillets of occt/bug33398.step solid 3 along +y, 6 mm under face
-  // 98, shadowed 1-4 % in a strip along one edge). Where the closer cast
-  // meets its blocker head-on (params.close_hit_deg), the sample takes that
-  // hit: over 48 reference runs that gave 52 faces exact's class and took
-  // it from 2 (small tori of bug33398 with 2 % free), and fast's missed
-  // undercuts went from 65 faces to 42.
+  // 98, shadowed 1-4 % in a strip along one edge). Where the face the
+  // closer cast meets faces it (params.close_hit_deg, by the exact normal),
+  // the sample takes that hit: over 48 reference runs that gave 52 faces
+  // exact's class and took it from 2 (small tori of bug33398 with 2 % free),
+  // and fast's missed undercuts went from 65 faces to 42. Judged by the
+  // facet's normal (10 degrees) rather than the exact one (1 degree), it
+  // left the rounded tops of facing pins (MagJack_PoE_RJ45 along +x) free.
+  std::vector<Vec3> exact_normals;  // per mesh triangle, filled on first use
+  auto exact_normal = [&](uint32_t t) -> const Vec3& {
+    if (exact_normals.empty()) exact_normals = exact_triangle_normals(part);
+    return exact_normals[t];
+  };
   std::vector<char> offset_sensitive(rays.size(), 0);
   for (const double fraction : {0.25, 0.0625}) {
     std::vector<Ray> close;
@@ -381,11 +401,13 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
           dot(part.mesh.triangle_normal(h.triangle), close[k].direction);
       if (cn < -sin_grazing) {
         offset_sensitive[which[k]] = 1;
-        // Met head-on, the blocker is sure: the full offset started the ray
-        // beside it (past a neighbouring face's plane), and the sample is
-        // blocked. A near-grazing hit on a wall along d (ec_soapbox-A face
-        // 45, whose facets the triangulation tilts by 2 degrees) is not.
-        if (cn < -sin_close_hit) {
+        // A face that really faces the ray is a sure blocker: the full
+        // offset started the ray beside it (past a neighbouring face's
+        // plane, or above a fillet's top), and the sample is blocked. A
+        // wall along d is not, though the triangulation tilts its facets by
+        // degrees (ec_soapbox-A face 45): hence the exact normal.
+        if (dot(exact_normal(h.triangle), close[k].direction) <
+            -sin_close_hit) {
           hits[which[k]] = h;
           rays[which[k]] = close[k];
         }

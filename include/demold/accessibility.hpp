@@ -55,10 +55,16 @@ struct AccessParams {
   /// Positive or negative samples with |n·d| below sin(this) make the face
   /// ambiguous ("near_perpendicular"). Degrees. Default 3.
   double near_perpendicular_deg = 3.0;
-  /// Ray origins start this many tessellation deflections off the exact
-  /// surface along its normal, so that chordal error cannot hide the origin
-  /// under its own facets. Default 2.
-  double origin_offset_deflections = 2.0;
+  /// Ray origins on curved faces start this many tessellation deflections
+  /// off the exact surface along its normal. Facets between the origin and
+  /// the exact surface (the chordal band) are crossed when met from behind
+  /// (max_back_crossings), so the offset only has to clear the face's own
+  /// facets seen from the front; every deflection of offset lifts the rays
+  /// of a fillet's top over a blocker level with it (occt/r103ec.stp along
+  /// +x: rib-top fillets 8-19 % free at 2 deflections, fully inaccessible
+  /// exactly). Default 0.5 (over 48 reference runs against 2: 53 faces got
+  /// exact's class, 2 lost it, fast's missed undercuts 42 -> 33).
+  double origin_offset_deflections = 0.5;
   /// Perpendicular faces are probed from points this far outside them (the
   /// ray version of the paper's offset body, §3.3), as a fraction of the
   /// part's diagonal; at least 3 deflections. Default 1e-3. Curved faces
@@ -73,10 +79,12 @@ struct AccessParams {
   /// ("grazing_hit"). Degrees. Default 2.
   double grazing_deg = 2.0;
   /// A free ray from a curved face is cast again from closer (see
-  /// "offset_sensitive"); when such a cast meets a face more than this angle
-  /// off the face's plane, the hit is taken and the sample is blocked.
-  /// Degrees. Default 10.
-  double close_hit_deg = 10.0;
+  /// "offset_sensitive"); when the face it meets faces it by more than this
+  /// angle (by the exact normal at the hit facet's centroid, not the facet's:
+  /// the triangulation tilts the facets of a wall along d by degrees), the hit
+  /// is taken and the sample is blocked. Degrees. Default 1 (twice the
+  /// perpendicular band).
+  double close_hit_deg = 1.0;
   /// A ray whose first hit is a facet's back (more than grazing_deg off its
   /// plane) started inside the meshed solid; when the facet lies within
   /// (origin_offset_deflections + 1) deflections of the origin across its

@@ -246,6 +246,50 @@ TEST(Fast, RaysThatGrazeTheNextWallAreCastAgainFromCloser) {
   EXPECT_EQ(e.access, Access::kFullyAccessible);
 }
 
+// Rays from curved faces start half a deflection off them. From two
+// deflections, the rays of a fillet's top rose over a blocker level with it:
+// on occt/r103ec.stp along +x, faces 54 and 57 (rib-top fillets, looking at
+// another rib's fillet of the same height) came out 19 % and 16 % free,
+// where exact finds them fully inaccessible; on MagJack_PoE_RJ45 along +x,
+// the rounded tops 111 and 120 of two pins that face each other came out
+// fully accessible, where exact finds half of each shadowed (a missed
+// undercut).
+TEST(Fast, RaysFromCurvedFacesStartCloseEnoughToSeeBlockersLevelWithThem) {
+  ExactParams params;
+  params.face_timeout_s = 60;
+  params.part_timeout_s = 120;
+  struct Case {
+    const char* part;
+    std::vector<FaceId> faces;
+    Access exact;
+    double max_fast_fraction;
+  };
+  for (const Case& c :
+       {Case{"occt/r103ec.stp", {54, 57}, Access::kFullyInaccessible, 0.08},
+        Case{"sparkfun/MagJack_PoE_RJ45.step",
+             {111, 120},
+             Access::kPartiallyAccessible,
+             0.9}}) {
+    const std::string path = real_part_or_empty(c.part);
+    if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+    const LoadResult loaded = load_part(path);
+    ASSERT_FALSE(loaded.solids.empty());
+    const PartData& part = loaded.solids[0];
+    const Vec3 d{1, 0, 0};
+    const RayScene scene(part.mesh);
+    const AccessResult rays = classify_accessibility(part, scene, d);
+    for (const FaceId id : c.faces) {
+      SCOPED_TRACE(std::string(c.part) + " face " + std::to_string(id));
+      const FaceAccess& f = rays.faces[id - 1];
+      EXPECT_NE(f.access, Access::kFullyAccessible);
+      EXPECT_LT(f.accessible_fraction, c.max_fast_fraction);
+      const ExactFaceResult e = exact_face_access(part, id, d, params);
+      ASSERT_FALSE(e.failed || e.timed_out) << e.error;
+      EXPECT_EQ(e.access, c.exact);
+    }
+  }
+}
+
 // A 20 x 20 x 4 plate with a hole of radius r along z, its bottom rim
 // rounded by a fillet of radius f (a torus).
 TopoDS_Shape plate_with_filleted_hole(double r, double f) {
@@ -266,9 +310,8 @@ TopoDS_Shape plate_with_filleted_hole(double r, double f) {
 // Across the hole (d = +x) every point of the rim fillet looks at the
 // fillet's far side. Rays that start a few deflections off it near the rim
 // start below the plate and pass under it; they are marked
-// offset_sensitive, and hybrid gives the exact class. A fillet of 0.025 mm is
-// narrower than the rays' offset (0.057 mm here): only the cast from a
-// sixteenth of it sees the far side.
+// offset_sensitive, and hybrid gives the exact class. Fillets of 0.04 and
+// 0.025 mm are about a deflection (0.029 mm here) wide.
 TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
   for (const auto& [r, f] : {std::pair{1.5, 0.5}, std::pair{0.7, 0.4},
                              std::pair{1.0, 0.04}, std::pair{1.0, 0.025}}) {
@@ -304,11 +347,12 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
 // occt/bug33398.step, solid 3, d = +y: faces 5, 259, 294 (tori), 260 (a
 // cylinder) and 296 (a B-spline) lie 6-7 mm under face 98, which shadows a
 // strip of each along its edge, 1-4 % of it (a corner by the silhouette
-// edge, within the perpendicular band, on 294 and 296). The strip is
-// thinner than the rays' offset (0.32 mm): only samples on the outer wire
-// lie in it, and only their casts from a sixteenth of the offset meet face
-// 98. The rays call the faces fully accessible, so hybrid must send them: a
-// missed undercut otherwise.
+// edge, within the perpendicular band, on 294 and 296). Only samples on the
+// outer wire lie in the strip, and on the tori and the B-spline only their
+// casts from closer than the rays' offset meet face 98. The rays call the
+// faces fully accessible, so hybrid must send them (for a shadow that only
+// wire samples see, or that depends on the offset): a missed undercut
+// otherwise.
 TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
   const std::string path = real_part_or_empty("occt/bug33398.step");
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
@@ -322,10 +366,11 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
     const FaceAccess& f = rays.faces[id - 1];
     EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
     EXPECT_TRUE(hybrid_sends(f)) << id;
-    EXPECT_NE(
-        std::find(f.ambiguity.begin(), f.ambiguity.end(), "offset_sensitive"),
-        f.ambiguity.end())
-        << id;
+    const auto has = [&](const char* reason) {
+      return std::find(f.ambiguity.begin(), f.ambiguity.end(), reason) !=
+             f.ambiguity.end();
+    };
+    EXPECT_TRUE(has("wire_only") || has("offset_sensitive")) << id;
   }
   ExactParams params;
   params.face_timeout_s = 60;
