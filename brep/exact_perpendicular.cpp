@@ -13,8 +13,12 @@
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
+#include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS_Compound.hxx>
 #include <algorithm>
+#include <cstdio>
 
 #include "exact_detail.hpp"
 #include "stages.hpp"
@@ -108,8 +112,43 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
       box, Orientation::kNegative, id, k, nullptr, ExactContext::Prune::kNear);
   const TopTools_ListOfShape down = ctx.shadow_tools(
       box, Orientation::kPositive, id, k, nullptr, ExactContext::Prune::kNear);
-  const TopoDS_Shape free_up = ctx.boolean_cut(objects, up);
-  const TopoDS_Shape free_down = ctx.boolean_cut(objects, down);
+  // The body stands out of the face by its thickness, so a free strip that
+  // wide along the face's edge comes from how the body ends there, not
+  // from the part: chamfers of sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp held
+  // both ways came out 3 % free along x, where every ray and every line
+  // from them is blocked. So a free piece no wider than the thickness (by
+  // twice its area over its perimeter) is no free part, while the strips
+  // make at most a twentieth of the face: on a narrow face they are most of
+  // it (M.2-E's walls). Wider pieces count whatever their share: occt/
+  // r0901_ec.stp face 116 along z, 2468 mm2, has 0.6 % and 1.4 % free
+  // along +z and -z, columns every OCCT line confirms, which a rule by
+  // share alone (up to the thickness x the perimeter over the area, 3.6 %
+  // there) threw away.
+  const double thickness = ctx.params().offset_relative * ctx.size();
+  auto without_edge_strips = [&](const TopoDS_Shape& free) {
+    if (!by_area || free.IsNull()) return free;
+    BRep_Builder builder;
+    TopoDS_Compound kept;
+    builder.MakeCompound(kept);
+    double strips = 0;
+    for (TopExp_Explorer ex(free, TopAbs_FACE); ex.More(); ex.Next()) {
+      const double area = face_area_of(ex.Current());
+      GProp_GProps edges;
+      BRepGProp::LinearProperties(ex.Current(), edges);
+      if (trace_level() >= 2)
+        std::fprintf(stderr, "  free piece %.4g mm2, width %.3g mm\n", area,
+                     edges.Mass() > 0 ? 2 * area / edges.Mass() : 0.0);
+      if (2 * area <= thickness * edges.Mass())
+        strips += area;
+      else
+        builder.Add(kept, ex.Current());
+    }
+    return strips > 0.05 * volume ? free : TopoDS_Shape(kept);
+  };
+  const TopoDS_Shape free_up =
+      without_edge_strips(ctx.boolean_cut(objects, up));
+  const TopoDS_Shape free_down =
+      without_edge_strips(ctx.boolean_cut(objects, down));
   // The body's volume is its area x the thickness: the sliver width rule
   // of directed pieces applies to it as an area rule.
   GProp_GProps lp;
@@ -118,20 +157,9 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   const double tol = std::max(
       ctx.params().volume_relative_tolerance,
       ctx.params().sliver_width_relative * ctx.size() * perimeter_ratio);
-  // The body stands out of the face by its thickness, so a free strip that
-  // wide along the face's edge comes from how the body ends there, not
-  // from the part: chamfers of sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp held
-  // both ways came out 3 % free along x, where every ray and every line
-  // from them is blocked. Such a strip, when it is also at most a twentieth
-  // of the face, is no free part. Only towards none: on a narrow face the
-  // strip is most of it (snapping real free parts of M.2-E's walls to
-  // fully free, both ways, broke a quarter of its area).
-  const double strip_tol =
-      std::max(tol, std::min(0.05, ctx.params().offset_relative * ctx.size() *
-                                       perimeter_ratio));
   auto fraction = [&](double v) {
     const double f = std::clamp(v / volume, 0.0, 1.0);
-    return f >= 1 - tol ? 1.0 : f <= strip_tol ? 0.0 : f;
+    return f >= 1 - tol ? 1.0 : f <= tol ? 0.0 : f;
   };
   r.free_plus_fraction = fraction(measure(free_up));
   r.free_minus_fraction = fraction(measure(free_down));

@@ -175,6 +175,31 @@ TEST(ExactPerpendicular, ChamferHeldBothWaysHasNoFreeStrip) {
   }
 }
 
+// occt/r0901_ec.stp, face 116: a wall of 2468 mm2 along z, held but for
+// pieces 0.5-0.6 mm wide (twice the offset body's thickness): 15 mm2 free
+// along +z and 34 mm2 along -z, columns every OCCT line from them confirms.
+// A rule by share alone (free parts up to the thickness x the perimeter
+// over the area, 3.6 % here, are none) called it fully inaccessible.
+TEST(ExactPerpendicular, FreePiecesWiderThanTheBodyCountOnALargeWall) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  ExactParams params;
+  params.face_timeout_s = 60;
+  params.part_timeout_s = 120;
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 116, {0, 0, 1}, params);
+  ASSERT_FALSE(r.failed || r.timed_out) << r.error;
+  EXPECT_EQ(r.orientation, Orientation::kPerpendicular);
+  EXPECT_EQ(r.access, Access::kPartiallyAccessible);
+  EXPECT_GT(r.accessible_fraction, 0.01);
+  EXPECT_LT(r.accessible_fraction, 0.03);
+  ASSERT_EQ(r.regions.size(), 1u);
+  EXPECT_GT(r.regions[0].free_plus_fraction, 0.003);
+  EXPECT_GT(r.regions[0].free_minus_fraction, 0.01);
+}
+
 // occt/Bottom.brep, face 317: a hole of radius 16.8 mm along z, across it
 // d = +x, so each half faces the other (every line from it along its
 // direction meets the other half: fully inaccessible). One cut of a half by
