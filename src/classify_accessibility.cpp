@@ -36,6 +36,8 @@ struct Tally {
   int plus_free = 0, minus_free = 0, probes = 0;
   int near_perpendicular = 0;
   int skipped_across_silhouette = 0;
+  // Of those, samples beyond the band: of the other orientation outright.
+  int beyond_silhouette = 0;
   // Samples whose rays all started inside the part (see `hold`).
   int held_interior = 0, held_wire = 0;
   double held_weight = 0;
@@ -182,6 +184,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       if ((o == Orientation::kPositive && c <= across) ||
           (o == Orientation::kNegative && c >= -across)) {
         ++tallies[fi][r].skipped_across_silhouette;
+        if (std::abs(c) > sin_band) ++tallies[fi][r].beyond_silhouette;
         continue;
       }
       // (Those wire samples within the band do not count here: a face's
@@ -665,6 +668,19 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       fa.wire_samples += t.wire;
     }
 
+    // Samples whose normals lie beyond the band across the silhouette from
+    // their region, on a face with no region of their orientation: a piece
+    // past the silhouette narrower than the triangles, which the regions
+    // (by the triangles' normals) miss and no ray probes. occt/r0901_ec.stp
+    // face 80 along +x, a cylinder of radius 104 mm, is negative but for a
+    // strip 1 mm wide along its edge, 11 mm2 that face 348 shadows.
+    for (size_t r = 0; r < rs.size(); ++r) {
+      if (tallies[fi][r].beyond_silhouette == 0) continue;
+      const Orientation across = rs[r].orientation == Orientation::kPositive
+                                     ? Orientation::kNegative
+                                     : Orientation::kPositive;
+      if (!orientations.count(across)) add_reason(fa, "unsampled_piece");
+    }
     fa.orientation =
         orientations.size() == 1 ? *orientations.begin() : Orientation::kDual;
     if (n_known == 0) {

@@ -381,6 +381,53 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
   EXPECT_GT(e.accessible_fraction, 0.9);
 }
 
+// A wall whose +y side is a cylinder of radius 100 about z, from x = -40 to
+// x = 2, on a base plate, with a post at x = 2.5..5 in front of its end.
+// Along +x the cylinder is negative but for a strip past its silhouette,
+// x = 0..2 (20 mm2 of 432; 0.87..2 beyond the band), which the post
+// shadows: as
+// occt/r0901_ec.stp face 80. The strip is narrower than the triangles, so
+// the rays' regions (by the triangles' normals) miss it and the face came
+// out fully accessible: it must be sent, and hybrid must give exact's
+// partial class.
+TEST(Hybrid, SendsAFaceWhosePiecePastTheSilhouetteNoRegionHolds) {
+  const TopoDS_Shape drum =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 100,
+                               10)
+          .Shape();
+  TopoDS_Shape shape =
+      BRepAlgoAPI_Common(box(-40, 80, 0, 2, 110, 10), drum).Shape();
+  shape = BRepAlgoAPI_Fuse(shape, box(-40, 80, -2, 5, 101, 0)).Shape();
+  shape = BRepAlgoAPI_Fuse(shape, box(2.5, 95, 0, 5, 101, 10)).Shape();
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  FaceId wall = 0;
+  for (const FaceData& face : part.faces)
+    if (face.surface == SurfaceType::kCylinder) wall = face.id;
+  ASSERT_GT(wall, 0);
+  const Vec3 d{1, 0, 0};
+  const RayScene scene(part.mesh);
+  const FaceAccess fast =
+      classify_accessibility(part, scene, d).faces[wall - 1];
+  EXPECT_NE(std::find(fast.ambiguity.begin(), fast.ambiguity.end(),
+                      "unsampled_piece"),
+            fast.ambiguity.end());
+  EXPECT_TRUE(hybrid_sends(fast));
+  AnalyzeParams p;
+  p.recognize_features = false;
+  p.mode = "hybrid";
+  p.exact.face_timeout_s = 60;
+  p.exact.part_timeout_s = 120;
+  const FaceAccess& h = analyze_solid(part, d, p).access.faces[wall - 1];
+  EXPECT_EQ(h.source, "exact");
+  EXPECT_EQ(h.orientation, Orientation::kDual);
+  EXPECT_EQ(h.access, Access::kPartiallyAccessible);
+  const double area = part.faces[wall - 1].area;
+  // The exact split cuts the cylinder at its silhouette (x = 0); the strip
+  // within the band, a sliver there, stays with its side.
+  const double strip = 10 * 100 * (M_PI / 2 - std::acos(0.02));
+  EXPECT_NEAR(h.accessible_fraction, 1 - strip / area, 0.2 * strip / area);
+}
+
 // A 20 x 60 x 10 block whose x = 0 side is a cylinder of radius 5 m about
 // an axis along z: along y its normal swings by ±0.35°, inside the 0.5°
 // band but not ruled along y. Along z it is ruled (n.d = 0 everywhere).
