@@ -601,6 +601,24 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         counted_free = t.interior_free;
         add_reason(fa, "wire_only");
       }
+      // A free part resting on fewer than min_partial_samples samples, the
+      // rest of many blocked, is below what the samples resolve. A ray
+      // through the chordal gap along a curved edge is the usual cause
+      // (occt/screw.step face 1 along +y: one sample by the head's rim,
+      // whose ray slips past face 2's chords, where every OCCT line meets
+      // face 2). Taken as none: over 48 reference runs 51 faces got exact's
+      // class and none lost it. The face stays marked "few_samples", and
+      // hybrid sends it. Never the other way: a few blocked samples make no
+      // face fully accessible.
+      const bool few_free =
+          counted_free > 0 && total_free < params.min_partial_samples &&
+          counted - counted_free >= params.min_partial_samples;
+      if (few_free) {
+        counted_free = 0;
+        t.free_weight = t.free_plus_weight = t.free_minus_weight = 0;
+        t.plus_free = t.minus_free = 0;
+        add_reason(fa, "few_samples");
+      }
       if (counted_free == counted) {
         reg.access = Access::kFullyAccessible;
         ++n_full;
@@ -613,7 +631,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
             params.min_partial_samples)
           add_reason(fa, "few_samples");
       }
-      reg.accessible_fraction = t.weight > 0
+      reg.accessible_fraction = few_free ? 0.0
+                                : t.weight > 0
                                     ? t.free_weight / t.weight
                                     : static_cast<double>(total_free) / total;
       if (reg.orientation == Orientation::kPerpendicular && t.weight > 0) {

@@ -290,6 +290,35 @@ TEST(Fast, RaysFromCurvedFacesStartCloseEnoughToSeeBlockersLevelWithThem) {
   }
 }
 
+// occt/screw.step along +y: face 1, a wall of the slot in the head, is
+// held by the opposite wall (face 2) everywhere, as every OCCT line from it
+// finds. One of its 731 samples lies by the head's rim, and its ray slips
+// through the chordal gap between face 2's chords and its curved edge: the
+// face came out partially accessible, 0.1 % free. A free part on fewer
+// than three samples is taken as none, and the face is still sent.
+TEST(Fast, AFreePartOnFewerThanThreeSamplesIsNone) {
+  const std::string path = real_part_or_empty("occt/screw.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{0, 1, 0};
+  const RayScene scene(part.mesh);
+  const AccessResult rays = classify_accessibility(part, scene, d);
+  const FaceAccess& f = rays.faces[0];
+  EXPECT_EQ(f.access, Access::kFullyInaccessible);
+  EXPECT_EQ(f.accessible_fraction, 0);
+  EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), "few_samples"),
+            f.ambiguity.end());
+  EXPECT_TRUE(hybrid_sends(f));
+  ExactParams params;
+  params.face_timeout_s = 60;
+  params.part_timeout_s = 120;
+  const ExactFaceResult e = exact_face_access(part, 1, d, params);
+  ASSERT_FALSE(e.failed || e.timed_out) << e.error;
+  EXPECT_EQ(e.access, Access::kFullyInaccessible);
+}
+
 // A 20 x 20 x 4 plate with a hole of radius r along z, its bottom rim
 // rounded by a fillet of radius f (a torus).
 TopoDS_Shape plate_with_filleted_hole(double r, double f) {
@@ -332,8 +361,8 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     // The casts from closer that meet the far side head-on block their
     // samples: fast alone no longer calls the fillet fully accessible.
     const RayScene scene(part.mesh);
-    const FaceAccess& fast =
-        classify_accessibility(part, scene, {1, 0, 0}).faces[torus - 1];
+    const AccessResult rays = classify_accessibility(part, scene, {1, 0, 0});
+    const FaceAccess& fast = rays.faces[torus - 1];
     EXPECT_NE(fast.access, Access::kFullyAccessible);
     const FaceAccess& h = hybrid.access.faces[torus - 1];
     EXPECT_NE(
@@ -417,7 +446,8 @@ TEST(Hybrid, SendsAFaceWhosePiecePastTheSilhouetteNoRegionHolds) {
   p.mode = "hybrid";
   p.exact.face_timeout_s = 60;
   p.exact.part_timeout_s = 120;
-  const FaceAccess& h = analyze_solid(part, d, p).access.faces[wall - 1];
+  const SolidReport hybrid = analyze_solid(part, d, p);
+  const FaceAccess& h = hybrid.access.faces[wall - 1];
   EXPECT_EQ(h.source, "exact");
   EXPECT_EQ(h.orientation, Orientation::kDual);
   EXPECT_EQ(h.access, Access::kPartiallyAccessible);
