@@ -541,6 +541,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     }
   }
 
+  // Faces with an unsampled piece, and that piece's orientation.
+  std::vector<std::pair<FaceId, Orientation>> unsampled_pieces;
   for (size_t fi = 0; fi < part.faces.size(); ++fi) {
     const FaceData& face = part.faces[fi];
     FaceAccess& fa = result.faces[fi];
@@ -698,7 +700,10 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const Orientation across = rs[r].orientation == Orientation::kPositive
                                      ? Orientation::kNegative
                                      : Orientation::kPositive;
-      if (!orientations.count(across)) add_reason(fa, "unsampled_piece");
+      if (!orientations.count(across)) {
+        add_reason(fa, "unsampled_piece");
+        unsampled_pieces.push_back({face.id, across});
+      }
     }
     fa.orientation =
         orientations.size() == 1 ? *orientations.begin() : Orientation::kDual;
@@ -750,6 +755,27 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     }
     fa.regions = std::move(rs);
   }
+  // An unsampled piece can shadow the faces beside it as well: its surface
+  // rises within the chordal error, where the rays pass under its chords.
+  // On r0901_ec.stp along +x, the strip of face 80 past its silhouette
+  // shadows 4 % of face 246 and 1 % of face 348, both its neighbours, which
+  // the rays find fully accessible. A piece facing +d meets the rays of
+  // faces looking along -d (negative or perpendicular), and the reverse.
+  for (const auto& [id, piece] : unsampled_pieces)
+    for (const FaceId n : part.graph.neighbours(id)) {
+      if (n < 1 || static_cast<size_t>(n) > result.faces.size()) continue;
+      FaceAccess& f = result.faces[n - 1];
+      if (f.access != Access::kFullyAccessible) continue;
+      const Orientation facing = piece == Orientation::kPositive
+                                     ? Orientation::kNegative
+                                     : Orientation::kPositive;
+      bool meets = f.orientation == facing ||
+                   f.orientation == Orientation::kPerpendicular;
+      for (const RegionAccess& r : f.regions)
+        meets = meets || r.orientation == facing ||
+                r.orientation == Orientation::kPerpendicular;
+      if (meets) add_reason(f, "beside_unsampled_piece");
+    }
   result.classify_ms = ms_since(start) - result.rays_ms;
   return result;
 }

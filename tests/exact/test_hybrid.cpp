@@ -458,6 +458,38 @@ TEST(Hybrid, SendsAFaceWhosePiecePastTheSilhouetteNoRegionHolds) {
   EXPECT_NEAR(h.accessible_fraction, 1 - strip / area, 0.2 * strip / area);
 }
 
+// occt/r0901_ec.stp along +x: face 80, a cylinder of radius 104 mm, is
+// negative but for a strip 1 mm wide past its silhouette, which face 348
+// shadows (2 % of face 80). The strip rises 0.015 mm over its chords, and
+// shadows 4 % of face 246 and 1 % of face 348 in turn, both beside it. The
+// rays find all three fully accessible; each must be sent, and exact finds
+// each partially accessible.
+TEST(Hybrid, SendsTheFacesBesideAnUnsampledPiece) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{1, 0, 0};
+  const RayScene scene(part.mesh);
+  const AccessResult rays = classify_accessibility(part, scene, d);
+  ExactAnalyzer exact(part, d);
+  for (const auto& [id, why] :
+       {std::pair<FaceId, const char*>{80, "unsampled_piece"},
+        {246, "beside_unsampled_piece"},
+        {348, "beside_unsampled_piece"}}) {
+    SCOPED_TRACE("face " + std::to_string(id));
+    const FaceAccess& f = rays.faces[id - 1];
+    EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), why),
+              f.ambiguity.end());
+    EXPECT_TRUE(hybrid_sends(f));
+    const ExactFaceResult e = exact.face(id);
+    ASSERT_FALSE(e.failed || e.timed_out) << e.error;
+    EXPECT_EQ(e.access, Access::kPartiallyAccessible);
+    EXPECT_GT(e.accessible_fraction, 0.9);
+  }
+}
+
 // A 20 x 60 x 10 block whose x = 0 side is a cylinder of radius 5 m about
 // an axis along z: along y its normal swings by ±0.35°, inside the 0.5°
 // band but not ruled along y. Along z it is ruled (n.d = 0 everywhere).
