@@ -135,9 +135,17 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
       const double area = face_area_of(ex.Current());
       GProp_GProps edges;
       BRepGProp::LinearProperties(ex.Current(), edges);
-      if (trace_level() >= 2)
-        std::fprintf(stderr, "  free piece %.4g mm2, width %.3g mm\n", area,
-                     edges.Mass() > 0 ? 2 * area / edges.Mass() : 0.0);
+      if (trace_level() >= 2) {
+        Bnd_Box b;
+        BRepBndLib::Add(ex.Current(), b);
+        double x0, y0, z0, x1, y1, z1;
+        b.Get(x0, y0, z0, x1, y1, z1);
+        std::fprintf(stderr,
+                     "  free piece %.4g mm2, width %.3g mm, box (%.3f %.3f "
+                     "%.3f)-(%.3f %.3f %.3f)\n",
+                     area, edges.Mass() > 0 ? 2 * area / edges.Mass() : 0.0, x0,
+                     y0, z0, x1, y1, z1);
+      }
       if (2 * area <= thickness * edges.Mass())
         strips += area;
       else
