@@ -66,9 +66,7 @@ Eigen::Matrix3d inertia_axes(const TaggedMesh& mesh) {
 Vec3 revolution_axis(const PartData& part, const FaceData& face) {
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   for (size_t k = 0; k < face.triangles.size(); ++k) {
-    const Vec3 n = k < face.triangle_normals.size()
-                       ? face.triangle_normals[k]
-                       : part.mesh.triangle_normal(face.triangles[k]);
+    const Vec3 n = exact_normal_at(part.mesh, face, k);
     const Eigen::Vector3d e(n.x, n.y, n.z);
     m += part.mesh.triangle_area(face.triangles[k]) * e * e.transpose();
   }

@@ -57,10 +57,9 @@ std::vector<Vec3> exact_triangle_normals(const PartData& part) {
   std::vector<Vec3> out(part.mesh.triangle_count());
   for (size_t t = 0; t < out.size(); ++t) out[t] = part.mesh.triangle_normal(t);
   for (const FaceData& f : part.faces)
-    for (size_t k = 0; k < f.triangles.size() && k < f.triangle_normals.size();
-         ++k)
+    for (size_t k = 0; k < f.triangles.size(); ++k)
       if (f.triangles[k] < out.size())
-        out[f.triangles[k]] = f.triangle_normals[k];
+        out[f.triangles[k]] = exact_normal_at(part.mesh, f, k);
   return out;
 }
 

@@ -291,9 +291,7 @@ void measure(const Context& ctx, const FaceSet& faces,
       hi = std::max(hi, dot(s.point, r));
     }
     for (size_t k = 0; k < face.triangles.size(); ++k) {
-      const Vec3 n = k < face.triangle_normals.size()
-                         ? face.triangle_normals[k]
-                         : ctx.part.mesh.triangle_normal(face.triangles[k]);
+      const Vec3 n = exact_normal_at(ctx.part.mesh, face, k);
       area += std::max(0.0, dot(n, r)) *
               ctx.part.mesh.triangle_area(face.triangles[k]);
     }

@@ -40,9 +40,7 @@ std::vector<std::vector<RegionAccess>> split_regions(
     std::vector<Orientation> label(n);
     double mesh_area = 0;
     for (size_t k = 0; k < n; ++k) {
-      const Vec3 nrm = k < face.triangle_normals.size()
-                           ? face.triangle_normals[k]
-                           : part.mesh.triangle_normal(face.triangles[k]);
+      const Vec3 nrm = exact_normal_at(part.mesh, face, k);
       label[k] = orientation_of(dot(nrm, direction), sin_band);
       mesh_area += part.mesh.triangle_area(face.triangles[k]);
     }

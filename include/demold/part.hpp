@@ -113,6 +113,15 @@ struct FaceData {
   std::vector<FaceSample> samples;     ///< interior samples, then wire samples
 };
 
+/// The exact surface normal at the centroid of face.triangles[k]
+/// (FaceData::triangle_normals), or the facet's own where the face has none.
+inline Vec3 exact_normal_at(const TaggedMesh& mesh, const FaceData& face,
+                            size_t k) {
+  return k < face.triangle_normals.size()
+             ? face.triangle_normals[k]
+             : mesh.triangle_normal(face.triangles[k]);
+}
+
 /// Table 2 of the paper: the dihedral angle on the material side.
 enum class Convexity { kConvex, kConcave, kTangent };
 inline const char* convexity_name(Convexity c) {
