@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <string>
 
+#include "demold/exact.hpp"
+
 namespace demold {
 
 /// Path of `relative` under datasets/real, or "" when it cannot be opened.
@@ -15,6 +17,15 @@ inline std::string real_part_or_empty(const std::string& relative) {
   if (!f) return "";
   std::fclose(f);
   return path;
+}
+
+/// Budgets for the exact checks of a real part's faces in a test: 60 s a
+/// face, 120 s in all (the defaults, 1 s and 3 s, are for interactive use).
+inline ExactParams patient_exact() {
+  ExactParams p;
+  p.face_timeout_s = 60;
+  p.part_timeout_s = 120;
+  return p;
 }
 
 }  // namespace demold

@@ -38,6 +38,12 @@ TopoDS_Shape box(double x0, double y0, double z0, double x1, double y1,
   return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
 }
 
+// Whether `why` is among the face's ambiguity reasons.
+bool has_reason(const FaceAccess& f, const std::string& why) {
+  return std::find(f.ambiguity.begin(), f.ambiguity.end(), why) !=
+         f.ambiguity.end();
+}
+
 // A 20 x 20 x 5 block with a bridge over its top face: two pillars and a
 // beam 0.01 mm wide, whose shadow on the top face (10 x 0.01 mm) is far
 // below the ray sampling.
@@ -93,8 +99,7 @@ TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
   EXPECT_EQ(fast.access.faces[top - 1].access, Access::kFullyAccessible);
   const FaceAccess& h = hybrid.access.faces[top - 1];
   EXPECT_EQ(h.source, "exact");
-  EXPECT_NE(std::find(h.ambiguity.begin(), h.ambiguity.end(), "thin_occluder"),
-            h.ambiguity.end());
+  EXPECT_TRUE(has_reason(h, "thin_occluder"));
   for (size_t i = 0; i < exact.access.faces.size(); ++i) {
     SCOPED_TRACE("face " + std::to_string(i + 1));
     EXPECT_EQ(hybrid.access.faces[i].access, exact.access.faces[i].access);
@@ -133,8 +138,7 @@ TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
   AccessResult marked = fast.access;
   mark_thin_occluders(part, marked);
   auto has_thin = [](const FaceAccess& f) {
-    return std::find(f.ambiguity.begin(), f.ambiguity.end(), "thin_occluder") !=
-           f.ambiguity.end();
+    return has_reason(f, "thin_occluder");
   };
   EXPECT_FALSE(has_thin(marked.faces[block_top - 1]));
   EXPECT_TRUE(has_thin(marked.faces[plate_top - 1]));
@@ -189,9 +193,7 @@ TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
     EXPECT_EQ(exact.access.faces[id - 1].access, Access::kFullyAccessible)
         << id;
     EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
-    EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), "inside_hit"),
-              f.ambiguity.end())
-        << id;
+    EXPECT_TRUE(has_reason(f, "inside_hit")) << id;
   }
 }
 
@@ -235,12 +237,9 @@ TEST(Fast, RaysThatGrazeTheNextWallAreCastAgainFromCloser) {
   const AccessResult rays = classify_accessibility(part, scene, d);
   const FaceAccess& f = rays.faces[128 - 1];
   EXPECT_EQ(f.access, Access::kFullyAccessible);
-  EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), "grazing_hit"),
-            f.ambiguity.end());
+  EXPECT_TRUE(has_reason(f, "grazing_hit"));
   EXPECT_TRUE(hybrid_sends(f));
-  ExactParams params;
-  params.face_timeout_s = 60;
-  params.part_timeout_s = 120;
+  const ExactParams params = patient_exact();
   const ExactFaceResult e = exact_face_access(part, 128, d, params);
   ASSERT_FALSE(e.failed || e.timed_out) << e.error;
   EXPECT_EQ(e.access, Access::kFullyAccessible);
@@ -255,9 +254,7 @@ TEST(Fast, RaysThatGrazeTheNextWallAreCastAgainFromCloser) {
 // fully accessible, where exact finds half of each shadowed (a missed
 // undercut).
 TEST(Fast, RaysFromCurvedFacesStartCloseEnoughToSeeBlockersLevelWithThem) {
-  ExactParams params;
-  params.face_timeout_s = 60;
-  params.part_timeout_s = 120;
+  const ExactParams params = patient_exact();
   struct Case {
     const char* part;
     std::vector<FaceId> faces;
@@ -308,12 +305,9 @@ TEST(Fast, AFreePartOnFewerThanThreeSamplesIsNone) {
   const FaceAccess& f = rays.faces[0];
   EXPECT_EQ(f.access, Access::kFullyInaccessible);
   EXPECT_EQ(f.accessible_fraction, 0);
-  EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), "few_samples"),
-            f.ambiguity.end());
+  EXPECT_TRUE(has_reason(f, "few_samples"));
   EXPECT_TRUE(hybrid_sends(f));
-  ExactParams params;
-  params.face_timeout_s = 60;
-  params.part_timeout_s = 120;
+  const ExactParams params = patient_exact();
   const ExactFaceResult e = exact_face_access(part, 1, d, params);
   ASSERT_FALSE(e.failed || e.timed_out) << e.error;
   EXPECT_EQ(e.access, Access::kFullyInaccessible);
@@ -355,8 +349,7 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     AnalyzeParams hybrid_p;
     hybrid_p.recognize_features = false;
     hybrid_p.mode = "hybrid";
-    hybrid_p.exact.face_timeout_s = 60;
-    hybrid_p.exact.part_timeout_s = 120;
+    hybrid_p.exact = patient_exact();
     const SolidReport hybrid = analyze_solid(part, {1, 0, 0}, hybrid_p);
     // The casts from closer that meet the far side head-on block their
     // samples: fast alone no longer calls the fillet fully accessible.
@@ -365,9 +358,7 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     const FaceAccess& fast = rays.faces[torus - 1];
     EXPECT_NE(fast.access, Access::kFullyAccessible);
     const FaceAccess& h = hybrid.access.faces[torus - 1];
-    EXPECT_NE(
-        std::find(h.ambiguity.begin(), h.ambiguity.end(), "offset_sensitive"),
-        h.ambiguity.end());
+    EXPECT_TRUE(has_reason(h, "offset_sensitive"));
     EXPECT_EQ(h.source, "exact");
     EXPECT_EQ(h.access, Access::kFullyInaccessible);
   }
@@ -395,15 +386,10 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
     const FaceAccess& f = rays.faces[id - 1];
     EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
     EXPECT_TRUE(hybrid_sends(f)) << id;
-    const auto has = [&](const char* reason) {
-      return std::find(f.ambiguity.begin(), f.ambiguity.end(), reason) !=
-             f.ambiguity.end();
-    };
-    EXPECT_TRUE(has("wire_only") || has("offset_sensitive")) << id;
+    EXPECT_TRUE(has_reason(f, "wire_only") || has_reason(f, "offset_sensitive"))
+        << id;
   }
-  ExactParams params;
-  params.face_timeout_s = 60;
-  params.part_timeout_s = 120;
+  const ExactParams params = patient_exact();
   const ExactFaceResult e = exact_face_access(part, 5, d, params);
   ASSERT_FALSE(e.failed || e.timed_out) << e.error;
   EXPECT_EQ(e.access, Access::kPartiallyAccessible);
@@ -437,15 +423,12 @@ TEST(Hybrid, SendsAFaceWhosePiecePastTheSilhouetteNoRegionHolds) {
   const RayScene scene(part.mesh);
   const FaceAccess fast =
       classify_accessibility(part, scene, d).faces[wall - 1];
-  EXPECT_NE(std::find(fast.ambiguity.begin(), fast.ambiguity.end(),
-                      "unsampled_piece"),
-            fast.ambiguity.end());
+  EXPECT_TRUE(has_reason(fast, "unsampled_piece"));
   EXPECT_TRUE(hybrid_sends(fast));
   AnalyzeParams p;
   p.recognize_features = false;
   p.mode = "hybrid";
-  p.exact.face_timeout_s = 60;
-  p.exact.part_timeout_s = 120;
+  p.exact = patient_exact();
   const SolidReport hybrid = analyze_solid(part, d, p);
   const FaceAccess& h = hybrid.access.faces[wall - 1];
   EXPECT_EQ(h.source, "exact");
@@ -480,8 +463,7 @@ TEST(Hybrid, SendsTheFacesBesideAnUnsampledPiece) {
         {348, "beside_unsampled_piece"}}) {
     SCOPED_TRACE("face " + std::to_string(id));
     const FaceAccess& f = rays.faces[id - 1];
-    EXPECT_NE(std::find(f.ambiguity.begin(), f.ambiguity.end(), why),
-              f.ambiguity.end());
+    EXPECT_TRUE(has_reason(f, why));
     EXPECT_TRUE(hybrid_sends(f));
     const ExactFaceResult e = exact.face(id);
     ASSERT_FALSE(e.failed || e.timed_out) << e.error;
@@ -542,9 +524,7 @@ TEST(Hybrid, SilhouetteStripsOfADualFaceAreNotCurvedInBand) {
     const AccessResult r = classify_accessibility(part, scene, d, ap);
     const FaceAccess& f = r.faces[side - 1];
     EXPECT_EQ(f.orientation, Orientation::kDual);
-    EXPECT_EQ(
-        std::find(f.ambiguity.begin(), f.ambiguity.end(), "curved_in_band"),
-        f.ambiguity.end());
+    EXPECT_FALSE(has_reason(f, "curved_in_band"));
     if (ap.perpendicular_band_deg > 1) {
       int strips = 0;
       for (const RegionAccess& g : f.regions)
@@ -573,8 +553,7 @@ TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
     apply_exact(part, access, "exact", starved);
     for (size_t i = 0; i < access.faces.size(); ++i) {
       const FaceAccess& f = access.faces[i];
-      const bool flagged = std::find(f.ambiguity.begin(), f.ambiguity.end(),
-                                     "exact_type_timeout") != f.ambiguity.end();
+      const bool flagged = has_reason(f, "exact_type_timeout");
       SCOPED_TRACE(name + " face " + std::to_string(i + 1));
       if (f.access != Access::kFullyInaccessible ||
           f.orientation == Orientation::kPerpendicular) {

@@ -185,9 +185,7 @@ TEST(ExactPerpendicular, FreePiecesWiderThanTheBodyCountOnALargeWall) {
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
   const LoadResult loaded = load_part(path);
   ASSERT_FALSE(loaded.solids.empty());
-  ExactParams params;
-  params.face_timeout_s = 60;
-  params.part_timeout_s = 120;
+  const ExactParams params = patient_exact();
   const ExactFaceResult r =
       exact_face_access(loaded.solids[0], 116, {0, 0, 1}, params);
   ASSERT_FALSE(r.failed || r.timed_out) << r.error;
