@@ -16,6 +16,7 @@
 #include <BRep_Builder.hxx>
 #include <GProp_GProps.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <algorithm>
 #include <cstdio>
@@ -124,13 +125,31 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   // along +z and -z, columns every OCCT line confirms, which a rule by
   // share alone (up to the thickness x the perimeter over the area, 3.6 %
   // there) threw away.
+  //
+  // Nor is a piece that lies inside the part: where the next face folds
+  // back over this one at a small angle θ (an acute concave edge), the
+  // mid-surface, half the thickness out, runs into the next face's material
+  // for (t/2)/tan θ from the edge, and no sweep covers the inside of the
+  // part. On sparkfun/Power_Jack_PTH.step along x, faces 96 and 99 beside
+  // edges of 18° and 5° came out 2.7 % and 23 % free in such strips (0.032
+  // and 0.126 mm wide), Screw_Terminal_3.5mm_2P_Black's chamfers 97 and 119
+  // (12.5°) 3 %; every ray and every line from their samples is blocked.
+  // A piece whose inner point OCCT classifies inside the solid is dropped.
   const double thickness = ctx.params().offset_relative * ctx.size();
+  auto inside_part = [&](const TopoDS_Face& piece) {
+    Vec3 x, n;
+    if (!inner_point(piece, x, n)) return false;
+    BRepClass3d_SolidClassifier in(ctx.solid(), gp_Pnt(x.x, x.y, x.z),
+                                   1e-7 * ctx.size());
+    return in.State() == TopAbs_IN;
+  };
   auto without_edge_strips = [&](const TopoDS_Shape& free) {
     if (!by_area || free.IsNull()) return free;
     BRep_Builder builder;
-    TopoDS_Compound kept;
+    TopoDS_Compound kept, with_strips;
     builder.MakeCompound(kept);
-    double strips = 0;
+    builder.MakeCompound(with_strips);
+    double strips = 0, inside = 0;
     for (TopExp_Explorer ex(free, TopAbs_FACE); ex.More(); ex.Next()) {
       const double area = face_area_of(ex.Current());
       GProp_GProps edges;
@@ -146,12 +165,19 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
                      area, edges.Mass() > 0 ? 2 * area / edges.Mass() : 0.0, x0,
                      y0, z0, x1, y1, z1);
       }
-      if (2 * area <= thickness * edges.Mass())
+      if (inside_part(TopoDS::Face(ex.Current()))) {
+        inside += area;
+      } else if (2 * area <= thickness * edges.Mass()) {
         strips += area;
-      else
+        builder.Add(with_strips, ex.Current());
+      } else {
         builder.Add(kept, ex.Current());
+        builder.Add(with_strips, ex.Current());
+      }
     }
-    return strips > 0.05 * volume ? free : TopoDS_Shape(kept);
+    if (trace_level() >= 1 && inside > 0)
+      std::fprintf(stderr, "  dropped %.4g mm2 free inside the part\n", inside);
+    return TopoDS_Shape(strips > 0.05 * volume ? with_strips : kept);
   };
   const TopoDS_Shape free_up =
       without_edge_strips(ctx.boolean_cut(objects, up));

@@ -2,6 +2,7 @@
 // offset mid-surface, cut by the shadow columns both ways.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -173,6 +174,42 @@ TEST(ExactPerpendicular, ChamferHeldBothWaysHasNoFreeStrip) {
     EXPECT_EQ(r.access, Access::kFullyInaccessible) << id;
     EXPECT_EQ(r.accessible_fraction, 0) << id;
   }
+}
+
+// A V-notch along y in the side of a 20 x 10 block: its floor F (z = 5)
+// and its ceiling meet at an apex at 12.5°, and blocks at both ends close
+// it, so that along ±y every point of F meets one. The offset body's
+// mid-surface, half its thickness t out of F, runs into the ceiling's
+// material for (t/2)/tan 12.5° = 2.3 t from the apex, where no sweep covers
+// it: that strip came out free (0.6 % of F). It lies inside the part.
+TEST(ExactPerpendicular, StripOfTheBodyInsideThePartIsNotFree) {
+  using datasets::detail::box;
+  using datasets::detail::fuse;
+  const double h = 12 * std::tan(12.5 * M_PI / 180);
+  const datasets::detail::Profile profile = {
+      {0, 0}, {20, 0}, {20, 5}, {8, 5}, {20, 5 + h}, {20, 10}, {0, 10}};
+  const TopoDS_Shape notched = datasets::detail::prism_xz(profile, 0, 20);
+  const TopoDS_Shape shape = fuse(fuse(notched, box({0, -2, 0}, {20, 0, 10})),
+                                  box({0, 20, 0}, {20, 22, 10}));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  const Vec3 on_floor{14, 10, 5};
+  const int floor = datasets::face_at_probe(shape, on_floor, 1e-3);
+  ASSERT_GT(floor, 0);
+  for (const Vec3 d : {Vec3{0, 1, 0}, Vec3{0, -1, 0}}) {
+    const ExactFaceResult r = exact_face_access(part, floor, d);
+    ASSERT_FALSE(r.failed || r.timed_out) << r.error;
+    EXPECT_EQ(r.orientation, Orientation::kPerpendicular);
+    EXPECT_EQ(r.access, Access::kFullyInaccessible);
+    EXPECT_EQ(r.accessible_fraction, 0);
+  }
+  // With the notch open at y = 20, F is free that way, all of it.
+  const TopoDS_Shape open = fuse(notched, box({0, -2, 0}, {20, 0, 10}));
+  const PartData open_part = prepare_solid(open, 1, LoadParams{}, nullptr);
+  const int open_floor = datasets::face_at_probe(open, on_floor, 1e-3);
+  ASSERT_GT(open_floor, 0);
+  const ExactFaceResult r = exact_face_access(open_part, open_floor, {0, 1, 0});
+  ASSERT_FALSE(r.failed || r.timed_out) << r.error;
+  EXPECT_EQ(r.access, Access::kFullyAccessible);
 }
 
 // occt/r0901_ec.stp, face 116: a wall of 2468 mm2 along z, held but for
