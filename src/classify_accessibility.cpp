@@ -280,6 +280,10 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       result.ray_count += again.size();
     }
   };
+  // The first casts' origins, for the exact lines of doubtful samples (the
+  // recasts below move some rays closer to their face).
+  std::vector<Vec3> first_origin(rays.size());
+  for (size_t i = 0; i < rays.size(); ++i) first_origin[i] = rays[i].origin;
   std::vector<char> crossed_back(rays.size(), 0);
   cross_backs(rays, hits, &crossed_back);
   // Two first hits say nothing of the face, and the sample is cast again
@@ -471,6 +475,30 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       t.held_weight += p.weight;
     }
   };
+  // Every sample's record for hybrid's exact lines (confirm_by_lines);
+  // those not doubtful are kept below only for a partial face's side.
+  std::vector<DoubtfulSample> records;
+  auto record = [&](const Probe& p, size_t i, bool perpendicular,
+                    bool free_sample, bool held, bool doubt) {
+    const FaceSample& s = sample_at(p.face, p.sample);
+    DoubtfulSample q;
+    q.face = part.faces[p.face].id;
+    // The rays' sideways jitter (across the normal), not their offset.
+    const Vec3 shift = first_origin[i] - s.point;
+    q.point = s.point + (shift - s.normal * dot(shift, s.normal));
+    q.normal = s.normal;
+    q.direction = perpendicular ? d : rays[i].direction;
+    q.both_ways = perpendicular;
+    q.hit[0] = hits[i].face;
+    if (perpendicular) q.hit[1] = hits[i + 1].face;
+    q.exact_point = p.sample < part.faces[p.face].samples.size() ||
+                    part.faces[p.face].surface == SurfaceType::kPlane;
+    q.doubt = doubt;
+    q.free = free_sample;
+    q.held = held;
+    records.push_back(q);
+  };
+  auto any = [](const HitDoubts& h) { return h.near || h.grazing || h.inside; };
   for (size_t i = 0; i < probes.size(); ++i) {
     const Probe& p = probes[i];
     FaceAccess& fa = result.faces[p.face];
@@ -483,15 +511,18 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       ++i;
       const bool free_up = !up.hit(), free_down = !down.hit();
       // A recast decides the sample only where the other ray is blocked.
+      bool doubt = false;
       if ((recast[i - 1] || recast[i]) && !(!recast[i - 1] && free_up) &&
           !(!recast[i] && free_down)) {
         note_recast(fa, recast[i - 1]);
         note_recast(fa, recast[i]);
+        doubt = true;
       }
       free_sample = free_up || free_down;
       if (!free_sample &&
           (starts_inside(rays[i - 1], up) || starts_inside(rays[i], down))) {
         hold(fa, t, p);
+        record(p, i - 1, true, false, true, true);
         continue;
       }
       t.plus_free += free_up;
@@ -508,9 +539,11 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         dd.inside = dd.inside || crossed_back[i];
         note(fa, du);
         note(fa, dd);
+        doubt = doubt || any(du) || any(dd);
         record_occluder(p.face, up);
         record_occluder(p.face, down);
       }
+      record(p, i - 1, true, free_sample, false, doubt);
     } else {
       const RayHit& h = hits[i];
       free_sample = !h.hit();
@@ -518,16 +551,20 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       note_recast(fa, recast[i]);
       if (starts_inside(rays[i], h)) {
         hold(fa, t, p);
+        record(p, i, false, false, true, true);
         continue;
       }
       ++t.probes;
+      bool doubt = offset_sensitive[i] || recast[i];
       if (!free_sample) {
-        HitDoubts doubt =
+        HitDoubts hd =
             doubts_of(h, o == Orientation::kPositive ? d : -d, p.face);
-        doubt.inside = doubt.inside || crossed_back[i];
-        note(fa, doubt);
+        hd.inside = hd.inside || crossed_back[i];
+        note(fa, hd);
+        doubt = doubt || any(hd);
         record_occluder(p.face, h);
       }
+      record(p, i, false, free_sample, false, doubt);
     }
     if (p.wire) {
       ++t.wire;
@@ -775,6 +812,26 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
                 r.orientation == Orientation::kPerpendicular;
       if (meets) add_reason(f, "beside_unsampled_piece");
     }
+  // The samples hybrid's lines re-decide: each face's doubtful ones, and on
+  // a partial face that has some, every sample of its smaller side (free or
+  // blocked): the class rests on that side as much as on the doubts.
+  {
+    std::vector<int> doubts(result.faces.size(), 0), free(doubts),
+        blocked(doubts);
+    for (const DoubtfulSample& q : records) {
+      const size_t fi = static_cast<size_t>(q.face - 1);
+      doubts[fi] += q.doubt;
+      if (!q.held) ++(q.free ? free : blocked)[fi];
+    }
+    for (const DoubtfulSample& q : records) {
+      const size_t fi = static_cast<size_t>(q.face - 1);
+      if (!doubts[fi]) continue;
+      const bool smaller_side =
+          result.faces[fi].access == Access::kPartiallyAccessible && !q.held &&
+          (q.free ? free[fi] <= blocked[fi] : blocked[fi] < free[fi]);
+      if (q.doubt || smaller_side) result.doubtful_samples.push_back(q);
+    }
+  }
   result.classify_ms = ms_since(start) - result.rays_ms;
   return result;
 }

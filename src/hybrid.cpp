@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "demold/error.hpp"
 #include "demold/projected_faces.hpp"
@@ -140,7 +141,7 @@ void check_mode(const std::string& mode) {
 }
 
 bool hybrid_sends(const FaceAccess& f) {
-  if (!f.ambiguous) return false;
+  if (!f.ambiguous || f.lines_confirmed > 0) return false;
   // On a face the rays find fully accessible, inside_hit means only that
   // some samples started inside the part and were held back, or decided by
   // a cast from closer: every other sample is free. Over 48 reference runs
@@ -155,6 +156,73 @@ bool hybrid_sends(const FaceAccess& f) {
     return true;
   }
   return false;
+}
+
+namespace {
+
+// Reasons that doubt single samples, each re-decidable by an exact line.
+bool about_single_samples(const FaceAccess& f) {
+  for (const std::string& why : f.ambiguity)
+    if (why != "near_hit" && why != "grazing_hit" && why != "inside_hit" &&
+        why != "offset_sensitive" && why != "small_face")
+      return false;
+  return true;
+}
+
+// Whether a line's verdict is the one the rays' face result rests on.
+bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
+  if (v == LineVerdict::kUnsure) return false;
+  const bool free = v == LineVerdict::kFree;
+  if (!s.held) return free == s.free;
+  if (face == Access::kFullyInaccessible) return !free;
+  if (face == Access::kFullyAccessible) return free;
+  return true;
+}
+
+}  // namespace
+
+void confirm_by_lines(const PartData& part, AccessResult& access,
+                      const ExactParams& params, ExactStats& stats) {
+  if (!params.confirm_by_lines || !part.solid) return;
+  const auto start = std::chrono::steady_clock::now();
+  const double budget_ms =
+      1e3 * params.lines_budget_fraction * params.part_timeout_s;
+  // Each face's doubtful samples, in the order classify_accessibility
+  // recorded them (grouped by face).
+  std::vector<std::vector<size_t>> of_face(access.faces.size());
+  for (size_t i = 0; i < access.doubtful_samples.size(); ++i) {
+    const FaceId id = access.doubtful_samples[i].face;
+    if (id >= 1 && static_cast<size_t>(id) <= of_face.size())
+      of_face[static_cast<size_t>(id - 1)].push_back(i);
+  }
+  // The lines of the perpendicular faces start on the exact path's
+  // mid-surface, half its offset body out.
+  LineParams line_params;
+  line_params.perpendicular_offset_relative = 0.5 * params.offset_relative;
+  std::unique_ptr<ExactLines> lines;
+  for (size_t fi = 0; fi < access.faces.size(); ++fi) {
+    FaceAccess& f = access.faces[fi];
+    const std::vector<size_t>& mine = of_face[fi];
+    if (!hybrid_sends(f) || !about_single_samples(f) || mine.empty() ||
+        static_cast<int>(mine.size()) > params.max_lines_per_face)
+      continue;
+    if (params.part_timeout_s > 0 && ms_since(start) > budget_ms) break;
+    if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
+    // The first line that disagrees sends the face: no need for the rest.
+    bool all = true;
+    for (size_t i : mine) {
+      const DoubtfulSample& s = access.doubtful_samples[i];
+      ++stats.lines_cast;
+      if (!agrees(s, lines->verdict(s), f.access)) {
+        all = false;
+        break;
+      }
+    }
+    if (!all) continue;
+    f.lines_confirmed = static_cast<int>(mine.size());
+    ++stats.lines_confirmed;
+  }
+  stats.lines_ms = ms_since(start);
 }
 
 void merge_exact(const ExactFaceResult& exact, FaceAccess& face) {
@@ -193,6 +261,7 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
   const auto start = std::chrono::steady_clock::now();
   mark_thin_occluders(part, access);
   mark_edge_partials(access);
+  if (mode == "hybrid") confirm_by_lines(part, access, params, stats);
   std::vector<ExactJob> jobs;
   std::vector<FaceAccess*> sent;
   for (FaceAccess& f : access.faces) {
@@ -212,8 +281,13 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
                    });
   for (FaceAccess* f : sent) jobs.push_back({f->id, &f->occluders});
   ExactRunStats run;
+  // The lines' time comes out of the part's budget.
+  ExactParams sweeps = params;
+  if (sweeps.part_timeout_s > 0)
+    sweeps.part_timeout_s =
+        std::max(1e-3, sweeps.part_timeout_s - 1e-3 * stats.lines_ms);
   const std::vector<ExactFaceResult> results =
-      run_exact_checks(part, access.direction, params, jobs, &run);
+      run_exact_checks(part, access.direction, sweeps, jobs, &run);
   stats.killed = run.killed;
   stats.crashed = run.crashed;
   for (size_t i = 0; i < jobs.size(); ++i) {

@@ -137,6 +137,10 @@ int main(int argc, char** argv) {
         "--exact-in-process", [&params] { params.exact.isolate = false; },
         "run the exact checks in this process (for a debugger): budgets are "
         "then only polled by OCCT, which can overrun them");
+    cmd->add_flag_callback(
+        "--no-lines", [&params] { params.exact.confirm_by_lines = false; },
+        "hybrid: send every ambiguous face to the sweeps, also those whose "
+        "doubtful samples exact lines would confirm");
   };
   params.mode = "hybrid";  // the command line's default (issue 3)
   analyze

@@ -58,6 +58,7 @@ json face_json(const FaceAccess& f) {
       {"occluders", f.occluders},
       {"samples", f.samples},
       {"wire_samples", f.wire_samples},
+      {"lines_confirmed", f.lines_confirmed},
   };
   json regions = json::array();
   if (f.regions.size() > 1 || f.orientation == Orientation::kDual) {
@@ -135,10 +136,15 @@ std::string report_json(const AnalysisReport& r, int indent) {
     js["rays"] = s.access.ray_count;
     js["warnings"] = s.part.warnings;
     js["summary"] = summary_json(s.summary);
-    js["exact"] = {
-        {"sent", s.exact.sent},           {"replaced", s.exact.replaced},
-        {"timed_out", s.exact.timed_out}, {"failed", s.exact.failed},
-        {"killed", s.exact.killed},       {"crashed", s.exact.crashed}};
+    js["exact"] = {{"sent", s.exact.sent},
+                   {"replaced", s.exact.replaced},
+                   {"timed_out", s.exact.timed_out},
+                   {"failed", s.exact.failed},
+                   {"killed", s.exact.killed},
+                   {"crashed", s.exact.crashed},
+                   {"lines_confirmed", s.exact.lines_confirmed},
+                   {"lines_cast", s.exact.lines_cast},
+                   {"lines_ms", s.exact.lines_ms}};
     json faces = json::array();
     for (const FaceAccess& f : s.access.faces) faces.push_back(face_json(f));
     add_features_json(js, faces, s.features);

@@ -156,6 +156,38 @@ struct FaceAccess {
   std::vector<FaceId> occluders;
   std::vector<RegionAccess> regions;  ///< one unless dual
   int samples = 0, wire_samples = 0;
+  /// Hybrid mode: how many of the face's doubtful samples exact OCCT lines
+  /// re-decided, all as the rays did (confirm_by_lines). > 0: the face is not
+  /// sent to the sweeps, and its classes stay the rays'.
+  int lines_confirmed = 0;
+};
+
+/// A sample for hybrid's exact lines (confirm_by_lines). Doubtful ones rest
+/// on a doubtful cast: a hit within the tessellation error (near, grazing,
+/// from inside the meshed solid, decided by a cast from closer), a free ray
+/// that a closer cast contradicted (offset_sensitive), or one held back
+/// because every cast started inside. On a partially accessible face with
+/// doubtful samples, the samples of its smaller side (free or blocked) are
+/// kept too: its class rests on them (occt/r103ec.stp face 49 along +x:
+/// 2 free rays of 24, every exact line from them blocked).
+struct DoubtfulSample {
+  FaceId face = 0;
+  /// The sample's point on the exact surface, shifted sideways by the rays'
+  /// jitter (across the normal): where a line starts, or for a perpendicular
+  /// face, the foot of its start (exact_line_verdicts offsets it).
+  Vec3 point;
+  Vec3 normal;             ///< unit outward normal of the exact surface
+  Vec3 direction;          ///< unit: the region's +d or -d (perpendicular: +d)
+  bool both_ways = false;  ///< perpendicular: free if free along +d or -d
+  /// False where `point` is a mesh point off a curved surface (the
+  /// centroid that stands in for an unsampled region): no exact line then.
+  bool exact_point = true;
+  bool doubt = true;  ///< false: a plain sample of a partial face's side
+  bool free = false;  ///< the rays' verdict (for a held sample: none)
+  bool held = false;  ///< every cast started inside the part: not counted
+  /// The faces the rays met first along `direction` and its opposite (0:
+  /// none): an exact line is tried against these first.
+  FaceId hit[2] = {0, 0};
 };
 
 /// Everything classify_accessibility produces for one solid.
@@ -165,6 +197,9 @@ struct AccessResult {
   size_t ray_count = 0;
   double rays_ms = 0;      ///< tracing
   double classify_ms = 0;  ///< regions, rays set-up, interpretation
+  /// The doubtful samples, and the smaller side of each partially
+  /// accessible face that has doubtful ones (FaceAccess::lines_confirmed).
+  std::vector<DoubtfulSample> doubtful_samples;
 };
 
 /// Splits each face into regions of one orientation (connected triangle sets

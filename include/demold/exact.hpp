@@ -117,6 +117,16 @@ struct ExactParams {
   /// are planes bounded by lines (meshed exactly), by a gap of two
   /// deflections otherwise. Default true.
   bool prune_by_projection = true;
+  /// Hybrid mode: a face sent only for doubts about single samples is first
+  /// re-decided by exact lines from those samples (confirm_by_lines), and
+  /// kept from the sweeps when every line agrees with its rays. Default on.
+  bool confirm_by_lines = true;
+  /// A face with more doubtful samples than this goes to the sweeps
+  /// unchecked (lines cost 0.2-0.5 ms each on the real parts). Default 200.
+  int max_lines_per_face = 200;
+  /// All of a solid's lines stop once they have taken this share of
+  /// part_timeout_s; the faces left go to the sweeps. Default 0.2.
+  double lines_budget_fraction = 0.2;
   /// Hard budgets (run_exact_checks, src/exact_worker.cpp; ExactAnalyzer
   /// itself ignores these): OCCT's booleans poll the user break only between
   /// stages, and one face-face intersection can run for tens of seconds (a
@@ -177,6 +187,53 @@ class ExactAnalyzer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// What an exact line from a doubtful sample says (exact_line_verdicts).
+enum class LineVerdict { kFree, kBlocked, kUnsure };
+
+/// Parameters of exact_line_verdicts.
+struct LineParams {
+  /// Lines start this far from their origin, x the diagonal, so that the
+  /// face they start on does not stop them (its points lie within OCCT's
+  /// tolerance, 1e-7 mm, of the line's start). Default 1e-6.
+  double start_relative = 1e-6;
+  /// Lines of a perpendicular face start this far out along its normal, x
+  /// the diagonal: on the mid-surface of the exact path's offset body (half
+  /// ExactParams::offset_relative), so that they see what its cuts see.
+  /// Default 5e-4.
+  double perpendicular_offset_relative = 5e-4;
+};
+
+/// Re-decides samples with exact lines: point (+ the perpendicular offset
+/// along the normal for a both_ways sample) + t direction, t > start,
+/// against every face of the B-rep solid (IntCurvesFace, on the exact
+/// surfaces, so none of the tessellation's error). kBlocked: the line
+/// crosses a face at a point inside it, not tangentially (a line that meets
+/// the part is blocked wherever it meets it, so the rays' first-hit face is
+/// tried first); kFree: it meets no face at all; kUnsure: it only touches
+/// (tangent, or on an edge), the point is not exact, or OCCT failed. A
+/// both_ways sample is free if either direction is, blocked if both are,
+/// and its lines ignore its own face (the exact path takes a perpendicular
+/// face as ruled along d). OCCT's intersectors are loaded once per object
+/// (10-60 ms on the real parts). Single threaded; `part` must outlive it.
+/// Throws std::invalid_argument when the part has no B-rep solid.
+class ExactLines {
+ public:
+  explicit ExactLines(const PartData& part, const LineParams& params = {});
+  ~ExactLines();
+  ExactLines(const ExactLines&) = delete;
+  ExactLines& operator=(const ExactLines&) = delete;
+  LineVerdict verdict(const DoubtfulSample& sample);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// ExactLines::verdict of each sample, in order.
+std::vector<LineVerdict> exact_line_verdicts(
+    const PartData& part, const std::vector<DoubtfulSample>& samples,
+    const LineParams& params = {});
 
 /// One-off convenience: a fresh ExactAnalyzer for one face.
 ExactFaceResult exact_face_access(

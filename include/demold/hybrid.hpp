@@ -16,13 +16,17 @@ void check_mode(const std::string& mode);
 
 /// What apply_exact did on one solid.
 struct ExactStats {
-  int sent = 0;       ///< faces given to the exact path
-  int replaced = 0;   ///< faces whose classes now come from it
-  int timed_out = 0;  ///< kept the rays' result ("exact_timeout")
-  int failed = 0;     ///< kept the rays' result ("exact_failed")
-  int killed = 0;     ///< of timed_out: stopped past the hard budget
-  int crashed = 0;    ///< of failed: their exact worker process died
-  double ms = 0;      ///< wall time of the exact checks
+  int sent = 0;             ///< faces given to the exact path
+  int replaced = 0;         ///< faces whose classes now come from it
+  int timed_out = 0;        ///< kept the rays' result ("exact_timeout")
+  int failed = 0;           ///< kept the rays' result ("exact_failed")
+  int killed = 0;           ///< of timed_out: stopped past the hard budget
+  int crashed = 0;          ///< of failed: their exact worker process died
+  double ms = 0;            ///< wall time of the exact checks
+  int lines_confirmed = 0;  ///< faces kept from the sweeps by exact lines
+  int lines_cast = 0;       ///< lines cast (a face's stop at the first
+                            ///< that disagrees with its ray)
+  double lines_ms = 0;      ///< wall time of the lines (within `ms`)
 };
 
 /// Whether hybrid mode sends face `f` to the exact path: every face the rays
@@ -32,7 +36,8 @@ struct ExactStats {
 /// quarter of all faces sent (60 % on M.2-E +x); nor "inside_hit" on a face
 /// the rays find fully accessible (samples held back, every other one free:
 /// exact agreed on all 229 such faces it resolved over 48 reference runs).
-/// The reasons stay in the report.
+/// Nor a face whose doubtful samples exact lines confirmed
+/// (lines_confirmed > 0, confirm_by_lines). The reasons stay in the report.
 bool hybrid_sends(const FaceAccess& f);
 
 /// Adds the ambiguity reason "thin_occluder" to every positive (negative)
@@ -54,6 +59,22 @@ void mark_thin_occluders(const PartData& part, AccessResult& access);
 /// fast and exact disagree most (bench-compare). apply_exact runs it in
 /// hybrid and exact modes.
 void mark_edge_partials(AccessResult& access);
+
+/// Hybrid mode, before the sweeps. A face that hybrid would send only for
+/// doubts about single samples (near_hit, grazing_hit, inside_hit,
+/// offset_sensitive, besides small_face) rests on those samples alone: the
+/// rest of its samples are as sure as any face's that is not sent. Each of
+/// its doubtful samples (AccessResult::doubtful_samples) is re-decided by an
+/// exact line (ExactLines); when every line agrees with the rays
+/// (a held sample: blocked on a fully inaccessible face, free on a fully
+/// accessible one, either on a partial one), the face keeps the rays'
+/// classes, lines_confirmed says how many samples the lines checked, and
+/// hybrid_sends no longer sends it. Faces with more doubtful samples than
+/// params.max_lines_per_face, and all faces once the lines have used
+/// params.lines_budget_fraction of the part budget, are left as they were.
+/// Adds the faces and lines to `stats`.
+void confirm_by_lines(const PartData& part, AccessResult& access,
+                      const ExactParams& params, ExactStats& stats);
 
 /// One face to check and the rays' occluders of it (ordering hint, may be
 /// null; see ExactAnalyzer::face).

@@ -1,0 +1,260 @@
+// Exact lines from samples (brep/exact_lines.cpp) and hybrid's use of them
+// (src/hybrid.cpp, confirm_by_lines): a face sent only for doubts about
+// single samples is kept from the sweeps when every line agrees with its
+// rays, and sent when one does not.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "brep/prepare.hpp"
+#include "demold/accessibility.hpp"
+#include "demold/analyze.hpp"
+#include "demold/brep.hpp"
+#include "demold/exact.hpp"
+#include "demold/hybrid.hpp"
+#include "labelled_parts.hpp"
+#include "part_builders.hpp"
+#include "real_parts.hpp"
+
+namespace demold {
+namespace {
+
+using datasets::detail::box;
+using datasets::detail::fuse;
+
+// A 20 x 20 x 5 block with a lid over x 2..10 at z 8..9, on a pillar
+// (x 0..2) along the block's whole depth.
+struct LidBlock {
+  TopoDS_Shape shape;
+  PartData part;
+  FaceId top = 0, pillar_inner = 0, side = 0, lid_under = 0;
+};
+
+LidBlock lid_block() {
+  LidBlock b;
+  b.shape = box({0, 0, 0}, {20, 20, 5});
+  b.shape = fuse(b.shape, box({0, 0, 5}, {2, 20, 9}));
+  b.shape = fuse(b.shape, box({0, 0, 8}, {10, 20, 9}));
+  b.part = prepare_solid(b.shape, 1, LoadParams{}, nullptr);
+  b.top = datasets::face_at_probe(b.shape, {15, 10, 5}, 1e-6);
+  b.pillar_inner = datasets::face_at_probe(b.shape, {2, 10, 6.5}, 1e-6);
+  b.side = datasets::face_at_probe(b.shape, {20, 10, 2.5}, 1e-6);
+  b.lid_under = datasets::face_at_probe(b.shape, {6, 10, 8}, 1e-6);
+  return b;
+}
+
+DoubtfulSample sample(FaceId face, Vec3 point, Vec3 normal, Vec3 direction,
+                      bool free) {
+  DoubtfulSample s;
+  s.face = face;
+  s.point = point;
+  s.normal = normal;
+  s.direction = direction;
+  s.free = free;
+  return s;
+}
+
+TEST(ExactLines, BlockedUnderTheLidFreeInTheOpen) {
+  const LidBlock b = lid_block();
+  ASSERT_GT(b.top, 0);
+  ASSERT_GT(b.pillar_inner, 0);
+  ASSERT_GT(b.side, 0);
+  ASSERT_GT(b.lid_under, 0);
+  const Vec3 up{0, 0, 1}, down{0, 0, -1};
+  std::vector<DoubtfulSample> s = {
+      sample(b.top, {6, 10, 5}, up, up, false),
+      sample(b.top, {15, 10, 5}, up, up, true),
+      sample(b.lid_under, {6, 10, 8}, down, down, false),
+      // Hit faces are only tried first: a wrong one changes nothing.
+      sample(b.top, {6, 10, 5}, up, up, false),
+      // Perpendicular: the side wall is free both ways, the pillar's inner
+      // wall held by the lid above and the top below.
+      sample(b.side, {20, 10, 2.5}, {1, 0, 0}, up, true),
+      sample(b.pillar_inner, {2, 10, 6.5}, {1, 0, 0}, up, false),
+      // A mesh point off a curved surface is not decided.
+      sample(b.top, {15, 10, 5}, up, up, true),
+  };
+  s[3].hit[0] = b.side;
+  s[4].both_ways = s[5].both_ways = true;
+  s[6].exact_point = false;
+  const std::vector<LineVerdict> v = exact_line_verdicts(b.part, s);
+  ASSERT_EQ(v.size(), s.size());
+  EXPECT_EQ(v[0], LineVerdict::kBlocked);
+  EXPECT_EQ(v[1], LineVerdict::kFree);
+  EXPECT_EQ(v[2], LineVerdict::kBlocked);
+  EXPECT_EQ(v[3], LineVerdict::kBlocked);
+  EXPECT_EQ(v[4], LineVerdict::kFree);
+  EXPECT_EQ(v[5], LineVerdict::kBlocked);
+  EXPECT_EQ(v[6], LineVerdict::kUnsure);
+}
+
+// An AccessResult for the lid block where face `id` has the given class,
+// reasons and doubtful samples, and every other face is sure.
+AccessResult one_doubtful_face(const PartData& part, FaceId id, Access access,
+                               std::vector<std::string> reasons,
+                               std::vector<DoubtfulSample> samples) {
+  AccessResult r;
+  r.direction = {0, 0, 1};
+  r.faces.resize(part.faces.size());
+  for (size_t i = 0; i < r.faces.size(); ++i) {
+    r.faces[i].id = static_cast<FaceId>(i + 1);
+    r.faces[i].access = Access::kFullyAccessible;
+  }
+  FaceAccess& f = r.faces[static_cast<size_t>(id - 1)];
+  f.access = access;
+  f.orientation = Orientation::kPositive;
+  f.ambiguous = true;
+  f.ambiguity = std::move(reasons);
+  r.doubtful_samples = std::move(samples);
+  return r;
+}
+
+TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
+  const LidBlock b = lid_block();
+  const Vec3 up{0, 0, 1};
+  const ExactParams params;
+  const std::vector<DoubtfulSample> under = {
+      sample(b.top, {4, 5, 5}, up, up, false),
+      sample(b.top, {8, 15, 5}, up, up, false)};
+  struct Case {
+    const char* what;
+    Access access;
+    std::vector<std::string> reasons;
+    std::vector<DoubtfulSample> samples;
+    bool confirmed;
+  };
+  std::vector<DoubtfulSample> one_open = under;
+  one_open.push_back(sample(b.top, {15, 10, 5}, up, up, false));
+  std::vector<DoubtfulSample> held_open = under;
+  held_open.push_back(sample(b.top, {15, 10, 5}, up, up, false));
+  held_open.back().held = true;
+  std::vector<DoubtfulSample> held_under = under;
+  held_under.push_back(sample(b.top, {5, 10, 5}, up, up, false));
+  held_under.back().held = true;
+  const std::vector<Case> cases = {
+      {"blocked as the rays say",
+       Access::kFullyInaccessible,
+       {"near_hit", "inside_hit"},
+       under,
+       true},
+      {"a sample the rays block is free",
+       Access::kFullyInaccessible,
+       {"near_hit"},
+       one_open,
+       false},
+      {"a held sample of a blocked face is free",
+       Access::kFullyInaccessible,
+       {"inside_hit"},
+       held_open,
+       false},
+      {"a held sample of a blocked face is blocked",
+       Access::kFullyInaccessible,
+       {"inside_hit"},
+       held_under,
+       true},
+      {"a reason no line can settle",
+       Access::kFullyInaccessible,
+       {"near_hit", "few_samples"},
+       under,
+       false},
+      {"no doubtful sample recorded",
+       Access::kFullyInaccessible,
+       {"near_hit"},
+       {},
+       false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    AccessResult r =
+        one_doubtful_face(b.part, b.top, c.access, c.reasons, c.samples);
+    const FaceAccess& f = r.faces[static_cast<size_t>(b.top - 1)];
+    ASSERT_TRUE(hybrid_sends(f));
+    ExactStats stats;
+    confirm_by_lines(b.part, r, params, stats);
+    EXPECT_EQ(f.lines_confirmed > 0, c.confirmed);
+    EXPECT_EQ(hybrid_sends(f), !c.confirmed);
+    EXPECT_EQ(stats.lines_confirmed, c.confirmed ? 1 : 0);
+    if (c.confirmed) {
+      EXPECT_EQ(f.lines_confirmed, static_cast<int>(c.samples.size()));
+    }
+    // The classes stay the rays'.
+    EXPECT_EQ(f.access, c.access);
+  }
+  // Off, nothing is confirmed.
+  ExactParams off;
+  off.confirm_by_lines = false;
+  AccessResult r = one_doubtful_face(b.part, b.top, Access::kFullyInaccessible,
+                                     {"near_hit"}, under);
+  ExactStats stats;
+  confirm_by_lines(b.part, r, off, stats);
+  EXPECT_EQ(r.faces[static_cast<size_t>(b.top - 1)].lines_confirmed, 0);
+}
+
+// sparkfun/Screw_Terminal_3.5mm_2P_Black.step along +x: of the 22 faces
+// the rays leave ambiguous, 16 are so only for doubts about single samples
+// that exact lines confirm, and hybrid keeps them from the sweeps. Exact
+// gives each of them the rays' class.
+TEST(ConfirmByLines, ConfirmedFacesOfARealPartHaveExactsClass) {
+  const std::string path =
+      real_part_or_empty("sparkfun/Screw_Terminal_3.5mm_2P_Black.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{1, 0, 0};
+  AnalyzeParams p;
+  p.recognize_features = false;
+  p.mode = "hybrid";
+  p.exact = patient_exact();
+  const SolidReport hybrid = analyze_solid(part, d, p);
+  int confirmed = 0, resolved = 0;
+  ExactAnalyzer exact(part, d, patient_exact());
+  for (const FaceAccess& f : hybrid.access.faces) {
+    if (f.lines_confirmed == 0) continue;
+    ++confirmed;
+    SCOPED_TRACE("face " + std::to_string(f.id));
+    EXPECT_EQ(f.source, "rays");
+    // (Face 51, a plane of 0.05 mm2, has no point OCCT classifies inside.)
+    const ExactFaceResult e = exact.face(f.id);
+    if (e.failed || e.timed_out) continue;
+    ++resolved;
+    EXPECT_EQ(e.access, f.access);
+  }
+  EXPECT_GE(resolved, 10);
+  EXPECT_EQ(hybrid.exact.lines_confirmed, confirmed);
+}
+
+// occt/r103ec.stp along +x, face 49: 2 of its 24 rays are free and 3 of the
+// blocked ones doubtful (offset_sensitive). The doubtful lines agree with
+// the rays, but every line from the free samples is blocked: its partial
+// class rests on them, so the face is not confirmed and hybrid sends it.
+// Exact finds it fully inaccessible.
+TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsSent) {
+  const std::string path = real_part_or_empty("occt/r103ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{1, 0, 0};
+  AnalyzeParams p;
+  p.recognize_features = false;
+  p.mode = "fast";
+  const SolidReport fast = analyze_solid(part, d, p);
+  const FaceAccess& rays = fast.access.faces[48];
+  ASSERT_EQ(rays.access, Access::kPartiallyAccessible);
+  int free_kept = 0;
+  for (const DoubtfulSample& s : fast.access.doubtful_samples)
+    if (s.face == 49 && !s.doubt && s.free) ++free_kept;
+  EXPECT_GT(free_kept, 0);
+  p.mode = "hybrid";
+  p.exact = patient_exact();
+  const SolidReport hybrid = analyze_solid(part, d, p);
+  const FaceAccess& h = hybrid.access.faces[48];
+  EXPECT_EQ(h.lines_confirmed, 0);
+  EXPECT_EQ(h.source, "exact");
+  EXPECT_EQ(h.access, Access::kFullyInaccessible);
+}
+
+}  // namespace
+}  // namespace demold
