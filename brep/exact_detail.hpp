@@ -7,6 +7,7 @@
 
 #include <BRepAlgoAPI_BooleanOperation.hxx>
 #include <BRepAlgoAPI_Splitter.hxx>
+#include <BRepClass3d_SolidClassifier.hxx>
 #include <Bnd_Box.hxx>
 #include <IntCurvesFace_ShapeIntersector.hxx>
 #include <Message_ProgressIndicator.hxx>
@@ -114,6 +115,8 @@ class ExactContext {
   int face_count() const { return faces_.Extent(); }
   TopoDS_Face face(FaceId id) const;
   double solid_volume();
+  /// Whether `p` lies inside the solid (OCCT's classifier, loaded once).
+  bool inside_solid(const Vec3& p);
 
   /// The silhouette pieces of face `id` (cached).
   const std::vector<SilhouettePiece>& pieces(FaceId id);
@@ -231,6 +234,7 @@ class ExactContext {
   std::vector<Bnd_Box> raw_boxes_;   ///< not swept, index = FaceId
   std::vector<int> exact_mesh_;      ///< -1 unknown, 0, 1; index = FaceId
   std::unique_ptr<ProjectedFaces> projected_;
+  std::unique_ptr<BRepClass3d_SolidClassifier> classifier_;
   /// What each sweep of prism() swept, by the sweep's TShape (the sweeps
   /// live in cache_, so no address is reused).
   struct SweepSource {

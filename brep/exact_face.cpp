@@ -168,6 +168,15 @@ TopoDS_Face ExactContext::face(FaceId id) const {
   return TopoDS::Face(faces_(id));
 }
 
+bool ExactContext::inside_solid(const Vec3& p) {
+  // Loading explores every face of the solid (tens of ms on the real
+  // parts); each point after that is one classification.
+  if (!classifier_)
+    classifier_ = std::make_unique<BRepClass3d_SolidClassifier>(solid_);
+  classifier_->Perform(gp_Pnt(p.x, p.y, p.z), 1e-7 * size_);
+  return classifier_->State() == TopAbs_IN;
+}
+
 double ExactContext::solid_volume() {
   if (!volume_) volume_ = volume_of(solid_);
   return *volume_;

@@ -134,14 +134,14 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   // edges of 18° and 5° came out 2.7 % and 23 % free in such strips (0.032
   // and 0.126 mm wide), Screw_Terminal_3.5mm_2P_Black's chamfers 97 and 119
   // (12.5°) 3 %; every ray and every line from their samples is blocked.
-  // A piece whose inner point OCCT classifies inside the solid is dropped.
+  // A piece up to 10 thicknesses wide (θ of 3° or more) whose inner point
+  // OCCT classifies inside the solid is dropped. (Wider pieces are not
+  // tested: classifying every free mid-surface took the exact path from
+  // 4.7 s to over 10 s on IDC-Header_2x20 along x.)
   const double thickness = ctx.params().offset_relative * ctx.size();
   auto inside_part = [&](const TopoDS_Face& piece) {
     Vec3 x, n;
-    if (!inner_point(piece, x, n)) return false;
-    BRepClass3d_SolidClassifier in(ctx.solid(), gp_Pnt(x.x, x.y, x.z),
-                                   1e-7 * ctx.size());
-    return in.State() == TopAbs_IN;
+    return inner_point(piece, x, n) && ctx.inside_solid(x);
   };
   auto without_edge_strips = [&](const TopoDS_Shape& free) {
     if (!by_area || free.IsNull()) return free;
@@ -165,7 +165,8 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
                      area, edges.Mass() > 0 ? 2 * area / edges.Mass() : 0.0, x0,
                      y0, z0, x1, y1, z1);
       }
-      if (inside_part(TopoDS::Face(ex.Current()))) {
+      if (2 * area <= 10 * thickness * edges.Mass() &&
+          inside_part(TopoDS::Face(ex.Current()))) {
         inside += area;
       } else if (2 * area <= thickness * edges.Mass()) {
         strips += area;
