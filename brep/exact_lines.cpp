@@ -1,43 +1,97 @@
-// Exact lines from doubtful samples (include/demold/exact.hpp,
-// exact_line_verdicts). A ray's verdict is only as good as the facets it
-// meets: within a few deflections of its start, along a facet it grazes, or
-// from inside a neighbour's chordal band, the tessellation decides it. The
-// same line cast against the exact surfaces does not depend on the mesh,
-// and costs a fraction of a millisecond where a face's sweeps and booleans
-// cost tens to thousands.
+// Exact lines from doubtful samples (include/demold/exact.hpp, ExactLines).
+// A ray's verdict is only as good as the facets it meets: within a few
+// deflections of its start, along a facet it grazes, or from inside a
+// neighbour's chordal band, the tessellation decides it. The same line cast
+// against the exact surfaces does not depend on the mesh, and costs a
+// fraction of a millisecond where a face's sweeps and booleans cost tens to
+// thousands.
+#include <IntCurveSurface_TransitionOnCurve.hxx>
+#include <IntCurvesFace_Intersector.hxx>
+#include <IntCurvesFace_ShapeIntersector.hxx>
 #include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <algorithm>
+#include <gp_Lin.hxx>
+#include <memory>
 #include <stdexcept>
+#include <vector>
 
 #include "brep/prepare.hpp"
 #include "demold/exact.hpp"
-#include "line_caster.hpp"
 
 namespace demold {
-namespace {
-
-// kFree, kBlocked or kUnsure for one direction.
-LineVerdict verdict_of(LineMeets m) {
-  switch (m) {
-    case LineMeets::kNothing:
-      return LineVerdict::kFree;
-    case LineMeets::kCrossing:
-      return LineVerdict::kBlocked;
-    case LineMeets::kTouch:
-      break;
-  }
-  return LineVerdict::kUnsure;
-}
-
-}  // namespace
 
 struct ExactLines::Impl {
   Impl(const PartData& part, const LineParams& params)
-      : caster(brep_shape(part), params.start_relative * part.size(),
-               10 * part.size()),
+      : solid(brep_shape(part)),
+        start(params.start_relative * part.size()),
+        end(10 * part.size()),
         perpendicular_offset(params.perpendicular_offset_relative *
-                             part.size()) {}
-  LineCaster caster;
-  double perpendicular_offset;
+                             part.size()) {
+    TopExp::MapShapes(solid, TopAbs_FACE, faces);
+    per_face.resize(static_cast<size_t>(faces.Extent()) + 1);
+  }
+
+  static bool crossing(TopAbs_State state,
+                       IntCurveSurface_TransitionOnCurve transition) {
+    return state == TopAbs_IN && transition != IntCurveSurface_Tangent;
+  }
+
+  // The line origin + t dir, t in (start, end). `hint` (0: none) is tried
+  // first, since a crossing of any face settles the line. `skip` (0: none)
+  // is ignored, and the line is not followed past it: where a
+  // perpendicular face curves or leans into its own line, what lies behind
+  // it is its own shadow, which the exact path (taking it as ruled along d)
+  // does not count.
+  LineVerdict cast(const Vec3& origin, const Vec3& dir, FaceId hint,
+                   FaceId skip) {
+    const gp_Lin line(gp_Pnt(origin.x, origin.y, origin.z),
+                      gp_Dir(dir.x, dir.y, dir.z));
+    const bool skips = skip >= 1 && skip <= faces.Extent();
+    if (!skips && hint >= 1 && hint <= faces.Extent()) {
+      auto& x = per_face[static_cast<size_t>(hint)];
+      if (!x)
+        x = std::make_unique<IntCurvesFace_Intersector>(
+            TopoDS::Face(faces(hint)), kTolerance);
+      x->Perform(line, start, end);
+      if (x->IsDone())
+        for (int k = 1; k <= x->NbPnt(); ++k)
+          if (crossing(x->State(k), x->Transition(k)))
+            return LineVerdict::kBlocked;
+    }
+    if (!whole) {
+      whole = std::make_unique<IntCurvesFace_ShapeIntersector>();
+      whole->Load(solid, kTolerance);
+    }
+    whole->Perform(line, start, end);
+    if (!whole->IsDone()) return LineVerdict::kUnsure;
+    double own = end;  // where the line first meets the skipped face
+    if (skips)
+      for (int k = 1; k <= whole->NbPnt(); ++k)
+        if (whole->Face(k).IsSame(faces(skip)))
+          own = std::min(own, whole->WParameter(k));
+    bool touch = false;
+    for (int k = 1; k <= whole->NbPnt(); ++k) {
+      if (skips &&
+          (whole->WParameter(k) >= own || whole->Face(k).IsSame(faces(skip))))
+        continue;
+      if (crossing(whole->State(k), whole->Transition(k)))
+        return LineVerdict::kBlocked;
+      touch = true;  // tangent, or on an edge
+    }
+    return touch ? LineVerdict::kUnsure : LineVerdict::kFree;
+  }
+
+  static constexpr double kTolerance = 1e-7;
+  const TopoDS_Shape& solid;
+  double start, end, perpendicular_offset;
+  TopTools_IndexedMapOfShape faces;
+  // OCCT's intersectors, loaded on first need: the whole solid's (10-60 ms
+  // on the real parts) and each hint face's.
+  std::vector<std::unique_ptr<IntCurvesFace_Intersector>> per_face;
+  std::unique_ptr<IntCurvesFace_ShapeIntersector> whole;
 };
 
 ExactLines::ExactLines(const PartData& part, const LineParams& params) {
@@ -53,14 +107,13 @@ LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
   const Vec3 origin =
       s.both_ways ? s.point + s.normal * impl_->perpendicular_offset : s.point;
   // As the exact path's offset body, a perpendicular face's lines ignore
-  // the face itself (taken as ruled along d).
+  // the face itself.
   const FaceId skip = s.both_ways ? s.face : 0;
   try {
-    const LineVerdict a =
-        verdict_of(impl_->caster.cast(origin, s.direction, s.hit[0], skip));
+    const LineVerdict a = impl_->cast(origin, s.direction, s.hit[0], skip);
     if (!s.both_ways || a == LineVerdict::kFree) return a;
-    const LineVerdict b = verdict_of(
-        impl_->caster.cast(origin, s.direction * -1.0, s.hit[1], skip));
+    const LineVerdict b =
+        impl_->cast(origin, s.direction * -1.0, s.hit[1], skip);
     if (b == LineVerdict::kFree) return b;
     return a == LineVerdict::kBlocked && b == LineVerdict::kBlocked
                ? LineVerdict::kBlocked
@@ -68,16 +121,6 @@ LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
   } catch (const Standard_Failure&) {
     return LineVerdict::kUnsure;
   }
-}
-
-std::vector<LineVerdict> exact_line_verdicts(
-    const PartData& part, const std::vector<DoubtfulSample>& samples,
-    const LineParams& params) {
-  std::vector<LineVerdict> out;
-  if (samples.empty()) return out;
-  ExactLines lines(part, params);
-  for (const DoubtfulSample& s : samples) out.push_back(lines.verdict(s));
-  return out;
 }
 
 }  // namespace demold

@@ -174,7 +174,7 @@ struct DoubtfulSample {
   FaceId face = 0;
   /// The sample's point on the exact surface, shifted sideways by the rays'
   /// jitter (across the normal): where a line starts, or for a perpendicular
-  /// face, the foot of its start (exact_line_verdicts offsets it).
+  /// face, the foot of its start (ExactLines offsets it).
   Vec3 point;
   Vec3 normal;             ///< unit outward normal of the exact surface
   Vec3 direction;          ///< unit: the region's +d or -d (perpendicular: +d)

@@ -188,10 +188,10 @@ class ExactAnalyzer {
   std::unique_ptr<Impl> impl_;
 };
 
-/// What an exact line from a doubtful sample says (exact_line_verdicts).
+/// What an exact line from a doubtful sample says (ExactLines).
 enum class LineVerdict { kFree, kBlocked, kUnsure };
 
-/// Parameters of exact_line_verdicts.
+/// Parameters of ExactLines.
 struct LineParams {
   /// Lines start this far from their origin, x the diagonal, so that the
   /// face they start on does not stop them (its points lie within OCCT's
@@ -229,11 +229,6 @@ class ExactLines {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-/// ExactLines::verdict of each sample, in order.
-std::vector<LineVerdict> exact_line_verdicts(
-    const PartData& part, const std::vector<DoubtfulSample>& samples,
-    const LineParams& params = {});
 
 /// One-off convenience: a fresh ExactAnalyzer for one face.
 ExactFaceResult exact_face_access(

@@ -78,8 +78,9 @@ TEST(ExactLines, BlockedUnderTheLidFreeInTheOpen) {
   s[3].hit[0] = b.side;
   s[4].both_ways = s[5].both_ways = true;
   s[6].exact_point = false;
-  const std::vector<LineVerdict> v = exact_line_verdicts(b.part, s);
-  ASSERT_EQ(v.size(), s.size());
+  ExactLines lines(b.part);
+  std::vector<LineVerdict> v;
+  for (const DoubtfulSample& one : s) v.push_back(lines.verdict(one));
   EXPECT_EQ(v[0], LineVerdict::kBlocked);
   EXPECT_EQ(v[1], LineVerdict::kFree);
   EXPECT_EQ(v[2], LineVerdict::kBlocked);
