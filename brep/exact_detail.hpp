@@ -117,6 +117,9 @@ class ExactContext {
   double solid_volume();
   /// Whether `p` lies inside the solid (OCCT's classifier, loaded once).
   bool inside_solid(const Vec3& p);
+  /// Whether face `id` has a concave edge whose material-side angle is at
+  /// least `min_deg` (from the part's face graph; false without one).
+  bool has_concave_edge_over(FaceId id, double min_deg) const;
 
   /// The silhouette pieces of face `id` (cached).
   const std::vector<SilhouettePiece>& pieces(FaceId id);
@@ -235,6 +238,7 @@ class ExactContext {
   std::vector<int> exact_mesh_;      ///< -1 unknown, 0, 1; index = FaceId
   std::unique_ptr<ProjectedFaces> projected_;
   std::unique_ptr<BRepClass3d_SolidClassifier> classifier_;
+  const PartData* part_ = nullptr;  ///< its faces in the solid's order
   /// What each sweep of prism() swept, by the sweep's TShape (the sweeps
   /// live in cache_, so no address is reused).
   struct SweepSource {

@@ -95,6 +95,8 @@ ExactContext::ExactContext(const TopoDS_Shape& solid, const Vec3& direction,
       params_(params),
       size_(diagonal > 0 ? diagonal : 1.0) {
   TopExp::MapShapes(solid_, TopAbs_FACE, faces_);
+  if (part && part->faces.size() == static_cast<size_t>(faces_.Extent()))
+    part_ = part;
   exact_mesh_.assign(static_cast<size_t>(faces_.Extent()) + 1, -1);
   if (part && params_.prune_by_projection &&
       part->faces.size() == static_cast<size_t>(faces_.Extent())) {
@@ -175,6 +177,18 @@ bool ExactContext::inside_solid(const Vec3& p) {
     classifier_ = std::make_unique<BRepClass3d_SolidClassifier>(solid_);
   classifier_->Perform(gp_Pnt(p.x, p.y, p.z), 1e-7 * size_);
   return classifier_->State() == TopAbs_IN;
+}
+
+bool ExactContext::has_concave_edge_over(FaceId id, double min_deg) const {
+  if (!part_ || id < 1 ||
+      static_cast<size_t>(id) >= part_->graph.incident.size())
+    return false;
+  for (uint32_t e : part_->graph.incident[static_cast<size_t>(id)]) {
+    const GraphEdge& g = part_->graph.edges[e];
+    if (g.convexity == Convexity::kConcave && g.angle_deg >= min_deg)
+      return true;
+  }
+  return false;
 }
 
 double ExactContext::solid_volume() {

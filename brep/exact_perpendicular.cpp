@@ -134,14 +134,16 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   // edges of 18° and 5° came out 2.7 % and 23 % free in such strips (0.032
   // and 0.126 mm wide), Screw_Terminal_3.5mm_2P_Black's chamfers 97 and 119
   // (12.5°) 3 %; every ray and every line from their samples is blocked.
-  // A piece up to 10 thicknesses wide (θ of 3° or more) whose inner point
-  // OCCT classifies inside the solid is dropped. (Wider pieces are not
-  // tested: classifying every free mid-surface took the exact path from
-  // 4.7 s to over 10 s on IDC-Header_2x20 along x.)
+  // On a face with such an edge (a fold-back of 60° or less, from the face
+  // graph), a piece up to 10 thicknesses wide (θ of 3° or more) whose inner
+  // point OCCT classifies inside the solid is dropped. (Classifying every
+  // free piece, on every face, took the exact path on IDC-Header_2x20 along
+  // -z from all 762 faces in 10 s to 300.)
   const double thickness = ctx.params().offset_relative * ctx.size();
+  const bool acute_edge = ctx.has_concave_edge_over(id, 300);
   auto inside_part = [&](const TopoDS_Face& piece) {
     Vec3 x, n;
-    return inner_point(piece, x, n) && ctx.inside_solid(x);
+    return acute_edge && inner_point(piece, x, n) && ctx.inside_solid(x);
   };
   auto without_edge_strips = [&](const TopoDS_Shape& free) {
     if (!by_area || free.IsNull()) return free;
