@@ -152,8 +152,12 @@ class ExactContext {
   /// within overlap_depth), with b in front of a along toward x d (+1 or
   /// -1), within twice the deflection: only such a b, swept back along d,
   /// can reach a. True when the context has no mesh or
-  /// params().prune_by_projection is off.
-  bool may_overlap_along_d(FaceId a, FaceId b, int toward);
+  /// params().prune_by_projection is off. `a_facing`, `b_facing`: only the
+  /// sides of a and b facing that way along d count (0: any;
+  /// ProjectedFaces::overlap_in_front): a piece of a dual face is shadowed
+  /// only over its own side, and a sweep covers only its piece's.
+  bool may_overlap_along_d(FaceId a, FaceId b, int toward, int a_facing = 0,
+                           int b_facing = 0);
   /// Whether face b, seen along d, comes within the offset body's
   /// thickness (plus the meshes' error) of the outline of face a, a face
   /// along d: only then can b's sweep meet a's offset body (§3.3). True

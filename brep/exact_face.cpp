@@ -150,10 +150,11 @@ double ExactContext::overlap_depth(FaceId a, FaceId b) {
   return -2 * deflection_;
 }
 
-bool ExactContext::may_overlap_along_d(FaceId a, FaceId b, int toward) {
+bool ExactContext::may_overlap_along_d(FaceId a, FaceId b, int toward,
+                                       int a_facing, int b_facing) {
   if (!projected_ || a == b) return true;
   return projected_->overlap_in_front(a, b, overlap_depth(a, b), toward,
-                                      -2 * deflection_);
+                                      -2 * deflection_, a_facing, b_facing);
 }
 
 bool ExactContext::may_reach_along_d(FaceId a, FaceId b) {
@@ -277,7 +278,9 @@ TopTools_ListOfShape ExactContext::shadow_tools(
     // lie in front of it along +d; those of positive faces, along -d.
     if (prune == Prune::kOverlap &&
         !may_overlap_along_d(skip_face, g,
-                             wanted == Orientation::kNegative ? +1 : -1))
+                             wanted == Orientation::kNegative ? +1 : -1,
+                             wanted == Orientation::kNegative ? +1 : -1,
+                             wanted == Orientation::kPositive ? +1 : -1))
       continue;
     if (prune == Prune::kNear && !may_reach_along_d(skip_face, g)) continue;
     const std::vector<SilhouettePiece>& ps = pieces(g);

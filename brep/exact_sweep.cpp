@@ -82,7 +82,7 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   // sweep's box took 28 s.
   for (FaceId g = 1; g <= ctx.face_count(); ++g)
     if (g != id && !ctx.face_box(g).IsOut(box) &&
-        ctx.may_overlap_along_d(id, g, sign > 0 ? +1 : -1))
+        ctx.may_overlap_along_d(id, g, sign > 0 ? +1 : -1, sign > 0 ? +1 : -1))
       tools.Append(ctx.face(g));
   if (tools.IsEmpty()) return 2;
   BRepAlgoAPI_Splitter op;

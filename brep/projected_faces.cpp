@@ -71,6 +71,7 @@ const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {
     const double area2 = (p.x[1] - p.x[0]) * (p.y[2] - p.y[0]) -
                          (p.x[2] - p.x[0]) * (p.y[1] - p.y[0]);
     p.flat = std::abs(area2) <= min_area;
+    p.nd = dot(part_.mesh.triangle_normal(t), d_);
     p.lo_x = std::min({p.x[0], p.x[1], p.x[2]});
     p.hi_x = std::max({p.x[0], p.x[1], p.x[2]});
     p.lo_y = std::min({p.y[0], p.y[1], p.y[2]});
@@ -97,16 +98,30 @@ bool ProjectedFaces::overlap_in_front(FaceId a, FaceId b, double depth,
   return any_pair_overlaps(a, b, depth, false, toward >= 0 ? 1 : -1, lead);
 }
 
+bool ProjectedFaces::overlap_in_front(FaceId a, FaceId b, double depth,
+                                      int toward, double lead, int a_facing,
+                                      int b_facing) {
+  return any_pair_overlaps(a, b, depth, false, toward >= 0 ? 1 : -1, lead,
+                           a_facing, b_facing);
+}
+
 bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
-                                       bool flat_a, int toward, double lead) {
+                                       bool flat_a, int toward, double lead,
+                                       int a_facing, int b_facing) {
   if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
       static_cast<size_t>(b) >= tris_.size())
     return true;  // unknown faces: keep them
   const std::vector<Tri2>& ta = of(a);
   const std::vector<Tri2>& tb = of(b);
-  for (const Tri2& p : ta)
+  // Facing away by more than the slack: no point of the wanted side.
+  auto away = [](const Tri2& t, int facing) {
+    return (facing > 0 && t.nd < -kFacingSlack) ||
+           (facing < 0 && t.nd > kFacingSlack);
+  };
+  for (const Tri2& p : ta) {
+    if (away(p, a_facing)) continue;
     for (const Tri2& q : tb) {
-      if ((p.flat && !flat_a) || q.flat) continue;
+      if ((p.flat && !flat_a) || q.flat || away(q, b_facing)) continue;
       if ((toward > 0 && q.hi_d <= p.lo_d + lead) ||
           (toward < 0 && q.lo_d >= p.hi_d - lead))
         continue;
@@ -115,6 +130,7 @@ bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
         continue;
       if (triangles_overlap(p, q, depth)) return true;
     }
+  }
   return false;
 }
 

@@ -40,12 +40,26 @@ class ProjectedFaces {
   /// Conservative: a pair whose triangles span each other's depths counts.
   bool overlap_in_front(FaceId a, FaceId b, double depth, int toward,
                         double lead);
+  /// overlap_in_front between the parts of `a` and `b` that face
+  /// `a_facing` and `b_facing` (+1: along +d, -1: along -d, 0: any way):
+  /// for a silhouette piece of a dual face, whose sweep covers only the
+  /// projection of its own side. A triangle is left out only when its
+  /// normal points away from the wanted side by more than kFacingSlack
+  /// (n.d beyond it), so that no triangle that may hold a point of the
+  /// piece is lost: a triangle's normal is off the surface's by up to the
+  /// tessellation's angular deflection (20 degrees by default).
+  bool overlap_in_front(FaceId a, FaceId b, double depth, int toward,
+                        double lead, int a_facing, int b_facing);
+  /// sin 30 degrees: the default angular deflection of 20 degrees, and a
+  /// margin for the normal's turn inside a triangle.
+  static constexpr double kFacingSlack = 0.5;
 
  private:
   struct Tri2 {
     double x[3], y[3];
     double lo_x, hi_x, lo_y, hi_y;
     double lo_d, hi_d;  ///< span along d
+    double nd;          ///< n.d of the triangle's unit normal
     bool flat;          ///< of no projected area
   };
   const std::vector<Tri2>& of(FaceId id);
@@ -53,7 +67,8 @@ class ProjectedFaces {
   /// (see overlap); a's flat triangles count when `flat_a`; with `toward`
   /// (+1 or -1), b's triangle must also pass a's by `lead` along toward x d.
   bool any_pair_overlaps(FaceId a, FaceId b, double depth, bool flat_a,
-                         int toward = 0, double lead = 0);
+                         int toward = 0, double lead = 0, int a_facing = 0,
+                         int b_facing = 0);
 
   const PartData& part_;
   Vec3 d_, e1_, e2_;

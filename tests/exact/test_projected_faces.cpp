@@ -85,6 +85,27 @@ TEST(ProjectedOverlap, InFrontAlongEitherSense) {
       along_minus_z.overlap_in_front(bottom, lower_top, sliver, +1, 0.0));
 }
 
+// The facing filter: only triangles facing the wanted way along d count
+// (within ProjectedFaces::kFacingSlack). The bottom faces -z, the tops +z:
+// a positive piece's shadow test sees nothing of the bottom, and a sweep of
+// a top's negative side (it has none) covers nothing.
+TEST(ProjectedOverlap, OnlyTheWantedSidesCount) {
+  const TopoDS_Shape shape = step_block();
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  auto at = [&](const Vec3& p) { return face_at(shape, p); };
+  const FaceId bottom = at({15, 5, 0}), lower_top = at({5, 5, 10});
+  ProjectedFaces along_z(part, {0, 0, 1});
+  const double sliver = 1e-5 * part.size();
+  EXPECT_TRUE(
+      along_z.overlap_in_front(bottom, lower_top, sliver, +1, 1.0, 0, 0));
+  EXPECT_TRUE(
+      along_z.overlap_in_front(bottom, lower_top, sliver, +1, 1.0, -1, +1));
+  EXPECT_FALSE(
+      along_z.overlap_in_front(bottom, lower_top, sliver, +1, 1.0, +1, 0));
+  EXPECT_FALSE(
+      along_z.overlap_in_front(bottom, lower_top, sliver, +1, 1.0, 0, -1));
+}
+
 // `near` for a wall along d, whose projection is its outline: along z the
 // step wall (x = 10) projects to a segment, which the lower top (x 0..10)
 // and the upper top (x 10..20) touch, and the bottom covers; the top of a
