@@ -214,16 +214,20 @@ std::vector<BoundarySegment> outer_wire_segments(const TopoDS_Face& face,
   return segments;
 }
 
-/// Returns the number of wire samples added; sets `missing_edges` to the
-/// boundary edges that had no discretisation.
+/// Returns the number of wire samples added (each followed by its strip
+/// twin where its triangle is deep enough); sets `missing_edges` to the
+/// boundary edges that had no discretisation, `wire_length` to the length
+/// of the edges sampled.
 int add_wire_samples(const TopoDS_Face& face, const FaceMesh& face_mesh,
                      const OutwardSurface& surface, const TaggedMesh& mesh,
-                     int count, double inset, int& boundary_edges,
-                     int& missing_edges, std::vector<FaceSample>& out) {
+                     int count, double inset, double strip_inset,
+                     int& boundary_edges, int& missing_edges,
+                     double& wire_length, std::vector<FaceSample>& out) {
   const std::vector<BoundarySegment> segments =
       outer_wire_segments(face, face_mesh, mesh, boundary_edges, missing_edges);
   double total = 0;
   for (const BoundarySegment& s : segments) total += s.length;
+  wire_length = total;
   if (segments.empty() || !(total > 0) || count <= 0) return 0;
 
   int added = 0;
@@ -257,8 +261,22 @@ int add_wire_samples(const TopoDS_Face& face, const FaceMesh& face_mesh,
     FaceSample sample = make_sample(surface, at, mesh, s.triangle);
     sample.weight = 0;
     sample.on_outer_wire = true;
+    sample.inset = move * to_third;
     out.push_back(sample);
     ++added;
+    // Its twin, deeper along the same line, in the same triangle.
+    const double deep = std::min(strip_inset, 0.75 * to_third);
+    if (deep >= 3 * sample.inset) {
+      const double m = deep / to_third;
+      const MeshPoint twin_at{u_wire + m * (uc.X() - u_wire),
+                              v_wire + m * (uc.Y() - v_wire),
+                              on_wire + m * (pc - on_wire)};
+      FaceSample twin = make_sample(surface, twin_at, mesh, s.triangle);
+      twin.weight = 0;
+      twin.strip_twin = true;
+      twin.inset = deep;
+      out.push_back(twin);
+    }
   }
   return added;
 }
@@ -272,6 +290,7 @@ void compute_face_samples(const SolidTopology& topology,
   double total_area = 0;
   for (const FaceData& data : part.faces) total_area += data.area;
   const double inset = params.wire_inset_relative * part.size();
+  const double strip_inset = params.strip_inset_relative * part.size();
   const int wire_count =
       std::max(params.min_wire_samples, params.wire_samples_per_face);
 
@@ -287,9 +306,10 @@ void compute_face_samples(const SolidTopology& topology,
 
     int boundary_edges = 0, missing_edges = 0, added = 0;
     try {
-      added = add_wire_samples(topology.face(id), face_mesh, surface, part.mesh,
-                               wire_count, inset, boundary_edges, missing_edges,
-                               data.samples);
+      added =
+          add_wire_samples(topology.face(id), face_mesh, surface, part.mesh,
+                           wire_count, inset, strip_inset, boundary_edges,
+                           missing_edges, data.outer_wire_length, data.samples);
     } catch (const Standard_Failure& failure) {
       part.warnings.push_back(
           "face " + std::to_string(id) +

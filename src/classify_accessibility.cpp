@@ -21,6 +21,7 @@ struct Probe {
   int32_t region;
   bool wire;
   double weight;
+  bool twin;  // a wire sample's strip twin (FaceSample::strip_twin)
 };
 
 // What one hit says beyond "blocked".
@@ -42,6 +43,10 @@ struct Tally {
   int held_interior = 0, held_wire = 0;
   double held_weight = 0;
   double max_abs_nd = 0;  // over the samples' exact normals
+  // Strip twins of the wire samples surely blocked, and the sum of their
+  // insets, mm.
+  int twin_blocked = 0;
+  double twin_blocked_inset = 0;
 };
 
 void add_reason(FaceAccess& f, const std::string& why) {
@@ -115,7 +120,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     std::vector<int> count(regions[fi].size(), 0);
     for (const FaceSample& s : part.faces[fi].samples)
       if (s.triangle < region_of_triangle.size() &&
-          region_of_triangle[s.triangle] >= 0 && !s.on_outer_wire)
+          region_of_triangle[s.triangle] >= 0 && s.interior())
         ++count[region_of_triangle[s.triangle]];
     const FaceData& face = part.faces[fi];
     for (size_t r = 0; r < regions[fi].size(); ++r) {
@@ -182,6 +187,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const double across = s.on_outer_wire ? 0.0 : sin_band;
       if ((o == Orientation::kPositive && c <= across) ||
           (o == Orientation::kNegative && c >= -across)) {
+        if (s.strip_twin) continue;  // twins only ever qualify wire samples
         ++tallies[fi][r].skipped_across_silhouette;
         if (std::abs(c) > sin_band) ++tallies[fi][r].beyond_silhouette;
         continue;
@@ -189,11 +195,12 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // (Those wire samples within the band do not count here: a face's
       // edge along its silhouette is no sign that the face is near it.)
       if (o != Orientation::kPerpendicular && std::abs(c) < sin_near &&
-          !(s.on_outer_wire && std::abs(c) <= sin_band))
+          !(s.on_outer_wire && std::abs(c) <= sin_band) && !s.strip_twin)
         ++tallies[fi][r].near_perpendicular;
-      tallies[fi][r].max_abs_nd =
-          std::max(tallies[fi][r].max_abs_nd, std::abs(c));
-      const Probe p{fi, si, r, s.on_outer_wire, s.weight};
+      if (!s.strip_twin)
+        tallies[fi][r].max_abs_nd =
+            std::max(tallies[fi][r].max_abs_nd, std::abs(c));
+      const Probe p{fi, si, r, s.on_outer_wire, s.weight, s.strip_twin};
       // Samples lie on grids, and CAD walls on round coordinates: a ray
       // could run exactly in a wall's plane along d, where the scene skips
       // the wall's (coplanar) facets and a blocker sharing the wall's edge
@@ -505,6 +512,27 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     Tally& t = tallies[p.face][p.region];
     const Orientation o = regions[p.face][p.region].orientation;
     bool free_sample;
+    if (p.twin) {
+      // Only whether the strip reaches it: no reasons, occluders or
+      // records (the face's own samples give those). A twin blocked by a
+      // doubtful hit says nothing: it lies a few deflections from the
+      // wire, where the chords of a curved wall beside the face, or its
+      // grazing facets, stop rays that the exact wall lets pass
+      // (occt/trj10_b2-oc-214.stp along +z, faces 53 and 55).
+      const size_t first = i;
+      if (o == Orientation::kPerpendicular) ++i;
+      bool free_twin = false, doubtful = false;
+      for (size_t k = first; k <= i; ++k) {
+        free_twin = free_twin || !hits[k].hit();
+        doubtful = doubtful || recast[k] || offset_sensitive[k] ||
+                   crossed_back[k] || starts_inside(rays[k], hits[k]) ||
+                   any(doubts_of(hits[k], rays[k].direction, p.face));
+      }
+      if (free_twin || doubtful) continue;
+      ++t.twin_blocked;
+      t.twin_blocked_inset += sample_at(p.face, p.sample).inset;
+      continue;
+    }
     if (o == Orientation::kPerpendicular) {
       const RayHit& up = hits[i];
       const RayHit& down = hits[i + 1];
@@ -597,6 +625,11 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     }
     double weight = 0, free_weight = 0;
     double face_region_area = 0;
+    // The length of outer wire each wire sample stands for, mm.
+    int wire_count = 0;
+    for (const FaceSample& s : face.samples) wire_count += s.on_outer_wire;
+    const double wire_spacing =
+        wire_count > 0 ? face.outer_wire_length / wire_count : 0.0;
     for (const RegionAccess& reg : rs) face_region_area += reg.area;
     int nonperp_wire = 0, nonperp_wire_free = 0;
     int n_full = 0, n_none = 0, n_known = 0;
@@ -627,17 +660,32 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // Samples just inside the outer wire weigh no area. Where only they
       // disagree with every interior sample, the free (or blocked) part is
       // a strip along the boundary narrower than the sample spacing, which
-      // the exact path, by area, calls none (mfcad parts: pocket floors
+      // the exact path, by area, may call none (mfcad parts: pocket floors
       // under lips that end right above their edges): the interior decides
-      // and the face is marked "wire_only".
+      // and the face is marked "wire_only". But a shadow that also reaches
+      // a wire sample's twin, deeper in (surely: no doubtful hit), is a
+      // strip wider than the twin's inset, a hundred slivers, which the
+      // exact path finds (occt/trj10_b2-oc-214.stp along +y: strips 1-2 %
+      // of faces of up to 300 mm2, under lips along their edges). The face
+      // is then partial, marked "wire_strip" too, and its free fraction
+      // leaves out the strip as far as the twins see it (a lower bound).
+      // Not the other way: faces blocked inside but with free twins (tori
+      // in the holes of occt/r103ec.stp) are fully inaccessible by exact.
       const int interior_blocked = t.interior - t.interior_free;
       const int wire_blocked = t.wire - t.wire_free;
       int counted = total, counted_free = total_free;
+      double strip_fraction = -1;  // of the region, where a strip is found
       if (t.interior > 0 && ((t.interior_free == 0 && t.wire_free > 0) ||
                              (interior_blocked == 0 && wire_blocked > 0))) {
-        counted = t.interior;
-        counted_free = t.interior_free;
         add_reason(fa, "wire_only");
+        if (interior_blocked == 0 && t.twin_blocked > 0 && reg.area > 0) {
+          add_reason(fa, "wire_strip");
+          strip_fraction =
+              std::min(0.5, t.twin_blocked_inset * wire_spacing / reg.area);
+        } else {
+          counted = t.interior;
+          counted_free = t.interior_free;
+        }
       }
       // A free part resting on fewer than min_partial_samples samples, the
       // rest of many blocked, is below what the samples resolve. A ray
@@ -673,6 +721,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
                                 : t.weight > 0
                                     ? t.free_weight / t.weight
                                     : static_cast<double>(total_free) / total;
+      if (strip_fraction >= 0 && !few_free)
+        reg.accessible_fraction = 1 - strip_fraction;
       if (reg.orientation == Orientation::kPerpendicular && t.weight > 0) {
         reg.free_plus_fraction = t.free_plus_weight / t.weight;
         reg.free_minus_fraction = t.free_minus_weight / t.weight;
@@ -720,7 +770,9 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
                                    t.minus_free == t.probes);
       elements.insert(reg.element);
       weight += t.weight;
-      free_weight += t.free_weight;
+      free_weight += strip_fraction >= 0 && !few_free
+                         ? reg.accessible_fraction * t.weight
+                         : t.free_weight;
       fa.samples += t.interior;
       fa.wire_samples += t.wire;
     }

@@ -49,7 +49,7 @@ void prepare_probe_samples(Context& ctx) {
     const auto& all = part.faces[f].samples;
     std::vector<FaceSample> interior;
     for (const FaceSample& s : all)
-      if (!s.on_outer_wire) interior.push_back(s);
+      if (s.interior()) interior.push_back(s);
     const FaceAccess& a = ctx.access.faces[f];
     if (ctx.params.split_poba_faces &&
         a.boundary == Boundary::kPartialOuterBoundaryAccessible &&
@@ -145,7 +145,7 @@ bool appendix_b_direction(const Context& ctx, const std::vector<uint32_t>& loop,
   double weight = 0;
   for (FaceId f : inside) {
     for (const FaceSample& s : ctx.part.face(f).samples) {
-      if (s.on_outer_wire) continue;
+      if (!s.interior()) continue;
       centre += s.point * s.weight;
       mean_normal += s.normal * s.weight;
       weight += s.weight;

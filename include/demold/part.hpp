@@ -99,6 +99,14 @@ struct FaceSample {
   uint32_t triangle = 0;  ///< mesh triangle the sample lies in (same face)
   double weight = 0;      ///< area it stands for, mm^2 (0 for wire samples)
   bool on_outer_wire = false;  ///< sampled (just inside) the outer wire
+  /// A wire sample's twin, moved deeper into the face (LoadParams::
+  /// strip_inset_relative) along the same line: whether the strip along the
+  /// wire that its wire sample finds blocked (or free) is wider than the
+  /// twin's inset. Weighs no area; not a wire sample (on_outer_wire false).
+  bool strip_twin = false;
+  double inset = 0;  ///< how far a wire sample or twin lies inside, mm
+  /// Neither on the wire nor a twin: a sample that stands for area.
+  bool interior() const { return !on_outer_wire && !strip_twin; }
 };
 
 /// What the brep layer knows about one face.
@@ -111,6 +119,9 @@ struct FaceData {
   std::vector<Vec3> triangle_normals;  ///< exact normal at each triangle's
                                        ///< centroid (parallel to `triangles`)
   std::vector<FaceSample> samples;     ///< interior samples, then wire samples
+                                       ///< (each followed by its strip twin,
+                                       ///< if it has one)
+  double outer_wire_length = 0;        ///< of the sampled outer wire, mm
 };
 
 /// The exact surface normal at the centroid of face.triangles[k]

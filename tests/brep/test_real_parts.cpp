@@ -38,7 +38,7 @@ void expect_faces_usable(const LoadResult& result, const LoadParams& params) {
   for (const PartData& part : result.solids) {
     for (const FaceData& face : part.faces) {
       int interior = 0;
-      for (const FaceSample& s : face.samples) interior += !s.on_outer_wire;
+      for (const FaceSample& s : face.samples) interior += s.interior();
       if (face.triangles.empty() || interior < params.min_samples_per_face) {
         EXPECT_TRUE(warned_about_face(part, face.id))
             << "solid " << part.solid_index << " face " << face.id << " has "

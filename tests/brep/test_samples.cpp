@@ -1,5 +1,6 @@
-// Interior and outer-wire samples: on the exact surface, with exact outward
-// normals, weighted by area, spread evenly, and the same on every run.
+// Interior and outer-wire samples (and the wire samples' strip twins): on
+// the exact surface, with exact outward normals, weighted by area, spread
+// evenly, and the same on every run.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,18 +16,34 @@ namespace {
 int count_interior(const FaceData& face) {
   return static_cast<int>(
       std::count_if(face.samples.begin(), face.samples.end(),
-                    [](const FaceSample& s) { return !s.on_outer_wire; }));
+                    [](const FaceSample& s) { return s.interior(); }));
+}
+
+int count_wire(const FaceData& face) {
+  return static_cast<int>(
+      std::count_if(face.samples.begin(), face.samples.end(),
+                    [](const FaceSample& s) { return s.on_outer_wire; }));
 }
 
 /// Every sample sits in a triangle of its own face, near it (within the
-/// deflection), with a unit normal; interior samples come first.
+/// deflection), with a unit normal; interior samples come first, and each
+/// twin right after its wire sample, in the same triangle, deeper in.
 void expect_samples_well_formed(const PartData& part) {
   for (const FaceData& face : part.faces) {
     bool wire_seen = false;
-    for (const FaceSample& s : face.samples) {
+    for (size_t i = 0; i < face.samples.size(); ++i) {
+      const FaceSample& s = face.samples[i];
       if (s.on_outer_wire) wire_seen = true;
-      EXPECT_FALSE(wire_seen && !s.on_outer_wire)
+      EXPECT_FALSE(wire_seen && s.interior())
           << "face " << face.id << ": interior sample after wire samples";
+      EXPECT_FALSE(s.on_outer_wire && s.strip_twin);
+      if (s.strip_twin) {
+        ASSERT_GT(i, 0u);
+        const FaceSample& wire = face.samples[i - 1];
+        EXPECT_TRUE(wire.on_outer_wire) << "face " << face.id;
+        EXPECT_EQ(wire.triangle, s.triangle);
+        EXPECT_GE(s.inset, 3 * wire.inset);
+      }
       ASSERT_LT(s.triangle, part.mesh.triangles.size());
       EXPECT_EQ(part.mesh.triangle_face[s.triangle], face.id);
       EXPECT_NEAR(norm(s.normal), 1.0, 1e-9);
@@ -37,7 +54,7 @@ void expect_samples_well_formed(const PartData& part) {
       EXPECT_LE(test::distance_to_triangle(part.mesh, s.triangle, s.point),
                 tolerance)
           << "face " << face.id << (s.on_outer_wire ? " wire" : " interior");
-      EXPECT_EQ(s.weight == 0, s.on_outer_wire);
+      EXPECT_EQ(s.weight == 0, !s.interior());
     }
   }
 }
@@ -49,6 +66,7 @@ TEST(FaceSamples, BoxSamplesAreExact) {
       prepare_solid(test::make_box(10, 20, 30), 1, params, nullptr);
   expect_samples_well_formed(part);
   const double inset = params.wire_inset_relative * part.size();
+  const double strip_inset = params.strip_inset_relative * part.size();
   double total_area = 0;
   for (const FaceData& face : part.faces) total_area += face.area;
   const Vec3 centre{5, 10, 15};
@@ -69,7 +87,7 @@ TEST(FaceSamples, BoxSamplesAreExact) {
         std::lround(params.samples_per_solid * face.area / total_area));
     EXPECT_EQ(interior, std::clamp(wanted, params.min_samples_per_face,
                                    params.max_samples_per_face));
-    EXPECT_EQ(static_cast<int>(face.samples.size()) - interior,
+    EXPECT_EQ(count_wire(face),
               std::max(params.min_wire_samples, params.wire_samples_per_face));
 
     double weights = 0;
@@ -92,7 +110,17 @@ TEST(FaceSamples, BoxSamplesAreExact) {
         EXPECT_GT(to_boundary, 0);
         EXPECT_LE(to_boundary, 2 * inset);
       }
+      // A box face is two triangles: every wire sample has its twin, at
+      // the strip inset (or the corner of its triangle nearer than that).
+      if (s.strip_twin) {
+        EXPECT_GT(to_boundary, 2 * inset);
+        EXPECT_LE(to_boundary, strip_inset * (1 + 1e-9));
+        EXPECT_NEAR(s.inset, strip_inset, 1e-9 * part.size());
+      }
     }
+    EXPECT_EQ(static_cast<int>(face.samples.size()) - interior,
+              2 * count_wire(face))
+        << "face " << face.id;
     EXPECT_NEAR(weights, face.area, 1e-9 * face.area);
   }
 }
@@ -109,7 +137,7 @@ TEST(FaceSamples, InteriorSamplesAreSpreadEvenly) {
     ASSERT_EQ(count_interior(face), 400);
     int quadrant[4] = {0, 0, 0, 0};
     for (const FaceSample& s : face.samples)
-      if (!s.on_outer_wire)
+      if (s.interior())
         ++quadrant[(s.point.x > 50 ? 1 : 0) + (s.point.y > 50 ? 2 : 0)];
     for (int q : quadrant) {
       EXPECT_GE(q, 90);

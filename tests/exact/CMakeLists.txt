@@ -15,7 +15,8 @@ gtest_discover_tests(test_exact DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The hybrid mode and compare on the labelled parts, a shadow thinner than
 # the ray sampling, and the CLI's --mode and compare.
-add_executable(test_hybrid test_hybrid.cpp test_exact_worker.cpp test_exact_lines.cpp)
+add_executable(test_hybrid test_hybrid.cpp test_exact_worker.cpp test_exact_lines.cpp
+               test_wire_strip.cpp)
 target_include_directories(test_hybrid SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(test_hybrid PRIVATE demold_core demold_datasets
                       nlohmann_json::nlohmann_json GTest::gtest_main

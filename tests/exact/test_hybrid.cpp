@@ -369,10 +369,12 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
 // strip of each along its edge, 1-4 % of it (a corner by the silhouette
 // edge, within the perpendicular band, on 294 and 296). Only samples on the
 // outer wire lie in the strip, and on the tori and the B-spline only their
-// casts from closer than the rays' offset meet face 98. The rays call the
-// faces fully accessible, so hybrid must send them (for a shadow that only
-// wire samples see, or that depends on the offset): a missed undercut
-// otherwise.
+// casts from closer than the rays' offset meet face 98. On 5, 259 and 260
+// the wire samples' twins, deeper in, are blocked too: the rays find the
+// strip (partially accessible, "wire_strip"). On 294 and 296 they do not,
+// and the rays call the faces fully accessible. Hybrid must send all five
+// (for a shadow that only wire samples see, or that depends on the
+// offset): a missed undercut otherwise.
 TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
   const std::string path = real_part_or_empty("occt/bug33398.step");
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
@@ -384,7 +386,14 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
   const AccessResult rays = classify_accessibility(part, scene, d);
   for (const FaceId id : {5, 259, 260, 294, 296}) {
     const FaceAccess& f = rays.faces[id - 1];
-    EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
+    const bool strip = id == 5 || id == 259 || id == 260;
+    EXPECT_EQ(f.access,
+              strip ? Access::kPartiallyAccessible : Access::kFullyAccessible)
+        << id;
+    EXPECT_EQ(has_reason(f, "wire_strip"), strip) << id;
+    if (strip) {
+      EXPECT_GT(f.accessible_fraction, 0.95) << id;
+    }
     EXPECT_TRUE(hybrid_sends(f)) << id;
     EXPECT_TRUE(has_reason(f, "wire_only") || has_reason(f, "offset_sensitive"))
         << id;

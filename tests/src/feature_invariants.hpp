@@ -32,7 +32,7 @@ inline std::set<FaceId> blocked_faces(const PartData& part,
   std::set<FaceId> out;
   for (FaceId f : faces) {
     for (const FaceSample& s : part.face(f).samples) {
-      if (s.on_outer_wire) continue;
+      if (!s.interior()) continue;
       if (split.count(f)) {
         const double c = dot(s.normal, d);
         if (std::abs(c) < 1e-3) continue;
