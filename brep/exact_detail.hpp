@@ -54,7 +54,9 @@ class DeadlineIndicator : public Message_ProgressIndicator {
 
 /// Thrown inside the exact path when the deadline passes or OCCT fails;
 /// caught by ExactAnalyzer::face.
-struct ExactTimeout {};
+struct ExactTimeout {
+  bool gave_up = false;  ///< projected past the deadline (give_up_factor)
+};
 struct ExactFailure {
   std::string what;
 };

@@ -460,7 +460,10 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   double current_area = -1;  // measured once a tool reaches it
   TopTools_ListOfShape current_edges;
   if (edges) current_edges = *edges;
-  for (TopTools_ListOfShape::Iterator t(tools); t.More(); t.Next()) {
+  int left_tools = tools.Extent(), cuts = 0;
+  double cut_ms = 0;
+  for (TopTools_ListOfShape::Iterator t(tools); t.More();
+       t.Next(), --left_tools) {
     // A tool whose box misses what is left cannot cut it.
     Bnd_Box left, tool;
     BRepBndLib::Add(current, left);
@@ -509,13 +512,27 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       current_edges = next;
     }
     current = result;
+    const auto now = Clock::now();
     if (trace_level() >= 2)
       std::fprintf(
           stderr, "  cut: area %g volume %g, %.0f ms\n",
           of_faces ? current_area : face_area_of(current), volume_of(current),
-          std::chrono::duration<double, std::milli>(Clock::now() - cut_start)
-              .count());
+          std::chrono::duration<double, std::milli>(now - cut_start).count());
     check_deadline();
+    // The tools still to come, at this run's mean cut, against the time
+    // left: a face that cannot finish stops now, not at its deadline, and
+    // leaves the time to the next faces. (Tools whose boxes miss what is
+    // left cost nothing: the factor allows for them.)
+    cut_ms +=
+        std::chrono::duration<double, std::milli>(now - cut_start).count();
+    ++cuts;
+    if (cuts >= 2 && params_.give_up_factor > 0 &&
+        deadline_ != Clock::time_point::max()) {
+      const double left_ms =
+          std::chrono::duration<double, std::milli>(deadline_ - now).count();
+      if ((left_tools - 1) * cut_ms / cuts > params_.give_up_factor * left_ms)
+        throw ExactTimeout{true};
+    }
   }
   if (kept && edges) *kept = current_edges;
   return current;
@@ -706,10 +723,11 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
       // One region: the face itself, as the fast path reports it.
       out.regions.front().boundary = out.boundary;
     }
-  } catch (const brep_detail::ExactTimeout&) {
+  } catch (const brep_detail::ExactTimeout& t) {
     out = ExactFaceResult{};
     out.id = id;
     out.timed_out = true;
+    if (t.gave_up) out.error = "gave up: its cuts would run past its budget";
   } catch (const brep_detail::ExactFailure& e) {
     out = ExactFaceResult{};
     out.id = id;

@@ -108,6 +108,14 @@ struct ExactParams {
   /// whole sweep (exact_sweep.cpp, covered_by_one_sheet). Off: the split
   /// decides every type (tests compare the two). Default true.
   bool type_by_covering_sheet = true;
+  /// A face gives up (timed out: it keeps the rays' result) once the cuts
+  /// left in one of its booleans' runs, at the mean time of its cuts so
+  /// far (two at least), would take more than this many times the time
+  /// left before its deadline. On occt/Bottom.brep along +x four dual
+  /// B-spline faces of 37 pieces each ran 4 s to their timeout, at 200-500
+  /// ms a cut with 10-20 cuts to go: 16 s of hybrid's 22 s. 0: never.
+  /// Default 2.
+  double give_up_factor = 2.0;
   /// Benchmark baseline only: per face, the prism of the face against the
   /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
   bool naive = false;
