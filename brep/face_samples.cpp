@@ -251,30 +251,29 @@ int add_wire_samples(const TopoDS_Face& face, const FaceMesh& face_mesh,
     const Vec3 on_wire = pa + along * (pb - pa);
     const double to_third = norm(pc - on_wire);
     if (!(to_third > 0)) continue;
-    // Capped by the triangle so that the sample stays inside it.
-    const double move = std::min(inset, 0.25 * to_third) / to_third;
     const double u_wire = ua.X() + along * (ub.X() - ua.X());
     const double v_wire = ua.Y() + along * (ub.Y() - ua.Y());
-    const MeshPoint at{u_wire + move * (uc.X() - u_wire),
-                       v_wire + move * (uc.Y() - v_wire),
-                       on_wire + move * (pc - on_wire)};
-    FaceSample sample = make_sample(surface, at, mesh, s.triangle);
-    sample.weight = 0;
+    // The sample `depth` mm from the wire towards the third vertex.
+    auto sample_at = [&](double depth) {
+      const double m = depth / to_third;
+      const MeshPoint at{u_wire + m * (uc.X() - u_wire),
+                         v_wire + m * (uc.Y() - v_wire),
+                         on_wire + m * (pc - on_wire)};
+      FaceSample sample = make_sample(surface, at, mesh, s.triangle);
+      sample.weight = 0;
+      sample.inset = depth;
+      return sample;
+    };
+    // Capped by the triangle so that the sample stays inside it.
+    FaceSample sample = sample_at(std::min(inset, 0.25 * to_third));
     sample.on_outer_wire = true;
-    sample.inset = move * to_third;
     out.push_back(sample);
     ++added;
     // Its twin, deeper along the same line, in the same triangle.
     const double deep = std::min(strip_inset, 0.75 * to_third);
     if (deep >= 3 * sample.inset) {
-      const double m = deep / to_third;
-      const MeshPoint twin_at{u_wire + m * (uc.X() - u_wire),
-                              v_wire + m * (uc.Y() - v_wire),
-                              on_wire + m * (pc - on_wire)};
-      FaceSample twin = make_sample(surface, twin_at, mesh, s.triangle);
-      twin.weight = 0;
+      FaceSample twin = sample_at(deep);
       twin.strip_twin = true;
-      twin.inset = deep;
       out.push_back(twin);
     }
   }
