@@ -94,11 +94,6 @@ bool ProjectedFaces::near(FaceId a, FaceId b, double gap) {
 }
 
 bool ProjectedFaces::overlap_in_front(FaceId a, FaceId b, double depth,
-                                      int toward, double lead) {
-  return any_pair_overlaps(a, b, depth, false, toward >= 0 ? 1 : -1, lead);
-}
-
-bool ProjectedFaces::overlap_in_front(FaceId a, FaceId b, double depth,
                                       int toward, double lead, int a_facing,
                                       int b_facing) {
   return any_pair_overlaps(a, b, depth, false, toward >= 0 ? 1 : -1, lead,

@@ -32,8 +32,8 @@ struct LoadParams {
   double wire_inset_relative = 1e-4;
   /// Each wire sample has a twin this far into the face (same fraction;
   /// capped at three quarters of its triangle; none where that is under
-  /// three wire insets): a shadow (or a free strip) along the wire that
-  /// reaches the twin is wider than the exact path's sliver (1e-5 of the
+  /// three wire insets): a shadow along the wire that reaches the twin is
+  /// wider than a hundred of the exact path's slivers (1e-5 of the
   /// diagonal), a real strip, not a contact along the edge. Default 1e-3.
   double strip_inset_relative = 1e-3;
   /// Dihedral angles within this many degrees of 180 make a tangent edge.

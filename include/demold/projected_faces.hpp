@@ -38,18 +38,16 @@ class ProjectedFaces {
   /// nearest by `lead`. Only such a b can shadow a along `toward`; a face
   /// that rises beside a, touching its outline, does not overlap it.
   /// Conservative: a pair whose triangles span each other's depths counts.
+  /// `a_facing`, `b_facing` (+1: along +d, -1: along -d, 0: any way): only
+  /// the parts of a and b facing that way count, for a silhouette piece of
+  /// a dual face, whose sweep covers only the projection of its own side.
+  /// A triangle is left out only when its normal points away from the
+  /// wanted side by more than kFacingSlack (n.d beyond it), so that no
+  /// triangle that may hold a point of the piece is lost: a triangle's
+  /// normal is off the surface's by up to the tessellation's angular
+  /// deflection (20 degrees by default).
   bool overlap_in_front(FaceId a, FaceId b, double depth, int toward,
-                        double lead);
-  /// overlap_in_front between the parts of `a` and `b` that face
-  /// `a_facing` and `b_facing` (+1: along +d, -1: along -d, 0: any way):
-  /// for a silhouette piece of a dual face, whose sweep covers only the
-  /// projection of its own side. A triangle is left out only when its
-  /// normal points away from the wanted side by more than kFacingSlack
-  /// (n.d beyond it), so that no triangle that may hold a point of the
-  /// piece is lost: a triangle's normal is off the surface's by up to the
-  /// tessellation's angular deflection (20 degrees by default).
-  bool overlap_in_front(FaceId a, FaceId b, double depth, int toward,
-                        double lead, int a_facing, int b_facing);
+                        double lead, int a_facing = 0, int b_facing = 0);
   /// sin 30 degrees: the default angular deflection of 20 degrees, and a
   /// margin for the normal's turn inside a triangle.
   static constexpr double kFacingSlack = 0.5;
