@@ -82,3 +82,11 @@ echo "median exact/hybrid time:        $(cut -f13 "$tmp/rows" | median)  (target
 if [ "$naive" = 1 ]; then
   echo "median naive/exact time:         $(cut -f14 "$tmp/rows" | median)  (target >= 5; naive timeouts $(awk -F'\t' '{u+=$15} END {print u}' "$tmp/rows"))"
 fi
+# Where exact ran out of its budget, its time is the budget and every ratio
+# with it a lower bound: the same medians over the runs it fully resolved.
+awk -F'\t' '$4 == 0' "$tmp/rows" > "$tmp/resolved"
+if [ -s "$tmp/resolved" ]; then
+  line="runs exact fully resolved:       $(wc -l < "$tmp/resolved"); median exact/hybrid $(cut -f13 "$tmp/resolved" | median)"
+  [ "$naive" = 1 ] && line="$line, naive/exact $(cut -f14 "$tmp/resolved" | median)"
+  echo "$line"
+fi
