@@ -13,8 +13,6 @@
 //         x=0     x=20           x=100
 #include <gtest/gtest.h>
 
-#include <BRepAlgoAPI_Fuse.hxx>
-#include <BRepPrimAPI_MakeBox.hxx>
 #include <algorithm>
 
 #include "brep/prepare.hpp"
@@ -23,20 +21,20 @@
 #include "demold/hybrid.hpp"
 #include "demold/rays.hpp"
 #include "labelled_parts.hpp"
+#include "part_builders.hpp"
+#include "real_parts.hpp"
 
 namespace demold {
 namespace {
 
-TopoDS_Shape box(double x0, double y0, double z0, double x1, double y1,
-                 double z1) {
-  return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
-}
+using datasets::detail::box;
+using datasets::detail::fuse;
 
 TopoDS_Shape wall_with_lip(double w) {
-  TopoDS_Shape s = box(0, 0, 0, 100, 100, 10);
-  s = BRepAlgoAPI_Fuse(s, box(0, 0, 10, 20, 100, 30)).Shape();
+  const TopoDS_Shape s =
+      fuse(box({0, 0, 0}, {100, 100, 10}), box({0, 0, 10}, {20, 100, 30}));
   if (w <= 0) return s;  // no lip: the wall rises from the floor's edge
-  return BRepAlgoAPI_Fuse(s, box(20, 0, 25, 20 + w, 100, 30)).Shape();
+  return fuse(s, box({20, 0, 25}, {20 + w, 100, 30}));
 }
 
 bool has_reason(const FaceAccess& f, const std::string& why) {
@@ -91,9 +89,8 @@ TEST(WireStrip, AShadowWiderThanTheTwinsInsetMakesTheFacePartial) {
   EXPECT_TRUE(has_reason(rays, "wire_strip"));
   // The exact path agrees; the twins see the strip at least their inset
   // wide, so the rays' free fraction is at most 1 and at least exact's.
-  ExactParams patient;
-  patient.face_timeout_s = 60;
-  const ExactFaceResult exact = exact_face_access(f.part, f.id, d, patient);
+  const ExactFaceResult exact =
+      exact_face_access(f.part, f.id, d, patient_exact());
   ASSERT_FALSE(exact.failed || exact.timed_out) << exact.error;
   EXPECT_EQ(exact.access, Access::kPartiallyAccessible);
   EXPECT_NEAR(exact.accessible_fraction, 1 - w * 100 / 8000, 1e-6);
