@@ -96,6 +96,8 @@ bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n);
 /// two p-curves on the face).
 bool has_seam_edge(const TopoDS_Face& face);
 double volume_of(const TopoDS_Shape& s);
+/// |n.d| when every face of `faces` is planar with the same |n.d|, else 0.
+double planar_cos(const TopoDS_Shape& faces, const gp_Dir& d);
 int count_solids(const TopoDS_Shape& s);
 
 /// The part-level cache of the exact path.
@@ -250,11 +252,18 @@ class ExactContext {
   struct SweepSource {
     TopoDS_Face face;
     double sign = 1;
+    double area = 0;  ///< of `face`, mm^2: bounds its shadow's projection
     std::unique_ptr<IntCurvesFace_ShapeIntersector> intersector;
   };
   std::unordered_map<const void*, SweepSource> sweep_sources_;
   /// True when `p` lies in the sweep `src` stands for.
   bool in_sweep(SweepSource& src, const Vec3& p);
+  /// `faces` split by the sweep `tool` of prism() (box `tool_box`, source
+  /// `source`), less the faces of the split that lie in the sweep (by a
+  /// point inside each): a cut that does not trust OCCT's classification.
+  TopoDS_Shape split_outside(const TopoDS_Shape& faces,
+                             const TopoDS_Shape& tool, const Bnd_Box& tool_box,
+                             SweepSource& source);
   double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
   Counters counters_;

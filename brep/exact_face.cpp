@@ -74,6 +74,18 @@ bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n) {
   return false;
 }
 
+double planar_cos(const TopoDS_Shape& faces, const gp_Dir& d) {
+  double c = -1;
+  for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
+    BRepAdaptor_Surface s(TopoDS::Face(ex.Current()), false);
+    if (s.GetType() != GeomAbs_Plane) return 0;
+    const double ci = std::abs(s.Plane().Axis().Direction().Dot(d));
+    if (c >= 0 && std::abs(ci - c) > 1e-9) return 0;
+    c = ci;
+  }
+  return std::max(c, 0.0);
+}
+
 double volume_of(const TopoDS_Shape& s) {
   if (s.IsNull()) return 0;
   GProp_GProps props;
@@ -250,6 +262,7 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
         SweepSource& source = sweep_sources_[shape.TShape().get()];
         source.face = p.face;
         source.sign = sign;
+        source.area = p.area;
       }
     }
     c.prisms[k] = shape;
@@ -293,7 +306,14 @@ TopTools_ListOfShape ExactContext::shadow_tools(
       if (prism_box(g, k).IsOut(probe)) continue;
       tools.Append(pr);
       ++counters_.tools;
-      if (trace_level() >= 2) std::fprintf(stderr, "  tool %d.%zu\n", g, k);
+      if (trace_level() >= 3) {
+        GProp_GProps props;
+        BRepGProp::VolumeProperties(pr, props);
+        std::fprintf(stderr, "  tool %d.%zu: piece area %g, volume %g\n", g, k,
+                     ps[k].area, props.Mass());
+      } else if (trace_level() >= 2) {
+        std::fprintf(stderr, "  tool %d.%zu\n", g, k);
+      }
       used = true;
     }
     if (used && owners) owners->push_back(g);
@@ -392,6 +412,30 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   return false;
 }
 
+TopoDS_Shape ExactContext::split_outside(const TopoDS_Shape& faces,
+                                         const TopoDS_Shape& tool,
+                                         const Bnd_Box& tool_box,
+                                         SweepSource& source) {
+  BRepAlgoAPI_Splitter op;
+  TopTools_ListOfShape objects, tools;
+  objects.Append(faces);
+  tools.Append(tool);
+  run_builder(op, objects, tools, "BRepAlgoAPI_Splitter");
+  BRep_Builder builder;
+  TopoDS_Compound kept;
+  builder.MakeCompound(kept);
+  for (TopExp_Explorer ex(op.Shape(), TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& f = TopoDS::Face(ex.Current());
+    Vec3 p, n;
+    if (!inner_point(f, p, n))
+      throw ExactFailure{
+          "BRepAlgoAPI_Splitter made a face with no inner point"};
+    if (tool_box.IsOut(gp_Pnt(p.x, p.y, p.z)) || !in_sweep(source, p))
+      builder.Add(kept, f);
+  }
+  return kept;
+}
+
 TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& tool,
                                              const Bnd_Box& tool_box,
                                              const TopoDS_Shape& result) {
@@ -460,10 +504,14 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   double current_area = -1;  // measured once a tool reaches it
   TopTools_ListOfShape current_edges;
   if (edges) current_edges = *edges;
-  int left_tools = tools.Extent(), cuts = 0;
+  int left_tools = tools.Extent(), cuts = 0, tool_index = -1;
   double cut_ms = 0;
+  // A sweep along d of a piece G covers at most area(G) / |n.d| of a plane
+  // of normal n: a cut of a planar face that removes more went wrong.
+  const double plane_cos = of_faces ? planar_cos(current, d_) : 0;
   for (TopTools_ListOfShape::Iterator t(tools); t.More();
        t.Next(), --left_tools) {
+    ++tool_index;
     // A tool whose box misses what is left cannot cut it.
     Bnd_Box left, tool;
     BRepBndLib::Add(current, left);
@@ -475,13 +523,37 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     const auto cut_start = Clock::now();
     BRepAlgoAPI_Cut op;
     run_boolean(op, object, one, "BRepAlgoAPI_Cut");
+    TopoDS_Shape cut = op.Shape();
+    if (plane_cos > 0) {
+      // OCCT's cut can also drop faces that lie outside its tool (occt/
+      // Bottom.brep along +y: the sweep of a 0.003 mm2 piece of face 4
+      // took 58 mm2 of face 16, a plane across d; a fuzzy value did not
+      // help). Then the face is split by the tool instead, and each face
+      // of the split kept or dropped by a point inside it.
+      const auto source = sweep_sources_.find(t.Value().TShape().get());
+      if (source != sweep_sources_.end()) {
+        if (current_area < 0) current_area = face_area_of(current);
+        const double most =
+            source->second.area / plane_cos * (1 + 1e-3) + 1e-9 * size_ * size_;
+        const double removed = current_area - face_area_of(cut);
+        if (removed > most) {
+          if (trace_level() >= 2)
+            std::fprintf(stderr, "  cut removed %g, its sweep covers <= %g\n",
+                         removed, most);
+          cut = split_outside(current, t.Value(), tool, source->second);
+          if (current_area - face_area_of(cut) > most)
+            throw ExactFailure{
+                "BRepAlgoAPI_Cut removed more than its tool covers"};
+        }
+      }
+    }
     // OCCT's cut can drop a whole face that a tiny tool only touches (a
     // 0.004 mm2 piece of a B-spline of occt/bug33398.step emptied a 550 mm2
     // cylinder it meets at one end; a fuzzy value did not help): the face
     // is then left to the rays.
-    if (emptied_outside(current, tool, op.Shape()))
+    if (emptied_outside(current, tool, cut))
       throw ExactFailure{"BRepAlgoAPI_Cut lost what lies outside its tool"};
-    TopoDS_Shape result = op.Shape();
+    TopoDS_Shape result = cut;
     if (of_faces) {
       result = drop_faces_inside(t.Value(), tool, result);
       // A cut never adds area. Where it did (by a quarter, on a hole of
@@ -515,7 +587,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     const auto now = Clock::now();
     if (trace_level() >= 2)
       std::fprintf(
-          stderr, "  cut: area %g volume %g, %.0f ms\n",
+          stderr, "  cut by tool %d: area %g volume %g, %.0f ms\n", tool_index,
           of_faces ? current_area : face_area_of(current), volume_of(current),
           std::chrono::duration<double, std::milli>(now - cut_start).count());
     check_deadline();

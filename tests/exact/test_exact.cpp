@@ -146,5 +146,29 @@ TEST(ExactDirected, SweepsFromBehindAFaceDoNotCutIt) {
   EXPECT_EQ(r.accessible_fraction, 1);
 }
 
+// occt/Bottom.brep along +y. Face 16 is a plane across d (n = -y), half of
+// it under face 13 (OCCT lines and the rays agree: about 52 % free). The cut
+// by the sweep of a 0.003 mm2 piece of face 4 took 58 mm2 of it, and a
+// later cut the rest: the face came out fully inaccessible. A sweep along d
+// covers at most its piece's area / |n.d| of a plane, so that cut is redone
+// as a split whose faces are kept or dropped by a point inside each.
+TEST(ExactCuts, APlaneKeepsWhatATinySweepCannotCover) {
+  const std::string path = real_part_or_empty("occt/Bottom.brep");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  ExactParams params;
+  params.face_timeout_s = 120;
+  params.part_timeout_s = 240;
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 16, {0, 1, 0}, params);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.orientation, Orientation::kNegative);
+  EXPECT_EQ(r.access, Access::kPartiallyAccessible);
+  EXPECT_GT(r.accessible_fraction, 0.45);
+  EXPECT_LT(r.accessible_fraction, 0.56);
+}
+
 }  // namespace
 }  // namespace demold
