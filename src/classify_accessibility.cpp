@@ -485,6 +485,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // Every sample's record for hybrid's exact lines (confirm_by_lines);
   // those not doubtful are kept below only for a partial face's side.
   std::vector<DoubtfulSample> records;
+  std::vector<bool> record_interior;  // parallel to records
   auto record = [&](const Probe& p, size_t i, bool perpendicular,
                     bool free_sample, bool held, bool doubt) {
     const FaceSample& s = sample_at(p.face, p.sample);
@@ -504,6 +505,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     q.free = free_sample;
     q.held = held;
     records.push_back(q);
+    record_interior.push_back(s.interior() && q.exact_point);
   };
   auto any = [](const HitDoubts& h) { return h.near || h.grazing || h.inside; };
   for (size_t i = 0; i < probes.size(); ++i) {
@@ -866,22 +868,52 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     }
   // The samples hybrid's lines re-decide: each face's doubtful ones, and on
   // a partial face that has some, every sample of its smaller side (free or
-  // blocked): the class rests on that side as much as on the doubts.
+  // blocked): the class rests on that side as much as on the doubts. And of
+  // every partial face, a few plain interior samples of each side, spread
+  // over its samples: lines that agree on both sides prove it partial.
   {
-    std::vector<int> doubts(result.faces.size(), 0), free(doubts),
-        blocked(doubts);
-    for (const DoubtfulSample& q : records) {
+    const size_t n = result.faces.size();
+    std::vector<int> doubts(n, 0), free(doubts), blocked(doubts);
+    std::vector<int> plain_free(n, 0), plain_blocked(n, 0);
+    // Not by the silhouette: a free line from where the surface turns along
+    // d proves no free area (sparkfun/Power_Jack_PTH.step along +x, face
+    // 23: a dual torus whose only free lines start in its perpendicular
+    // strips or at n.d < 0.01; exact finds it fully inaccessible). So only
+    // samples of directed regions that face d by the near-perpendicular
+    // angle, or of faces perpendicular as a whole.
+    auto plain = [&](size_t r) {
+      const DoubtfulSample& q = records[r];
+      if (q.doubt || q.held || !record_interior[r]) return false;
+      if (q.both_ways)
+        return result.faces[static_cast<size_t>(q.face - 1)].orientation ==
+               Orientation::kPerpendicular;
+      return std::abs(dot(q.normal, q.direction)) >= sin_near;
+    };
+    for (size_t r = 0; r < records.size(); ++r) {
+      const DoubtfulSample& q = records[r];
       const size_t fi = static_cast<size_t>(q.face - 1);
       doubts[fi] += q.doubt;
       if (!q.held) ++(q.free ? free : blocked)[fi];
+      if (plain(r)) ++(q.free ? plain_free : plain_blocked)[fi];
     }
-    for (const DoubtfulSample& q : records) {
+    const int keep = std::max(0, params.witnesses_per_side);
+    std::vector<int> seen_free(n, 0), seen_blocked(n, 0);
+    for (size_t r = 0; r < records.size(); ++r) {
+      DoubtfulSample q = records[r];
       const size_t fi = static_cast<size_t>(q.face - 1);
-      if (!doubts[fi]) continue;
-      const bool smaller_side =
-          result.faces[fi].access == Access::kPartiallyAccessible && !q.held &&
-          (q.free ? free[fi] <= blocked[fi] : blocked[fi] < free[fi]);
-      if (q.doubt || smaller_side) result.doubtful_samples.push_back(q);
+      const bool partial =
+          result.faces[fi].access == Access::kPartiallyAccessible;
+      if (partial && plain(r)) {
+        // Every (count / keep)-th plain sample of its side.
+        const int count = q.free ? plain_free[fi] : plain_blocked[fi];
+        int& seen = (q.free ? seen_free : seen_blocked)[fi];
+        q.witness = keep > 0 && (static_cast<long>(seen) * keep) % count <
+                                    static_cast<long>(keep);
+        ++seen;
+      }
+      q.side = doubts[fi] && partial && !q.doubt && !q.held &&
+               (q.free ? free[fi] <= blocked[fi] : blocked[fi] < free[fi]);
+      if (q.doubt || q.side || q.witness) result.doubtful_samples.push_back(q);
     }
   }
   result.classify_ms = ms_since(start) - result.rays_ms;

@@ -203,14 +203,48 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
   for (size_t fi = 0; fi < access.faces.size(); ++fi) {
     FaceAccess& f = access.faces[fi];
     const std::vector<size_t>& mine = of_face[fi];
-    if (!hybrid_sends(f) || !about_single_samples(f) || mine.empty() ||
-        static_cast<int>(mine.size()) > params.max_lines_per_face)
-      continue;
+    if (!hybrid_sends(f) || mine.empty()) continue;
     if (params.part_timeout_s > 0 && ms_since(start) > budget_ms) break;
+    if (f.access == Access::kPartiallyAccessible && params.witness_lines > 0) {
+      // Whatever its doubtful samples say, a face with a free and a blocked
+      // point is partial: lines from its witnesses that agree with the rays
+      // on both sides settle its class. A witness whose line disagrees
+      // proves nothing; the next one of its side is tried.
+      if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
+      int need[2] = {params.witness_lines, params.witness_lines};
+      int cast = 0;
+      for (size_t i : mine) {
+        const DoubtfulSample& s = access.doubtful_samples[i];
+        if (!s.witness || need[s.free] == 0) continue;
+        ++stats.lines_cast;
+        ++cast;
+        const LineVerdict v = lines->verdict(s);
+        if (v != LineVerdict::kUnsure && (v == LineVerdict::kFree) == s.free)
+          --need[s.free];
+        if (need[0] == 0 && need[1] == 0) break;
+      }
+      if (need[0] == 0 && need[1] == 0) {
+        f.lines_confirmed = cast;
+        ++stats.lines_confirmed;
+        ++stats.witnesses_confirmed;
+        continue;
+      }
+    }
+    // Else every doubtful sample (and a partial face's smaller side) must
+    // agree.
+    const auto rests_on = [&](size_t i) {
+      const DoubtfulSample& s = access.doubtful_samples[i];
+      return s.doubt || s.side;
+    };
+    const auto count = std::count_if(mine.begin(), mine.end(), rests_on);
+    if (!about_single_samples(f) || count == 0 ||
+        count > params.max_lines_per_face)
+      continue;
     if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
     // The first line that disagrees sends the face: no need for the rest.
     bool all = true;
     for (size_t i : mine) {
+      if (!rests_on(i)) continue;
       const DoubtfulSample& s = access.doubtful_samples[i];
       ++stats.lines_cast;
       if (!agrees(s, lines->verdict(s), f.access)) {
@@ -219,7 +253,7 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
       }
     }
     if (!all) continue;
-    f.lines_confirmed = static_cast<int>(mine.size());
+    f.lines_confirmed = static_cast<int>(count);
     ++stats.lines_confirmed;
   }
   stats.lines_ms = ms_since(start);

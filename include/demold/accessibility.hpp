@@ -103,6 +103,11 @@ struct AccessParams {
   /// A partial face with fewer samples than this on its minority side is
   /// ambiguous ("few_samples"). Default 3.
   int min_partial_samples = 3;
+  /// Of every partially accessible face, up to this many plain interior
+  /// samples of each side (free, blocked), spread over the face's samples,
+  /// are kept as witnesses for hybrid's exact lines
+  /// (DoubtfulSample::witness). Default 6.
+  int witnesses_per_side = 6;
 };
 
 /// One single-orientation region of a face (a dual face has several).
@@ -182,9 +187,19 @@ struct DoubtfulSample {
   /// False where `point` is a mesh point off a curved surface (the
   /// centroid that stands in for an unsampled region): no exact line then.
   bool exact_point = true;
-  bool doubt = true;  ///< false: a plain sample of a partial face's side
+  bool doubt = true;  ///< false: a plain sample (side or witness)
+  /// Plain, of the smaller side (free or blocked) of a partial face that has
+  /// doubtful samples: re-decided with the doubts.
+  bool side = false;
   bool free = false;  ///< the rays' verdict (for a held sample: none)
   bool held = false;  ///< every cast started inside the part: not counted
+  /// A plain interior sample of a partially accessible face (doubt false),
+  /// kept so that exact lines can prove the face partial: lines that agree
+  /// with the rays on a free and on a blocked point of it settle its class,
+  /// whatever its doubtful samples say (confirm_by_lines). Only samples of
+  /// directed regions whose normal is off perpendicular by at least
+  /// near_perpendicular_deg, or of faces perpendicular as a whole.
+  bool witness = false;
   /// The faces the rays met first along `direction` and its opposite (0:
   /// none): an exact line is tried against these first.
   FaceId hit[2] = {0, 0};
@@ -197,8 +212,9 @@ struct AccessResult {
   size_t ray_count = 0;
   double rays_ms = 0;      ///< tracing
   double classify_ms = 0;  ///< regions, rays set-up, interpretation
-  /// The doubtful samples, and the smaller side of each partially
-  /// accessible face that has doubtful ones (FaceAccess::lines_confirmed).
+  /// The doubtful samples, the smaller side of each partially accessible
+  /// face that has doubtful ones, and a few witnesses of each side of every
+  /// partially accessible face (FaceAccess::lines_confirmed).
   std::vector<DoubtfulSample> doubtful_samples;
 };
 

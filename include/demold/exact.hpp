@@ -129,6 +129,18 @@ struct ExactParams {
   /// re-decided by exact lines from those samples (confirm_by_lines), and
   /// kept from the sweeps when every line agrees with its rays. Default on.
   bool confirm_by_lines = true;
+  /// Hybrid mode: a partially accessible face is kept from the sweeps, with
+  /// the rays' classes, once this many exact lines from its free witnesses
+  /// come out free and as many from its blocked ones blocked
+  /// (DoubtfulSample::witness; AccessParams::witnesses_per_side are tried
+  /// of each side). One line a side proves the class: a line that crosses
+  /// a face of the part transversally stays blocked nearby, and one that
+  /// misses the part from a point facing d stays free nearby, so each side
+  /// has area. Over 54 reference runs (18 real parts along +x, +y, +z), 1
+  /// and 2 each kept one face from the sweeps that exact finds fully
+  /// inaccessible (0.01 mm2), and 1 sent 40 faces fewer. 0: no witnesses.
+  /// Default 1.
+  int witness_lines = 1;
   /// A face with more doubtful samples than this goes to the sweeps
   /// unchecked (lines cost 0.2-0.5 ms each on the real parts). Default 200.
   int max_lines_per_face = 200;

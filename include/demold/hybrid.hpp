@@ -16,17 +16,18 @@ void check_mode(const std::string& mode);
 
 /// What apply_exact did on one solid.
 struct ExactStats {
-  int sent = 0;             ///< faces given to the exact path
-  int replaced = 0;         ///< faces whose classes now come from it
-  int timed_out = 0;        ///< kept the rays' result ("exact_timeout")
-  int failed = 0;           ///< kept the rays' result ("exact_failed")
-  int killed = 0;           ///< of timed_out: stopped past the hard budget
-  int crashed = 0;          ///< of failed: their exact worker process died
-  double ms = 0;            ///< wall time of the exact checks
-  int lines_confirmed = 0;  ///< faces kept from the sweeps by exact lines
-  int lines_cast = 0;       ///< lines cast (a face's stop at the first
-                            ///< that disagrees with its ray)
-  double lines_ms = 0;      ///< wall time of the lines (within `ms`)
+  int sent = 0;                 ///< faces given to the exact path
+  int replaced = 0;             ///< faces whose classes now come from it
+  int timed_out = 0;            ///< kept the rays' result ("exact_timeout")
+  int failed = 0;               ///< kept the rays' result ("exact_failed")
+  int killed = 0;               ///< of timed_out: stopped past the hard budget
+  int crashed = 0;              ///< of failed: their exact worker process died
+  double ms = 0;                ///< wall time of the exact checks
+  int lines_confirmed = 0;      ///< faces kept from the sweeps by exact lines
+  int witnesses_confirmed = 0;  ///< of those, partial ones by witnesses
+  int lines_cast = 0;           ///< lines cast (a face's stop at the first
+                                ///< that disagrees with its ray)
+  double lines_ms = 0;          ///< wall time of the lines (within `ms`)
 };
 
 /// Whether hybrid mode sends face `f` to the exact path: every face the rays
@@ -60,7 +61,13 @@ void mark_thin_occluders(const PartData& part, AccessResult& access);
 /// hybrid and exact modes.
 void mark_edge_partials(AccessResult& access);
 
-/// Hybrid mode, before the sweeps. A face that hybrid would send only for
+/// Hybrid mode, before the sweeps. A partially accessible face that hybrid
+/// would send, for any reason, is first tried by its witnesses
+/// (DoubtfulSample::witness): once params.witness_lines lines from free
+/// witnesses come out free and as many from blocked ones blocked, it is
+/// partial whatever its doubts say, keeps the rays' classes (and their
+/// fraction), and counts in stats.witnesses_confirmed. Else: a face that
+/// hybrid would send only for
 /// doubts about single samples (near_hit, grazing_hit, inside_hit,
 /// offset_sensitive, besides small_face) rests on those samples alone: the
 /// rest of its samples are as sure as any face's that is not sent. Each of

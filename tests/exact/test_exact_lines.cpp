@@ -192,6 +192,58 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
   EXPECT_EQ(r.faces[static_cast<size_t>(b.top - 1)].lines_confirmed, 0);
 }
 
+// A partial face is partial whatever its doubts say once lines find two
+// free and two blocked points on it: its witnesses settle it, also for a
+// reason no line could settle (few_samples), and only when both sides hold.
+TEST(ConfirmByLines, APartialFaceIsKeptByWitnessesOfBothSides) {
+  const LidBlock b = lid_block();
+  const Vec3 up{0, 0, 1};
+  auto witness = [&](Vec3 p, bool free) {
+    DoubtfulSample s = sample(b.top, p, up, up, free);
+    s.doubt = false;
+    s.witness = true;
+    return s;
+  };
+  // Under the lid (x 2..10) and in the open.
+  const std::vector<DoubtfulSample> both = {
+      witness({4, 5, 5}, false), witness({15, 5, 5}, true),
+      witness({8, 15, 5}, false), witness({18, 15, 5}, true)};
+  std::vector<DoubtfulSample> one_free_wrong = both;
+  one_free_wrong[3] = witness({6, 15, 5}, true);  // under the lid
+  struct Case {
+    const char* what;
+    Access access;
+    std::vector<DoubtfulSample> samples;
+    int witness_lines;
+    bool confirmed;
+  };
+  const std::vector<Case> cases = {
+      {"two lines agree on each side", Access::kPartiallyAccessible, both, 2,
+       true},
+      {"a free witness is blocked", Access::kPartiallyAccessible,
+       one_free_wrong, 2, false},
+      {"one line a side asked", Access::kPartiallyAccessible, one_free_wrong, 1,
+       true},
+      {"no witnesses asked", Access::kPartiallyAccessible, both, 0, false},
+      {"not a partial face", Access::kFullyInaccessible, both, 2, false},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    AccessResult r = one_doubtful_face(b.part, b.top, c.access,
+                                       {"near_hit", "few_samples"}, c.samples);
+    const FaceAccess& f = r.faces[static_cast<size_t>(b.top - 1)];
+    ASSERT_TRUE(hybrid_sends(f));
+    ExactParams params;
+    params.witness_lines = c.witness_lines;
+    ExactStats stats;
+    confirm_by_lines(b.part, r, params, stats);
+    EXPECT_EQ(f.lines_confirmed > 0, c.confirmed);
+    EXPECT_EQ(hybrid_sends(f), !c.confirmed);
+    EXPECT_EQ(stats.witnesses_confirmed, c.confirmed ? 1 : 0);
+    EXPECT_EQ(f.access, c.access);
+  }
+}
+
 // sparkfun/Screw_Terminal_3.5mm_2P_Black.step along +x: of the 22 faces
 // the rays leave ambiguous, 16 are so only for doubts about single samples
 // that exact lines confirm, and hybrid keeps them from the sweeps. Exact

@@ -116,6 +116,38 @@ TEST(ClassifyAccessibility, ShortUpperArmLeavesTheFloorPartlyFree) {
   EXPECT_EQ(face(r, 3).element, Element::kCoreCavity);
 }
 
+// Witnesses (DoubtfulSample::witness) for hybrid's exact lines: only of
+// partial faces, plain interior samples as the rays decided them, at most
+// witnesses_per_side a side, and some of each side the face has.
+TEST(ClassifyAccessibility, WitnessesArePlainSamplesOfBothSidesOfPartialFaces) {
+  const PartData part = extruded_part(c_profile(6), 20);
+  for (int keep : {1, 6}) {
+    SCOPED_TRACE("witnesses_per_side " + std::to_string(keep));
+    AccessParams params;
+    params.witnesses_per_side = keep;
+    const AccessResult r = classify(part, {0, 0, 1}, params);
+    std::vector<int> free(r.faces.size(), 0), blocked(free);
+    for (const DoubtfulSample& s : r.doubtful_samples) {
+      if (!s.witness) continue;
+      const FaceAccess& f = face(r, s.face);
+      EXPECT_EQ(f.access, Access::kPartiallyAccessible) << "face " << s.face;
+      EXPECT_FALSE(s.doubt);
+      EXPECT_FALSE(s.held);
+      EXPECT_TRUE(s.exact_point);
+      ++(s.free ? free : blocked)[static_cast<size_t>(s.face - 1)];
+    }
+    for (const FaceAccess& f : r.faces) {
+      const size_t i = static_cast<size_t>(f.id - 1);
+      EXPECT_LE(free[i], keep);
+      EXPECT_LE(blocked[i], keep);
+    }
+    // The floor (face 4) is 4/7 free: witnesses of both sides, as many as
+    // asked (it has far more samples of each).
+    EXPECT_EQ(free[3], keep);
+    EXPECT_EQ(blocked[3], keep);
+  }
+}
+
 // Two lips over a channel, overlapping in plan (paper Fig. 2 S3, Fig. 4b):
 //
 //   z=10 ___          ___
