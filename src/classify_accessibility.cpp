@@ -1,6 +1,7 @@
 // Accessibility of every face along ±d by ray bundles (paper §3, with rays in
 // place of the swept-body booleans). See README "Classes" for the meaning of
 // every result and AccessParams for the tolerances.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <set>
@@ -889,6 +890,17 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
                Orientation::kPerpendicular;
       return std::abs(dot(q.normal, q.direction)) >= sin_near;
     };
+    // On a face marked near_perpendicular, its samples in the band are
+    // doubtful too: the rays run almost along the surface there, and an
+    // exact line re-decides each.
+    for (DoubtfulSample& q : records) {
+      const FaceAccess& f = result.faces[static_cast<size_t>(q.face - 1)];
+      if (!q.both_ways && !q.held &&
+          std::abs(dot(q.normal, q.direction)) < sin_near &&
+          std::find(f.ambiguity.begin(), f.ambiguity.end(),
+                    "near_perpendicular") != f.ambiguity.end())
+        q.doubt = true;
+    }
     for (size_t r = 0; r < records.size(); ++r) {
       const DoubtfulSample& q = records[r];
       const size_t fi = static_cast<size_t>(q.face - 1);

@@ -164,7 +164,8 @@ namespace {
 bool about_single_samples(const FaceAccess& f) {
   for (const std::string& why : f.ambiguity)
     if (why != "near_hit" && why != "grazing_hit" && why != "inside_hit" &&
-        why != "offset_sensitive" && why != "small_face")
+        why != "offset_sensitive" && why != "near_perpendicular" &&
+        why != "small_face")
       return false;
   return true;
 }

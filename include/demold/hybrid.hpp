@@ -69,7 +69,9 @@ void mark_edge_partials(AccessResult& access);
 /// fraction), and counts in stats.witnesses_confirmed. Else: a face that
 /// hybrid would send only for
 /// doubts about single samples (near_hit, grazing_hit, inside_hit,
-/// offset_sensitive, besides small_face) rests on those samples alone: the
+/// offset_sensitive, near_perpendicular: its samples within that angle of
+/// perpendicular are doubtful; besides small_face) rests on those samples
+/// alone: the
 /// rest of its samples are as sure as any face's that is not sent. Each of
 /// its doubtful samples (AccessResult::doubtful_samples) is re-decided by an
 /// exact line (ExactLines); when every line agrees with the rays
