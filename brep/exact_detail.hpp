@@ -96,8 +96,10 @@ bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n);
 /// two p-curves on the face).
 bool has_seam_edge(const TopoDS_Face& face);
 double volume_of(const TopoDS_Shape& s);
-/// |n.d| when every face of `faces` is planar with the same |n.d|, else 0.
-double planar_cos(const TopoDS_Shape& faces, const gp_Dir& d);
+/// A lower bound c of |n.d| over `faces`: the least over their planes
+/// (`exact` true when all are planes), and for curved faces half the least
+/// on a grid in each (`exact` false); 0 where a normal vanishes.
+double facing_cos(const TopoDS_Shape& faces, const gp_Dir& d, bool& exact);
 int count_solids(const TopoDS_Shape& s);
 
 /// The part-level cache of the exact path.

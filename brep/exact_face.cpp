@@ -74,14 +74,35 @@ bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n) {
   return false;
 }
 
-double planar_cos(const TopoDS_Shape& faces, const gp_Dir& d) {
+double facing_cos(const TopoDS_Shape& faces, const gp_Dir& d, bool& exact) {
+  exact = true;
   double c = -1;
   for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
-    BRepAdaptor_Surface s(TopoDS::Face(ex.Current()), false);
-    if (s.GetType() != GeomAbs_Plane) return 0;
-    const double ci = std::abs(s.Plane().Axis().Direction().Dot(d));
-    if (c >= 0 && std::abs(ci - c) > 1e-9) return 0;
-    c = ci;
+    const TopoDS_Face& f = TopoDS::Face(ex.Current());
+    BRepAdaptor_Surface s(f, false);
+    if (s.GetType() == GeomAbs_Plane) {
+      const double ci = std::abs(s.Plane().Axis().Direction().Dot(d));
+      c = c < 0 ? ci : std::min(c, ci);
+      continue;
+    }
+    // Curved: the least |n.d| on a grid over the face's UV box, halved
+    // for what lies between the grid's points.
+    exact = false;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(f, u0, u1, v0, v1);
+    constexpr int kGrid = 5;
+    for (int i = 0; i < kGrid; ++i)
+      for (int j = 0; j < kGrid; ++j) {
+        const double u = u0 + (u1 - u0) * (i + 0.5) / kGrid;
+        const double v = v0 + (v1 - v0) * (j + 0.5) / kGrid;
+        gp_Pnt p;
+        gp_Vec du, dv;
+        s.D1(u, v, p, du, dv);
+        const gp_Vec n = du.Crossed(dv);
+        if (n.Magnitude() < 1e-12) return 0;
+        const double ci = 0.5 * std::abs(n.Normalized().Dot(gp_Vec(d)));
+        c = c < 0 ? ci : std::min(c, ci);
+      }
   }
   return std::max(c, 0.0);
 }
@@ -506,9 +527,13 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   if (edges) current_edges = *edges;
   int left_tools = tools.Extent(), cuts = 0, tool_index = -1;
   double cut_ms = 0;
-  // A sweep along d of a piece G covers at most area(G) / |n.d| of a plane
-  // of normal n: a cut of a planar face that removes more went wrong.
-  const double plane_cos = of_faces ? planar_cos(current, d_) : 0;
+  // A sweep along d of a piece G covers at most area(G) / c of a face
+  // whose normal n has |n.d| >= c: a cut that removes more went wrong.
+  // Exact for planes; for curved faces c is estimated, and only where the
+  // face clearly faces d (not a perpendicular face's mid-surface).
+  bool exact_cos = true;
+  double facing = of_faces ? facing_cos(current, d_, exact_cos) : 0;
+  if (!exact_cos && facing < sin_band_) facing = 0;
   for (TopTools_ListOfShape::Iterator t(tools); t.More();
        t.Next(), --left_tools) {
     ++tool_index;
@@ -524,24 +549,26 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     BRepAlgoAPI_Cut op;
     run_boolean(op, object, one, "BRepAlgoAPI_Cut");
     TopoDS_Shape cut = op.Shape();
-    if (plane_cos > 0) {
+    if (facing > 0) {
       // OCCT's cut can also drop faces that lie outside its tool (occt/
       // Bottom.brep along +y: the sweep of a 0.003 mm2 piece of face 4
-      // took 58 mm2 of face 16, a plane across d; a fuzzy value did not
+      // took 58 mm2 of face 16, a plane facing d; a fuzzy value did not
       // help). Then the face is split by the tool instead, and each face
       // of the split kept or dropped by a point inside it.
       const auto source = sweep_sources_.find(t.Value().TShape().get());
       if (source != sweep_sources_.end()) {
         if (current_area < 0) current_area = face_area_of(current);
         const double most =
-            source->second.area / plane_cos * (1 + 1e-3) + 1e-9 * size_ * size_;
+            source->second.area / facing * (1 + 1e-3) + 1e-9 * size_ * size_;
         const double removed = current_area - face_area_of(cut);
         if (removed > most) {
           if (trace_level() >= 2)
             std::fprintf(stderr, "  cut removed %g, its sweep covers <= %g\n",
                          removed, most);
           cut = split_outside(current, t.Value(), tool, source->second);
-          if (current_area - face_area_of(cut) > most)
+          // (Where c is only estimated, the split's own classification
+          // stands.)
+          if (exact_cos && current_area - face_area_of(cut) > most)
             throw ExactFailure{
                 "BRepAlgoAPI_Cut removed more than its tool covers"};
         }

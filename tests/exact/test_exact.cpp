@@ -170,5 +170,29 @@ TEST(ExactCuts, APlaneKeepsWhatATinySweepCannotCover) {
   EXPECT_LT(r.accessible_fraction, 0.56);
 }
 
+// occt/bug33398.step, solid 3, along +y: face 177, a torus facing -y, a
+// third of it free by the rays (and by OCCT lines from their samples). A
+// cut took all that was left of it, far more than the sweep of its tool's
+// piece can cover even where the torus turns most from d; exact said fully
+// inaccessible. Redone as a split, it is partial.
+TEST(ExactCuts, ACurvedFaceKeepsWhatATinySweepCannotCover) {
+  const std::string path = real_part_or_empty("occt/bug33398.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_GE(loaded.solids.size(), 3u);
+  const PartData& part = loaded.solids[2];
+  ASSERT_EQ(part.face(177).surface, SurfaceType::kTorus);
+  ExactParams params;
+  params.face_timeout_s = 120;
+  params.part_timeout_s = 240;
+  const ExactFaceResult r = exact_face_access(part, 177, {0, 1, 0}, params);
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.orientation, Orientation::kNegative);
+  EXPECT_EQ(r.access, Access::kPartiallyAccessible);
+  EXPECT_GT(r.accessible_fraction, 0.25);
+  EXPECT_LT(r.accessible_fraction, 0.45);
+}
+
 }  // namespace
 }  // namespace demold
