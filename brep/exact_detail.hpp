@@ -261,9 +261,11 @@ class ExactContext {
   /// True when `p` lies in the sweep `src` stands for.
   bool in_sweep(SweepSource& src, const Vec3& p);
   /// `faces` split by the sweep `tool` of prism() (box `tool_box`, source
-  /// `source`), less the faces of the split that lie in the sweep (by a
-  /// point inside each): a cut that does not trust OCCT's classification.
-  TopoDS_Shape split_outside(const TopoDS_Shape& faces,
+  /// `source`) with `op` (whose history stays there), less the faces of the
+  /// split that lie in the sweep (by a point inside each): a cut that does
+  /// not trust OCCT's classification.
+  TopoDS_Shape split_outside(BRepAlgoAPI_Splitter& op,
+                             const TopoDS_Shape& faces,
                              const TopoDS_Shape& tool, const Bnd_Box& tool_box,
                              SweepSource& source);
   double deflection_ = 0;

@@ -433,11 +433,11 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   return false;
 }
 
-TopoDS_Shape ExactContext::split_outside(const TopoDS_Shape& faces,
+TopoDS_Shape ExactContext::split_outside(BRepAlgoAPI_Splitter& op,
+                                         const TopoDS_Shape& faces,
                                          const TopoDS_Shape& tool,
                                          const Bnd_Box& tool_box,
                                          SweepSource& source) {
-  BRepAlgoAPI_Splitter op;
   TopTools_ListOfShape objects, tools;
   objects.Append(faces);
   tools.Append(tool);
@@ -549,6 +549,9 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     BRepAlgoAPI_Cut op;
     run_boolean(op, object, one, "BRepAlgoAPI_Cut");
     TopoDS_Shape cut = op.Shape();
+    double cut_area = -1;        // of `cut`, once measured
+    BRepAlgoAPI_Splitter split;  // its history, where it replaced the cut
+    bool was_split = false;
     if (facing > 0) {
       // OCCT's cut can also drop faces that lie outside its tool (occt/
       // Bottom.brep along +y: the sweep of a 0.003 mm2 piece of face 4
@@ -560,15 +563,17 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
         if (current_area < 0) current_area = face_area_of(current);
         const double most =
             source->second.area / facing * (1 + 1e-3) + 1e-9 * size_ * size_;
-        const double removed = current_area - face_area_of(cut);
-        if (removed > most) {
+        cut_area = face_area_of(cut);
+        if (current_area - cut_area > most) {
           if (trace_level() >= 2)
             std::fprintf(stderr, "  cut removed %g, its sweep covers <= %g\n",
-                         removed, most);
-          cut = split_outside(current, t.Value(), tool, source->second);
+                         current_area - cut_area, most);
+          cut = split_outside(split, current, t.Value(), tool, source->second);
+          was_split = true;
+          cut_area = face_area_of(cut);
           // (Where c is only estimated, the split's own classification
           // stands.)
-          if (exact_cos && current_area - face_area_of(cut) > most)
+          if (exact_cos && current_area - cut_area > most)
             throw ExactFailure{
                 "BRepAlgoAPI_Cut removed more than its tool covers"};
         }
@@ -587,7 +592,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       // Bottom.brep: a cylinder half cut by the sweep of a face tangent to
       // it), the faces it made are not to be trusted: left to the rays.
       if (current_area < 0) current_area = face_area_of(current);
-      const double result_area = face_area_of(result);
+      const double result_area =
+          cut_area >= 0 && result.IsSame(cut) ? cut_area : face_area_of(result);
       if (result_area > current_area * (1 + 1e-3) + 1e-9 * size_ * size_)
         throw ExactFailure{"BRepAlgoAPI_Cut added area"};
       current_area = result_area;
@@ -600,7 +606,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       TopTools_ListOfShape next;
       for (TopTools_ListOfShape::Iterator it(current_edges); it.More();
            it.Next()) {
-        const TopTools_ListOfShape& images = op.Modified(it.Value());
+        const TopTools_ListOfShape& images =
+            was_split ? split.Modified(it.Value()) : op.Modified(it.Value());
         if (images.IsEmpty()) {
           if (present.Contains(it.Value())) next.Append(it.Value());
         } else {

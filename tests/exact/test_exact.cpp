@@ -168,6 +168,8 @@ TEST(ExactCuts, APlaneKeepsWhatATinySweepCannotCover) {
   EXPECT_EQ(r.access, Access::kPartiallyAccessible);
   EXPECT_GT(r.accessible_fraction, 0.45);
   EXPECT_LT(r.accessible_fraction, 0.56);
+  // The free half runs along the face's outer edge at z = -45.6.
+  EXPECT_EQ(r.boundary, Boundary::kPartialOuterBoundaryAccessible);
 }
 
 // occt/bug33398.step, solid 3, along +y: face 177, a torus facing -y, a
