@@ -484,7 +484,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     }
   };
   // Every sample's record for hybrid's exact lines (confirm_by_lines);
-  // those not doubtful are kept below only for a partial face's side.
+  // those not doubtful are kept below only for a partial face's side or as
+  // its witnesses.
   std::vector<DoubtfulSample> records;
   std::vector<bool> record_interior;  // parallel to records
   auto record = [&](const Probe& p, size_t i, bool perpendicular,

@@ -171,7 +171,10 @@ struct FaceAccess {
 /// on a doubtful cast: a hit within the tessellation error (near, grazing,
 /// from inside the meshed solid, decided by a cast from closer), a free ray
 /// that a closer cast contradicted (offset_sensitive), or one held back
-/// because every cast started inside. On a partially accessible face with
+/// because every cast started inside; on a face marked near_perpendicular,
+/// its samples within near_perpendicular_deg of perpendicular are doubtful
+/// too (their rays run almost along the surface). On a partially accessible
+/// face with
 /// doubtful samples, the samples of its smaller side (free or blocked) are
 /// kept too: its class rests on them (occt/r103ec.stp face 49 along +x:
 /// 2 free rays of 24, every exact line from them blocked).
