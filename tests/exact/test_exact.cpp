@@ -146,6 +146,17 @@ TEST(ExactDirected, SweepsFromBehindAFaceDoNotCutIt) {
   EXPECT_EQ(r.accessible_fraction, 1);
 }
 
+// A face the exact path resolved: negative, partially accessible, with a
+// free fraction in (lo, hi).
+void expect_negative_partial(const ExactFaceResult& r, double lo, double hi) {
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.orientation, Orientation::kNegative);
+  EXPECT_EQ(r.access, Access::kPartiallyAccessible);
+  EXPECT_GT(r.accessible_fraction, lo);
+  EXPECT_LT(r.accessible_fraction, hi);
+}
+
 // occt/Bottom.brep along +y. Face 16 is a plane across d (n = -y), half of
 // it under face 13 (OCCT lines and the rays agree: about 52 % free). The cut
 // by the sweep of a 0.003 mm2 piece of face 4 took 58 mm2 of it, and a
@@ -157,17 +168,9 @@ TEST(ExactCuts, APlaneKeepsWhatATinySweepCannotCover) {
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
   const LoadResult loaded = load_part(path);
   ASSERT_EQ(loaded.solids.size(), 1u);
-  ExactParams params;
-  params.face_timeout_s = 120;
-  params.part_timeout_s = 240;
   const ExactFaceResult r =
-      exact_face_access(loaded.solids[0], 16, {0, 1, 0}, params);
-  ASSERT_FALSE(r.failed) << r.error;
-  ASSERT_FALSE(r.timed_out);
-  EXPECT_EQ(r.orientation, Orientation::kNegative);
-  EXPECT_EQ(r.access, Access::kPartiallyAccessible);
-  EXPECT_GT(r.accessible_fraction, 0.45);
-  EXPECT_LT(r.accessible_fraction, 0.56);
+      exact_face_access(loaded.solids[0], 16, {0, 1, 0}, patient_exact());
+  expect_negative_partial(r, 0.45, 0.56);
   // The free half runs along the face's outer edge at z = -45.6.
   EXPECT_EQ(r.boundary, Boundary::kPartialOuterBoundaryAccessible);
 }
@@ -184,16 +187,8 @@ TEST(ExactCuts, ACurvedFaceKeepsWhatATinySweepCannotCover) {
   ASSERT_GE(loaded.solids.size(), 3u);
   const PartData& part = loaded.solids[2];
   ASSERT_EQ(part.face(177).surface, SurfaceType::kTorus);
-  ExactParams params;
-  params.face_timeout_s = 120;
-  params.part_timeout_s = 240;
-  const ExactFaceResult r = exact_face_access(part, 177, {0, 1, 0}, params);
-  ASSERT_FALSE(r.failed) << r.error;
-  ASSERT_FALSE(r.timed_out);
-  EXPECT_EQ(r.orientation, Orientation::kNegative);
-  EXPECT_EQ(r.access, Access::kPartiallyAccessible);
-  EXPECT_GT(r.accessible_fraction, 0.25);
-  EXPECT_LT(r.accessible_fraction, 0.45);
+  expect_negative_partial(
+      exact_face_access(part, 177, {0, 1, 0}, patient_exact()), 0.25, 0.45);
 }
 
 }  // namespace
