@@ -264,6 +264,12 @@ class ExactContext {
   /// `source`) with `op` (whose history stays there), less the faces of the
   /// split that lie in the sweep (by a point inside each): a cut that does
   /// not trust OCCT's classification.
+  /// The faces of `shape` that lie outside the sweep `source` stands for
+  /// (box `tool_box`), by a point inside each; `dropped` says whether any
+  /// lay inside. A face with no inner point is kept, or with `strict` an
+  /// ExactFailure.
+  TopoDS_Shape faces_outside(const TopoDS_Shape& shape, const Bnd_Box& tool_box,
+                             SweepSource& source, bool strict, bool& dropped);
   TopoDS_Shape split_outside(BRepAlgoAPI_Splitter& op,
                              const TopoDS_Shape& faces,
                              const TopoDS_Shape& tool, const Bnd_Box& tool_box,

@@ -433,6 +433,31 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   return false;
 }
 
+TopoDS_Shape ExactContext::faces_outside(const TopoDS_Shape& shape,
+                                         const Bnd_Box& tool_box,
+                                         SweepSource& source, bool strict,
+                                         bool& dropped) {
+  BRep_Builder builder;
+  TopoDS_Compound kept;
+  builder.MakeCompound(kept);
+  dropped = false;
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& f = TopoDS::Face(ex.Current());
+    Vec3 p, n;
+    bool inside = false;
+    if (inner_point(f, p, n))
+      inside = !tool_box.IsOut(gp_Pnt(p.x, p.y, p.z)) && in_sweep(source, p);
+    else if (strict)
+      throw ExactFailure{
+          "BRepAlgoAPI_Splitter made a face with no inner point"};
+    if (inside)
+      dropped = true;
+    else
+      builder.Add(kept, f);
+  }
+  return kept;
+}
+
 TopoDS_Shape ExactContext::split_outside(BRepAlgoAPI_Splitter& op,
                                          const TopoDS_Shape& faces,
                                          const TopoDS_Shape& tool,
@@ -442,19 +467,8 @@ TopoDS_Shape ExactContext::split_outside(BRepAlgoAPI_Splitter& op,
   objects.Append(faces);
   tools.Append(tool);
   run_builder(op, objects, tools, "BRepAlgoAPI_Splitter");
-  BRep_Builder builder;
-  TopoDS_Compound kept;
-  builder.MakeCompound(kept);
-  for (TopExp_Explorer ex(op.Shape(), TopAbs_FACE); ex.More(); ex.Next()) {
-    const TopoDS_Face& f = TopoDS::Face(ex.Current());
-    Vec3 p, n;
-    if (!inner_point(f, p, n))
-      throw ExactFailure{
-          "BRepAlgoAPI_Splitter made a face with no inner point"};
-    if (tool_box.IsOut(gp_Pnt(p.x, p.y, p.z)) || !in_sweep(source, p))
-      builder.Add(kept, f);
-  }
-  return kept;
+  bool dropped = false;
+  return faces_outside(op.Shape(), tool_box, source, true, dropped);
 }
 
 TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& tool,
@@ -469,25 +483,12 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& tool,
   // whose edges lie on the walls of the other half's sweep: Bottom.brep
   // face 313 came out free), or cuts a sliver off it and keeps the rest
   // (Bottom.brep face 317 along x, a hole across d: 22 % free).
-  BRep_Builder builder;
-  TopoDS_Compound kept;
-  builder.MakeCompound(kept);
   bool dropped = false;
-  for (TopExp_Explorer ex(result, TopAbs_FACE); ex.More(); ex.Next()) {
-    const TopoDS_Face& f = TopoDS::Face(ex.Current());
-    Vec3 p, n;
-    bool inside = false;
-    if (inner_point(f, p, n))
-      inside =
-          !tool_box.IsOut(gp_Pnt(p.x, p.y, p.z)) && in_sweep(source->second, p);
-    if (inside)
-      dropped = true;
-    else
-      builder.Add(kept, f);
-  }
+  const TopoDS_Shape kept =
+      faces_outside(result, tool_box, source->second, false, dropped);
   if (dropped && trace_level() >= 2)
     std::fprintf(stderr, "  dropped faces the cut kept inside its tool\n");
-  return dropped ? TopoDS_Shape(kept) : result;
+  return dropped ? kept : result;
 }
 
 bool ExactContext::sweeps_a_graph(const TopoDS_Shape& tool) const {
@@ -525,7 +526,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   double current_area = -1;  // measured once a tool reaches it
   TopTools_ListOfShape current_edges;
   if (edges) current_edges = *edges;
-  int left_tools = tools.Extent(), cuts = 0, tool_index = -1;
+  int left_tools = tools.Extent(), cuts = 0;
   double cut_ms = 0;
   // A sweep along d of a piece G covers at most area(G) / c of a face
   // whose normal n has |n.d| >= c: a cut that removes more went wrong.
@@ -536,7 +537,6 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   if (!exact_cos && facing < sin_band_) facing = 0;
   for (TopTools_ListOfShape::Iterator t(tools); t.More();
        t.Next(), --left_tools) {
-    ++tool_index;
     // A tool whose box misses what is left cannot cut it.
     Bnd_Box left, tool;
     BRepBndLib::Add(current, left);
@@ -587,7 +587,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       throw ExactFailure{"BRepAlgoAPI_Cut lost what lies outside its tool"};
     TopoDS_Shape result = cut;
     if (of_faces) {
-      result = drop_faces_inside(t.Value(), tool, result);
+      // (A split's faces were each tested already.)
+      if (!was_split) result = drop_faces_inside(t.Value(), tool, result);
       // A cut never adds area. Where it did (by a quarter, on a hole of
       // Bottom.brep: a cylinder half cut by the sweep of a face tangent to
       // it), the faces it made are not to be trusted: left to the rays.
@@ -621,7 +622,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     const auto now = Clock::now();
     if (trace_level() >= 2)
       std::fprintf(
-          stderr, "  cut by tool %d: area %g volume %g, %.0f ms\n", tool_index,
+          stderr, "  cut by tool %d: area %g volume %g, %.0f ms\n",
+          tools.Extent() - left_tools,
           of_faces ? current_area : face_area_of(current), volume_of(current),
           std::chrono::duration<double, std::milli>(now - cut_start).count());
     check_deadline();
