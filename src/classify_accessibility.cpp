@@ -50,13 +50,6 @@ struct Tally {
   double twin_blocked_inset = 0;
 };
 
-void add_reason(FaceAccess& f, const std::string& why) {
-  if (std::find(f.ambiguity.begin(), f.ambiguity.end(), why) ==
-      f.ambiguity.end())
-    f.ambiguity.push_back(why);
-  f.ambiguous = true;
-}
-
 // The exact surface normal at each mesh triangle's centroid (FaceData::
 // triangle_normals), the facet's own where a face has none.
 std::vector<Vec3> exact_triangle_normals(const PartData& part) {
@@ -898,8 +891,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const FaceAccess& f = result.faces[static_cast<size_t>(q.face - 1)];
       if (!q.both_ways && !q.held &&
           std::abs(dot(q.normal, q.direction)) < sin_near &&
-          std::find(f.ambiguity.begin(), f.ambiguity.end(),
-                    "near_perpendicular") != f.ambiguity.end())
+          has_reason(f, "near_perpendicular"))
         q.doubt = true;
     }
     for (size_t r = 0; r < records.size(); ++r) {

@@ -14,13 +14,6 @@
 namespace demold {
 namespace {
 
-void add_reason(FaceAccess& f, const std::string& why) {
-  if (std::find(f.ambiguity.begin(), f.ambiguity.end(), why) ==
-      f.ambiguity.end())
-    f.ambiguity.push_back(why);
-  f.ambiguous = true;
-}
-
 // A face's box projected on the plane across d (axes e1, e2) and its span
 // along d.
 struct Footprint {

@@ -3,6 +3,7 @@
 // element. Plain C++ on PartData; Embree is reached only through RayScene.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -166,6 +167,18 @@ struct FaceAccess {
   /// sent to the sweeps, and its classes stay the rays'.
   int lines_confirmed = 0;
 };
+
+/// Whether `why` is among the face's ambiguity reasons.
+inline bool has_reason(const FaceAccess& f, const std::string& why) {
+  return std::find(f.ambiguity.begin(), f.ambiguity.end(), why) !=
+         f.ambiguity.end();
+}
+
+/// Marks the face ambiguous for `why` (each reason once).
+inline void add_reason(FaceAccess& f, const std::string& why) {
+  if (!has_reason(f, why)) f.ambiguity.push_back(why);
+  f.ambiguous = true;
+}
 
 /// A sample for hybrid's exact lines (confirm_by_lines). Doubtful ones rest
 /// on a doubtful cast: a hit within the tessellation error (near, grazing,

@@ -38,12 +38,6 @@ TopoDS_Shape box(double x0, double y0, double z0, double x1, double y1,
   return BRepPrimAPI_MakeBox(gp_Pnt(x0, y0, z0), gp_Pnt(x1, y1, z1)).Shape();
 }
 
-// Whether `why` is among the face's ambiguity reasons.
-bool has_reason(const FaceAccess& f, const std::string& why) {
-  return std::find(f.ambiguity.begin(), f.ambiguity.end(), why) !=
-         f.ambiguity.end();
-}
-
 // A 20 x 20 x 5 block with a bridge over its top face: two pillars and a
 // beam 0.01 mm wide, whose shadow on the top face (10 x 0.01 mm) is far
 // below the ray sampling.

@@ -37,11 +37,6 @@ TopoDS_Shape wall_with_lip(double w) {
   return fuse(s, box({20, 0, 25}, {20 + w, 100, 30}));
 }
 
-bool has_reason(const FaceAccess& f, const std::string& why) {
-  return std::find(f.ambiguity.begin(), f.ambiguity.end(), why) !=
-         f.ambiguity.end();
-}
-
 // Few interior samples (several mm apart on the floor, the nearest 0.05 mm
 // from its edge x = 20), wire samples 2e-5 of the diagonal (0.003 mm) in,
 // twins 1e-4 (0.014 mm): the strips below fall between them.

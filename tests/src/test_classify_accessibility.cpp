@@ -230,9 +230,7 @@ TEST(ClassifyAccessibility, PerpendicularBandIsExplicit) {
   const AccessResult r = classify(part, {0, 0, 1}, narrow);
   EXPECT_EQ(face(r, 3).orientation, Orientation::kNegative);
   EXPECT_EQ(face(r, 3).access, Access::kFullyAccessible);
-  EXPECT_EQ(std::find(face(r, 3).ambiguity.begin(), face(r, 3).ambiguity.end(),
-                      "near_perpendicular"),
-            face(r, 3).ambiguity.end());
+  EXPECT_FALSE(has_reason(face(r, 3), "near_perpendicular"));
 }
 
 TEST(ClassifyAccessibility, SampleCountsAndFractionsAreConsistent) {
