@@ -5,6 +5,12 @@
 // against the exact surfaces does not depend on the mesh, and costs a
 // fraction of a millisecond where a face's sweeps and booleans cost tens to
 // thousands.
+#include <BRepClass_FaceClassifier.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <GeomLProp_SLProps.hxx>
+#include <Geom_Surface.hxx>
 #include <IntCurveSurface_TransitionOnCurve.hxx>
 #include <IntCurvesFace_Intersector.hxx>
 #include <IntCurvesFace_ShapeIntersector.hxx>
@@ -29,7 +35,8 @@ struct ExactLines::Impl {
         start(params.start_relative * part.size()),
         end(10 * part.size()),
         perpendicular_offset(params.perpendicular_offset_relative *
-                             part.size()) {
+                             part.size()),
+        max_projection(params.max_projection_relative * part.size()) {
     TopExp::MapShapes(solid, TopAbs_FACE, faces);
     per_face.resize(static_cast<size_t>(faces.Extent()) + 1);
   }
@@ -84,9 +91,38 @@ struct ExactLines::Impl {
     return touch ? LineVerdict::kUnsure : LineVerdict::kFree;
   }
 
+  // The point of face `id`'s exact surface nearest `p`, if it lies inside
+  // the face within max_projection of p, and its outward normal there.
+  bool project(FaceId id, const Vec3& p, Vec3& on, Vec3& normal) const {
+    if (id < 1 || id > faces.Extent()) return false;
+    const TopoDS_Face& face = TopoDS::Face(faces(id));
+    const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+    if (surface.IsNull()) return false;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    GeomAPI_ProjectPointOnSurf nearest(gp_Pnt(p.x, p.y, p.z), surface, u0, u1,
+                                       v0, v1);
+    if (!nearest.IsDone() || nearest.NbPoints() == 0 ||
+        nearest.LowerDistance() > max_projection)
+      return false;
+    double u, v;
+    nearest.LowerDistanceParameters(u, v);
+    BRepClass_FaceClassifier inside(face, gp_Pnt2d(u, v),
+                                    BRep_Tool::Tolerance(face));
+    if (inside.State() != TopAbs_IN) return false;
+    GeomLProp_SLProps props(surface, u, v, 1, kTolerance);
+    if (!props.IsNormalDefined()) return false;
+    gp_Dir n = props.Normal();
+    if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+    const gp_Pnt q = nearest.NearestPoint();
+    on = {q.X(), q.Y(), q.Z()};
+    normal = {n.X(), n.Y(), n.Z()};
+    return true;
+  }
+
   static constexpr double kTolerance = 1e-7;
   const TopoDS_Shape& solid;
-  double start, end, perpendicular_offset;
+  double start, end, perpendicular_offset, max_projection;
   TopTools_IndexedMapOfShape faces;
   // OCCT's intersectors, loaded on first need: the whole solid's (10-60 ms
   // on the real parts) and each hint face's.
@@ -103,13 +139,22 @@ ExactLines::ExactLines(const PartData& part, const LineParams& params) {
 ExactLines::~ExactLines() = default;
 
 LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
-  if (!s.exact_point) return LineVerdict::kUnsure;
-  const Vec3 origin =
-      s.both_ways ? s.point + s.normal * impl_->perpendicular_offset : s.point;
-  // As the exact path's offset body, a perpendicular face's lines ignore
-  // the face itself.
-  const FaceId skip = s.both_ways ? s.face : 0;
+  Vec3 point = s.point, normal = s.normal;
   try {
+    // A mesh point (the centroid standing in for a region no sample
+    // reached) lies off a curved surface by up to the deflection: its line
+    // starts from its foot on the exact surface, if that is inside the
+    // face and faces the line's way (sparkfun/Tactal_Switch_THRU along
+    // +x: of 16 faces whose lines did not all agree, 14 failed only
+    // there).
+    if (!s.exact_point && (!impl_->project(s.face, s.point, point, normal) ||
+                           (!s.both_ways && dot(normal, s.direction) <= 0)))
+      return LineVerdict::kUnsure;
+    const Vec3 origin =
+        s.both_ways ? point + normal * impl_->perpendicular_offset : point;
+    // As the exact path's offset body, a perpendicular face's lines ignore
+    // the face itself.
+    const FaceId skip = s.both_ways ? s.face : 0;
     const LineVerdict a = impl_->cast(origin, s.direction, s.hit[0], skip);
     if (!s.both_ways || a == LineVerdict::kFree) return a;
     const LineVerdict b =

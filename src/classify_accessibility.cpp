@@ -480,7 +480,9 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // those not doubtful are kept below only for a partial face's side or as
   // its witnesses.
   std::vector<DoubtfulSample> records;
-  std::vector<bool> record_interior;  // parallel to records
+  std::vector<bool> record_interior;   // parallel to records
+  std::vector<int32_t> record_region;  // parallel: the probe's region
+  std::vector<bool> record_wire;       // parallel: a wire sample
   auto record = [&](const Probe& p, size_t i, bool perpendicular,
                     bool free_sample, bool held, bool doubt) {
     const FaceSample& s = sample_at(p.face, p.sample);
@@ -501,6 +503,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     q.held = held;
     records.push_back(q);
     record_interior.push_back(s.interior() && q.exact_point);
+    record_region.push_back(p.region);
+    record_wire.push_back(p.wire);
   };
   auto any = [](const HitDoubts& h) { return h.near || h.grazing || h.inside; };
   for (size_t i = 0; i < probes.size(); ++i) {
@@ -604,6 +608,10 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
 
   // Faces with an unsampled piece, and that piece's orientation.
   std::vector<std::pair<FaceId, Orientation>> unsampled_pieces;
+  // Per face and region, where the interior overrode the wire samples
+  // (wire_only, no strip): the interior's verdict, 1 free, 0 blocked; else
+  // -1.
+  std::vector<std::vector<int8_t>> wire_override(part.faces.size());
   for (size_t fi = 0; fi < part.faces.size(); ++fi) {
     const FaceData& face = part.faces[fi];
     FaceAccess& fa = result.faces[fi];
@@ -611,6 +619,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     fa.surface = face.surface;
     fa.area = face.area;
     std::vector<RegionAccess>& rs = regions[fi];
+    wire_override[fi].assign(rs.size(), -1);
     if (rs.empty()) {
       // Meshing failed (a sliver face, mostly): nothing to probe. Reported
       // as null and left to the exact path.
@@ -682,6 +691,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         } else {
           counted = t.interior;
           counted_free = t.interior_free;
+          wire_override[fi][r] = t.interior_free > 0 ? 1 : 0;
         }
       }
       // A free part resting on fewer than min_partial_samples samples, the
@@ -893,6 +903,20 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
           std::abs(dot(q.normal, q.direction)) < sin_near &&
           has_reason(f, "near_perpendicular"))
         q.doubt = true;
+    }
+    // Where a region's interior overrode its wire samples (wire_only, no
+    // strip), its class rests on the wire samples of the other verdict
+    // being wrong: each is doubtful, and its line must say the opposite of
+    // its ray (a free wire sample under a lip, whose ray slipped through
+    // the chords of the lip's rim).
+    for (size_t r = 0; r < records.size(); ++r) {
+      DoubtfulSample& q = records[r];
+      if (!record_wire[r] || q.held || record_region[r] < 0) continue;
+      const std::vector<int8_t>& o =
+          wire_override[static_cast<size_t>(q.face - 1)];
+      const size_t reg = static_cast<size_t>(record_region[r]);
+      if (reg < o.size() && o[reg] >= 0 && q.free != (o[reg] == 1))
+        q.doubt = q.overridden = true;
     }
     for (size_t r = 0; r < records.size(); ++r) {
       const DoubtfulSample& q = records[r];

@@ -154,11 +154,18 @@ bool hybrid_sends(const FaceAccess& f) {
 namespace {
 
 // Reasons that doubt single samples, each re-decidable by an exact line.
+// wire_only too, on a face fully (in)accessible: the wire samples the
+// interior overrode must be wrong (DoubtfulSample::overridden). Not on a
+// partial face: there the lines of its free side may start by the
+// silhouette or a rim, where a free line proves no free area (occt/r103ec
+// along +x and +y, faces 61 and 48, cylinders in holes: every line agreed
+// with the rays, and exact finds them fully inaccessible).
 bool about_single_samples(const FaceAccess& f) {
   for (const std::string& why : f.ambiguity)
     if (why != "near_hit" && why != "grazing_hit" && why != "inside_hit" &&
         why != "offset_sensitive" && why != "near_perpendicular" &&
-        why != "small_face")
+        why != "small_face" &&
+        !(why == "wire_only" && f.access != Access::kPartiallyAccessible))
       return false;
   return true;
 }
@@ -167,6 +174,7 @@ bool about_single_samples(const FaceAccess& f) {
 bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
   if (v == LineVerdict::kUnsure) return false;
   const bool free = v == LineVerdict::kFree;
+  if (s.overridden) return free != s.free;
   if (!s.held) return free == s.free;
   if (face == Access::kFullyInaccessible) return !free;
   if (face == Access::kFullyAccessible) return free;

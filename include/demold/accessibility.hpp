@@ -201,7 +201,8 @@ struct DoubtfulSample {
   Vec3 direction;          ///< unit: the region's +d or -d (perpendicular: +d)
   bool both_ways = false;  ///< perpendicular: free if free along +d or -d
   /// False where `point` is a mesh point off a curved surface (the
-  /// centroid that stands in for an unsampled region): no exact line then.
+  /// centroid that stands in for an unsampled region): ExactLines starts
+  /// its line from the point's foot on the exact surface.
   bool exact_point = true;
   bool doubt = true;  ///< false: a plain sample (side or witness)
   /// Plain, of the smaller side (free or blocked) of a partial face that has
@@ -216,6 +217,11 @@ struct DoubtfulSample {
   /// directed regions whose normal is off perpendicular by at least
   /// near_perpendicular_deg, or of faces perpendicular as a whole.
   bool witness = false;
+  /// A wire sample whose verdict its region's class overrides (reason
+  /// wire_only: every interior sample of the region says the opposite).
+  /// The class rests on its verdict being wrong: a line confirms it when it
+  /// says the opposite of `free`. Always doubt too.
+  bool overridden = false;
   /// The faces the rays met first along `direction` and its opposite (0:
   /// none): an exact line is tried against these first.
   FaceId hit[2] = {0, 0};

@@ -222,6 +222,11 @@ struct LineParams {
   /// ExactParams::offset_relative), so that they see what its cuts see.
   /// Default 5e-4.
   double perpendicular_offset_relative = 5e-4;
+  /// A sample that is a mesh point (DoubtfulSample::exact_point false) is
+  /// moved to its foot on the face's exact surface, if within this
+  /// distance, x the diagonal (twice the default tessellation deflection);
+  /// farther, or off the face, its verdict is kUnsure. Default 2e-3.
+  double max_projection_relative = 2e-3;
 };
 
 /// Re-decides samples with exact lines: point (+ the perpendicular offset
@@ -231,7 +236,8 @@ struct LineParams {
 /// crosses a face at a point inside it, not tangentially (a line that meets
 /// the part is blocked wherever it meets it, so the rays' first-hit face is
 /// tried first); kFree: it meets no face at all; kUnsure: it only touches
-/// (tangent, or on an edge), the point is not exact, or OCCT failed. A
+/// (tangent, or on an edge), a mesh point's foot on the exact surface lies
+/// off the face, too far, or faces away from the line, or OCCT failed. A
 /// both_ways sample is free if either direction is, blocked if both are,
 /// and its lines ignore its own face (the exact path takes a perpendicular
 /// face as ruled along d). OCCT's intersectors are loaded once per object

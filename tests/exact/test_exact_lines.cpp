@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "brep/prepare.hpp"
@@ -13,6 +14,7 @@
 #include "demold/brep.hpp"
 #include "demold/exact.hpp"
 #include "demold/hybrid.hpp"
+#include "demold/rays.hpp"
 #include "labelled_parts.hpp"
 #include "part_builders.hpp"
 #include "real_parts.hpp"
@@ -72,12 +74,17 @@ TEST(ExactLines, BlockedUnderTheLidFreeInTheOpen) {
       // wall held by the lid above and the top below.
       sample(b.side, {20, 10, 2.5}, {1, 0, 0}, up, true),
       sample(b.pillar_inner, {2, 10, 6.5}, {1, 0, 0}, up, false),
-      // A mesh point off a curved surface is not decided.
-      sample(b.top, {15, 10, 5}, up, up, true),
+      // A mesh point starts its line from its foot on the face, if that is
+      // near and inside the face: here it is,
+      sample(b.top, {15, 10, 5.01}, up, up, true),
+      // too far from it (the diagonal is 29.7 mm),
+      sample(b.top, {15, 10, 5.5}, up, up, true),
+      // and under the pillar, off the face.
+      sample(b.top, {1, 10, 5.01}, up, up, false),
   };
   s[3].hit[0] = b.side;
   s[4].both_ways = s[5].both_ways = true;
-  s[6].exact_point = false;
+  s[6].exact_point = s[7].exact_point = s[8].exact_point = false;
   ExactLines lines(b.part);
   std::vector<LineVerdict> v;
   for (const DoubtfulSample& one : s) v.push_back(lines.verdict(one));
@@ -87,7 +94,43 @@ TEST(ExactLines, BlockedUnderTheLidFreeInTheOpen) {
   EXPECT_EQ(v[3], LineVerdict::kBlocked);
   EXPECT_EQ(v[4], LineVerdict::kFree);
   EXPECT_EQ(v[5], LineVerdict::kBlocked);
-  EXPECT_EQ(v[6], LineVerdict::kUnsure);
+  EXPECT_EQ(v[6], LineVerdict::kFree);
+  EXPECT_EQ(v[7], LineVerdict::kUnsure);
+  EXPECT_EQ(v[8], LineVerdict::kUnsure);
+}
+
+// A rod of radius 3 along x sunk 1 mm into a 20 x 20 x 5 block, under a lid
+// at z 12..13 over x 0..10. Mesh points on chords of the rod (radius 2.99)
+// start their lines from the exact surface: blocked under the lid, free
+// beyond it, and undecided where the foot's normal faces away from the line
+// (the rod's lower half, seen along +z).
+TEST(ExactLines, AMeshPointOffACurvedFaceStartsOnItsFoot) {
+  TopoDS_Shape shape = box({0, 0, 0}, {20, 20, 5});
+  shape = fuse(shape, datasets::detail::cylinder({0, 10, 7}, {1, 0, 0},
+                                                 {0, 0, -1}, 3, 20));
+  shape = fuse(shape, box({0, 18, 0}, {10, 20, 13}));
+  shape = fuse(shape, box({0, 0, 12}, {10, 20, 13}));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  const double a = std::acos(-1.0) / 3;  // 60 degrees from the top
+  const FaceId rod = datasets::face_at_probe(
+      shape, {15, 10 + 3 * std::sin(a), 7 + 3 * std::cos(a)}, 1e-6);
+  ASSERT_GT(rod, 0);
+  const Vec3 up{0, 0, 1};
+  auto chord = [&](double x, double angle, bool free) {
+    const Vec3 n{0, std::sin(angle), std::cos(angle)};
+    DoubtfulSample s = sample(rod, Vec3{x, 10, 7} + n * 2.99, n, up, free);
+    s.exact_point = false;
+    return s;
+  };
+  ExactLines lines(part);
+  EXPECT_EQ(lines.verdict(chord(5, a, true)), LineVerdict::kBlocked);
+  EXPECT_EQ(lines.verdict(chord(15, a, false)), LineVerdict::kFree);
+  EXPECT_EQ(lines.verdict(chord(15, 5 * a / 3, true)), LineVerdict::kUnsure);
+  // The same points on the surface itself, as exact samples, agree.
+  DoubtfulSample on = chord(5, a, true);
+  on.point = Vec3{5, 10, 7} + on.normal * 3.0;
+  on.exact_point = true;
+  EXPECT_EQ(lines.verdict(on), LineVerdict::kBlocked);
 }
 
 // An AccessResult for the lid block where face `id` has the given class,
@@ -130,6 +173,14 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
   std::vector<DoubtfulSample> held_open = under;
   held_open.push_back(sample(b.top, {15, 10, 5}, up, up, false));
   held_open.back().held = true;
+  // A free wire sample the blocked interior overrode (wire_only): its line
+  // must be blocked, under the lid, not free in the open.
+  std::vector<DoubtfulSample> wire_under = under;
+  wire_under.push_back(sample(b.top, {9.99, 10, 5}, up, up, true));
+  wire_under.back().overridden = true;
+  std::vector<DoubtfulSample> wire_open = under;
+  wire_open.push_back(sample(b.top, {15, 10, 5}, up, up, true));
+  wire_open.back().overridden = true;
   std::vector<DoubtfulSample> held_under = under;
   held_under.push_back(sample(b.top, {5, 10, 5}, up, up, false));
   held_under.back().held = true;
@@ -159,6 +210,21 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
        {"near_perpendicular"},
        under,
        true},
+      {"wire only: the overridden free wire sample is blocked",
+       Access::kFullyInaccessible,
+       {"wire_only"},
+       wire_under,
+       true},
+      {"wire only: the overridden free wire sample is free",
+       Access::kFullyInaccessible,
+       {"wire_only", "near_hit"},
+       wire_open,
+       false},
+      {"wire strip: no line settles it",
+       Access::kFullyInaccessible,
+       {"wire_only", "wire_strip"},
+       wire_under,
+       false},
       {"a reason no line can settle",
        Access::kFullyInaccessible,
        {"near_hit", "few_samples"},
@@ -281,6 +347,60 @@ TEST(ConfirmByLines, ConfirmedFacesOfARealPartHaveExactsClass) {
   }
   EXPECT_GE(resolved, 10);
   EXPECT_EQ(hybrid.exact.lines_confirmed, confirmed);
+}
+
+// Two kinds of doubtful sample lines now settle, on real parts, each on a
+// face the rays find fully inaccessible and exact agrees with:
+// - sparkfun/Tactal_Switch_THRU along +x, face 88 (a dual B-spline,
+//   near_hit and near_perpendicular): its doubtful samples include mesh
+//   points of a region no sample reached, whose lines start on their feet on
+//   the exact surface (before, such lines were unsure and the face was
+//   sent);
+// - occt/Bottom.brep along +y, face 160 (a small B-spline, offset_sensitive
+//   and wire_only): the free wire samples its blocked interior overrode,
+//   whose lines are blocked.
+TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
+  struct Case {
+    const char* part;
+    Vec3 d;
+    FaceId face;
+    const char* reason;
+  };
+  for (const Case& c :
+       {Case{"sparkfun/Tactal_Switch_THRU_12mmx12mmx8mm_Black.stp",
+             {1, 0, 0},
+             88,
+             "near_perpendicular"},
+        Case{"occt/Bottom.brep", {0, 1, 0}, 160, "wire_only"}}) {
+    SCOPED_TRACE(std::string(c.part) + " face " + std::to_string(c.face));
+    const std::string path = real_part_or_empty(c.part);
+    if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+    const LoadResult loaded = load_part(path);
+    ASSERT_FALSE(loaded.solids.empty());
+    const PartData& part = loaded.solids[0];
+    const RayScene scene(part.mesh);
+    AccessResult rays = classify_accessibility(part, scene, c.d);
+    const FaceAccess& f = rays.faces.at(static_cast<size_t>(c.face - 1));
+    ASSERT_EQ(f.access, Access::kFullyInaccessible);
+    EXPECT_TRUE(has_reason(f, c.reason));
+    int mesh_points = 0, overridden = 0;
+    for (const DoubtfulSample& s : rays.doubtful_samples) {
+      if (s.face != c.face) continue;
+      mesh_points += !s.exact_point;
+      overridden += s.overridden;
+    }
+    EXPECT_GT(std::string(c.reason) == "wire_only" ? overridden : mesh_points,
+              0);
+    ASSERT_TRUE(hybrid_sends(f));
+    ExactStats stats;
+    confirm_by_lines(part, rays, patient_exact(), stats);
+    EXPECT_GT(f.lines_confirmed, 0);
+    EXPECT_FALSE(hybrid_sends(f));
+    const ExactFaceResult e =
+        exact_face_access(part, c.face, c.d, patient_exact());
+    ASSERT_FALSE(e.failed || e.timed_out);
+    EXPECT_EQ(e.access, Access::kFullyInaccessible);
+  }
 }
 
 // occt/r103ec.stp along +x, face 49: 2 of its 24 rays are free and 3 of the

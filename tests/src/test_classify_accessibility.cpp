@@ -148,6 +148,59 @@ TEST(ClassifyAccessibility, WitnessesArePlainSamplesOfBothSidesOfPartialFaces) {
   }
 }
 
+// A floor under a lip that stops 0.01 mm short of the floor's far edge,
+// where the part steps down:
+//
+//   z=9  ________
+//   z=8  |   ____| lip, x 2..7.99        face 6: floor, z=1, x 2..8
+//        |  |                            face 8: lip's underside
+//   z=1  |  |_floor_                     the free strip x 7.99..8 is
+//   z=.5 |          |____                narrower than the interior samples'
+//   z=0  |_______________|               spacing; the wire samples by x=8
+//        x=0 2     8    10               lie in it (inset 2.4e-3 mm)
+//
+// The interior overrides the free wire samples (wire_only): they are
+// doubtful and overridden, for hybrid's lines to re-decide (an exact line
+// from there is free: the strip is real, and hybrid sends the floor).
+TEST(ClassifyAccessibility, WireSamplesTheInteriorOverridesAreDoubtful) {
+  const PartData part = extruded_part({{0, 0},
+                                       {10, 0},
+                                       {10, 0.5},
+                                       {8, 0.5},
+                                       {8, 1},
+                                       {2, 1},
+                                       {2, 8},
+                                       {7.99, 8},
+                                       {7.99, 9},
+                                       {0, 9}},
+                                      20);
+  const AccessResult r = classify(part, {0, 0, 1});
+  constexpr FaceId kFloorUnderLip = 6;
+  const FaceAccess& floor = face(r, kFloorUnderLip);
+  EXPECT_EQ(floor.access, Access::kFullyInaccessible);
+  EXPECT_TRUE(has_reason(floor, "wire_only"));
+  EXPECT_FALSE(has_reason(floor, "wire_strip"));
+  int on_floor = 0;
+  for (const DoubtfulSample& s : r.doubtful_samples) {
+    if (!s.overridden) continue;
+    const FaceAccess& f = face(r, s.face);
+    SCOPED_TRACE("face " + std::to_string(s.face));
+    // An overridden sample is a doubt the face's class contradicts.
+    EXPECT_TRUE(s.doubt);
+    EXPECT_FALSE(s.held);
+    EXPECT_TRUE(has_reason(f, "wire_only"));
+    if (f.access == Access::kFullyInaccessible) EXPECT_TRUE(s.free);
+    if (f.access == Access::kFullyAccessible) EXPECT_FALSE(s.free);
+    if (s.face != kFloorUnderLip) continue;
+    ++on_floor;
+    EXPECT_GT(s.point.x, 7.99);
+  }
+  EXPECT_GT(on_floor, 0);
+  // Every free wire sample of the floor is overridden.
+  for (const DoubtfulSample& s : r.doubtful_samples)
+    if (s.face == kFloorUnderLip && s.free) EXPECT_TRUE(s.overridden);
+}
+
 // Two lips over a channel, overlapping in plan (paper Fig. 2 S3, Fig. 4b):
 //
 //   z=10 ___          ___
