@@ -5,21 +5,25 @@
 // against the exact surfaces does not depend on the mesh, and costs a
 // fraction of a millisecond where a face's sweeps and booleans cost tens to
 // thousands.
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <GeomLProp_SLProps.hxx>
 #include <Geom_Surface.hxx>
 #include <IntCurveSurface_TransitionOnCurve.hxx>
 #include <IntCurvesFace_Intersector.hxx>
-#include <IntCurvesFace_ShapeIntersector.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <algorithm>
+#include <cmath>
 #include <gp_Lin.hxx>
+#include <gp_Pln.hxx>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -38,7 +42,55 @@ struct ExactLines::Impl {
                              part.size()),
         max_projection(params.max_projection_relative * part.size()) {
     TopExp::MapShapes(solid, TopAbs_FACE, faces);
-    per_face.resize(static_cast<size_t>(faces.Extent()) + 1);
+    const size_t n = static_cast<size_t>(faces.Extent()) + 1;
+    per_face.resize(n);
+    boxes.resize(n);
+    planes.resize(n);
+    for (int i = 1; i <= faces.Extent(); ++i) {
+      const TopoDS_Face& face = TopoDS::Face(faces(i));
+      // The boxes of the exact geometry and of the triangulation, and a
+      // deflection more: neither alone encloses every face (a torus of
+      // occt/ec_soapbox-A.stp met 4e-6 mm outside its geometric box, and
+      // a triangulation lies inside a curved surface by the deflection).
+      Bnd_Box& box = boxes[static_cast<size_t>(i)];
+      BRepBndLib::Add(face, box, false);
+      BRepBndLib::Add(face, box, true);
+      box.Enlarge(part.deflection_or_default() +
+                  10 * (kTolerance + BRep_Tool::Tolerance(face)));
+      const BRepAdaptor_Surface surface(face, false);
+      if (surface.GetType() == GeomAbs_Plane)
+        planes[static_cast<size_t>(i)] = {true, surface.Plane(),
+                                          BRep_Tool::Tolerance(face)};
+    }
+  }
+
+  // The faces a line cannot meet within (start, until), whatever their
+  // outline: outside their box, or planes it runs parallel to (off them)
+  // or crosses outside the range. Most planes of a part lie along d or
+  // behind the line's start, and OCCT's classification of the crossing
+  // point in a plane's wires (0.1 ms on a printed circuit board outline of
+  // sparkfun/M.2-E) was most of a free line's cost.
+  bool cannot_meet(int i, const gp_Lin& line, double until) const {
+    const size_t k = static_cast<size_t>(i);
+    if (boxes[k].IsOut(line)) return true;
+    const PlaneOf& p = planes[k];
+    if (!p.is_plane) return false;
+    const gp_Dir& n = p.plane.Axis().Direction();
+    const double along = line.Direction().Dot(n);
+    const double off = gp_Vec(p.plane.Location(), line.Location()).Dot(n);
+    const double slack = 10 * (kTolerance + p.tolerance);
+    if (std::abs(along) < 1e-12) return std::abs(off) > slack;
+    const double t = -off / along;
+    const double reach = slack / std::abs(along);
+    return t < start - reach || t > until + reach;
+  }
+
+  IntCurvesFace_Intersector& face_at(int i) {
+    auto& x = per_face[static_cast<size_t>(i)];
+    if (!x)
+      x = std::make_unique<IntCurvesFace_Intersector>(TopoDS::Face(faces(i)),
+                                                      kTolerance);
+    return *x;
   }
 
   static bool crossing(TopAbs_State state,
@@ -58,35 +110,36 @@ struct ExactLines::Impl {
                       gp_Dir(dir.x, dir.y, dir.z));
     const bool skips = skip >= 1 && skip <= faces.Extent();
     if (!skips && hint >= 1 && hint <= faces.Extent()) {
-      auto& x = per_face[static_cast<size_t>(hint)];
-      if (!x)
-        x = std::make_unique<IntCurvesFace_Intersector>(
-            TopoDS::Face(faces(hint)), kTolerance);
-      x->Perform(line, start, end);
-      if (x->IsDone())
-        for (int k = 1; k <= x->NbPnt(); ++k)
-          if (crossing(x->State(k), x->Transition(k)))
+      IntCurvesFace_Intersector& x = face_at(hint);
+      x.Perform(line, start, end);
+      if (x.IsDone())
+        for (int k = 1; k <= x.NbPnt(); ++k)
+          if (crossing(x.State(k), x.Transition(k)))
             return LineVerdict::kBlocked;
     }
-    if (!whole) {
-      whole = std::make_unique<IntCurvesFace_ShapeIntersector>();
-      whole->Load(solid, kTolerance);
+    // Where the line first meets the skipped face: it is not followed
+    // farther.
+    double own = end;
+    if (skips) {
+      IntCurvesFace_Intersector& x = face_at(skip);
+      if (!cannot_meet(skip, line, end)) {
+        x.Perform(line, start, end);
+        if (!x.IsDone()) return LineVerdict::kUnsure;
+        for (int k = 1; k <= x.NbPnt(); ++k)
+          own = std::min(own, x.WParameter(k));
+      }
     }
-    whole->Perform(line, start, end);
-    if (!whole->IsDone()) return LineVerdict::kUnsure;
-    double own = end;  // where the line first meets the skipped face
-    if (skips)
-      for (int k = 1; k <= whole->NbPnt(); ++k)
-        if (whole->Face(k).IsSame(faces(skip)))
-          own = std::min(own, whole->WParameter(k));
     bool touch = false;
-    for (int k = 1; k <= whole->NbPnt(); ++k) {
-      if (skips &&
-          (whole->WParameter(k) >= own || whole->Face(k).IsSame(faces(skip))))
-        continue;
-      if (crossing(whole->State(k), whole->Transition(k)))
-        return LineVerdict::kBlocked;
-      touch = true;  // tangent, or on an edge
+    for (int i = 1; i <= faces.Extent(); ++i) {
+      if (i == skip || cannot_meet(i, line, own)) continue;
+      IntCurvesFace_Intersector& x = face_at(i);
+      x.Perform(line, start, own);
+      if (!x.IsDone()) return LineVerdict::kUnsure;
+      for (int k = 1; k <= x.NbPnt(); ++k) {
+        if (skips && x.WParameter(k) >= own) continue;
+        if (crossing(x.State(k), x.Transition(k))) return LineVerdict::kBlocked;
+        touch = true;  // tangent, or on an edge
+      }
     }
     return touch ? LineVerdict::kUnsure : LineVerdict::kFree;
   }
@@ -120,14 +173,24 @@ struct ExactLines::Impl {
     return true;
   }
 
+  struct PlaneOf {
+    bool is_plane = false;
+    gp_Pln plane;
+    double tolerance = 0;
+  };
+
   static constexpr double kTolerance = 1e-7;
   const TopoDS_Shape& solid;
   double start, end, perpendicular_offset, max_projection;
   TopTools_IndexedMapOfShape faces;
-  // OCCT's intersectors, loaded on first need: the whole solid's (10-60 ms
-  // on the real parts) and each hint face's.
+  // Each face's OCCT intersector, loaded on first need. One per face, not
+  // IntCurvesFace_ShapeIntersector on the whole solid: the same verdicts on
+  // all 131 908 doubtful samples of the real parts along the six
+  // directions, in 17 s instead of 57 s, as planes the line cannot meet
+  // are left out before OCCT classifies a point in their wires.
   std::vector<std::unique_ptr<IntCurvesFace_Intersector>> per_face;
-  std::unique_ptr<IntCurvesFace_ShapeIntersector> whole;
+  std::vector<Bnd_Box> boxes;   // per face id, of its exact geometry
+  std::vector<PlaneOf> planes;  // per face id
 };
 
 ExactLines::ExactLines(const PartData& part, const LineParams& params) {

@@ -240,8 +240,10 @@ struct LineParams {
 /// off the face, too far, or faces away from the line, or OCCT failed. A
 /// both_ways sample is free if either direction is, blocked if both are,
 /// and its lines ignore its own face (the exact path takes a perpendicular
-/// face as ruled along d). OCCT's intersectors are loaded once per object
-/// (10-60 ms on the real parts). Single threaded; `part` must outlive it.
+/// face as ruled along d). Each face's box (and a plane's equation) is
+/// computed on construction, its OCCT intersector on first need; a line is
+/// tried only against the faces it can meet. Single threaded; `part` must
+/// outlive it.
 /// Throws std::invalid_argument when the part has no B-rep solid.
 class ExactLines {
  public:

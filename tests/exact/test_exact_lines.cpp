@@ -4,8 +4,10 @@
 // rays, and sent when one does not.
 #include <gtest/gtest.h>
 
+#include <IntCurvesFace_ShapeIntersector.hxx>
 #include <algorithm>
 #include <cmath>
+#include <gp_Lin.hxx>
 #include <string>
 
 #include "brep/prepare.hpp"
@@ -97,6 +99,51 @@ TEST(ExactLines, BlockedUnderTheLidFreeInTheOpen) {
   EXPECT_EQ(v[6], LineVerdict::kFree);
   EXPECT_EQ(v[7], LineVerdict::kUnsure);
   EXPECT_EQ(v[8], LineVerdict::kUnsure);
+}
+
+// ExactLines tries each line only against the faces it can meet (by their
+// boxes, and for planes by their equations). Its verdicts are those of
+// OCCT's intersector of the whole solid on occt/ec_soapbox-A.stp along +y,
+// face 12 included: a line from it crosses torus face 16 4e-6 mm outside
+// that face's geometric box, and was free while the boxes left it out.
+TEST(ExactLines, VerdictsAreThoseOfTheWholeSolidsIntersector) {
+  const std::string path = real_part_or_empty("occt/ec_soapbox-A.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const RayScene scene(part.mesh);
+  const AccessResult rays = classify_accessibility(part, scene, {0, 1, 0});
+  ExactLines lines(part);
+  IntCurvesFace_ShapeIntersector whole;
+  whole.Load(brep_shape(part), 1e-7);
+  const double start = LineParams{}.start_relative * part.size();
+  int compared = 0, blocked_on_12 = 0, free = 0;
+  for (size_t i = 0; i < rays.doubtful_samples.size(); ++i) {
+    const DoubtfulSample& s = rays.doubtful_samples[i];
+    if (s.both_ways || !s.exact_point || (s.face != 12 && i % 5 != 0)) continue;
+    const gp_Lin line(gp_Pnt(s.point.x, s.point.y, s.point.z),
+                      gp_Dir(s.direction.x, s.direction.y, s.direction.z));
+    whole.Perform(line, start, 10 * part.size());
+    ASSERT_TRUE(whole.IsDone());
+    LineVerdict expected = LineVerdict::kFree;
+    for (int k = 1; k <= whole.NbPnt(); ++k) {
+      if (whole.State(k) == TopAbs_IN &&
+          whole.Transition(k) != IntCurveSurface_Tangent) {
+        expected = LineVerdict::kBlocked;
+        break;
+      }
+      expected = LineVerdict::kUnsure;
+    }
+    const LineVerdict v = lines.verdict(s);
+    EXPECT_EQ(v, expected) << "sample " << i << " of face " << s.face;
+    ++compared;
+    blocked_on_12 += s.face == 12 && v == LineVerdict::kBlocked;
+    free += v == LineVerdict::kFree;
+  }
+  EXPECT_GT(compared, 500);
+  EXPECT_GT(blocked_on_12, 0);
+  EXPECT_GT(free, 0);
 }
 
 // A rod of radius 3 along x sunk 1 mm into a 20 x 20 x 5 block, under a lid
