@@ -109,36 +109,38 @@ struct ExactLines::Impl {
     const gp_Lin line(gp_Pnt(origin.x, origin.y, origin.z),
                       gp_Dir(dir.x, dir.y, dir.z));
     const bool skips = skip >= 1 && skip <= faces.Extent();
+    bool touch = false;  // tangent, or on an edge
+    int tried = 0;       // the hint, when its points are known
     if (!skips && hint >= 1 && hint <= faces.Extent()) {
       IntCurvesFace_Intersector& x = face_at(hint);
       x.Perform(line, start, end);
-      if (x.IsDone())
-        for (int k = 1; k <= x.NbPnt(); ++k)
+      if (x.IsDone()) {
+        for (int k = 1; k <= x.NbPnt(); ++k) {
           if (crossing(x.State(k), x.Transition(k)))
             return LineVerdict::kBlocked;
+          touch = true;
+        }
+        tried = hint;
+      }
     }
     // Where the line first meets the skipped face: it is not followed
     // farther.
     double own = end;
-    if (skips) {
+    if (skips && !cannot_meet(skip, line, end)) {
       IntCurvesFace_Intersector& x = face_at(skip);
-      if (!cannot_meet(skip, line, end)) {
-        x.Perform(line, start, end);
-        if (!x.IsDone()) return LineVerdict::kUnsure;
-        for (int k = 1; k <= x.NbPnt(); ++k)
-          own = std::min(own, x.WParameter(k));
-      }
+      x.Perform(line, start, end);
+      if (!x.IsDone()) return LineVerdict::kUnsure;
+      for (int k = 1; k <= x.NbPnt(); ++k) own = std::min(own, x.WParameter(k));
     }
-    bool touch = false;
     for (int i = 1; i <= faces.Extent(); ++i) {
-      if (i == skip || cannot_meet(i, line, own)) continue;
+      if (i == skip || i == tried || cannot_meet(i, line, own)) continue;
       IntCurvesFace_Intersector& x = face_at(i);
       x.Perform(line, start, own);
       if (!x.IsDone()) return LineVerdict::kUnsure;
       for (int k = 1; k <= x.NbPnt(); ++k) {
         if (skips && x.WParameter(k) >= own) continue;
         if (crossing(x.State(k), x.Transition(k))) return LineVerdict::kBlocked;
-        touch = true;  // tangent, or on an edge
+        touch = true;
       }
     }
     return touch ? LineVerdict::kUnsure : LineVerdict::kFree;
@@ -189,7 +191,7 @@ struct ExactLines::Impl {
   // directions, in 17 s instead of 57 s, as planes the line cannot meet
   // are left out before OCCT classifies a point in their wires.
   std::vector<std::unique_ptr<IntCurvesFace_Intersector>> per_face;
-  std::vector<Bnd_Box> boxes;   // per face id, of its exact geometry
+  std::vector<Bnd_Box> boxes;   // per face id, a deflection wider than it
   std::vector<PlaneOf> planes;  // per face id
 };
 
