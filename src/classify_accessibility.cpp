@@ -480,9 +480,13 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // those not doubtful are kept below only for a partial face's side or as
   // its witnesses.
   std::vector<DoubtfulSample> records;
-  std::vector<bool> record_interior;   // parallel to records
-  std::vector<int32_t> record_region;  // parallel: the probe's region
-  std::vector<bool> record_wire;       // parallel: a wire sample
+  // Parallel to records: where each sample lies.
+  struct RecordOf {
+    bool interior;   // an exact interior point (not on the wire)
+    bool wire;       // a wire sample
+    int32_t region;  // the probe's region
+  };
+  std::vector<RecordOf> record_of;
   auto record = [&](const Probe& p, size_t i, bool perpendicular,
                     bool free_sample, bool held, bool doubt) {
     const FaceSample& s = sample_at(p.face, p.sample);
@@ -502,9 +506,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     q.free = free_sample;
     q.held = held;
     records.push_back(q);
-    record_interior.push_back(s.interior() && q.exact_point);
-    record_region.push_back(p.region);
-    record_wire.push_back(p.wire);
+    record_of.push_back({s.interior() && q.exact_point, p.wire, p.region});
   };
   auto any = [](const HitDoubts& h) { return h.near || h.grazing || h.inside; };
   for (size_t i = 0; i < probes.size(); ++i) {
@@ -888,7 +890,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     // angle, or of faces perpendicular as a whole.
     auto plain = [&](size_t r) {
       const DoubtfulSample& q = records[r];
-      if (q.doubt || q.held || !record_interior[r]) return false;
+      if (q.doubt || q.held || !record_of[r].interior) return false;
       if (q.both_ways)
         return result.faces[static_cast<size_t>(q.face - 1)].orientation ==
                Orientation::kPerpendicular;
@@ -911,10 +913,10 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     // the chords of the lip's rim).
     for (size_t r = 0; r < records.size(); ++r) {
       DoubtfulSample& q = records[r];
-      if (!record_wire[r] || q.held || record_region[r] < 0) continue;
+      if (!record_of[r].wire || q.held || record_of[r].region < 0) continue;
       const std::vector<int8_t>& o =
           wire_override[static_cast<size_t>(q.face - 1)];
-      const size_t reg = static_cast<size_t>(record_region[r]);
+      const size_t reg = static_cast<size_t>(record_of[r].region);
       if (reg < o.size() && o[reg] >= 0 && q.free != (o[reg] == 1))
         q.doubt = q.overridden = true;
     }
