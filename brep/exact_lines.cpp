@@ -12,7 +12,6 @@
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
-#include <GeomLProp_SLProps.hxx>
 #include <Geom_Surface.hxx>
 #include <IntCurveSurface_TransitionOnCurve.hxx>
 #include <IntCurvesFace_Intersector.hxx>
@@ -29,6 +28,7 @@
 #include <vector>
 
 #include "brep/prepare.hpp"
+#include "brep/stages.hpp"
 #include "demold/exact.hpp"
 
 namespace demold {
@@ -165,14 +165,8 @@ struct ExactLines::Impl {
     BRepClass_FaceClassifier inside(face, gp_Pnt2d(u, v),
                                     BRep_Tool::Tolerance(face));
     if (inside.State() != TopAbs_IN) return false;
-    GeomLProp_SLProps props(surface, u, v, 1, kTolerance);
-    if (!props.IsNormalDefined()) return false;
-    gp_Dir n = props.Normal();
-    if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
-    const gp_Pnt q = nearest.NearestPoint();
-    on = {q.X(), q.Y(), q.Z()};
-    normal = {n.X(), n.Y(), n.Z()};
-    return true;
+    // Outward, also on a mirrored instance.
+    return brep_detail::OutwardSurface(face).evaluate(u, v, on, normal);
   }
 
   struct PlaneOf {
