@@ -44,23 +44,23 @@ struct ExactLines::Impl {
     TopExp::MapShapes(solid, TopAbs_FACE, faces);
     const size_t n = static_cast<size_t>(faces.Extent()) + 1;
     per_face.resize(n);
-    boxes.resize(n);
-    planes.resize(n);
+    reach.resize(n);
     for (int i = 1; i <= faces.Extent(); ++i) {
       const TopoDS_Face& face = TopoDS::Face(faces(i));
       // The boxes of the exact geometry and of the triangulation, and a
       // deflection more: neither alone encloses every face (a torus of
       // occt/ec_soapbox-A.stp met 4e-6 mm outside its geometric box, and
       // a triangulation lies inside a curved surface by the deflection).
-      Bnd_Box& box = boxes[static_cast<size_t>(i)];
-      BRepBndLib::Add(face, box, false);
-      BRepBndLib::Add(face, box, true);
-      box.Enlarge(part.deflection_or_default() +
-                  10 * (kTolerance + BRep_Tool::Tolerance(face)));
+      Reach& r = reach[static_cast<size_t>(i)];
+      r.slack = 10 * (kTolerance + BRep_Tool::Tolerance(face));
+      BRepBndLib::Add(face, r.box, false);
+      BRepBndLib::Add(face, r.box, true);
+      r.box.Enlarge(part.deflection_or_default() + r.slack);
       const BRepAdaptor_Surface surface(face, false);
-      if (surface.GetType() == GeomAbs_Plane)
-        planes[static_cast<size_t>(i)] = {true, surface.Plane(),
-                                          BRep_Tool::Tolerance(face)};
+      if (surface.GetType() == GeomAbs_Plane) {
+        r.is_plane = true;
+        r.plane = surface.Plane();
+      }
     }
   }
 
@@ -71,18 +71,16 @@ struct ExactLines::Impl {
   // point in a plane's wires (0.1 ms on a printed circuit board outline of
   // sparkfun/M.2-E) was most of a free line's cost.
   bool cannot_meet(int i, const gp_Lin& line, double until) const {
-    const size_t k = static_cast<size_t>(i);
-    if (boxes[k].IsOut(line)) return true;
-    const PlaneOf& p = planes[k];
+    const Reach& p = reach[static_cast<size_t>(i)];
+    if (p.box.IsOut(line)) return true;
     if (!p.is_plane) return false;
     const gp_Dir& n = p.plane.Axis().Direction();
     const double along = line.Direction().Dot(n);
     const double off = gp_Vec(p.plane.Location(), line.Location()).Dot(n);
-    const double slack = 10 * (kTolerance + p.tolerance);
-    if (std::abs(along) < 1e-12) return std::abs(off) > slack;
+    if (std::abs(along) < 1e-12) return std::abs(off) > p.slack;
     const double t = -off / along;
-    const double reach = slack / std::abs(along);
-    return t < start - reach || t > until + reach;
+    const double beyond = p.slack / std::abs(along);
+    return t < start - beyond || t > until + beyond;
   }
 
   IntCurvesFace_Intersector& face_at(int i) {
@@ -169,10 +167,13 @@ struct ExactLines::Impl {
     return brep_detail::OutwardSurface(face).evaluate(u, v, on, normal);
   }
 
-  struct PlaneOf {
+  // Where a face can meet a line: its box, and for a plane its equation,
+  // both `slack` (ten tolerances) wider.
+  struct Reach {
+    Bnd_Box box;
+    double slack = 0;
     bool is_plane = false;
     gp_Pln plane;
-    double tolerance = 0;
   };
 
   static constexpr double kTolerance = 1e-7;
@@ -185,8 +186,7 @@ struct ExactLines::Impl {
   // directions, in 17 s instead of 57 s, as planes the line cannot meet
   // are left out before OCCT classifies a point in their wires.
   std::vector<std::unique_ptr<IntCurvesFace_Intersector>> per_face;
-  std::vector<Bnd_Box> boxes;   // per face id, a deflection wider than it
-  std::vector<PlaneOf> planes;  // per face id
+  std::vector<Reach> reach;  // per face id
 };
 
 ExactLines::ExactLines(const PartData& part, const LineParams& params) {
