@@ -17,6 +17,7 @@ add_library(demold_brep STATIC
   projected_faces.cpp
   prepare_solid.cpp
   read_shape.cpp
+  silhouette_contours.cpp
   silhouette_split.cpp
   solid_topology.cpp
   surface_area.cpp

@@ -15,8 +15,11 @@
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
+#include <array>
 #include <chrono>
 #include <gp_Dir.hxx>
+#include <gp_Pnt2d.hxx>
+#include <gp_Vec.hxx>
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,6 +80,24 @@ struct SilhouettePiece {
 bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
                       double& lo, double& hi);
 
+/// A curve in a face's UV box, as points; `closed`: the last point joins
+/// the first. `swing`: the largest |n.d| at the grid nodes on either side of
+/// its points (a curve of sign flips within the perpendicular band, along a
+/// face's edge on a vertical wall, swings less than the band).
+struct UvPolyline {
+  std::vector<gp_Pnt2d> points;
+  bool closed = false;
+  double swing = 0;
+};
+
+/// The curves of `face`'s UV box where n.d = 0 (n the outward normal):
+/// marching squares on a `cells` x `cells` grid over the box, each point
+/// where n.d changes sign along a grid edge refined on the surface to a
+/// millionth of the edge. Zero counts as positive. Precondition: a face with
+/// a surface (no check that the curves lie inside the face).
+std::vector<UvPolyline> silhouette_contours(const TopoDS_Face& face,
+                                            const gp_Dir& d, int cells);
+
 /// Splits `face` at its silhouettes along `d` (see exact.hpp). `sin_band`:
 /// |n.d| <= sin_band is perpendicular. `fuzzy`: boolean fuzzy value, mm.
 /// Never returns an empty list for a face with area.
@@ -89,6 +110,17 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
 int trace_level();
 
 double face_area_of(const TopoDS_Shape& s);
+/// The sweep of `face` by `v` (BRepPrimAPI_MakePrism), turned the right way
+/// out where OCCT made it inside out; null where MakePrism fails. (MakePrism
+/// orients the solid by the normal at the middle of the face's UV box, which
+/// for a piece cut along a curved silhouette can lie past the silhouette:
+/// occt/Bottom.brep along +y, the negative piece of face 151 swept to a
+/// volume of -3.6 mm3, and a cut by it emptied face 152.)
+TopoDS_Shape sweep_of(const TopoDS_Face& face, const gp_Vec& v);
+/// The area by OCCT's adaptive integration, to a relative 1e-5: slower
+/// than face_area_of, whose fixed Gauss points can be off by 0.3 % on
+/// B-spline faces and on faces bounded by B-spline curves.
+double face_area_precise(const TopoDS_Shape& s);
 /// A point inside the face (on a grid of its UV box) and the outward
 /// normal there; false when no grid point is inside.
 bool inner_point(const TopoDS_Face& face, Vec3& p, Vec3& n);

@@ -16,6 +16,7 @@
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
 #include <IntCurvesFace_ShapeIntersector.hxx>
+#include <Precision.hxx>
 #include <ShapeFix_Shape.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
@@ -49,6 +50,31 @@ double face_area_of(const TopoDS_Shape& s) {
   GProp_GProps props;
   BRepGProp::SurfaceProperties(s, props);
   return std::abs(props.Mass());
+}
+
+double face_area_precise(const TopoDS_Shape& s) {
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(s, props, 1e-5);
+  return std::abs(props.Mass());
+}
+
+TopoDS_Shape sweep_of(const TopoDS_Face& face, const gp_Vec& v) {
+  BRepPrimAPI_MakePrism mk(face, v, true);
+  if (!mk.IsDone()) return {};
+  TopoDS_Shape shape = mk.Shape();
+  // Where the normal at the middle of the face's UV box faces along v, the
+  // solid is the right way out; elsewhere (past the silhouette, or off the
+  // face) the infinite point tells.
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  Vec3 p, n;
+  if (OutwardSurface(face).evaluate(0.5 * (u0 + u1), 0.5 * (v0 + v1), p, n) &&
+      n.x * v.X() + n.y * v.Y() + n.z * v.Z() > 0)
+    return shape;
+  BRepClass3d_SolidClassifier infinity(shape);
+  infinity.PerformInfinitePoint(Precision::Confusion());
+  if (infinity.State() == TopAbs_IN) shape.Reverse();
+  return shape;
 }
 
 bool has_seam_edge(const TopoDS_Face& face) {
@@ -261,9 +287,8 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
     if (p.orientation == Orientation::kPositive ||
         p.orientation == Orientation::kNegative) {
       const double sign = p.orientation == Orientation::kPositive ? 1 : -1;
-      BRepPrimAPI_MakePrism mk(p.face, gp_Vec(d_) * (sign * length_), true);
-      if (mk.IsDone()) {
-        shape = mk.Shape();
+      shape = sweep_of(p.face, gp_Vec(d_) * (sign * length_));
+      if (!shape.IsNull()) {
         // A piece bounded by its face's seam edge (which keeps both
         // p-curves) sweeps to an unorientable solid, and cuts by it go wrong
         // (Bottom.brep: the sweep of half of the cone, face 93, emptied a
@@ -274,10 +299,13 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
         if (has_seam_edge(p.face) && !BRepCheck_Analyzer(shape).IsValid()) {
           ShapeFix_Shape fix(BRepBuilderAPI_Copy(p.face).Shape());
           fix.Perform();
-          BRepPrimAPI_MakePrism mended(fix.Shape(),
-                                       gp_Vec(d_) * (sign * length_), true);
-          if (mended.IsDone() && BRepCheck_Analyzer(mended.Shape()).IsValid())
-            shape = mended.Shape();
+          const TopoDS_Shape mended =
+              fix.Shape().ShapeType() == TopAbs_FACE
+                  ? sweep_of(TopoDS::Face(fix.Shape()),
+                             gp_Vec(d_) * (sign * length_))
+                  : TopoDS_Shape();
+          if (!mended.IsNull() && BRepCheck_Analyzer(mended).IsValid())
+            shape = mended;
         }
         BRepBndLib::Add(shape, box);
         SweepSource& source = sweep_sources_[shape.TShape().get()];
@@ -703,13 +731,14 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
       std::fprintf(
           stderr,
           "exact face %d: orientation %d, %zu pieces, %d sweeps, %d booleans "
-          "(%.0f ms), %.0f ms%s\n",
+          "(%.0f ms), %.0f ms%s%s\n",
           id, static_cast<int>(out.orientation), ctx.piece_count(id),
           ctx.counters().tools, ctx.counters().booleans,
           ctx.counters().boolean_ms, out.ms,
           out.timed_out ? " timed out"
-          : out.failed  ? " failed"
-                        : "");
+          : out.failed  ? " failed: "
+                        : "",
+          out.failed ? out.error.c_str() : "");
     return out;
   };
   if (id < 1 || id > ctx.face_count()) {

@@ -32,10 +32,10 @@ TopoDS_Shape run(BRepAlgoAPI_BooleanOperation& op, const TopoDS_Shape& a,
 
 TopoDS_Shape prism_of(const TopoDS_Face& f, Orientation o, ExactContext& ctx) {
   const double sign = o == Orientation::kPositive ? 1 : -1;
-  BRepPrimAPI_MakePrism mk(f, gp_Vec(ctx.d()) * (sign * ctx.sweep_length()),
-                           true);
-  if (!mk.IsDone()) throw ExactFailure{"naive prism failed"};
-  return mk.Shape();
+  const TopoDS_Shape swept =
+      sweep_of(f, gp_Vec(ctx.d()) * (sign * ctx.sweep_length()));
+  if (swept.IsNull()) throw ExactFailure{"naive prism failed"};
+  return swept;
 }
 
 // Eq. 1 then Eq. 2 of `swept` against the whole solid.

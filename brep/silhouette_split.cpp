@@ -5,9 +5,11 @@
 //    component across it; the plane through the apex holding both silhouette
 //    generators; the plane through the centre normal to d; the equatorial
 //    plane), so the face is split exactly by that plane.
-//  - Every other surface: recursive bisection along iso-parametric lines of
-//    the pieces whose normals still take both signs, down to kMaxDepth; a
-//    piece left straddling is labelled by its majority and flagged.
+//  - Every other surface: one split along the silhouette curves that
+//    silhouette_contours finds in the face's UV box; then, as where those
+//    fail, recursive bisection along iso-parametric lines of the pieces whose
+//    normals still take both signs, down to kMaxDepth; a piece left
+//    straddling is labelled by its majority and flagged.
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepAlgoAPI_Splitter.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -15,12 +17,18 @@
 #include <BRepLib.hxx>
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <Geom2dAPI_Interpolate.hxx>
+#include <Geom2d_BSplineCurve.hxx>
 #include <Geom2d_Line.hxx>
 #include <Poly_Triangulation.hxx>
+#include <Standard_Failure.hxx>
+#include <TColgp_HArray1OfPnt2d.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopLoc_Location.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <cmath>
 #include <gp_Pln.hxx>
 
@@ -32,7 +40,13 @@ namespace brep_detail {
 namespace {
 
 constexpr int kMaxDepth = 9;
-constexpr int kGrid = 7;
+// n.d samples per side of a piece's UV box. A piece has no mesh nodes to
+// add: with 7, one cut of occt/Bottom.brep face 64 along +y left a piece
+// labelled positive of which 1.16 mm2 in 19.9 faces the other way.
+constexpr int kGrid = 15;
+constexpr int kFaceGrid = 11;      // on a whole face (with its mesh nodes)
+constexpr int kContourCells = 32;  // grid of silhouette_contours, per side
+constexpr size_t kFewPieces = 6;   // of a bisection, before the contours
 
 Orientation orientation_of(double lo, double hi, double sin_band) {
   if (lo > sin_band) return Orientation::kPositive;
@@ -146,24 +160,30 @@ TopoDS_Edge iso_edge(const TopoDS_Face& face, bool iso_u, double value,
   return TopoDS::Edge(e.Located(loc));
 }
 
-void bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
-            double fuzzy, int depth, std::vector<SilhouettePiece>& out) {
+// Appends the pieces of `face`. With a `limit` (> 0), gives up (returns
+// false) once `out` would hold more than `limit` pieces or a piece still
+// straddles at the depth limit.
+bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
+            double fuzzy, int depth, std::vector<SilhouettePiece>& out,
+            size_t limit = 0) {
   double lo = 0, hi = 0;
   const bool sampled = normal_dot_range(face, d, kGrid, lo, hi);
+  // The area is measured on the pieces kept only: a B-spline face's area
+  // costs as much as its split (a quarter of hybrid's time on occt/
+  // Bottom.brep along +y went to areas of pieces split again).
   SilhouettePiece piece;
   piece.face = face;
-  piece.area = face_area_of(face);
-  if (!sampled) {
-    piece.orientation = Orientation::kPerpendicular;  // a sliver
-    out.push_back(piece);
-    return;
-  }
-  Orientation o = orientation_of(lo, hi, sin_band);
-  if (o != Orientation::kDual) {
+  auto keep = [&](Orientation o, bool straddles) {
     piece.orientation = o;
+    piece.straddles = straddles;
+    piece.area = face_area_of(face);
     out.push_back(piece);
-    return;
-  }
+    return limit == 0 || (out.size() <= limit && !straddles);
+  };
+  if (!sampled) return keep(Orientation::kPerpendicular, false);  // a sliver
+  const Orientation o = orientation_of(lo, hi, sin_band);
+  if (o != Orientation::kDual) return keep(o, false);
+  if (limit > 0 && out.size() + 2 > limit) return false;
   if (depth < kMaxDepth) {
     double u0, u1, v0, v1;
     BRepTools::UVBounds(face, u0, u1, v0, v1);
@@ -229,15 +249,116 @@ void bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
       const std::vector<TopoDS_Face> halves = split_by(face, cut, fuzzy);
       if (halves.size() > 1) {
         for (const TopoDS_Face& h : halves)
-          bisect(h, d, sin_band, fuzzy, depth + 1, out);
-        return;
+          if (!bisect(h, d, sin_band, fuzzy, depth + 1, out, limit))
+            return false;
+        return true;
       }
     }
   }
-  piece.straddles = true;
-  piece.orientation =
-      (lo + hi) >= 0 ? Orientation::kPositive : Orientation::kNegative;
-  out.push_back(piece);
+  return keep((lo + hi) >= 0 ? Orientation::kPositive : Orientation::kNegative,
+              true);
+}
+
+// An edge on `face`'s surface along a silhouette curve: a cubic through its
+// points (periodic for a loop), the ends of an open one carried half a grid
+// cell on, past the face's UV box where the surface goes on, so that the
+// split meets the face's boundary across it. Null where OCCT fails.
+TopoDS_Edge contour_edge(const TopoDS_Face& face, const UvPolyline& line,
+                         double u0, double u1, double v0, double v1) {
+  const BRepAdaptor_Surface s(face);
+  const double du = (u1 - u0) / kContourCells, dv = (v1 - v0) / kContourCells;
+  const double tiny = 1e-9 * (std::abs(u1 - u0) + std::abs(v1 - v0));
+  auto clamp = [&](gp_Pnt2d p) {
+    if (!s.IsUPeriodic())
+      p.SetX(
+          std::min(std::max(p.X(), s.FirstUParameter()), s.LastUParameter()));
+    if (!s.IsVPeriodic())
+      p.SetY(
+          std::min(std::max(p.Y(), s.FirstVParameter()), s.LastVParameter()));
+    return p;
+  };
+  std::vector<gp_Pnt2d> pts;
+  auto add = [&](const gp_Pnt2d& p) {
+    if (pts.empty() || pts.back().Distance(p) > tiny) pts.push_back(p);
+  };
+  auto beyond = [&](const gp_Pnt2d& end, const gp_Pnt2d& inner) {
+    // On along the last segment, by half a cell in UV.
+    const double x = end.X() - inner.X(), y = end.Y() - inner.Y();
+    const double len = std::hypot(x / du, y / dv);
+    if (len <= 0) return end;
+    return clamp(gp_Pnt2d(end.X() + 0.5 * x / len, end.Y() + 0.5 * y / len));
+  };
+  const std::vector<gp_Pnt2d>& p = line.points;
+  if (!line.closed) add(beyond(p.front(), p[1]));
+  for (const gp_Pnt2d& q : p) add(q);
+  if (!line.closed) add(beyond(p.back(), p[p.size() - 2]));
+  if (line.closed && pts.size() > 1 && pts.front().Distance(pts.back()) <= tiny)
+    pts.pop_back();
+  if (pts.size() < (line.closed ? 3u : 2u)) return {};
+  Handle(TColgp_HArray1OfPnt2d) arr =
+      new TColgp_HArray1OfPnt2d(1, static_cast<int>(pts.size()));
+  for (size_t k = 0; k < pts.size(); ++k)
+    arr->SetValue(static_cast<int>(k) + 1, pts[k]);
+  Geom2dAPI_Interpolate interpolate(arr, line.closed, tiny);
+  interpolate.Perform();
+  if (!interpolate.IsDone()) return {};
+  const Handle(Geom2d_BSplineCurve) curve = interpolate.Curve();
+  TopLoc_Location loc;
+  const Handle(Geom_Surface) surface = BRep_Tool::Surface(face, loc);
+  BRepBuilderAPI_MakeEdge make(curve, surface, curve->FirstParameter(),
+                               curve->LastParameter());
+  if (!make.IsDone()) return {};
+  TopoDS_Edge e = make.Edge();
+  BRepLib::BuildCurves3d(e);
+  return TopoDS::Edge(e.Located(loc));
+}
+
+// Splits `face` along its silhouette curves in one split, then each part as
+// bisect does (a part still straddling is bisected). False, with nothing
+// added to `out`, where no curve split the face.
+bool split_at_contours(const TopoDS_Face& face, const gp_Dir& d,
+                       double sin_band, double fuzzy,
+                       std::vector<SilhouettePiece>& out) {
+  std::vector<SilhouettePiece> pieces;
+  try {
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(face, u0, u1, v0, v1);
+    BRep_Builder builder;
+    TopoDS_Compound tools;
+    builder.MakeCompound(tools);
+    int edges = 0;
+    for (const UvPolyline& line : silhouette_contours(face, d, kContourCells)) {
+      // Sign flips within the band (along an edge on a vertical wall) are
+      // no silhouette to cut at.
+      if (line.swing <= sin_band) continue;
+      const TopoDS_Edge e = contour_edge(face, line, u0, u1, v0, v1);
+      if (e.IsNull()) continue;
+      builder.Add(tools, e);
+      ++edges;
+    }
+    if (edges == 0) return false;
+    const std::vector<TopoDS_Face> parts = split_by(face, tools, fuzzy);
+    if (parts.size() < 2) return false;
+    for (const TopoDS_Face& part : parts)
+      bisect(part, d, sin_band, fuzzy, 0, pieces);
+    // OCCT's default integration is off by up to 0.3 % on faces bounded by
+    // these curves (a torus across its axis: 1184.63 mm2 in all for
+    // 1184.35); sweeps are bounded by their pieces' areas to 0.1 %.
+    for (SilhouettePiece& p : pieces) p.area = face_area_precise(p.face);
+    // The pieces must cover the face: a split can lose one (a B-spline of
+    // occt/Bottom.brep, face 51 along +z, a fifth of it within the band,
+    // came out 2.4 mm2 short of its 36.6). Both areas by the adaptive
+    // integration: the default one is off by up to 0.15 % on B-spline faces
+    // (occt/bug33398.step, solid 3, face 126: 8.1069 mm2 for 8.1186).
+    double covered = 0;
+    for (const SilhouettePiece& p : pieces) covered += p.area;
+    const double area = face_area_precise(face);
+    if (std::abs(covered - area) > 1e-4 * area) return false;
+  } catch (const Standard_Failure&) {
+    return false;
+  }
+  out.insert(out.end(), pieces.begin(), pieces.end());
+  return true;
 }
 
 }  // namespace
@@ -311,7 +432,7 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
     return out;
   }
   double lo, hi;
-  if (normal_dot_range(face, d, kGrid + 4, lo, hi)) {
+  if (normal_dot_range(face, d, kFaceGrid, lo, hi)) {
     const Orientation o = orientation_of(lo, hi, sin_band);
     bool none = false;
     const std::optional<gp_Pln> plane = silhouette_plane(s, d, none);
@@ -358,7 +479,16 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
       return out;
     }
   }
-  bisect(face, d, sin_band, fuzzy, 0, out);
+  // A few iso-line cuts first: where the silhouette runs along or near
+  // iso-lines (a torus seen across its axis), they split it exactly and
+  // cheaply. Beyond a few pieces the bisection only stair-steps along a
+  // curved silhouette (41 pieces, 0.17 s, for a B-spline fillet of occt/
+  // Bottom.brep along +y), and labels each step by its majority: the
+  // silhouette's own curve is cut instead.
+  std::vector<SilhouettePiece> few;
+  if (bisect(face, d, sin_band, fuzzy, 0, few, kFewPieces)) return few;
+  if (!split_at_contours(face, d, sin_band, fuzzy, out))
+    bisect(face, d, sin_band, fuzzy, 0, out);
   return out;
 }
 

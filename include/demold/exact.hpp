@@ -48,8 +48,12 @@
 //
 // Dual faces (brep/silhouette_split.cpp) are split at their silhouettes
 // first (Fig. 3): exactly by a plane for cylinders, cones, spheres and tori
-// whose axis is parallel to d; by a recursive UV subdivision along
-// iso-parametric lines for every other surface, whose pieces straddling the
+// whose axis is parallel to d. Every other surface is first cut along
+// iso-parametric lines, kept where a few cuts do (a silhouette along or near
+// iso-lines); else it is cut once along its silhouette curves, found by
+// marching squares on n.d in its UV box and interpolated on the surface; a
+// piece that still straddles, or a face where that split fails, falls back
+// to a recursive subdivision along iso-lines, whose pieces straddling the
 // silhouette are at most a small fraction of the face wide. The positive
 // pieces are classified together (one boolean per sweep for all of them),
 // and so are the negative ones; each orientation, and each perpendicular

@@ -14,6 +14,8 @@
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakeTorus.hxx>
+#include <BRepTools.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
 #include <GeomAPI_PointsToBSplineSurface.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <TColgp_Array2OfPnt.hxx>
@@ -25,6 +27,7 @@
 #include <utility>
 
 #include "brep/exact_detail.hpp"
+#include "brep/stages.hpp"
 
 namespace demold::brep_detail {
 namespace {
@@ -59,8 +62,11 @@ void check_split(const TopoDS_Shape& shape, const gp_Dir& d, size_t min_pieces,
         EXPECT_LE(hi, kSinBand);
       }
     }
-    const double area = face_area_of(face);
-    EXPECT_NEAR(total, area, 1e-6 * area);
+    // (OCCT's default integration can be off by 0.1 % on a B-spline, or on
+    // a piece bounded by a silhouette curve: the face's area is measured to
+    // 1e-5, and the pieces' within 1e-4.)
+    const double area = face_area_precise(face);
+    EXPECT_NEAR(total, area, 1e-4 * area);
     // Numeric splits stop at a depth limit: what still straddles is a thin
     // band along the silhouette.
     EXPECT_LE(straddling, 0.1 * area);
@@ -183,18 +189,104 @@ TEST(SilhouetteSplit, TorusFilletAcrossItsAxisInFewPieces) {
   check_split(fillet, gp::DY(), 2, 6);
 }
 
+TopoDS_Face bump_face();
+
 TEST(SilhouetteSplit, BSplineBump) {
+  // Sideways direction: the bump's slopes face both ways.
+  check_split(bump_face(), gp_Dir(1, 0, 0.05), 2);
+}
+
+// The face's area where n.d > 0 and where n.d < 0, by a dense grid over its
+// UV box (the midpoint rule on n x n cells).
+std::pair<double, double> dense_signed_areas(const TopoDS_Face& face,
+                                             const gp_Dir& d, int n) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  const OutwardSurface s(face);
+  BRepTopAdaptor_FClass2d inside(face, 1e-9);
+  double pos = 0, neg = 0;
+  const double cell = (u1 - u0) * (v1 - v0) / (n * n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double u = u0 + (u1 - u0) * (i + 0.5) / n;
+      const double v = v0 + (v1 - v0) * (j + 0.5) / n;
+      if (inside.Perform(gp_Pnt2d(u, v)) != TopAbs_IN) continue;
+      Vec3 p, nn;
+      if (!s.evaluate(u, v, p, nn)) continue;
+      const double w = s.area_element(u, v) * cell;
+      (nn.x * d.X() + nn.y * d.Y() + nn.z * d.Z() > 0 ? pos : neg) += w;
+    }
+  return {pos, neg};
+}
+
+TopoDS_Face bump_face() {
   TColgp_Array2OfPnt pts(1, 7, 1, 7);
   for (int i = 1; i <= 7; ++i)
     for (int j = 1; j <= 7; ++j) {
       const double x = (i - 4) * 3.0, y = (j - 4) * 3.0;
       pts(i, j) = gp_Pnt(x, y, 2.0 * std::sin(0.25 * x) * std::cos(0.2 * y));
     }
-  const Handle(Geom_BSplineSurface) bs =
-      GeomAPI_PointsToBSplineSurface(pts).Surface();
-  const TopoDS_Face face = BRepBuilderAPI_MakeFace(bs, 1e-7);
-  // Sideways direction: the bump's slopes face both ways.
-  check_split(face, gp_Dir(1, 0, 0.05), 2);
+  return BRepBuilderAPI_MakeFace(GeomAPI_PointsToBSplineSurface(pts).Surface(),
+                                 1e-7);
+}
+
+TEST(SilhouetteContours, PointsLieOnTheSilhouette) {
+  const gp_Dir d(1, 0, 0.05);
+  const TopoDS_Face face = bump_face();
+  const std::vector<UvPolyline> lines = silhouette_contours(face, d, 32);
+  ASSERT_FALSE(lines.empty());
+  const OutwardSurface s(face);
+  size_t points = 0;
+  for (const UvPolyline& line : lines) {
+    EXPECT_GE(line.points.size(), 2u);
+    for (const gp_Pnt2d& uv : line.points) {
+      Vec3 p, n;
+      ASSERT_TRUE(s.evaluate(uv.X(), uv.Y(), p, n));
+      EXPECT_NEAR(n.x * d.X() + n.y * d.Y() + n.z * d.Z(), 0, 1e-4);
+      ++points;
+    }
+  }
+  // A curve across the patch, not a point or two.
+  EXPECT_GE(points, 20u);
+}
+
+TEST(SilhouetteContours, ATorusLoopAcrossItsAxisIsFound) {
+  // Across its axis, a torus's silhouette crosses both of its seams: the
+  // curves are open chains ending on the UV box, each point on n.d = 0.
+  const TopoDS_Shape torus = BRepPrimAPI_MakeTorus(10, 3).Shape();
+  const TopoDS_Face face =
+      TopoDS::Face(TopExp_Explorer(torus, TopAbs_FACE).Current());
+  const std::vector<UvPolyline> lines = silhouette_contours(face, gp::DX(), 32);
+  ASSERT_GE(lines.size(), 2u);
+  const OutwardSurface s(face);
+  for (const UvPolyline& line : lines)
+    for (const gp_Pnt2d& uv : line.points) {
+      Vec3 p, n;
+      ASSERT_TRUE(s.evaluate(uv.X(), uv.Y(), p, n));
+      EXPECT_NEAR(n.x, 0, 1e-4);
+    }
+}
+
+// A silhouette that is no iso-line: one cut along its curve, where a
+// bisection stair-steps along it and labels each step by its majority (on
+// B-spline fillets of occt/Bottom.brep that put up to 6 % of a face on the
+// wrong side). The pieces' areas by side are those of a dense grid.
+TEST(SilhouetteSplit, BSplineBumpIsCutAlongItsSilhouetteCurve) {
+  const gp_Dir d(1, 0, 0.05);
+  const TopoDS_Face face = bump_face();
+  const std::vector<SilhouettePiece> pieces =
+      silhouette_split(face, d, kSinBand, 1e-7);
+  double pos = 0, neg = 0;
+  for (const SilhouettePiece& p : pieces) {
+    EXPECT_FALSE(p.straddles);
+    if (p.orientation == Orientation::kPositive) pos += p.area;
+    if (p.orientation == Orientation::kNegative) neg += p.area;
+  }
+  EXPECT_LE(pieces.size(), 8u);
+  const auto [dense_pos, dense_neg] = dense_signed_areas(face, d, 400);
+  const double area = dense_pos + dense_neg;
+  EXPECT_NEAR(pos, dense_pos, 2e-3 * area);
+  EXPECT_NEAR(neg, dense_neg, 2e-3 * area);
 }
 
 }  // namespace
