@@ -202,6 +202,10 @@ class ExactContext {
   /// when the context has no mesh or params().prune_by_projection is off.
   bool may_reach_along_d(FaceId a, FaceId b);
 
+  /// The face being classified (0: none): sweeps of its own pieces are
+  /// checked against lines where they cut it (boolean_cut).
+  void set_face(FaceId id);
+
   /// Deadline of the current face; throws ExactTimeout once it passed.
   void set_deadline(Clock::time_point t) { deadline_ = t; }
   Clock::time_point deadline() const { return deadline_; }
@@ -284,6 +288,7 @@ class ExactContext {
   /// What each sweep of prism() swept, by the sweep's TShape (the sweeps
   /// live in cache_, so no address is reused).
   struct SweepSource {
+    FaceId owner = 0;  ///< the face whose piece `face` is
     TopoDS_Face face;
     double sign = 1;
     double area = 0;  ///< of `face`, mm^2: bounds its shadow's projection
@@ -292,6 +297,9 @@ class ExactContext {
   std::unordered_map<const void*, SweepSource> sweep_sources_;
   /// True when `p` lies in the sweep `src` stands for.
   bool in_sweep(SweepSource& src, const Vec3& p);
+  /// The share of `faces`' area in the sweep of `source`, by in_sweep on a
+  /// 9 x 9 grid of each face's UV box weighted by the area element.
+  double fraction_in_sweep(const TopoDS_Shape& faces, SweepSource& source);
   /// `faces` split by the sweep `tool` of prism() (box `tool_box`, source
   /// `source`) with `op` (whose history stays there), less the faces of the
   /// split that lie in the sweep (by a point inside each): a cut that does
@@ -309,6 +317,7 @@ class ExactContext {
   double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
   Counters counters_;
+  FaceId face_ = 0;  ///< set_face
 };
 
 /// Access of the positive or negative pieces `ks` of face `id`, all of one

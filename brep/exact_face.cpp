@@ -309,6 +309,7 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
         }
         BRepBndLib::Add(shape, box);
         SweepSource& source = sweep_sources_[shape.TShape().get()];
+        source.owner = id;
         source.face = p.face;
         source.sign = sign;
         source.area = p.area;
@@ -324,6 +325,8 @@ const Bnd_Box& ExactContext::prism_box(FaceId id, size_t k) {
   prism(id, k);
   return cache(id).boxes[k];
 }
+
+void ExactContext::set_face(FaceId id) { face_ = id; }
 
 TopTools_ListOfShape ExactContext::shadow_tools(
     const Bnd_Box& box, Orientation wanted, FaceId skip_face, size_t skip_piece,
@@ -461,6 +464,32 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   return false;
 }
 
+double ExactContext::fraction_in_sweep(const TopoDS_Shape& faces,
+                                       SweepSource& source) {
+  constexpr int kGrid = 9;
+  double all = 0, in = 0;
+  for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& f = TopoDS::Face(ex.Current());
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(f, u0, u1, v0, v1);
+    const OutwardSurface surface(f);
+    BRepTopAdaptor_FClass2d classifier(f, 1e-9);
+    for (int i = 0; i < kGrid; ++i)
+      for (int j = 0; j < kGrid; ++j) {
+        const double u = u0 + (u1 - u0) * (i + 0.5) / kGrid;
+        const double v = v0 + (v1 - v0) * (j + 0.5) / kGrid;
+        Vec3 p, n;
+        if (classifier.Perform(gp_Pnt2d(u, v)) != TopAbs_IN ||
+            !surface.evaluate(u, v, p, n))
+          continue;
+        const double w = surface.area_element(u, v);
+        all += w;
+        if (in_sweep(source, p)) in += w;
+      }
+  }
+  return all > 0 ? in / all : 0;
+}
+
 TopoDS_Shape ExactContext::faces_outside(const TopoDS_Shape& shape,
                                          const Bnd_Box& tool_box,
                                          SweepSource& source, bool strict,
@@ -575,12 +604,56 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     one.Append(t.Value());
     const auto cut_start = Clock::now();
     BRepAlgoAPI_Cut op;
-    run_boolean(op, object, one, "BRepAlgoAPI_Cut");
-    TopoDS_Shape cut = op.Shape();
+    TopoDS_Shape cut;
     double cut_area = -1;        // of `cut`, once measured
     BRepAlgoAPI_Splitter split;  // its history, where it replaced the cut
     bool was_split = false;
-    if (facing > 0) {
+    run_boolean(op, object, one, "BRepAlgoAPI_Cut");
+    cut = op.Shape();
+    const auto own = sweep_sources_.find(t.Value().TShape().get());
+    if (of_faces && face_ > 0 && own != sweep_sources_.end() &&
+        own->second.owner == face_) {
+      // The sweep of another piece of the same face: it meets this one
+      // along their silhouette, tangentially, where OCCT's cut can take
+      // what lies outside it (occt/Bottom.brep along +x: the sweep of the
+      // positive piece of face 262 took all of its negative piece, 69 %
+      // free by lines). Where the cut takes area that lines from a grid of
+      // the face's points do not bear out (off by more than 5 % of the
+      // face), the face is split by the sweep instead, each part kept or
+      // dropped by its inner point's line. (Most faces are convex across
+      // their silhouette: the cut takes nothing, and no line is cast.)
+      if (current_area < 0) current_area = face_area_of(current);
+      cut_area = face_area_of(cut);
+      if (cut_area < current_area * (1 - 1e-6)) {
+        const double shadow = fraction_in_sweep(current, own->second);
+        if (std::abs((1 - cut_area / current_area) - shadow) > 0.05) {
+          // (A split that leaves a face with no inner point keeps the cut,
+          // whose faces drop_faces_inside tests below: occt/Bottom.brep +x,
+          // face 317, a hole across d whose halves face each other.)
+          try {
+            const TopoDS_Shape parts =
+                split_outside(split, current, t.Value(), tool, own->second);
+            cut = parts;
+            was_split = true;
+            cut_area = face_area_of(cut);
+          } catch (const ExactFailure&) {
+          }
+          // The split keeps or drops each of its faces by one point: where
+          // it did not cut along the sweep's edge either, neither stands
+          // (occt/trj10_b2-oc-214.stp +y, face 103: lines from 30 % of its
+          // negative piece meet its positive piece, and both took it all).
+          // Only a gross disagreement: the grid misses thin shadows along
+          // the silhouette (Bottom +x face 262: the split takes 6 % of what
+          // is left, a strip no grid point falls in).
+          if (was_split &&
+              std::abs((1 - cut_area / current_area) - shadow) > 0.2)
+            throw ExactFailure{
+                "the cuts by the sweep of the face's own piece disagree "
+                "with its lines"};
+        }
+      }
+    }
+    if (facing > 0 && !was_split) {
       // OCCT's cut can also drop faces that lie outside its tool (occt/
       // Bottom.brep along +y: the sweep of a 0.003 mm2 piece of face 4
       // took 58 mm2 of face 16, a plane facing d; a fuzzy value did not
@@ -647,6 +720,12 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       current_edges = next;
     }
     current = result;
+    // Nothing left to cut: the later tools would be skipped by their boxes,
+    // but would count against the budget in the give-up estimate below.
+    if (!TopExp_Explorer(current, TopAbs_FACE).More() && of_faces) {
+      if (kept && edges) *kept = current_edges;
+      return current;
+    }
     const auto now = Clock::now();
     if (trace_level() >= 2)
       std::fprintf(
@@ -723,6 +802,7 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
   ExactFaceResult out;
   out.id = id;
   ctx.counters() = {};
+  ctx.set_face(id);
   auto finish = [&]() {
     out.ms =
         std::chrono::duration<double, std::milli>(Clock::now() - start).count();

@@ -199,8 +199,10 @@ class ExactAnalyzer {
   ExactAnalyzer& operator=(const ExactAnalyzer&) = delete;
 
   /// Classifies face `id`. `occluder_hint` (the rays' first-hit faces) is
-  /// only used to order the candidates; it never prunes them, so that the
-  /// exact result does not depend on the ray sampling. Never throws for
+  /// not used: the exact result never depends on the ray sampling, and
+  /// cutting by the occluders' sweeps first, tried as a speed-up, saved no
+  /// time over 54 real runs and met an OCCT cut that never returns (occt/
+  /// Bottom.brep +y, face 290 by the sweep of face 289). Never throws for
   /// geometry: failures and timeouts are flagged in the result.
   ExactFaceResult face(FaceId id,
                        const std::vector<FaceId>* occluder_hint = nullptr);

@@ -191,5 +191,54 @@ TEST(ExactCuts, ACurvedFaceKeepsWhatATinySweepCannotCover) {
       exact_face_access(part, 177, {0, 1, 0}, patient_exact()), 0.25, 0.45);
 }
 
+// occt/Bottom.brep along +x: face 262, a B-spline, 11 % of it facing +x
+// and blocked, the rest facing -x and 69 % free by OCCT lines from a dense
+// grid. Its two silhouette pieces meet along their silhouette, where the
+// sweep of the positive piece along +x touches the negative one
+// tangentially; OCCT's cut by that sweep took all of the negative piece.
+// Where a cut by a sweep of the face's own piece takes more than lines from
+// a grid say it may, the face is split by that sweep instead.
+TEST(ExactCuts, ASweepOfTheFacesOwnPieceTakesOnlyItsShadow) {
+  const std::string path = real_part_or_empty("occt/Bottom.brep");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 262, {1, 0, 0}, patient_exact());
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.orientation, Orientation::kDual);
+  EXPECT_EQ(r.access, Access::kPartiallyAccessible);
+  ASSERT_EQ(r.regions.size(), 2u);
+  for (const RegionAccess& g : r.regions) {
+    if (g.orientation == Orientation::kPositive) {
+      EXPECT_EQ(g.access, Access::kFullyInaccessible);
+    } else {
+      ASSERT_EQ(g.orientation, Orientation::kNegative);
+      EXPECT_NEAR(g.accessible_fraction, 0.69, 0.03);
+    }
+  }
+}
+
+// occt/trj10_b2-oc-214.stp along +y: face 103, a B-spline whose negative
+// piece is 70 % free by OCCT lines; lines from the other 30 % meet its own
+// positive piece. OCCT's cut by that piece's sweep took all of it, and so
+// did the split (it did not cut along the sweep's edge, and one point of
+// the whole piece lies in the sweep). Exact must not call the face fully
+// inaccessible: it reports the failure, and hybrid keeps the rays' class.
+TEST(ExactCuts, ACutAndSplitThatLinesBelieNeitherStand) {
+  const std::string path = real_part_or_empty("occt/trj10_b2-oc-214.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 103, {0, 1, 0}, patient_exact());
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_NE(r.access, Access::kFullyInaccessible);
+  if (!r.failed) {
+    EXPECT_EQ(r.access, Access::kPartiallyAccessible);
+  }
+}
+
 }  // namespace
 }  // namespace demold
