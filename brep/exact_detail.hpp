@@ -17,6 +17,7 @@
 #include <TopoDS_Shape.hxx>
 #include <array>
 #include <chrono>
+#include <functional>
 #include <gp_Dir.hxx>
 #include <gp_Pnt2d.hxx>
 #include <gp_Vec.hxx>
@@ -73,6 +74,16 @@ struct SilhouettePiece {
   /// still straddles the silhouette (labelled by its majority).
   bool straddles = false;
 };
+
+class OutwardSurface;
+
+/// Calls `visit(u, v, point, outward normal, surface)` at the centres of a
+/// `grid` x `grid` lattice over `face`'s UV box that lie inside the face,
+/// where the normal is defined.
+void for_each_inner_grid_point(
+    const TopoDS_Face& face, int grid,
+    const std::function<void(double, double, const Vec3&, const Vec3&,
+                             const OutwardSurface&)>& visit);
 
 /// Min and max of n.d (outward unit normal) over a grid of points inside
 /// `face` and over the nodes of its triangulation, if it has one; false

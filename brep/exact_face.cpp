@@ -466,27 +466,15 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
 
 double ExactContext::fraction_in_sweep(const TopoDS_Shape& faces,
                                        SweepSource& source) {
-  constexpr int kGrid = 9;
   double all = 0, in = 0;
-  for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
-    const TopoDS_Face& f = TopoDS::Face(ex.Current());
-    double u0, u1, v0, v1;
-    BRepTools::UVBounds(f, u0, u1, v0, v1);
-    const OutwardSurface surface(f);
-    BRepTopAdaptor_FClass2d classifier(f, 1e-9);
-    for (int i = 0; i < kGrid; ++i)
-      for (int j = 0; j < kGrid; ++j) {
-        const double u = u0 + (u1 - u0) * (i + 0.5) / kGrid;
-        const double v = v0 + (v1 - v0) * (j + 0.5) / kGrid;
-        Vec3 p, n;
-        if (classifier.Perform(gp_Pnt2d(u, v)) != TopAbs_IN ||
-            !surface.evaluate(u, v, p, n))
-          continue;
-        const double w = surface.area_element(u, v);
-        all += w;
-        if (in_sweep(source, p)) in += w;
-      }
-  }
+  for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next())
+    for_each_inner_grid_point(TopoDS::Face(ex.Current()), 9,
+                              [&](double u, double v, const Vec3& p,
+                                  const Vec3&, const OutwardSurface& surface) {
+                                const double w = surface.area_element(u, v);
+                                all += w;
+                                if (in_sweep(source, p)) in += w;
+                              });
   return all > 0 ? in / all : 0;
 }
 
@@ -604,15 +592,14 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     one.Append(t.Value());
     const auto cut_start = Clock::now();
     BRepAlgoAPI_Cut op;
-    TopoDS_Shape cut;
+    run_boolean(op, object, one, "BRepAlgoAPI_Cut");
+    TopoDS_Shape cut = op.Shape();
     double cut_area = -1;        // of `cut`, once measured
     BRepAlgoAPI_Splitter split;  // its history, where it replaced the cut
     bool was_split = false;
-    run_boolean(op, object, one, "BRepAlgoAPI_Cut");
-    cut = op.Shape();
-    const auto own = sweep_sources_.find(t.Value().TShape().get());
-    if (of_faces && face_ > 0 && own != sweep_sources_.end() &&
-        own->second.owner == face_) {
+    const auto source = sweep_sources_.find(t.Value().TShape().get());
+    const bool known = source != sweep_sources_.end();
+    if (of_faces && face_ > 0 && known && source->second.owner == face_) {
       // The sweep of another piece of the same face: it meets this one
       // along their silhouette, tangentially, where OCCT's cut can take
       // what lies outside it (occt/Bottom.brep along +x: the sweep of the
@@ -625,14 +612,14 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       if (current_area < 0) current_area = face_area_of(current);
       cut_area = face_area_of(cut);
       if (cut_area < current_area * (1 - 1e-6)) {
-        const double shadow = fraction_in_sweep(current, own->second);
+        const double shadow = fraction_in_sweep(current, source->second);
         if (std::abs((1 - cut_area / current_area) - shadow) > 0.05) {
           // (A split that leaves a face with no inner point keeps the cut,
           // whose faces drop_faces_inside tests below: occt/Bottom.brep +x,
           // face 317, a hole across d whose halves face each other.)
           try {
             const TopoDS_Shape parts =
-                split_outside(split, current, t.Value(), tool, own->second);
+                split_outside(split, current, t.Value(), tool, source->second);
             cut = parts;
             was_split = true;
             cut_area = face_area_of(cut);
@@ -659,8 +646,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       // took 58 mm2 of face 16, a plane facing d; a fuzzy value did not
       // help). Then the face is split by the tool instead, and each face
       // of the split kept or dropped by a point inside it.
-      const auto source = sweep_sources_.find(t.Value().TShape().get());
-      if (source != sweep_sources_.end()) {
+      if (known) {
         if (current_area < 0) current_area = face_area_of(current);
         const double most =
             source->second.area / facing * (1 + 1e-3) + 1e-9 * size_ * size_;

@@ -363,28 +363,37 @@ bool split_at_contours(const TopoDS_Face& face, const gp_Dir& d,
 
 }  // namespace
 
-bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
-                      double& lo, double& hi) {
+void for_each_inner_grid_point(
+    const TopoDS_Face& face, int grid,
+    const std::function<void(double, double, const Vec3&, const Vec3&,
+                             const OutwardSurface&)>& visit) {
   double u0, u1, v0, v1;
   BRepTools::UVBounds(face, u0, u1, v0, v1);
   const OutwardSurface surface(face);
   BRepTopAdaptor_FClass2d classifier(face, 1e-9);
-  lo = 1e300;
-  hi = -1e300;
-  bool any = false;
-  for (int i = 0; i < grid; ++i) {
+  for (int i = 0; i < grid; ++i)
     for (int j = 0; j < grid; ++j) {
       const double u = u0 + (u1 - u0) * (i + 0.5) / grid;
       const double v = v0 + (v1 - v0) * (j + 0.5) / grid;
       if (classifier.Perform(gp_Pnt2d(u, v)) != TopAbs_IN) continue;
       Vec3 p, n;
-      if (!surface.evaluate(u, v, p, n)) continue;
-      const double c = n.x * d.X() + n.y * d.Y() + n.z * d.Z();
-      lo = std::min(lo, c);
-      hi = std::max(hi, c);
-      any = true;
+      if (surface.evaluate(u, v, p, n)) visit(u, v, p, n, surface);
     }
-  }
+}
+
+bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
+                      double& lo, double& hi) {
+  lo = 1e300;
+  hi = -1e300;
+  bool any = false;
+  for_each_inner_grid_point(
+      face, grid,
+      [&](double, double, const Vec3&, const Vec3& n, const OutwardSurface&) {
+        const double c = n.x * d.X() + n.y * d.Y() + n.z * d.Z();
+        lo = std::min(lo, c);
+        hi = std::max(hi, c);
+        any = true;
+      });
   // And the nodes of the face's mesh, on its edges too: a strip past the
   // silhouette narrower than the grid's spacing holds some (a hole's face of
   // Power_Jack_PTH.step, face 92 along +z, reaches 0.07 mm below its axis:
@@ -394,6 +403,7 @@ bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
   TopLoc_Location loc;
   const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, loc);
   if (!mesh.IsNull() && mesh->HasUVNodes()) {
+    const OutwardSurface surface(face);
     for (int i = 1; i <= mesh->NbNodes(); ++i) {
       const gp_Pnt2d uv = mesh->UVNode(i);
       Vec3 p, n;
