@@ -160,12 +160,13 @@ TopoDS_Edge iso_edge(const TopoDS_Face& face, bool iso_u, double value,
   return TopoDS::Edge(e.Located(loc));
 }
 
-// Appends the pieces of `face`. With a `limit` (> 0), gives up (returns
-// false) once `out` would hold more than `limit` pieces or a piece still
-// straddles at the depth limit.
+// Appends the pieces of `face`, each with its area by `area_of`. With a
+// `limit` (> 0), gives up (returns false) once `out` would hold more than
+// `limit` pieces or a piece still straddles at the depth limit.
 bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
             double fuzzy, int depth, std::vector<SilhouettePiece>& out,
-            size_t limit = 0) {
+            size_t limit = 0,
+            double (*area_of)(const TopoDS_Shape&) = face_area_of) {
   double lo = 0, hi = 0;
   const bool sampled = normal_dot_range(face, d, kGrid, lo, hi);
   // The area is measured on the pieces kept only: a B-spline face's area
@@ -176,7 +177,7 @@ bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
   auto keep = [&](Orientation o, bool straddles) {
     piece.orientation = o;
     piece.straddles = straddles;
-    piece.area = face_area_of(face);
+    piece.area = area_of(face);
     out.push_back(piece);
     return limit == 0 || (out.size() <= limit && !straddles);
   };
@@ -249,7 +250,7 @@ bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
       const std::vector<TopoDS_Face> halves = split_by(face, cut, fuzzy);
       if (halves.size() > 1) {
         for (const TopoDS_Face& h : halves)
-          if (!bisect(h, d, sin_band, fuzzy, depth + 1, out, limit))
+          if (!bisect(h, d, sin_band, fuzzy, depth + 1, out, limit, area_of))
             return false;
         return true;
       }
@@ -339,12 +340,12 @@ bool split_at_contours(const TopoDS_Face& face, const gp_Dir& d,
     if (edges == 0) return false;
     const std::vector<TopoDS_Face> parts = split_by(face, tools, fuzzy);
     if (parts.size() < 2) return false;
+    // Areas by the adaptive integration: OCCT's default one is off by up to
+    // 0.3 % on faces bounded by these curves (a torus across its axis:
+    // 1184.63 mm2 in all for 1184.35); sweeps are bounded by their pieces'
+    // areas to 0.1 %.
     for (const TopoDS_Face& part : parts)
-      bisect(part, d, sin_band, fuzzy, 0, pieces);
-    // OCCT's default integration is off by up to 0.3 % on faces bounded by
-    // these curves (a torus across its axis: 1184.63 mm2 in all for
-    // 1184.35); sweeps are bounded by their pieces' areas to 0.1 %.
-    for (SilhouettePiece& p : pieces) p.area = face_area_precise(p.face);
+      bisect(part, d, sin_band, fuzzy, 0, pieces, 0, face_area_precise);
     // The pieces must cover the face: a split can lose one (a B-spline of
     // occt/Bottom.brep, face 51 along +z, a fifth of it within the band,
     // came out 2.4 mm2 short of its 36.6). Both areas by the adaptive
