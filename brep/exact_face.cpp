@@ -412,6 +412,35 @@ void run_algo(Algo& op, const TopTools_ListOfShape& objects,
     throw ExactFailure{std::string(name) + " failed"};
 }
 
+// The widest gap in a wire of `shape`'s faces: the largest distance
+// between two ends of its edges at one vertex, on their curves (OCCT can
+// merge the ends of a short edge into one vertex as tolerant as the edge
+// is long, and drop the edge).
+double widest_wire_gap(const TopoDS_Shape& shape) {
+  double widest = 0;
+  for (TopExp_Explorer f(shape, TopAbs_FACE); f.More(); f.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(f.Current());
+    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next()) {
+      std::vector<std::pair<const void*, gp_Pnt>> ends;
+      for (TopExp_Explorer e(w.Current(), TopAbs_EDGE); e.More(); e.Next()) {
+        const TopoDS_Edge& edge = TopoDS::Edge(e.Current());
+        if (BRep_Tool::Degenerated(edge)) continue;
+        TopoDS_Vertex a, b;
+        TopExp::Vertices(edge, a, b);
+        if (a.IsNull() || b.IsNull()) continue;
+        const BRepAdaptor_Curve c(edge, face);
+        ends.emplace_back(a.TShape().get(), c.Value(c.FirstParameter()));
+        ends.emplace_back(b.TShape().get(), c.Value(c.LastParameter()));
+      }
+      for (size_t x = 0; x < ends.size(); ++x)
+        for (size_t y = x + 1; y < ends.size(); ++y)
+          if (ends[x].first == ends[y].first)
+            widest = std::max(widest, ends[x].second.Distance(ends[y].second));
+    }
+  }
+  return widest;
+}
+
 }  // namespace
 
 void ExactContext::run_boolean(BRepAlgoAPI_BooleanOperation& op,
@@ -495,6 +524,10 @@ TopoDS_Shape ExactContext::faces_outside(const TopoDS_Shape& shape,
     else if (strict)
       throw ExactFailure{
           "BRepAlgoAPI_Splitter made a face with no inner point"};
+    if (trace_level() >= 3)
+      std::fprintf(stderr,
+                   "    split face %.4g mm2, inner (%.4f %.4f %.4f) %s\n",
+                   face_area_of(f), p.x, p.y, p.z, inside ? "in" : "out");
     if (inside)
       dropped = true;
     else
@@ -594,11 +627,52 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     BRepAlgoAPI_Cut op;
     run_boolean(op, object, one, "BRepAlgoAPI_Cut");
     TopoDS_Shape cut = op.Shape();
+    const auto source = sweep_sources_.find(t.Value().TShape().get());
+    const bool known = source != sweep_sources_.end();
+    if (of_faces &&
+        widest_wire_gap(cut) >
+            params_.sliver_width_relative * size_ + widest_wire_gap(current)) {
+      // A wire of the cut is open on its curves, wider than any of the
+      // face's own (the faces of some STEP files have gaps). OCCT can merge
+      // the ends of a short edge of the face that lies on the tool's wall
+      // into one vertex, as tolerant as the edge is long, and drop the
+      // edge: the face loses area that lies outside the tool (sparkfun/
+      // M.2-E.step along +y: the sweep of face 1005, whose wall runs along
+      // an edge of face 984's mid-surface, took 13 % of it, where their
+      // common is empty and every line from it runs free). So the common
+      // is made too: where the two add up to the face, the cut stands.
+      // Otherwise lines from a grid of the face's points pick the one they
+      // bear out; an empty common stands for no cut. (On occt/r0901_ec.stp
+      // along +y the common was the wrong one: four sweeps each took a
+      // third of what was left of face 31, in common with none, and lines
+      // find all of the face blocked.)
+      BRepAlgoAPI_Common common;
+      run_boolean(common, object, one, "BRepAlgoAPI_Common");
+      if (current_area < 0) current_area = face_area_of(current);
+      const double in_tool = face_area_of(common.Shape());
+      const double outside = face_area_of(cut);
+      const bool add_up =
+          std::abs(outside + in_tool - current_area) <= 1e-3 * current_area;
+      const double shadow =
+          add_up || !known ? -1 : fraction_in_sweep(current, source->second);
+      if (trace_level() >= 2)
+        std::fprintf(stderr,
+                     "  cut with an open wire: %g outside + %g in the tool, "
+                     "of %g; %g in the sweep by lines\n",
+                     outside, in_tool, current_area, shadow);
+      if (!add_up) {
+        const double by_cut = 1 - outside / current_area;
+        const double by_common = in_tool / current_area;
+        if (shadow < 0 ||
+            std::abs(by_common - shadow) < std::abs(by_cut - shadow)) {
+          if (in_tool <= 1e-6 * current_area) continue;
+          throw ExactFailure{"BRepAlgoAPI_Cut left an open wire"};
+        }
+      }
+    }
     double cut_area = -1;        // of `cut`, once measured
     BRepAlgoAPI_Splitter split;  // its history, where it replaced the cut
     bool was_split = false;
-    const auto source = sweep_sources_.find(t.Value().TShape().get());
-    const bool known = source != sweep_sources_.end();
     if (of_faces && face_ > 0 && known && source->second.owner == face_) {
       // The sweep of another piece of the same face: it meets this one
       // along their silhouette, tangentially, where OCCT's cut can take

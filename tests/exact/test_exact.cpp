@@ -240,5 +240,41 @@ TEST(ExactCuts, ACutAndSplitThatLinesBelieNeitherStand) {
   }
 }
 
+// sparkfun/M.2-E.step along +y: face 984, a 0.047 mm2 plane perpendicular
+// to d, that every OCCT line from its offset runs free along -y. The sweep
+// of face 1005 touches its mid-surface only along an edge; OCCT's cut by it
+// merged the ends of a short edge on that wall into one vertex, dropped the
+// edge and took 13 % of the face, where their common is empty. A cut whose
+// wire opens is checked against the common.
+TEST(ExactCuts, ACutThatOpensAWireTakesNothingOutsideItsTool) {
+  const std::string path = real_part_or_empty("sparkfun/M.2-E.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 984, {0, 1, 0}, patient_exact());
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.orientation, Orientation::kPerpendicular);
+  EXPECT_EQ(r.access, Access::kFullyAccessible);
+}
+
+// occt/r0901_ec.stp along +y: face 31, 68.5 mm2, that lines from an 80 x 80
+// grid find blocked everywhere. Late in its cuts, four sweeps each took a
+// third of what was left through an opened wire, while OCCT's common of
+// each with it came out empty. Lines from the face's points side with the
+// cut: the face stays fully inaccessible.
+TEST(ExactCuts, LinesDecideBetweenAnOpenCutAndAnEmptyCommon) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 31, {0, 1, 0}, patient_exact());
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.access, Access::kFullyInaccessible);
+}
+
 }  // namespace
 }  // namespace demold
