@@ -478,35 +478,60 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   };
   // Every sample's record for hybrid's exact lines (confirm_by_lines);
   // those not doubtful are kept below only for a partial face's side or as
-  // its witnesses.
-  std::vector<DoubtfulSample> records;
-  // Parallel to records: where each sample lies.
-  struct RecordOf {
-    bool interior;   // an exact interior point (not on the wire)
-    bool wire;       // a wire sample
-    int32_t region;  // the probe's region
+  // its witnesses. Compact: a part has tens of thousands of samples and
+  // keeps a few; the full DoubtfulSample is made only for those (as one
+  // per sample, the records took most of this function's time on small
+  // parts, in reallocation and page faults).
+  struct Record {
+    uint32_t probe;  // index into probes
+    uint32_t ray;    // its (first) ray
+    bool perpendicular, free, held, doubt, overridden;
   };
-  std::vector<RecordOf> record_of;
+  std::vector<Record> records;
   auto record = [&](const Probe& p, size_t i, bool perpendicular,
                     bool free_sample, bool held, bool doubt) {
+    records.push_back({static_cast<uint32_t>(&p - probes.data()),
+                       static_cast<uint32_t>(i), perpendicular, free_sample,
+                       held, doubt, false});
+  };
+  auto probe_of = [&](const Record& q) -> const Probe& {
+    return probes[q.probe];
+  };
+  auto face_of = [&](const Record& q) -> size_t { return probe_of(q).face; };
+  auto normal_of = [&](const Record& q) {
+    return sample_at(probe_of(q).face, probe_of(q).sample).normal;
+  };
+  auto direction_of = [&](const Record& q) {
+    return q.perpendicular ? d : rays[q.ray].direction;
+  };
+  auto exact_point = [&](const Record& q) {
+    const Probe& p = probe_of(q);
+    return p.sample < part.faces[p.face].samples.size() ||
+           part.faces[p.face].surface == SurfaceType::kPlane;
+  };
+  auto interior = [&](const Record& q) {
+    const Probe& p = probe_of(q);
+    return sample_at(p.face, p.sample).interior() && exact_point(q);
+  };
+  auto sample_of = [&](const Record& r) {
+    const Probe& p = probe_of(r);
     const FaceSample& s = sample_at(p.face, p.sample);
     DoubtfulSample q;
     q.face = part.faces[p.face].id;
     // The rays' sideways jitter (across the normal), not their offset.
-    const Vec3 shift = first_origin[i] - s.point;
+    const Vec3 shift = first_origin[r.ray] - s.point;
     q.point = s.point + (shift - s.normal * dot(shift, s.normal));
     q.normal = s.normal;
-    q.direction = perpendicular ? d : rays[i].direction;
-    q.both_ways = perpendicular;
-    q.hit[0] = hits[i].face;
-    if (perpendicular) q.hit[1] = hits[i + 1].face;
-    q.exact_point = p.sample < part.faces[p.face].samples.size() ||
-                    part.faces[p.face].surface == SurfaceType::kPlane;
-    q.doubt = doubt;
-    q.free = free_sample;
-    q.held = held;
-    records.push_back(q);
-    record_of.push_back({s.interior() && q.exact_point, p.wire, p.region});
+    q.direction = direction_of(r);
+    q.both_ways = r.perpendicular;
+    q.hit[0] = hits[r.ray].face;
+    if (r.perpendicular) q.hit[1] = hits[r.ray + 1].face;
+    q.exact_point = exact_point(r);
+    q.doubt = r.doubt;
+    q.free = r.free;
+    q.held = r.held;
+    q.overridden = r.overridden;
+    return q;
   };
   auto any = [](const HitDoubts& h) { return h.near || h.grazing || h.inside; };
   for (size_t i = 0; i < probes.size(); ++i) {
@@ -888,21 +913,20 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     // strips or at n.d < 0.01; exact finds it fully inaccessible). So only
     // samples of directed regions that face d by the near-perpendicular
     // angle, or of faces perpendicular as a whole.
-    auto plain = [&](size_t r) {
-      const DoubtfulSample& q = records[r];
-      if (q.doubt || q.held || !record_of[r].interior) return false;
-      if (q.both_ways)
-        return result.faces[static_cast<size_t>(q.face - 1)].orientation ==
+    auto plain = [&](const Record& q) {
+      if (q.doubt || q.held || !interior(q)) return false;
+      if (q.perpendicular)
+        return result.faces[face_of(q)].orientation ==
                Orientation::kPerpendicular;
-      return std::abs(dot(q.normal, q.direction)) >= sin_near;
+      return std::abs(dot(normal_of(q), direction_of(q))) >= sin_near;
     };
     // On a face marked near_perpendicular, its samples in the band are
     // doubtful too: the rays run almost along the surface there, and an
     // exact line re-decides each.
-    for (DoubtfulSample& q : records) {
-      const FaceAccess& f = result.faces[static_cast<size_t>(q.face - 1)];
-      if (!q.both_ways && !q.held &&
-          std::abs(dot(q.normal, q.direction)) < sin_near &&
+    for (Record& q : records) {
+      const FaceAccess& f = result.faces[face_of(q)];
+      if (!q.perpendicular && !q.held &&
+          std::abs(dot(normal_of(q), direction_of(q))) < sin_near &&
           has_reason(f, "near_perpendicular"))
         q.doubt = true;
     }
@@ -911,40 +935,43 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     // being wrong: each is doubtful, and its line must say the opposite of
     // its ray (a free wire sample under a lip, whose ray slipped through
     // the chords of the lip's rim).
-    for (size_t r = 0; r < records.size(); ++r) {
-      DoubtfulSample& q = records[r];
-      if (!record_of[r].wire || q.held || record_of[r].region < 0) continue;
-      const std::vector<int8_t>& o =
-          wire_override[static_cast<size_t>(q.face - 1)];
-      const size_t reg = static_cast<size_t>(record_of[r].region);
+    for (Record& q : records) {
+      const Probe& p = probe_of(q);
+      if (!p.wire || q.held || p.region < 0) continue;
+      const std::vector<int8_t>& o = wire_override[p.face];
+      const size_t reg = static_cast<size_t>(p.region);
       if (reg < o.size() && o[reg] >= 0 && q.free != (o[reg] == 1))
         q.doubt = q.overridden = true;
     }
-    for (size_t r = 0; r < records.size(); ++r) {
-      const DoubtfulSample& q = records[r];
-      const size_t fi = static_cast<size_t>(q.face - 1);
+    for (const Record& q : records) {
+      const size_t fi = face_of(q);
       doubts[fi] += q.doubt;
       if (!q.held) ++(q.free ? free : blocked)[fi];
-      if (plain(r)) ++(q.free ? plain_free : plain_blocked)[fi];
+      if (plain(q)) ++(q.free ? plain_free : plain_blocked)[fi];
     }
     const int keep = std::max(0, params.witnesses_per_side);
     std::vector<int> seen_free(n, 0), seen_blocked(n, 0);
-    for (size_t r = 0; r < records.size(); ++r) {
-      DoubtfulSample q = records[r];
-      const size_t fi = static_cast<size_t>(q.face - 1);
+    for (const Record& r : records) {
+      const size_t fi = face_of(r);
       const bool partial =
           result.faces[fi].access == Access::kPartiallyAccessible;
+      bool witness = false;
       if (partial && plain(r)) {
         // Every (count / keep)-th plain sample of its side.
-        const int count = q.free ? plain_free[fi] : plain_blocked[fi];
-        int& seen = (q.free ? seen_free : seen_blocked)[fi];
-        q.witness = keep > 0 && (static_cast<long>(seen) * keep) % count <
-                                    static_cast<long>(keep);
+        const int count = r.free ? plain_free[fi] : plain_blocked[fi];
+        int& seen = (r.free ? seen_free : seen_blocked)[fi];
+        witness = keep > 0 && (static_cast<long>(seen) * keep) % count <
+                                  static_cast<long>(keep);
         ++seen;
       }
-      q.side = doubts[fi] && partial && !q.doubt && !q.held &&
-               (q.free ? free[fi] <= blocked[fi] : blocked[fi] < free[fi]);
-      if (q.doubt || q.side || q.witness) result.doubtful_samples.push_back(q);
+      const bool side =
+          doubts[fi] && partial && !r.doubt && !r.held &&
+          (r.free ? free[fi] <= blocked[fi] : blocked[fi] < free[fi]);
+      if (!r.doubt && !side && !witness) continue;
+      DoubtfulSample q = sample_of(r);
+      q.witness = witness;
+      q.side = side;
+      result.doubtful_samples.push_back(q);
     }
   }
   result.classify_ms = ms_since(start) - result.rays_ms;
