@@ -146,8 +146,12 @@ struct ExactParams {
   /// Default 1.
   int witness_lines = 1;
   /// A face with more doubtful samples than this goes to the sweeps
-  /// unchecked (lines cost 0.2-0.5 ms each on the real parts). Default 200.
-  int max_lines_per_face = 200;
+  /// unchecked (lines cost 0.2-0.5 ms each on the real parts; the lines
+  /// budget below bounds them all). Default 2000: at 200, occt/
+  /// ec_soapbox-A.stp along +x sent face 69, whose 513 lines all agree with
+  /// the rays, to 4 s of sweeps; over 54 reference runs 2000 sent 4 faces
+  /// fewer, and changed no class.
+  int max_lines_per_face = 2000;
   /// All of a solid's lines stop once they have taken this share of
   /// part_timeout_s; the faces left go to the sweeps. Default 0.2.
   double lines_budget_fraction = 0.2;
