@@ -14,6 +14,7 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Wire.hxx>
 #include <algorithm>
+#include <cstdio>
 
 #include "exact_detail.hpp"
 
@@ -111,6 +112,18 @@ int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
   ctx.set_deadline(
       std::min(face_deadline, deadline_after(Clock::now(), share)));
   int type = 1;
+  const auto start = Clock::now();
+  struct Trace {  // the time of Eq. 2, however it ends
+    Clock::time_point start;
+    FaceId id;
+    ~Trace() {
+      if (trace_level() >= 1)
+        std::fprintf(
+            stderr, "  type of face %d: %.0f ms\n", id,
+            std::chrono::duration<double, std::milli>(Clock::now() - start)
+                .count());
+    }
+  } trace{start, id};
   try {
     for (size_t k : ks)
       if (inaccessible_type(ctx, id, k) == 2) {
