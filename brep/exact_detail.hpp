@@ -311,6 +311,10 @@ class ExactContext {
   /// The share of `faces`' area in the sweep of `source`, by in_sweep on a
   /// 9 x 9 grid of each face's UV box weighted by the area element.
   double fraction_in_sweep(const TopoDS_Shape& faces, SweepSource& source);
+  /// The faces of `faces` that lines from a 9 x 9 grid of each find wholly
+  /// outside the sweep of `source`; those wholly inside are dropped. Throws
+  /// ExactFailure for a face with points on both sides (or none).
+  TopoDS_Shape faces_by_lines(const TopoDS_Shape& faces, SweepSource& source);
   /// `faces` split by the sweep `tool` of prism() (box `tool_box`, source
   /// `source`) with `op` (whose history stays there), less the faces of the
   /// split that lie in the sweep (by a point inside each): a cut that does
@@ -334,7 +338,8 @@ class ExactContext {
 /// Access of the positive or negative pieces `ks` of face `id`, all of one
 /// orientation, taken together (exact_sweep.cpp): fills region.orientation,
 /// .area, .access, .accessible_fraction, .boundary; returns the inaccessible
-/// type (0 when accessible, 1 or 2, -1 when Eq. 2 ran out of its budget).
+/// type (0 when accessible, 1 or 2, -1 when Eq. 2 ran out of its budget,
+/// -2 when an OCCT operation of it failed).
 int classify_directed_pieces(ExactContext& ctx, FaceId id,
                              const std::vector<size_t>& ks,
                              RegionAccess& region);

@@ -29,6 +29,7 @@
 #include <cstdlib>
 #include <gp_Lin.hxx>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "brep/prepare.hpp"
@@ -408,8 +409,14 @@ void run_algo(Algo& op, const TopTools_ListOfShape& objects,
         tools.Extent(),
         std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   if (Clock::now() > deadline) throw ExactTimeout{};
-  if (op.HasErrors() || !op.IsDone())
+  if (op.HasErrors() || !op.IsDone()) {
+    if (trace_level() >= 2) {
+      std::ostringstream why;
+      op.DumpErrors(why);
+      std::fprintf(stderr, "  %s failed: %s\n", name, why.str().c_str());
+    }
     throw ExactFailure{std::string(name) + " failed"};
+  }
 }
 
 // The widest gap in a wire of `shape`'s faces: the largest distance
@@ -507,6 +514,27 @@ double ExactContext::fraction_in_sweep(const TopoDS_Shape& faces,
   return all > 0 ? in / all : 0;
 }
 
+TopoDS_Shape ExactContext::faces_by_lines(const TopoDS_Shape& faces,
+                                          SweepSource& source) {
+  BRep_Builder builder;
+  TopoDS_Compound kept;
+  builder.MakeCompound(kept);
+  for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
+    int all = 0, in = 0;
+    for_each_inner_grid_point(
+        TopoDS::Face(ex.Current()), 9,
+        [&](double, double, const Vec3& p, const Vec3&, const OutwardSurface&) {
+          ++all;
+          in += in_sweep(source, p);
+        });
+    if (all == 0 || (in > 0 && in < all))
+      throw ExactFailure{
+          "BRepAlgoAPI_Cut failed, and its sweep's edge crosses the face"};
+    if (in == 0) builder.Add(kept, ex.Current());
+  }
+  return kept;
+}
+
 TopoDS_Shape ExactContext::faces_outside(const TopoDS_Shape& shape,
                                          const Bnd_Box& tool_box,
                                          SweepSource& source, bool strict,
@@ -601,7 +629,8 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   // cut of a face by 5 prisms take 3-5 s.
   TopoDS_Shape current = objects.First();
   const bool of_faces = !TopExp_Explorer(current, TopAbs_SOLID).More();
-  double current_area = -1;  // measured once a tool reaches it
+  double current_area = -1;   // measured once a tool reaches it
+  double original_area = -1;  // of the objects, where needed
   TopTools_ListOfShape current_edges;
   if (edges) current_edges = *edges;
   int left_tools = tools.Extent(), cuts = 0;
@@ -624,12 +653,38 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     object.Append(current);
     one.Append(t.Value());
     const auto cut_start = Clock::now();
-    BRepAlgoAPI_Cut op;
-    run_boolean(op, object, one, "BRepAlgoAPI_Cut");
-    TopoDS_Shape cut = op.Shape();
     const auto source = sweep_sources_.find(t.Value().TShape().get());
     const bool known = source != sweep_sources_.end();
-    if (of_faces &&
+    BRepAlgoAPI_Cut op;
+    BRepAlgoAPI_Splitter split;  // its history, where it replaced the cut
+    bool was_split = false;
+    TopoDS_Shape cut;
+    try {
+      run_boolean(op, object, one, "BRepAlgoAPI_Cut");
+      cut = op.Shape();
+    } catch (const ExactFailure&) {
+      // OCCT's cut can fail to build the faces it cut
+      // (BOPAlgo_AlertBuilderFailed: 11 faces of sparkfun/
+      // Tactal_Switch_THRU_12mmx12mmx8mm_Black.stp along +x and +y, valid
+      // faces and sweeps; a fuzzy value up to 1e-4 of the part's size did
+      // not help). The face is split by the sweep instead, each part kept or
+      // dropped by its inner point's line, as where a cut goes wrong below;
+      // where the split fails too (it did on all 11), each face that lines
+      // from a grid of its points find wholly in the sweep is dropped, and
+      // each they find wholly outside kept. A face the sweep's edge crosses
+      // fails.
+      if (!of_faces || !known) throw;
+      try {
+        cut = split_outside(split, current, t.Value(), tool, source->second);
+        was_split = true;
+      } catch (const ExactFailure&) {
+        cut = faces_by_lines(current, source->second);
+      }
+      if (trace_level() >= 2)
+        std::fprintf(stderr, "  the cut failed: %s\n",
+                     was_split ? "split by the sweep" : "faces kept by lines");
+    }
+    if (of_faces && !was_split &&
         widest_wire_gap(cut) >
             params_.sliver_width_relative * size_ + widest_wire_gap(current)) {
       // A wire of the cut is open on its curves, wider than any of the
@@ -661,19 +716,29 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
                      "of %g; %g in the sweep by lines\n",
                      outside, in_tool, current_area, shadow);
       if (!add_up) {
-        const double by_cut = 1 - outside / current_area;
-        const double by_common = in_tool / current_area;
-        if (shadow < 0 ||
-            std::abs(by_common - shadow) < std::abs(by_cut - shadow)) {
+        if (shadow < 0) throw ExactFailure{"BRepAlgoAPI_Cut left an open wire"};
+        const double off_cut =
+            std::abs(1 - outside / current_area - shadow) * current_area;
+        const double off_common =
+            std::abs(in_tool / current_area - shadow) * current_area;
+        // Neither borne out, by more than 5 % of the faces cut (not of what
+        // is left of them): neither stands (occt/r0901_ec.stp along +z,
+        // face 220: the cut took 18 % of a piece, the common 18 %, and
+        // lines find all of it in the sweep).
+        if (original_area < 0) original_area = face_area_of(objects.First());
+        if (std::min(off_cut, off_common) > 0.05 * original_area)
+          throw ExactFailure{
+              "BRepAlgoAPI_Cut left an open wire, and neither it nor the "
+              "common agrees with the face's lines"};
+        if (off_common < off_cut) {
           if (in_tool <= 1e-6 * current_area) continue;
           throw ExactFailure{"BRepAlgoAPI_Cut left an open wire"};
         }
       }
     }
-    double cut_area = -1;        // of `cut`, once measured
-    BRepAlgoAPI_Splitter split;  // its history, where it replaced the cut
-    bool was_split = false;
-    if (of_faces && face_ > 0 && known && source->second.owner == face_) {
+    double cut_area = -1;  // of `cut`, once measured
+    if (of_faces && !was_split && face_ > 0 && known &&
+        source->second.owner == face_) {
       // The sweep of another piece of the same face: it meets this one
       // along their silhouette, tangentially, where OCCT's cut can take
       // what lies outside it (occt/Bottom.brep along +x: the sweep of the
@@ -905,7 +970,8 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
     std::set<Orientation> orientations;
     double area = 0, free_area = 0;
     int n_full = 0, n_none = 0, n_known = 0, type = 1;
-    bool any_type2 = false, any_perp_none = false, type_unknown = false;
+    bool any_type2 = false, any_perp_none = false, type_unknown = false,
+         type_failed = false;
     bool wire_free = false, any_partial_directed = false;
     // A piece narrower on average than a sliver is none (a split along a
     // silhouette that runs on the face's seam leaves a strip of no width:
@@ -941,7 +1007,8 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
       } else {
         const int t = brep_detail::classify_directed_pieces(ctx, id, ks, r);
         if (t == 2) any_type2 = true;
-        if (t < 0) type_unknown = true;
+        if (t == -1) type_unknown = true;
+        if (t == -2) type_failed = true;
         if (r.access == Access::kPartiallyAccessible) {
           any_partial_directed = true;
           if (r.boundary == Boundary::kPartialOuterBoundaryAccessible)
@@ -975,9 +1042,10 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
                                      : Access::kPartiallyAccessible;
     out.accessible_fraction = area > 0 ? free_area / area : 0;
     if (out.access == Access::kFullyInaccessible) {
-      type = any_type2 ? 2 : type_unknown ? 0 : 1;
+      type = any_type2 ? 2 : type_unknown || type_failed ? 0 : 1;
       out.inaccessible_type = any_perp_none ? 0 : type;
       out.type_timed_out = type_unknown && !any_type2;
+      out.type_failed = type_failed && !type_unknown && !any_type2;
     }
     if (out.access == Access::kPartiallyAccessible &&
         out.orientation != Orientation::kPerpendicular) {

@@ -102,7 +102,8 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
 // split of a sweep by the faces in it is the dearest step (28 s for a torus
 // spanning occt/Bottom.brep), and it only tells type 1 from type 2 of a face
 // whose class is already known. Type 2 when any piece is; when the share
-// runs out first the type is unknown (-1): the hybrid mode keeps the rays'
+// runs out first the type is unknown (-1), and where an OCCT operation of
+// it fails, too (-2): the hybrid mode keeps the rays'
 // type, and the face its exact class.
 int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
                                     const std::vector<size_t>& ks) {
@@ -134,6 +135,10 @@ int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
     ctx.set_deadline(face_deadline);
     ctx.check_deadline();  // the face's own budget: a timeout of the face
     type = -1;
+  } catch (const ExactFailure&) {
+    // The class stands without its type (the split of Eq. 2 fails where the
+    // cut did on sparkfun/Tactal_Switch_THRU_12mmx12mmx8mm_Black.stp).
+    type = -2;
   }
   ctx.set_deadline(face_deadline);
   return type;

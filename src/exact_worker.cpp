@@ -137,6 +137,7 @@ std::string encode(uint32_t job, const ExactFaceResult& r) {
   for (const RegionAccess& g : r.regions) put_region(w, g);
   w.put<uint8_t>(r.timed_out);
   w.put<uint8_t>(r.type_timed_out);
+  w.put<uint8_t>(r.type_failed);
   w.put<uint8_t>(r.failed);
   w.put_string(r.error);
   w.put(r.ms);
@@ -162,6 +163,7 @@ bool decode(const char* p, size_t n, uint32_t& job, ExactFaceResult& r) {
     r.regions.push_back(get_region(in));
   r.timed_out = in.get<uint8_t>() != 0;
   r.type_timed_out = in.get<uint8_t>() != 0;
+  r.type_failed = in.get<uint8_t>() != 0;
   r.failed = in.get<uint8_t>() != 0;
   r.error = in.get_string();
   r.ms = in.get<double>();

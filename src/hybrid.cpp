@@ -340,6 +340,7 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
       ++stats.replaced;
       merge_exact(r, f);
       if (r.type_timed_out) add_reason(f, "exact_type_timeout");
+      if (r.type_failed) add_reason(f, "exact_type_failed");
     }
   }
   stats.ms = ms_since(start);

@@ -185,6 +185,9 @@ struct ExactFaceResult {
   /// Fully inaccessible, but Eq. 2 ran out of its budget:
   /// inaccessible_type is 0 (unknown).
   bool type_timed_out = false;
+  /// Fully inaccessible, but an OCCT operation of Eq. 2 failed:
+  /// inaccessible_type is 0 (unknown).
+  bool type_failed = false;
   bool failed = false;  ///< an OCCT operation failed; `error` says which
   std::string error;
   double ms = 0;

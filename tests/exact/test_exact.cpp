@@ -276,5 +276,44 @@ TEST(ExactCuts, LinesDecideBetweenAnOpenCutAndAnEmptyCommon) {
   EXPECT_EQ(r.access, Access::kFullyInaccessible);
 }
 
+// sparkfun/Tactal_Switch_THRU_12mmx12mmx8mm_Black.stp along +x: face 86, a
+// dual face that OCCT lines from an 80 x 80 grid find blocked everywhere.
+// OCCT's cut of what is left of it by one sweep fails to build its faces
+// (BOPAlgo_AlertBuilderFailed), and so does the split; lines from a grid
+// find that piece wholly in the sweep. The face must come out fully
+// inaccessible, not failed.
+TEST(ExactCuts, WhereACutAndItsSplitFailLinesDecideWholePieces) {
+  const std::string path =
+      real_part_or_empty("sparkfun/Tactal_Switch_THRU_12mmx12mmx8mm_Black.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 86, {1, 0, 0}, patient_exact());
+  ASSERT_FALSE(r.failed) << r.error;
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_EQ(r.orientation, Orientation::kDual);
+  EXPECT_EQ(r.access, Access::kFullyInaccessible);
+}
+
+// occt/r0901_ec.stp along +z: face 220, 90.7 mm2, blocked everywhere by
+// OCCT lines from a 100 x 100 grid. One cut by a sweep opened a wire of
+// its positive piece and took 18 % of it, the common took 18 % too, and
+// lines from a grid find all of it in that sweep: neither may stand (picking
+// the nearer made the piece fully accessible). The face fails, and hybrid
+// keeps the rays' fully inaccessible.
+TEST(ExactCuts, AnOpenCutAndACommonThatLinesBelieBothFail) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 220, {0, 0, 1}, patient_exact());
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_TRUE(r.failed || r.access == Access::kFullyInaccessible)
+      << "access " << static_cast<int>(r.access) << ", fraction "
+      << r.accessible_fraction;
+}
+
 }  // namespace
 }  // namespace demold
