@@ -522,15 +522,19 @@ TopoDS_Shape ExactContext::faces_by_lines(const TopoDS_Shape& faces,
   for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
     int all = 0, in = 0;
     for_each_inner_grid_point(
-        TopoDS::Face(ex.Current()), 9,
+        TopoDS::Face(ex.Current()), 25,
         [&](double, double, const Vec3& p, const Vec3&, const OutwardSurface&) {
           ++all;
           in += in_sweep(source, p);
         });
-    if (all == 0 || (in > 0 && in < all))
+    // All in: dropped. Not "all out: kept": a sweep narrower than the grid
+    // falls between its points (sparkfun/MagJack_PoE_RJ45.step along +x,
+    // face 421: the sweep of face 423 covers a strip 0.09 mm wide, and a
+    // 9 x 9 grid kept the whole face).
+    if (all == 0 || in < all)
       throw ExactFailure{
-          "BRepAlgoAPI_Cut failed, and its sweep's edge crosses the face"};
-    if (in == 0) builder.Add(kept, ex.Current());
+          "BRepAlgoAPI_Cut failed, and lines do not find the face wholly in "
+          "its sweep"};
   }
   return kept;
 }
@@ -669,10 +673,9 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       // faces and sweeps; a fuzzy value up to 1e-4 of the part's size did
       // not help). The face is split by the sweep instead, each part kept or
       // dropped by its inner point's line, as where a cut goes wrong below;
-      // where the split fails too (it did on all 11), each face that lines
-      // from a grid of its points find wholly in the sweep is dropped, and
-      // each they find wholly outside kept. A face the sweep's edge crosses
-      // fails.
+      // where the split fails too (it did on all 11), what is left of the
+      // face is dropped if lines from a 25 x 25 grid of each of its faces
+      // find it wholly in the sweep. Otherwise the face fails.
       if (!of_faces || !known) throw;
       try {
         cut = split_outside(split, current, t.Value(), tool, source->second);
@@ -682,7 +685,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       }
       if (trace_level() >= 2)
         std::fprintf(stderr, "  the cut failed: %s\n",
-                     was_split ? "split by the sweep" : "faces kept by lines");
+                     was_split ? "split by the sweep" : "dropped by lines");
     }
     if (of_faces && !was_split &&
         widest_wire_gap(cut) >

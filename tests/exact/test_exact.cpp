@@ -315,5 +315,25 @@ TEST(ExactCuts, AnOpenCutAndACommonThatLinesBelieBothFail) {
       << r.accessible_fraction;
 }
 
+// sparkfun/MagJack_PoE_RJ45.step along +x: face 421, a plane of 0.44 mm2
+// that OCCT lines from a 100 x 100 grid find blocked everywhere. OCCT
+// cannot build the cut by the first sweep (of face 423, which covers a
+// strip 0.09 mm wide along its edge), nor the split; a grid of lines that
+// finds no point in that sweep proves nothing, and keeping the face whole
+// left that strip free at the end. The face fails, or comes out fully
+// inaccessible.
+TEST(ExactCuts, AFailedCutKeepsNoFaceThatLinesCannotPlace) {
+  const std::string path = real_part_or_empty("sparkfun/MagJack_PoE_RJ45.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 421, {1, 0, 0}, patient_exact());
+  ASSERT_FALSE(r.timed_out);
+  EXPECT_TRUE(r.failed || r.access == Access::kFullyInaccessible)
+      << "access " << static_cast<int>(r.access) << ", fraction "
+      << r.accessible_fraction;
+}
+
 }  // namespace
 }  // namespace demold
