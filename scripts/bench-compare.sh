@@ -82,6 +82,15 @@ echo "median exact/hybrid time:        $(cut -f13 "$tmp/rows" | median)  (target
 if [ "$naive" = 1 ]; then
   echo "median naive/exact time:         $(cut -f14 "$tmp/rows" | median)  (target >= 5; naive timeouts $(awk -F'\t' '{u+=$15} END {print u}' "$tmp/rows"))"
 fi
+# The targets' "median over parts": per part, the times summed over its
+# directions, then the median of the parts' ratios.
+awk -F'\t' '{h[$1]+=$10; e[$1]+=$11; n[$1]+=$12}
+  END {for (p in h) printf "%s\t%.6g\t%.6g\n", p, (h[p] > 0 ? e[p] / h[p] : 0),
+                                                (e[p] > 0 ? n[p] / e[p] : 0)}' \
+  "$tmp/rows" > "$tmp/parts_ratios"
+line="median over parts ($(wc -l < "$tmp/parts_ratios")): exact/hybrid $(cut -f2 "$tmp/parts_ratios" | median)"
+[ "$naive" = 1 ] && line="$line, naive/exact $(cut -f3 "$tmp/parts_ratios" | median)"
+echo "$line"
 # Where exact ran out of its budget, its time is the budget and every ratio
 # with it a lower bound: the same medians over the runs it fully resolved.
 awk -F'\t' '$4 == 0' "$tmp/rows" > "$tmp/resolved"
