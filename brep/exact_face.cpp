@@ -755,6 +755,11 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       cut_area = face_area_of(cut);
       if (cut_area < current_area * (1 - 1e-6)) {
         const double shadow = fraction_in_sweep(current, source->second);
+        if (trace_level() >= 2)
+          std::fprintf(stderr,
+                       "  the sweep of the face's own piece took %g of %g; "
+                       "%g in it by lines\n",
+                       current_area - cut_area, current_area, shadow);
         if (std::abs((1 - cut_area / current_area) - shadow) > 0.05) {
           // (A split that leaves a face with no inner point keeps the cut,
           // whose faces drop_faces_inside tests below: occt/Bottom.brep +x,
