@@ -311,9 +311,9 @@ class ExactContext {
   /// The share of `faces`' area in the sweep of `source`, by in_sweep on a
   /// 9 x 9 grid of each face's UV box weighted by the area element.
   double fraction_in_sweep(const TopoDS_Shape& faces, SweepSource& source);
-  /// Nothing, where lines from a 25 x 25 grid of each face of `faces` find
-  /// it wholly inside the sweep of `source`; throws ExactFailure otherwise.
-  TopoDS_Shape faces_by_lines(const TopoDS_Shape& faces, SweepSource& source);
+  /// Whether lines from a 25 x 25 grid of each face of `faces` find it
+  /// wholly inside the sweep of `source`.
+  bool wholly_in_sweep(const TopoDS_Shape& faces, SweepSource& source);
   /// `faces` split by the sweep `tool` of prism() (box `tool_box`, source
   /// `source`) with `op` (whose history stays there), less the faces of the
   /// split that lie in the sweep (by a point inside each): a cut that does

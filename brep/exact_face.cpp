@@ -514,11 +514,8 @@ double ExactContext::fraction_in_sweep(const TopoDS_Shape& faces,
   return all > 0 ? in / all : 0;
 }
 
-TopoDS_Shape ExactContext::faces_by_lines(const TopoDS_Shape& faces,
-                                          SweepSource& source) {
-  BRep_Builder builder;
-  TopoDS_Compound kept;
-  builder.MakeCompound(kept);
+bool ExactContext::wholly_in_sweep(const TopoDS_Shape& faces,
+                                   SweepSource& source) {
   for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
     int all = 0, in = 0;
     for_each_inner_grid_point(
@@ -527,16 +524,9 @@ TopoDS_Shape ExactContext::faces_by_lines(const TopoDS_Shape& faces,
           ++all;
           in += in_sweep(source, p);
         });
-    // All in: dropped. Not "all out: kept": a sweep narrower than the grid
-    // falls between its points (sparkfun/MagJack_PoE_RJ45.step along +x,
-    // face 421: the sweep of face 423 covers a strip 0.09 mm wide, and a
-    // 9 x 9 grid kept the whole face).
-    if (all == 0 || in < all)
-      throw ExactFailure{
-          "BRepAlgoAPI_Cut failed, and lines do not find the face wholly in "
-          "its sweep"};
+    if (all == 0 || in < all) return false;
   }
-  return kept;
+  return true;
 }
 
 TopoDS_Shape ExactContext::faces_outside(const TopoDS_Shape& shape,
@@ -635,6 +625,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
   const bool of_faces = !TopExp_Explorer(current, TopAbs_SOLID).More();
   double current_area = -1;   // measured once a tool reaches it
   double original_area = -1;  // of the objects, where needed
+  double current_gap = -1;    // widest_wire_gap(current), once needed
   TopTools_ListOfShape current_edges;
   if (edges) current_edges = *edges;
   int left_tools = tools.Extent(), cuts = 0;
@@ -681,15 +672,27 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
         cut = split_outside(split, current, t.Value(), tool, source->second);
         was_split = true;
       } catch (const ExactFailure&) {
-        cut = faces_by_lines(current, source->second);
+        // Only "all in: nothing left", not "all out: all kept": a sweep
+        // narrower than the grid falls between its points
+        // (sparkfun/MagJack_PoE_RJ45.step along +x, face 421: the sweep of
+        // face 423 covers a strip 0.09 mm wide, and a 9 x 9 grid kept the
+        // whole face).
+        if (!wholly_in_sweep(current, source->second))
+          throw ExactFailure{
+              "BRepAlgoAPI_Cut failed, and lines do not find the face wholly "
+              "in its sweep"};
+        TopoDS_Compound nothing;
+        BRep_Builder().MakeCompound(nothing);
+        cut = nothing;
       }
       if (trace_level() >= 2)
         std::fprintf(stderr, "  the cut failed: %s\n",
                      was_split ? "split by the sweep" : "dropped by lines");
     }
+    if (of_faces && current_gap < 0) current_gap = widest_wire_gap(current);
     if (of_faces && !was_split &&
         widest_wire_gap(cut) >
-            params_.sliver_width_relative * size_ + widest_wire_gap(current)) {
+            params_.sliver_width_relative * size_ + current_gap) {
       // A wire of the cut is open on its curves, wider than any of the
       // face's own (the faces of some STEP files have gaps). OCCT can merge
       // the ends of a short edge of the face that lies on the tool's wall
@@ -853,6 +856,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
       current_edges = next;
     }
     current = result;
+    current_gap = -1;
     // Nothing left to cut: the later tools would be skipped by their boxes,
     // but would count against the budget in the give-up estimate below.
     if (!TopExp_Explorer(current, TopAbs_FACE).More() && of_faces) {
