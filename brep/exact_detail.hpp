@@ -309,8 +309,10 @@ class ExactContext {
   /// True when `p` lies in the sweep `src` stands for.
   bool in_sweep(SweepSource& src, const Vec3& p);
   /// The share of `faces`' area in the sweep of `source`, by in_sweep on a
-  /// 9 x 9 grid of each face's UV box weighted by the area element.
-  double fraction_in_sweep(const TopoDS_Shape& faces, SweepSource& source);
+  /// `grid` x `grid` lattice of each face's UV box weighted by the area
+  /// element (0 where no lattice point lies in a face).
+  double fraction_in_sweep(const TopoDS_Shape& faces, SweepSource& source,
+                           int grid = 9);
   /// Whether lines from a 25 x 25 grid of each face of `faces` find it
   /// wholly inside the sweep of `source`.
   bool wholly_in_sweep(const TopoDS_Shape& faces, SweepSource& source);

@@ -501,10 +501,10 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
 }
 
 double ExactContext::fraction_in_sweep(const TopoDS_Shape& faces,
-                                       SweepSource& source) {
+                                       SweepSource& source, int grid) {
   double all = 0, in = 0;
   for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next())
-    for_each_inner_grid_point(TopoDS::Face(ex.Current()), 9,
+    for_each_inner_grid_point(TopoDS::Face(ex.Current()), grid,
                               [&](double u, double v, const Vec3& p,
                                   const Vec3&, const OutwardSurface& surface) {
                                 const double w = surface.area_element(u, v);
@@ -516,16 +516,9 @@ double ExactContext::fraction_in_sweep(const TopoDS_Shape& faces,
 
 bool ExactContext::wholly_in_sweep(const TopoDS_Shape& faces,
                                    SweepSource& source) {
-  for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next()) {
-    int all = 0, in = 0;
-    for_each_inner_grid_point(
-        TopoDS::Face(ex.Current()), 25,
-        [&](double, double, const Vec3& p, const Vec3&, const OutwardSurface&) {
-          ++all;
-          in += in_sweep(source, p);
-        });
-    if (all == 0 || in < all) return false;
-  }
+  // Every point in: the sums of the weights in and of all are the same.
+  for (TopExp_Explorer ex(faces, TopAbs_FACE); ex.More(); ex.Next())
+    if (fraction_in_sweep(ex.Current(), source, 25) < 1) return false;
   return true;
 }
 

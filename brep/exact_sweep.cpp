@@ -102,9 +102,9 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
 // split of a sweep by the faces in it is the dearest step (28 s for a torus
 // spanning occt/Bottom.brep), and it only tells type 1 from type 2 of a face
 // whose class is already known. Type 2 when any piece is; when the share
-// runs out first the type is unknown (-1), and where an OCCT operation of
-// it fails, too (-2): the hybrid mode keeps the rays'
-// type, and the face its exact class.
+// runs out first the type is unknown (-1), and so it is where an OCCT
+// operation of it fails (-2): the hybrid mode keeps the rays' type, and the
+// face its exact class.
 int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
                                     const std::vector<size_t>& ks) {
   const Clock::time_point face_deadline = ctx.deadline();
