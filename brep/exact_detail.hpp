@@ -272,6 +272,8 @@ class ExactContext {
     int tools = 0;     ///< sweeps listed by shadow_tools
     int booleans = 0;  ///< booleans and splitters run
     double boolean_ms = 0;
+    double split_ms = 0;  ///< silhouette splits (own and tools' faces)
+    double prism_ms = 0;  ///< sweeps built (and mended)
   };
   Counters& counters() { return counters_; }
 

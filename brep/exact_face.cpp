@@ -261,7 +261,10 @@ ExactContext::PieceCache& ExactContext::cache(FaceId id) {
   std::optional<PieceCache>& c = cache_.at(static_cast<size_t>(id));
   if (!c) {
     PieceCache pc;
+    const auto t0 = Clock::now();
     pc.pieces = silhouette_split(face(id), d_, sin_band_, fuzzy_);
+    counters_.split_ms +=
+        std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     pc.prisms.resize(pc.pieces.size());
     pc.boxes.resize(pc.pieces.size());
     c = std::move(pc);
@@ -282,6 +285,7 @@ const std::vector<SilhouettePiece>& ExactContext::pieces(FaceId id) {
 const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
   PieceCache& c = cache(id);
   if (!c.prisms[k]) {
+    const auto t0 = Clock::now();
     const SilhouettePiece& p = c.pieces[k];
     TopoDS_Shape shape;
     Bnd_Box box;
@@ -318,6 +322,8 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
     }
     c.prisms[k] = shape;
     c.boxes[k] = box;
+    counters_.prism_ms +=
+        std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   }
   return *c.prisms[k];
 }
@@ -941,10 +947,11 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
       std::fprintf(
           stderr,
           "exact face %d: orientation %d, %zu pieces, %d sweeps, %d booleans "
-          "(%.0f ms), %.0f ms%s%s\n",
+          "(%.0f ms), splits %.0f ms, prisms %.0f ms, %.0f ms%s%s\n",
           id, static_cast<int>(out.orientation), ctx.piece_count(id),
           ctx.counters().tools, ctx.counters().booleans,
-          ctx.counters().boolean_ms, out.ms,
+          ctx.counters().boolean_ms, ctx.counters().split_ms,
+          ctx.counters().prism_ms, out.ms,
           out.timed_out ? " timed out"
           : out.failed  ? " failed: "
                         : "",
