@@ -132,7 +132,7 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
       (all_columns.size() + p.max_columns - 1) / p.max_columns;
   for (size_t i = 0; i < all_columns.size(); i += std::max<size_t>(1, stride))
     columns.push_back(all_columns[i]);
-  const size_t n = columns.size();
+  size_t n = columns.size();
   const Vec3 d = p.direction;
 
   // Per column: free intervals sorted along d. Which interval holds the
@@ -158,6 +158,30 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
       start[c] = 0;
       iv[c] = std::move(up);
     }
+  }
+  // The face is fully inaccessible: a column that runs straight out of the
+  // sweep is one whose sample the class did not count (a wire sample off
+  // the face's edge, a sample held back), and no path of the face's own
+  // free space. Linked in, it made the face type 2: over 54 exact reference
+  // runs, exact found type 1 on 295 of the 338 faces the rays called type 2.
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    size_t kept = 0;
+    for (size_t c = 0; c < n; ++c) {
+      const Interval& a = iv[c][start[c]];
+      if (a.hi == inf || (p.two_sided && a.lo == -inf)) continue;
+      if (kept != c) {
+        columns[kept] = columns[c];
+        iv[kept] = std::move(iv[c]);
+        start[kept] = start[c];
+      }
+      ++kept;
+    }
+    if (kept == 0) return 2;  // every column runs out: not cut off
+    n = kept;
+    columns.resize(n);
+    iv.resize(n);
+    start.resize(n);
   }
 
   // Lateral neighbours: nearest columns in the plane across d.

@@ -399,6 +399,39 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
   EXPECT_GT(e.accessible_fraction, 0.9);
 }
 
+// The rays' type 1 or 2 (Eq. 2) of every positive or negative face that rays
+// and the exact path both find fully inaccessible is exact's, on a real part
+// of pockets, slots and holes along +x, +y and +z (32 to 39 such faces a
+// direction). Face 16 along +y (19.3 mm2) and face 15 along +z came out
+// type 2: the column of one of their wire samples ran out past an edge.
+TEST(Fast, TypeOfEveryInaccessibleFaceIsExactsOnAPocketedPart) {
+  const std::string path = real_part_or_empty("mfcad/3-3-3-3-3-23.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const PartData& part = loaded.solids[0];
+  const RayScene scene(part.mesh);
+  for (const Vec3& d : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
+    const AccessResult rays = classify_accessibility(part, scene, d);
+    AccessResult exact = rays;
+    apply_exact(part, exact, "exact", patient_exact());
+    int typed = 0;
+    for (size_t i = 0; i < rays.faces.size(); ++i) {
+      const FaceAccess &r = rays.faces[i], &e = exact.faces[i];
+      ASSERT_EQ(e.source, "exact") << e.id;
+      if (r.access != Access::kFullyInaccessible ||
+          e.access != Access::kFullyInaccessible ||
+          e.orientation == Orientation::kPerpendicular ||
+          e.orientation == Orientation::kDual)
+        continue;
+      EXPECT_EQ(r.inaccessible_type, e.inaccessible_type)
+          << "face " << e.id << " along " << d.x << " " << d.y << " " << d.z;
+      ++typed;
+    }
+    EXPECT_GE(typed, 25);
+  }
+}
+
 // A wall whose +y side is a cylinder of radius 100 about z, from x = -40 to
 // x = 2, on a base plate, with a post at x = 2.5..5 in front of its end.
 // Along +x the cylinder is negative but for a strip past its silhouette,
