@@ -159,7 +159,21 @@ RayHit RayScene::Impl::trace_past_coplanar(Ray r, RayHit h) const {
   return h;
 }
 
+namespace {
+
+// What Embree accepts (RayK::valid): Debian's build asserts it and aborts
+// the process on a ray with a non-finite origin or direction.
+bool valid_ray(const Ray& r) {
+  return std::isfinite(r.origin.x) && std::isfinite(r.origin.y) &&
+         std::isfinite(r.origin.z) && std::isfinite(r.direction.x) &&
+         std::isfinite(r.direction.y) && std::isfinite(r.direction.z) &&
+         r.t_near >= 0 && !(r.t_far < 0) && !std::isnan(r.t_far);
+}
+
+}  // namespace
+
 RayHit RayScene::intersect(const Ray& ray) const {
+  if (!valid_ray(ray)) return RayHit{};  // no hit: nothing it could meet
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
@@ -196,6 +210,7 @@ void RayScene::intersect(const std::vector<Ray>& rays,
           RTCIntersectContext& ctx = same_direction ? coherent : incoherent;
           if (!impl_->packets8) {
             for (size_t i = first; i < first + count; ++i) {
+              if (!valid_ray(rays[i])) continue;
               RTCRayHit rh;
               impl_->fill(rays[i], rh);
               rtcIntersect1(impl_->scene, &ctx, &rh);
@@ -208,7 +223,9 @@ void RayScene::intersect(const std::vector<Ray>& rays,
           alignas(32) int valid[8];
           alignas(32) RTCRayHit8 packet;
           for (int k = 0; k < 8; ++k) {
-            valid[k] = k < static_cast<int>(count) ? -1 : 0;
+            valid[k] = k < static_cast<int>(count) && valid_ray(rays[first + k])
+                           ? -1
+                           : 0;
             RTCRayHit rh;
             impl_->fill(rays[first + (k < static_cast<int>(count) ? k : 0)],
                         rh);
@@ -228,11 +245,12 @@ void RayScene::intersect(const std::vector<Ray>& rays,
           }
           rtcIntersect8(valid, impl_->scene, &ctx, &packet);
           for (size_t k = 0; k < count; ++k)
-            hits[first + k] = impl_->trace_past_coplanar(
-                rays[first + k],
-                impl_->result(packet.hit.geomID[k], packet.hit.primID[k],
-                              packet.ray.tfar[k], packet.hit.u[k],
-                              packet.hit.v[k]));
+            if (valid[k])
+              hits[first + k] = impl_->trace_past_coplanar(
+                  rays[first + k],
+                  impl_->result(packet.hit.geomID[k], packet.hit.primID[k],
+                                packet.ray.tfar[k], packet.hit.u[k],
+                                packet.hit.v[k]));
         }
       });
 }

@@ -2,6 +2,7 @@
 // from the origin, and packets against single rays.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "box_mesh.hpp"
@@ -35,6 +36,28 @@ TEST(RayScene, MissesWhenPointingAway) {
   RayScene scene(m);
   EXPECT_FALSE(scene.intersect(Ray{{3, 4, 25}, {0, 0, 1}}).hit());
   EXPECT_FALSE(scene.intersect(Ray{{13, 4, 5}, {0, 0, -1}}).hit());
+}
+
+// Debian's Embree asserts that rays are finite and aborts the process: a ray
+// it would reject meets nothing instead, alone or in a bundle, and leaves
+// the other rays of its bundle as they are.
+TEST(RayScene, ARayEmbreeWouldRejectMeetsNothing) {
+  const TaggedMesh m = box_mesh({0, 0, 0}, {10, 10, 10});
+  RayScene scene(m);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Ray> bad = {Ray{{3, 4, -inf}, {0, 0, 1}},
+                                Ray{{3, nan, 25}, {0, 0, -1}},
+                                Ray{{3, 4, 25}, {0, 0, nan}}};
+  for (const Ray& r : bad) EXPECT_FALSE(scene.intersect(r).hit());
+  std::vector<Ray> bundle(8, Ray{{3, 4, 25}, {0, 0, -1}});
+  bundle[2] = bad[0];
+  bundle[5] = bad[1];
+  std::vector<RayHit> hits;
+  scene.intersect(bundle, hits);
+  ASSERT_EQ(hits.size(), bundle.size());
+  for (size_t i = 0; i < hits.size(); ++i)
+    EXPECT_EQ(hits[i].hit(), i != 2 && i != 5) << i;
 }
 
 TEST(RayScene, RespectsTheRayInterval) {
