@@ -121,6 +121,19 @@ std::vector<std::vector<uint32_t>> nearest_neighbours(
   return nbr;
 }
 
+// Whether a ray across from column a to column b, at coordinate `z` along
+// d, meets the part before b.
+bool blocked_across(const RayScene& scene, const Vec3& a, const Vec3& b,
+                    const Vec3& d, double z) {
+  const Vec3 pa = a + d * (z - dot(a, d)), pb = b + d * (z - dot(b, d));
+  const Vec3 across = pb - pa;
+  const double length = norm(across);
+  if (length <= 0) return false;
+  Ray r{pa, across * (1 / length)};
+  r.t_far = static_cast<float>(length);
+  return scene.intersect(r).hit();
+}
+
 }  // namespace
 
 int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
@@ -214,10 +227,19 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
       for (uint32_t j = 0; j < iv[o].size(); ++j) {
         if (seen[o][j]) continue;
         const Interval& b = iv[o][j];
-        if (std::min(a.hi, b.hi) - std::max(a.lo, b.lo) > p.overlap) {
-          seen[o][j] = 1;
-          stack.push_back({o, j});
-        }
+        const double lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
+        if (hi - lo <= p.overlap) continue;
+        // Past the face's own free space (an interval beyond material),
+        // a wall along d between the columns, which no column's ray sees,
+        // may part them: a ray across, at mid-overlap, must be free.
+        if ((i != start[c] || j != start[o]) && p.lateral_check &&
+            blocked_across(scene, columns[c].origin, columns[o].origin, d,
+                           hi == inf    ? lo + 2 * p.overlap
+                           : lo == -inf ? hi - 2 * p.overlap
+                                        : 0.5 * (lo + hi)))
+          continue;
+        seen[o][j] = 1;
+        stack.push_back({o, j});
       }
   }
   // Several bodies in Bswept − O (Eq. 2) if the face's free space misses an

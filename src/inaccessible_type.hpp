@@ -26,6 +26,8 @@ struct SweepParams {
   int max_layers = 32;     ///< hits followed along one column
   int neighbours = 8;      ///< lateral links per column
   int max_columns = 1500;  ///< columns used (evenly thinned beyond this)
+  /// Links beyond the face's own free space need a free ray across.
+  bool lateral_check = true;
 };
 
 /// Returns 1 if the free space touching the face is cut off from the end of

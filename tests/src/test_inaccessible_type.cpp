@@ -71,5 +71,41 @@ TEST(InaccessibleType, ColumnsThatAllRunOutAreNotCutOff) {
   EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, up()), 2);
 }
 
+// A floor (z = 0, x 0..10) under a ceiling on its left half (z = 6) and a
+// lip on its right (z 2..3, free above), with a wall between them (x 5..5.5,
+// z 2..8) that joins the lip to the ceiling, extruded along y by 20:
+//
+//   z=8  ___________
+//       |     |  |
+//   z=6 |  ___|  |
+//       | |   |  |_____   lip: z 2..3, x 5.5..10
+//   z=2 | |   |________|
+//       | |________________ floor: z=0
+//   z=-1|__________________|
+//      x=-1 0  5 5.5    10
+//
+// The free space over the floor cannot reach the top: the lip closes its
+// right part, the ceiling its left, and the wall parts the left from the
+// space above the lip: type 1. Rays along z do not see the wall: the left
+// columns' free space overlaps, in height, the space above the lip of the
+// right ones, and linked so it made the floor type 2.
+std::vector<Point2> ceiling_wall_lip() {
+  return {{-1, -1}, {10, -1}, {10, 0}, {0, 0},   {0, 6},   {5, 6},
+          {5, 2},   {10, 2},  {10, 3}, {5.5, 3}, {5.5, 8}, {-1, 8}};
+}
+
+TEST(InaccessibleType, AWallAlongTheSweepPartsTheColumnsBesideIt) {
+  const PartData part = extruded_part(ceiling_wall_lip(), 20);
+  const RayScene scene(part.mesh);
+  std::vector<SweepColumn> columns;
+  for (int i = 0; i < 20; ++i)
+    for (int j = 0; j < 10; ++j)
+      columns.push_back({{0.25 + 0.5 * i, 1.0 + 2.0 * j, 0.01}});
+  SweepParams p = up();
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, p), 1);
+  p.lateral_check = false;  // as before: the wall unseen
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, p), 2);
+}
+
 }  // namespace
 }  // namespace demold
