@@ -8,6 +8,7 @@
 #include <BRepAlgoAPI_BooleanOperation.hxx>
 #include <BRepAlgoAPI_Splitter.hxx>
 #include <BRepClass3d_SolidClassifier.hxx>
+#include <BRepTopAdaptor_FClass2d.hxx>
 #include <Bnd_Box.hxx>
 #include <IntCurvesFace_ShapeIntersector.hxx>
 #include <Message_ProgressIndicator.hxx>
@@ -306,6 +307,10 @@ class ExactContext {
     double sign = 1;
     double area = 0;  ///< of `face`, mm^2: bounds its shadow's projection
     std::unique_ptr<IntCurvesFace_ShapeIntersector> intersector;
+    /// Classifies the intersector's ON hits again, with the 3D tolerance
+    /// turned into the surface's parameters (the intersector takes its 3D
+    /// tolerance for a UV one).
+    std::unique_ptr<BRepTopAdaptor_FClass2d> classifier;
   };
   std::unordered_map<const void*, SweepSource> sweep_sources_;
   /// True when `p` lies in the sweep `src` stands for.

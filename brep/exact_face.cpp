@@ -500,9 +500,29 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
                            params_.sliver_width_relative * size_, length_);
   if (!src.intersector->IsDone()) return false;
   // Inside the piece, not on its boundary: a face kept beside the sweep
-  // has points whose lines graze the piece's edge.
-  for (int k = 1; k <= src.intersector->NbPnt(); ++k)
-    if (src.intersector->State(k) == TopAbs_IN) return true;
+  // has points whose lines graze the piece's edge. The intersector's ON
+  // takes the 3D tolerance in the surface's parameters: on a B-spline of
+  // occt/bug33398.step (solid 3, face 269 along +x) a line 0.0011 in u off
+  // an edge, well inside its own piece, came out ON, and the face 31 %
+  // free where every line is blocked. Such hits are classified again with
+  // the tolerance in parameters.
+  for (int k = 1; k <= src.intersector->NbPnt(); ++k) {
+    const TopAbs_State state = src.intersector->State(k);
+    if (state == TopAbs_IN) return true;
+    if (state != TopAbs_ON) continue;
+    if (!src.classifier) {
+      const BRepAdaptor_Surface s(src.face, false);
+      const double tol3d = params_.sliver_width_relative * size_;
+      const double tol2d =
+          std::max(Precision::PConfusion(),
+                   std::min(s.UResolution(tol3d), s.VResolution(tol3d)));
+      src.classifier =
+          std::make_unique<BRepTopAdaptor_FClass2d>(src.face, tol2d);
+    }
+    const gp_Pnt2d uv(src.intersector->UParameter(k),
+                      src.intersector->VParameter(k));
+    if (src.classifier->Perform(uv) == TopAbs_IN) return true;
+  }
   return false;
 }
 

@@ -335,5 +335,30 @@ TEST(ExactCuts, AFailedCutKeepsNoFaceThatLinesCannotPlace) {
       << r.accessible_fraction;
 }
 
+// occt/bug33398.step, solid 3, along +x: faces 269 and 273, B-splines of
+// 0.5 mm2, 11 % facing +x, the rest -x. OCCT lines from a dense grid find
+// every point of both blocked, the negative piece by the face's own
+// positive one. The check of what the sweep of that piece took cast lines
+// that met it 0.0011 in u off an edge: within the intersector's tolerance,
+// which it takes in parameters for a 3D one, hence ON, not IN, and the face
+// came out 31 % free. ON hits are now classified again with the tolerance
+// in parameters.
+TEST(ExactCuts, LinesThatMeetAPieceWellInsideItsEdgeAreInIt) {
+  const std::string path = real_part_or_empty("occt/bug33398.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_GE(loaded.solids.size(), 3u);
+  const PartData& part = loaded.solids[2];
+  for (const FaceId id : {269, 273}) {
+    ASSERT_EQ(part.face(id).surface, SurfaceType::kBSpline) << id;
+    const ExactFaceResult r =
+        exact_face_access(part, id, {1, 0, 0}, patient_exact());
+    ASSERT_FALSE(r.failed || r.timed_out) << id << ": " << r.error;
+    EXPECT_EQ(r.orientation, Orientation::kDual) << id;
+    EXPECT_EQ(r.access, Access::kFullyInaccessible)
+        << id << ": fraction " << r.accessible_fraction;
+  }
+}
+
 }  // namespace
 }  // namespace demold
