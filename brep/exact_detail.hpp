@@ -217,6 +217,18 @@ class ExactContext {
   /// The face being classified (0: none): sweeps of its own pieces are
   /// checked against lines where they cut it (boolean_cut).
   void set_face(FaceId id);
+  /// The rays' type of the face being classified (0: none), and whether a
+  /// region's type 1 was taken from it (ExactParams::type_from_rays).
+  void set_rays_type(int type) {
+    rays_type_ = type;
+    type_from_rays_ = false;
+  }
+  bool take_type_from_rays() {
+    if (!params_.type_from_rays || rays_type_ != 1) return false;
+    type_from_rays_ = true;
+    return true;
+  }
+  bool type_from_rays() const { return type_from_rays_; }
 
   /// Deadline of the current face; throws ExactTimeout once it passed.
   void set_deadline(Clock::time_point t) { deadline_ = t; }
@@ -341,6 +353,8 @@ class ExactContext {
   Clock::time_point deadline_ = Clock::time_point::max();
   Counters counters_;
   FaceId face_ = 0;  ///< set_face
+  int rays_type_ = 0;
+  bool type_from_rays_ = false;
 };
 
 /// Access of the positive or negative pieces `ks` of face `id`, all of one

@@ -948,7 +948,8 @@ bool ExactAnalyzer::part_budget_spent() const {
 }
 
 ExactFaceResult ExactAnalyzer::face(FaceId id,
-                                    const std::vector<FaceId>* /*hint*/) {
+                                    const std::vector<FaceId>* /*hint*/,
+                                    int rays_type) {
   const auto start = Clock::now();
   brep_detail::ExactContext& ctx = impl_->ctx;
   const ExactParams& params = ctx.params();
@@ -959,6 +960,7 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
   out.id = id;
   ctx.counters() = {};
   ctx.set_face(id);
+  ctx.set_rays_type(rays_type);
   auto finish = [&]() {
     out.ms =
         std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -1078,6 +1080,7 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
       out.inaccessible_type = any_perp_none ? 0 : type;
       out.type_timed_out = type_unknown && !any_type2;
       out.type_failed = type_failed && !type_unknown && !any_type2;
+      out.type_from_rays = type == 1 && ctx.type_from_rays();
     }
     if (out.access == Access::kPartiallyAccessible &&
         out.orientation != Orientation::kPerpendicular) {

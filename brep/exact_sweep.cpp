@@ -230,6 +230,7 @@ int classify_directed_pieces(ExactContext& ctx, FaceId id,
     if (ctx.params().type_by_covering_sheet &&
         covered_by_one_sheet(ctx, objects, steps, area, tol))
       return 1;
+    if (ctx.take_type_from_rays()) return 1;
     return inaccessible_type_within_budget(ctx, id, ks);
   }
   r.access = Access::kPartiallyAccessible;

@@ -138,6 +138,7 @@ std::string encode(uint32_t job, const ExactFaceResult& r) {
   w.put<uint8_t>(r.timed_out);
   w.put<uint8_t>(r.type_timed_out);
   w.put<uint8_t>(r.type_failed);
+  w.put<uint8_t>(r.type_from_rays);
   w.put<uint8_t>(r.failed);
   w.put_string(r.error);
   w.put(r.ms);
@@ -164,6 +165,7 @@ bool decode(const char* p, size_t n, uint32_t& job, ExactFaceResult& r) {
   r.timed_out = in.get<uint8_t>() != 0;
   r.type_timed_out = in.get<uint8_t>() != 0;
   r.type_failed = in.get<uint8_t>() != 0;
+  r.type_from_rays = in.get<uint8_t>() != 0;
   r.failed = in.get<uint8_t>() != 0;
   r.error = in.get_string();
   r.ms = in.get<double>();
@@ -193,7 +195,7 @@ bool write_all(int fd, const std::string& s) {
     ExactAnalyzer analyzer(part, d, params);
     for (size_t i = first; i < jobs.size(); ++i) {
       const ExactFaceResult r =
-          analyzer.face(jobs[i].id, jobs[i].occluder_hint);
+          analyzer.face(jobs[i].id, jobs[i].occluder_hint, jobs[i].rays_type);
       if (!write_all(fd, encode(static_cast<uint32_t>(i), r))) _exit(1);
     }
   } catch (const std::bad_alloc&) {
@@ -222,7 +224,8 @@ void run_in_process(const PartData& part, const Vec3& d,
                     std::vector<ExactFaceResult>& out) {
   ExactAnalyzer analyzer(part, d, params);
   for (size_t i = first; i < jobs.size(); ++i)
-    out[i] = analyzer.face(jobs[i].id, jobs[i].occluder_hint);
+    out[i] =
+        analyzer.face(jobs[i].id, jobs[i].occluder_hint, jobs[i].rays_type);
 }
 
 }  // namespace

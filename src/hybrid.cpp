@@ -315,10 +315,16 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
                    [&](const FaceAccess* a, const FaceAccess* b) {
                      return order(*a) < order(*b);
                    });
-  for (FaceAccess* f : sent) jobs.push_back({f->id, &f->occluders});
+  for (FaceAccess* f : sent)
+    jobs.push_back(
+        {f->id, &f->occluders,
+         f->access == Access::kFullyInaccessible ? f->inaccessible_type : 0});
   ExactRunStats run;
   // The lines' time comes out of the part's budget.
   ExactParams sweeps = params;
+  // Hybrid keeps the rays' type 1 where exact confirms the class; exact
+  // mode runs Eq. 2 on every face it finds fully inaccessible.
+  sweeps.type_from_rays = mode == "hybrid" && params.type_from_rays_in_hybrid;
   if (sweeps.part_timeout_s > 0)
     sweeps.part_timeout_s =
         std::max(1e-3, sweeps.part_timeout_s - 1e-3 * stats.lines_ms);
@@ -341,6 +347,7 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
       merge_exact(r, f);
       if (r.type_timed_out) add_reason(f, "exact_type_timeout");
       if (r.type_failed) add_reason(f, "exact_type_failed");
+      if (r.type_from_rays) add_reason(f, "exact_type_from_rays");
     }
   }
   stats.ms = ms_since(start);

@@ -106,6 +106,17 @@ struct ExactParams {
   /// (ExactFaceResult::type_timed_out) and the face keeps its exact class.
   /// Default 0.25.
   double type_budget_fraction = 0.25;
+  /// Where the rays found a face fully inaccessible of type 1 and the exact
+  /// path finds it fully inaccessible too, type 1 stands without Eq. 2's
+  /// split (ExactFaceResult::type_from_rays), the dearest step: 12 % of
+  /// hybrid's exact time over 54 reference runs, where exact's type agreed
+  /// with the rays' on all 110 such faces it typed. Over all faces both
+  /// find fully inaccessible, 97.7 % of the rays' type 1 are exact's. The
+  /// hybrid mode sets it (type_from_rays_in_hybrid); exact mode never.
+  /// Default false.
+  bool type_from_rays = false;
+  /// Whether the hybrid mode sets type_from_rays. Default true.
+  bool type_from_rays_in_hybrid = true;
   /// Type 1 without Eq. 2's split when the sweep of a single piece of a
   /// plane, cylinder, cone, sphere or torus alone cuts away a fully
   /// inaccessible face: that piece is a sheet of the part across the face's
@@ -188,6 +199,9 @@ struct ExactFaceResult {
   /// Fully inaccessible, but an OCCT operation of Eq. 2 failed:
   /// inaccessible_type is 0 (unknown).
   bool type_failed = false;
+  /// Fully inaccessible, type 1 taken from the rays
+  /// (ExactParams::type_from_rays): Eq. 2 was not run.
+  bool type_from_rays = false;
   bool failed = false;  ///< an OCCT operation failed; `error` says which
   std::string error;
   double ms = 0;
@@ -211,8 +225,11 @@ class ExactAnalyzer {
   /// time over 54 real runs and met an OCCT cut that never returns (occt/
   /// Bottom.brep +y, face 290 by the sweep of face 289). Never throws for
   /// geometry: failures and timeouts are flagged in the result.
+  /// `rays_type`: the rays' type of a face they found fully inaccessible
+  /// (0: none), used only under ExactParams::type_from_rays.
   ExactFaceResult face(FaceId id,
-                       const std::vector<FaceId>* occluder_hint = nullptr);
+                       const std::vector<FaceId>* occluder_hint = nullptr,
+                       int rays_type = 0);
   /// True once the part's budget is spent: later faces time out at once.
   bool part_budget_spent() const;
 

@@ -90,6 +90,9 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
 struct ExactJob {
   FaceId id = 0;
   const std::vector<FaceId>* occluder_hint = nullptr;
+  /// The rays' type where they found the face fully inaccessible, else 0
+  /// (ExactParams::type_from_rays).
+  int rays_type = 0;
 };
 
 /// What run_exact_checks had to do beyond the checks themselves.

@@ -87,6 +87,45 @@ TEST(ExactTypeBudget, ClassStaysWhenTheTypeTestRunsOut) {
   EXPECT_GE(checked, 3);
 }
 
+// Under type_from_rays, a face exact finds fully inaccessible keeps the
+// rays' type 1 without Eq. 2 (which has no budget here: run, it would run
+// out), flagged; where the rays say type 2 or give none, Eq. 2 runs. Off
+// (exact mode), the rays' type is never taken.
+TEST(ExactTypeFromRays, RaysType1StandsWithoutEq2) {
+  int checked = 0;
+  for (const std::string& name : datasets::labelled_part_names()) {
+    const datasets::LabelledPart part = datasets::build_labelled_part(name);
+    const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
+    ExactParams trusting = no_type_budget();
+    trusting.type_by_covering_sheet = false;
+    trusting.type_from_rays = true;
+    ExactParams exact_mode = trusting;
+    exact_mode.type_from_rays = false;
+    ExactAnalyzer with(data, part.direction, trusting);
+    ExactAnalyzer without(data, part.direction, exact_mode);
+    for (const auto& [id, want] : typed_inaccessible_faces(part)) {
+      SCOPED_TRACE(name + " face " + std::to_string(id) + " (" + want.name +
+                   ")");
+      const ExactFaceResult one = with.face(id, nullptr, 1);
+      ASSERT_FALSE(one.timed_out || one.failed) << one.error;
+      EXPECT_EQ(one.access, Access::kFullyInaccessible);
+      EXPECT_TRUE(one.type_from_rays);
+      EXPECT_FALSE(one.type_timed_out);
+      EXPECT_EQ(one.inaccessible_type, 1);
+      for (const int rays_type : {0, 2}) {
+        const ExactFaceResult other = with.face(id, nullptr, rays_type);
+        EXPECT_FALSE(other.type_from_rays) << rays_type;
+        EXPECT_TRUE(other.type_timed_out) << rays_type;  // Eq. 2 ran
+      }
+      const ExactFaceResult never = without.face(id, nullptr, 1);
+      EXPECT_FALSE(never.type_from_rays);
+      EXPECT_TRUE(never.type_timed_out);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3);
+}
+
 // Eq. 2 without the split: a face that one plane, cylinder, cone, sphere or
 // torus covers alone is type 1 with no budget for the split at all; the
 // floor under two separate overhangs (type 2) still needs the split, and

@@ -608,6 +608,51 @@ TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
   EXPECT_GE(checked, 3);
 }
 
+// In hybrid, a face the rays find fully inaccessible of type 1 and exact
+// confirms keeps type 1 without Eq. 2 (starved here: run, it would run out),
+// with the reason exact_type_from_rays; any other face exact finds fully
+// inaccessible runs Eq. 2. Every face is sent.
+TEST(Hybrid, ConfirmedType1OfTheRaysSkipsEq2) {
+  int from_rays = 0;
+  for (const std::string& name : datasets::labelled_part_names()) {
+    const datasets::LabelledPart lp = datasets::build_labelled_part(name);
+    const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
+    AnalyzeParams fast_p;
+    fast_p.mode = "fast";
+    fast_p.recognize_features = false;
+    const SolidReport fast = analyze_solid(part, lp.direction, fast_p);
+    AccessResult access = fast.access;
+    for (FaceAccess& f : access.faces) add_reason(f, "thin_occluder");
+    ExactParams starved;
+    starved.face_timeout_s = 60;
+    starved.type_budget_fraction = 1e-12;
+    starved.type_by_covering_sheet = false;
+    starved.confirm_by_lines = false;  // no face is settled before the sweeps
+    apply_exact(part, access, "hybrid", starved);
+    for (size_t i = 0; i < access.faces.size(); ++i) {
+      const FaceAccess& f = access.faces[i];
+      const FaceAccess& ray = fast.access.faces[i];
+      SCOPED_TRACE(name + " face " + std::to_string(i + 1));
+      ASSERT_EQ(f.source, "exact");
+      const bool taken = has_reason(f, "exact_type_from_rays");
+      if (f.access != Access::kFullyInaccessible ||
+          f.orientation == Orientation::kPerpendicular) {
+        EXPECT_FALSE(taken);
+        continue;
+      }
+      const bool ray1 = ray.access == Access::kFullyInaccessible &&
+                        ray.inaccessible_type == 1;
+      EXPECT_EQ(taken, ray1);
+      EXPECT_EQ(has_reason(f, "exact_type_timeout"), !ray1);
+      if (ray1) {
+        EXPECT_EQ(f.inaccessible_type, 1);
+        ++from_rays;
+      }
+    }
+  }
+  EXPECT_GE(from_rays, 3);
+}
+
 class FastExactAgree : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FastExactAgree, OnTheLabelledParts) {
