@@ -176,7 +176,8 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
   // sweep is one whose sample the class did not count (a wire sample off
   // the face's edge, a sample held back), and no path of the face's own
   // free space. Linked in, it made the face type 2: over 54 exact reference
-  // runs, exact found type 1 on 295 of the 338 faces the rays called type 2.
+  // runs, exact found type 1 on 295 of the 309 positive and negative faces the
+  // rays called type 2.
   {
     const double inf = std::numeric_limits<double>::infinity();
     size_t kept = 0;

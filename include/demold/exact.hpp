@@ -108,12 +108,12 @@ struct ExactParams {
   double type_budget_fraction = 0.25;
   /// Where the rays found a face fully inaccessible of type 1 and the exact
   /// path finds it fully inaccessible too, type 1 stands without Eq. 2's
-  /// split (ExactFaceResult::type_from_rays), the dearest step: 12 % of
-  /// hybrid's exact time over 54 reference runs, where exact's type agreed
-  /// with the rays' on all 110 such faces it typed. Over all faces both
-  /// find fully inaccessible, 97.7 % of the rays' type 1 are exact's. The
-  /// hybrid mode sets it (type_from_rays_in_hybrid); exact mode never.
-  /// Default false.
+  /// split (ExactFaceResult::type_from_rays), the dearest step. Over 54
+  /// reference runs (18 parts x +x, +y, +z) Eq. 2 of such faces took 10 s
+  /// of hybrid's 87 s of exact time, and gave type 1 on all 110 it typed;
+  /// over every face both find fully inaccessible, 97.7 % of the rays'
+  /// type 1 are exact's. The hybrid mode sets it (type_from_rays_in_hybrid);
+  /// exact mode never. Default false.
   bool type_from_rays = false;
   /// Whether the hybrid mode sets type_from_rays. Default true.
   bool type_from_rays_in_hybrid = true;
