@@ -570,6 +570,24 @@ TEST(Hybrid, SilhouetteStripsOfADualFaceAreNotCurvedInBand) {
   }
 }
 
+// The rays' classes of a part (no features).
+SolidReport fast_report(const PartData& part, const Vec3& d) {
+  AnalyzeParams p;
+  p.mode = "fast";
+  p.recognize_features = false;
+  return analyze_solid(part, d, p);
+}
+
+// Budgets under which Eq. 2's split, run, always runs out: the split decides
+// every type (no covering sheet), and has no time for it.
+ExactParams eq2_starved() {
+  ExactParams p;
+  p.face_timeout_s = 60;
+  p.type_budget_fraction = 1e-12;
+  p.type_by_covering_sheet = false;
+  return p;
+}
+
 // A face whose Eq. 2 runs out of its share of the budget takes the exact
 // class, the rays' type and the reason exact_type_timeout.
 TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
@@ -577,16 +595,9 @@ TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
   for (const std::string& name : datasets::labelled_part_names()) {
     const datasets::LabelledPart lp = datasets::build_labelled_part(name);
     const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
-    AnalyzeParams fast_p;
-    fast_p.mode = "fast";
-    fast_p.recognize_features = false;
-    const SolidReport fast = analyze_solid(part, lp.direction, fast_p);
+    const SolidReport fast = fast_report(part, lp.direction);
     AccessResult access = fast.access;
-    ExactParams starved;
-    starved.face_timeout_s = 60;
-    starved.type_budget_fraction = 1e-12;
-    starved.type_by_covering_sheet = false;  // the split decides every type
-    apply_exact(part, access, "exact", starved);
+    apply_exact(part, access, "exact", eq2_starved());
     for (size_t i = 0; i < access.faces.size(); ++i) {
       const FaceAccess& f = access.faces[i];
       const bool flagged = has_reason(f, "exact_type_timeout");
@@ -617,16 +628,10 @@ TEST(Hybrid, ConfirmedType1OfTheRaysSkipsEq2) {
   for (const std::string& name : datasets::labelled_part_names()) {
     const datasets::LabelledPart lp = datasets::build_labelled_part(name);
     const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
-    AnalyzeParams fast_p;
-    fast_p.mode = "fast";
-    fast_p.recognize_features = false;
-    const SolidReport fast = analyze_solid(part, lp.direction, fast_p);
+    const SolidReport fast = fast_report(part, lp.direction);
     AccessResult access = fast.access;
     for (FaceAccess& f : access.faces) add_reason(f, "thin_occluder");
-    ExactParams starved;
-    starved.face_timeout_s = 60;
-    starved.type_budget_fraction = 1e-12;
-    starved.type_by_covering_sheet = false;
+    ExactParams starved = eq2_starved();
     starved.confirm_by_lines = false;  // no face is settled before the sweeps
     apply_exact(part, access, "hybrid", starved);
     for (size_t i = 0; i < access.faces.size(); ++i) {
