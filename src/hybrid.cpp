@@ -315,16 +315,17 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
                    [&](const FaceAccess* a, const FaceAccess* b) {
                      return order(*a) < order(*b);
                    });
+  // Hybrid lends the exact path the rays' type, to stand where exact
+  // confirms the class (ExactParams::type_from_rays); exact mode runs Eq. 2
+  // on every face it finds fully inaccessible.
   for (FaceAccess* f : sent)
-    jobs.push_back(
-        {f->id, &f->occluders,
-         f->access == Access::kFullyInaccessible ? f->inaccessible_type : 0});
+    jobs.push_back({f->id, &f->occluders,
+                    mode == "hybrid" && f->access == Access::kFullyInaccessible
+                        ? f->inaccessible_type
+                        : 0});
   ExactRunStats run;
   // The lines' time comes out of the part's budget.
   ExactParams sweeps = params;
-  // Hybrid keeps the rays' type 1 where exact confirms the class; exact
-  // mode runs Eq. 2 on every face it finds fully inaccessible.
-  sweeps.type_from_rays = mode == "hybrid" && params.type_from_rays_in_hybrid;
   if (sweeps.part_timeout_s > 0)
     sweeps.part_timeout_s =
         std::max(1e-3, sweeps.part_timeout_s - 1e-3 * stats.lines_ms);

@@ -106,17 +106,15 @@ struct ExactParams {
   /// (ExactFaceResult::type_timed_out) and the face keeps its exact class.
   /// Default 0.25.
   double type_budget_fraction = 0.25;
-  /// Where the rays found a face fully inaccessible of type 1 and the exact
-  /// path finds it fully inaccessible too, type 1 stands without Eq. 2's
-  /// split (ExactFaceResult::type_from_rays), the dearest step. Over 54
-  /// reference runs (18 parts x +x, +y, +z) Eq. 2 of such faces took 10 s
-  /// of hybrid's 87 s of exact time, and gave type 1 on all 110 it typed;
-  /// over every face both find fully inaccessible, 97.7 % of the rays'
-  /// type 1 are exact's. The hybrid mode sets it (type_from_rays_in_hybrid);
-  /// exact mode never. Default false.
-  bool type_from_rays = false;
-  /// Whether the hybrid mode sets type_from_rays. Default true.
-  bool type_from_rays_in_hybrid = true;
+  /// A face given with the rays' type 1 (ExactAnalyzer::face's rays_type:
+  /// hybrid gives it, exact mode never) that the exact path finds fully
+  /// inaccessible too keeps type 1 without Eq. 2's split
+  /// (ExactFaceResult::type_from_rays), the dearest step. Over 54 reference
+  /// runs (18 parts x +x, +y, +z) Eq. 2 of such faces took 10 s of hybrid's
+  /// 87 s of exact time, and gave type 1 on all 110 it typed; over every
+  /// face both find fully inaccessible, 97.7 % of the rays' type 1 are
+  /// exact's. Off: Eq. 2 runs on every face. Default true.
+  bool type_from_rays = true;
   /// Type 1 without Eq. 2's split when the sweep of a single piece of a
   /// plane, cylinder, cone, sphere or torus alone cuts away a fully
   /// inaccessible face: that piece is a sheet of the part across the face's
@@ -226,7 +224,7 @@ class ExactAnalyzer {
   /// Bottom.brep +y, face 290 by the sweep of face 289). Never throws for
   /// geometry: failures and timeouts are flagged in the result.
   /// `rays_type`: the rays' type of a face they found fully inaccessible
-  /// (0: none), used only under ExactParams::type_from_rays.
+  /// (0: none; see ExactParams::type_from_rays).
   ExactFaceResult face(FaceId id,
                        const std::vector<FaceId>* occluder_hint = nullptr,
                        int rays_type = 0);

@@ -90,8 +90,8 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
 struct ExactJob {
   FaceId id = 0;
   const std::vector<FaceId>* occluder_hint = nullptr;
-  /// The rays' type where they found the face fully inaccessible, else 0
-  /// (ExactParams::type_from_rays).
+  /// The rays' type where they found the face fully inaccessible and the
+  /// mode is hybrid, else 0 (ExactParams::type_from_rays).
   int rays_type = 0;
 };
 

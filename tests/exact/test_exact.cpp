@@ -89,8 +89,8 @@ TEST(ExactTypeBudget, ClassStaysWhenTheTypeTestRunsOut) {
 
 // Under type_from_rays, a face exact finds fully inaccessible keeps the
 // rays' type 1 without Eq. 2 (which has no budget here: run, it would run
-// out), flagged; where the rays say type 2 or give none, Eq. 2 runs. Off
-// (exact mode), the rays' type is never taken.
+// out), flagged; where the rays say type 2 or give none, Eq. 2 runs. With
+// type_from_rays off, the rays' type is never taken.
 TEST(ExactTypeFromRays, RaysType1StandsWithoutEq2) {
   int checked = 0;
   for (const std::string& name : datasets::labelled_part_names()) {
