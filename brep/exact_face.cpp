@@ -261,10 +261,9 @@ ExactContext::PieceCache& ExactContext::cache(FaceId id) {
   std::optional<PieceCache>& c = cache_.at(static_cast<size_t>(id));
   if (!c) {
     PieceCache pc;
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     pc.pieces = silhouette_split(face(id), d_, sin_band_, fuzzy_);
-    counters_.split_ms +=
-        std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    counters_.split_ms += watch.ms();
     pc.prisms.resize(pc.pieces.size());
     pc.boxes.resize(pc.pieces.size());
     c = std::move(pc);
@@ -285,7 +284,7 @@ const std::vector<SilhouettePiece>& ExactContext::pieces(FaceId id) {
 const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
   PieceCache& c = cache(id);
   if (!c.prisms[k]) {
-    const auto t0 = Clock::now();
+    const Stopwatch watch;
     const SilhouettePiece& p = c.pieces[k];
     TopoDS_Shape shape;
     Bnd_Box box;
@@ -322,8 +321,7 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
     }
     c.prisms[k] = shape;
     c.boxes[k] = box;
-    counters_.prism_ms +=
-        std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    counters_.prism_ms += watch.ms();
   }
   return *c.prisms[k];
 }

@@ -17,6 +17,7 @@
 #include <cstdio>
 
 #include "exact_detail.hpp"
+#include "stages.hpp"
 
 namespace demold {
 namespace brep_detail {
@@ -113,18 +114,14 @@ int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
   ctx.set_deadline(
       std::min(face_deadline, deadline_after(Clock::now(), share)));
   int type = 1;
-  const auto start = Clock::now();
   struct Trace {  // the time of Eq. 2, however it ends
-    Clock::time_point start;
     FaceId id;
+    Stopwatch watch;
     ~Trace() {
       if (trace_level() >= 1)
-        std::fprintf(
-            stderr, "  type of face %d: %.0f ms\n", id,
-            std::chrono::duration<double, std::milli>(Clock::now() - start)
-                .count());
+        std::fprintf(stderr, "  type of face %d: %.0f ms\n", id, watch.ms());
     }
-  } trace{start, id};
+  } trace{id, {}};
   try {
     for (size_t k : ks)
       if (inaccessible_type(ctx, id, k) == 2) {
