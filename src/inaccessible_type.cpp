@@ -147,6 +147,7 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
     columns.push_back(all_columns[i]);
   size_t n = columns.size();
   const Vec3 d = p.direction;
+  const double inf = std::numeric_limits<double>::infinity();
 
   // Per column: free intervals sorted along d. Which interval holds the
   // origin ("start"), and whether the first/last reach -inf/+inf.
@@ -179,7 +180,6 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
   // runs, exact found type 1 on 295 of the 309 positive and negative faces the
   // rays called type 2.
   {
-    const double inf = std::numeric_limits<double>::infinity();
     size_t kept = 0;
     for (size_t c = 0; c < n; ++c) {
       const Interval& a = iv[c][start[c]];
@@ -217,7 +217,6 @@ int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
         {static_cast<uint32_t>(c), static_cast<uint32_t>(start[c])});
   }
   bool reached_top = false, reached_bottom = false;
-  const double inf = std::numeric_limits<double>::infinity();
   while (!stack.empty()) {
     const auto [c, i] = stack.back();
     stack.pop_back();
