@@ -30,7 +30,7 @@ add_library(demold_core STATIC
 target_include_directories(demold_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demold_core PUBLIC demold_brep demold_rays
-                                  PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen
+                                  PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb
                                   SQLite::SQLite3)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 

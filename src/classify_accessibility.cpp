@@ -639,6 +639,9 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // (wire_only, no strip): the interior's verdict, 1 free, 0 blocked; else
   // -1.
   std::vector<std::vector<int8_t>> wire_override(part.faces.size());
+  // The sweeps of the fully inaccessible faces' regions (Eq. 2), and whose.
+  std::vector<SweepJob> sweeps;
+  std::vector<size_t> sweep_face;
   for (size_t fi = 0; fi < part.faces.size(); ++fi) {
     const FaceData& face = part.faces[fi];
     FaceAccess& fa = result.faces[fi];
@@ -855,7 +858,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
 
     fa.occluders.assign(occluders[fi].begin(), occluders[fi].end());
     if (fa.access == Access::kFullyInaccessible) {
-      // Type 1 only if every region's sweep is cut off by the part.
+      // Type 1 only if every region's sweep is cut off by the part: the
+      // sweeps of all faces are traced together below.
       fa.inaccessible_type = 1;
       for (size_t r = 0; r < rs.size(); ++r) {
         // The region's ray origins are the columns of the sweep.
@@ -871,12 +875,15 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         sp.two_sided = rs[r].orientation == Orientation::kPerpendicular;
         sp.step = 1e-5 * size;
         sp.overlap = deflection;
-        if (inaccessible_type(scene, part.mesh, columns, sp) == 2)
-          fa.inaccessible_type = 2;
+        sweeps.push_back({std::move(columns), sp});
+        sweep_face.push_back(fi);
       }
     }
     fa.regions = std::move(rs);
   }
+  const std::vector<int> types = inaccessible_types(scene, part.mesh, sweeps);
+  for (size_t k = 0; k < types.size(); ++k)
+    if (types[k] == 2) result.faces[sweep_face[k]].inaccessible_type = 2;
   // An unsampled piece can shadow the faces beside it as well: its surface
   // rises within the chordal error, where the rays pass under its chords.
   // On r0901_ec.stp along +x, the strip of face 80 past its silhouette

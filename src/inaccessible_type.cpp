@@ -1,6 +1,9 @@
 #include "inaccessible_type.hpp"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -9,28 +12,51 @@
 namespace demold {
 namespace {
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 struct Interval {
-  double lo, hi;  // along the sweep direction, absolute coordinate
+  double lo, hi;  // along the tracer's direction, absolute coordinate
 };
 
-// Free intervals along one ray, from its origin (inside free space) onward:
-// the first starts at the origin, the last runs to infinity if the ray
-// escapes. Entering and leaving material is read from the facet normal, so a
-// doubled hit on a shared edge does not flip the state.
-std::vector<Interval> free_intervals(const RayScene& scene,
-                                     const TaggedMesh& mesh, const Vec3& o,
-                                     const Vec3& dir, const SweepParams& p) {
-  const double base = dot(o, dir);
-  std::vector<Interval> out;
-  const double inf = std::numeric_limits<double>::infinity();
-  bool in_material = false;
-  double free_from = 0;
+// One column's ray through the layers of material, one hit at a time, and
+// the free intervals it found so far: the first starts at the origin (in
+// free space), the last runs to infinity if the ray escapes. Entering and
+// leaving material is read from the facet normal, so a doubled hit on a
+// shared edge does not flip the state. Traced only as far as the flood
+// needs (most sweeps of a fully inaccessible face are settled by the first
+// layer), the intervals are those of a trace through every layer.
+struct Tracer {
+  Vec3 origin, dir;
+  double base = 0;  // dot(origin, dir)
+  double step = 0;  // how far past a hit the next ray starts
+  int max_layers = 0;
   float t_near = 0;
-  for (int layer = 0; layer < p.max_layers; ++layer) {
-    Ray r{o, dir};
+  double free_from = 0;
+  bool in_material = false;
+  bool done = false;
+  int layers = 0;
+  std::vector<Interval> out;
+
+  Tracer(const Vec3& o, const Vec3& d, const SweepParams& p)
+      : origin(o),
+        dir(d),
+        base(dot(o, d)),
+        step(p.step),
+        max_layers(p.max_layers) {
+    if (max_layers <= 0) finish();
+  }
+
+  Ray next_ray() const {
+    Ray r{origin, dir};
     r.t_near = t_near;
-    const RayHit h = scene.intersect(r);
-    if (!h.hit()) break;
+    return r;
+  }
+
+  void advance(const RayHit& h, const TaggedMesh& mesh) {
+    if (!h.hit()) {
+      finish();
+      return;
+    }
     const bool entering = dot(mesh.triangle_normal(h.triangle), dir) < 0;
     if (entering && !in_material) {
       out.push_back({base + free_from, base + h.t});
@@ -39,11 +65,58 @@ std::vector<Interval> free_intervals(const RayScene& scene,
       free_from = h.t;
       in_material = false;
     }
-    t_near = h.t + static_cast<float>(p.step);
+    t_near = h.t + static_cast<float>(step);
+    if (++layers >= max_layers) finish();
   }
-  if (!in_material) out.push_back({base + free_from, inf});
-  // A column cut short by max_layers ends in material: no path to infinity.
-  return out;
+
+  // A column cut short by max_layers in material has no path to infinity.
+  void finish() {
+    if (!in_material) out.push_back({base + free_from, kInf});
+    done = true;
+  }
+
+  // Whether every interval that starts before coordinate `upto` is known.
+  bool known_to(double upto) const {
+    return done || (in_material && base + t_near >= upto);
+  }
+
+  // Traces on, one ray at a time, until known_to(upto).
+  void extend(const RayScene& scene, const TaggedMesh& mesh, double upto) {
+    while (!known_to(upto)) advance(scene.intersect(next_ray()), mesh);
+  }
+};
+
+// Traces every tracer in `tracers` until its first interval is known: one
+// bundle of rays per layer, all at once.
+void trace_first_intervals(const RayScene& scene, const TaggedMesh& mesh,
+                           std::vector<Tracer>& tracers) {
+  std::vector<size_t> active, next;
+  for (size_t i = 0; i < tracers.size(); ++i)
+    if (tracers[i].out.empty()) active.push_back(i);
+  std::vector<Ray> rays;
+  std::vector<RayHit> hits;
+  while (!active.empty()) {
+    rays.clear();
+    for (size_t i : active) rays.push_back(tracers[i].next_ray());
+    scene.intersect(rays, hits);
+    next.clear();
+    for (size_t k = 0; k < active.size(); ++k) {
+      Tracer& t = tracers[active[k]];
+      t.advance(hits[k], mesh);
+      if (t.out.empty()) next.push_back(active[k]);
+    }
+    active.swap(next);
+  }
+}
+
+// The columns a job uses: evenly thinned to max_columns.
+std::vector<SweepColumn> thinned(const std::vector<SweepColumn>& all,
+                                 int max_columns) {
+  std::vector<SweepColumn> columns;
+  const size_t cap = static_cast<size_t>(std::max(1, max_columns));
+  const size_t stride = std::max<size_t>(1, (all.size() + cap - 1) / cap);
+  for (size_t i = 0; i < all.size(); i += stride) columns.push_back(all[i]);
+  return columns;
 }
 
 // Symmetric k-nearest-neighbour links between 2D points, through a uniform
@@ -134,118 +207,183 @@ bool blocked_across(const RayScene& scene, const Vec3& a, const Vec3& b,
   return scene.intersect(r).hit();
 }
 
-}  // namespace
-
-int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
-                      const std::vector<SweepColumn>& all_columns,
-                      const SweepParams& p) {
-  if (all_columns.empty()) return 1;
-  std::vector<SweepColumn> columns;
-  const size_t stride =
-      (all_columns.size() + p.max_columns - 1) / p.max_columns;
-  for (size_t i = 0; i < all_columns.size(); i += std::max<size_t>(1, stride))
-    columns.push_back(all_columns[i]);
-  size_t n = columns.size();
-  const Vec3 d = p.direction;
-  const double inf = std::numeric_limits<double>::infinity();
-
-  // Per column: free intervals sorted along d. Which interval holds the
-  // origin ("start"), and whether the first/last reach -inf/+inf.
-  std::vector<std::vector<Interval>> iv(n);
-  std::vector<size_t> start(n);
-  for (size_t c = 0; c < n; ++c) {
-    std::vector<Interval> up =
-        free_intervals(scene, mesh, columns[c].origin, d, p);
-    if (p.two_sided) {
-      std::vector<Interval> down =
-          free_intervals(scene, mesh, columns[c].origin, -d, p);
-      // Down-ray coordinates are along -d: negate and merge the shared first
-      // interval (both start at the origin).
-      std::vector<Interval> col;
-      for (size_t k = down.size(); k-- > 1;)
-        col.push_back({-down[k].hi, -down[k].lo});
-      col.push_back({-down[0].hi, up[0].hi});
-      start[c] = col.size() - 1;
-      for (size_t k = 1; k < up.size(); ++k) col.push_back(up[k]);
-      iv[c] = std::move(col);
-    } else {
-      start[c] = 0;
-      iv[c] = std::move(up);
-    }
+// One sweep's columns, each an up tracer (along d) and, for a two-sided
+// sweep, a down one (along -d). An interval is named by its column, side
+// (0 up, 1 down) and index on that side; the start, (c, 0, 0), holds the
+// origin (for a two-sided sweep, the first intervals of both sides merged).
+class Sweep {
+ public:
+  Sweep(const RayScene& scene, const TaggedMesh& mesh,
+        std::vector<SweepColumn> columns, Tracer* up, Tracer* down,
+        const SweepParams& p)
+      : scene_(scene), mesh_(mesh), p_(p), columns_(std::move(columns)) {
+    const size_t n = columns_.size();
+    for (size_t c = 0; c < n; ++c)
+      sides_.push_back({&up[c], p.two_sided ? &down[c] : nullptr});
   }
-  // The face is fully inaccessible: a column that runs straight out of the
-  // sweep is one whose sample the class did not count (a wire sample off
-  // the face's edge, a sample held back), and no path of the face's own
-  // free space. Linked in, it made the face type 2: over 54 exact reference
-  // runs, exact found type 1 on 295 of the 309 positive and negative faces the
-  // rays called type 2.
-  {
+
+  int type() {
+    size_t n = columns_.size();
+    if (n == 0) return 1;
+    // The face is fully inaccessible: a column that runs straight out of
+    // the sweep is one whose sample the class did not count (a wire sample
+    // off the face's edge, a sample held back), and no path of the face's
+    // own free space. Linked in, it made the face type 2: over 54 exact
+    // reference runs, exact found type 1 on 295 of the 309 positive and
+    // negative faces the rays called type 2.
     size_t kept = 0;
     for (size_t c = 0; c < n; ++c) {
-      const Interval& a = iv[c][start[c]];
-      if (a.hi == inf || (p.two_sided && a.lo == -inf)) continue;
-      if (kept != c) {
-        columns[kept] = columns[c];
-        iv[kept] = std::move(iv[c]);
-        start[kept] = start[c];
-      }
+      const Interval a = start(c);
+      if (a.hi == kInf || (p_.two_sided && a.lo == -kInf)) continue;
+      columns_[kept] = columns_[c];
+      sides_[kept] = sides_[c];
       ++kept;
     }
     if (kept == 0) return 2;  // every column runs out: not cut off
     n = kept;
-    columns.resize(n);
-    iv.resize(n);
-    start.resize(n);
-  }
+    columns_.resize(n);
+    sides_.resize(n);
 
-  // Lateral neighbours: nearest columns in the plane across d.
-  const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  const Vec3 e1 = normalized(cross(d, helper)), e2 = cross(d, e1);
-  std::vector<std::pair<double, double>> q(n);
-  for (size_t c = 0; c < n; ++c)
-    q[c] = {dot(columns[c].origin, e1), dot(columns[c].origin, e2)};
-  const std::vector<std::vector<uint32_t>> nbr =
-      nearest_neighbours(q, std::min<size_t>(p.neighbours, n - 1));
+    // Lateral neighbours: nearest columns in the plane across d.
+    const Vec3 d = p_.direction;
+    const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 e1 = normalized(cross(d, helper)), e2 = cross(d, e1);
+    std::vector<std::pair<double, double>> q(n);
+    for (size_t c = 0; c < n; ++c)
+      q[c] = {dot(columns_[c].origin, e1), dot(columns_[c].origin, e2)};
+    const std::vector<std::vector<uint32_t>> nbr =
+        nearest_neighbours(q, std::min<size_t>(p_.neighbours, n - 1));
 
-  // Flood the free space from the intervals touching the face.
-  std::vector<std::vector<char>> seen(n);
-  for (size_t c = 0; c < n; ++c) seen[c].assign(iv[c].size(), 0);
-  std::vector<std::pair<uint32_t, uint32_t>> stack;
-  for (size_t c = 0; c < n; ++c) {
-    seen[c][start[c]] = 1;
-    stack.push_back(
-        {static_cast<uint32_t>(c), static_cast<uint32_t>(start[c])});
-  }
-  bool reached_top = false, reached_bottom = false;
-  while (!stack.empty()) {
-    const auto [c, i] = stack.back();
-    stack.pop_back();
-    const Interval& a = iv[c][i];
-    if (a.hi == inf) reached_top = true;
-    if (a.lo == -inf) reached_bottom = true;
-    for (uint32_t o : nbr[c])
-      for (uint32_t j = 0; j < iv[o].size(); ++j) {
-        if (seen[o][j]) continue;
-        const Interval& b = iv[o][j];
-        const double lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
-        if (hi - lo <= p.overlap) continue;
-        // Past the face's own free space (an interval beyond material),
-        // a wall along d between the columns, which no column's ray sees,
-        // may part them: a ray across, at mid-overlap, must be free.
-        if ((i != start[c] || j != start[o]) && p.lateral_check &&
-            blocked_across(scene, columns[c].origin, columns[o].origin, d,
-                           hi == inf    ? lo + 2 * p.overlap
-                           : lo == -inf ? hi - 2 * p.overlap
-                                        : 0.5 * (lo + hi)))
-          continue;
-        seen[o][j] = 1;
-        stack.push_back({o, j});
+    // Flood the free space from the intervals touching the face.
+    seen_.assign(n, {});
+    std::vector<Node> stack;
+    for (size_t c = 0; c < n; ++c) {
+      mark({static_cast<uint32_t>(c), 0, 0});
+      stack.push_back({static_cast<uint32_t>(c), 0, 0});
+    }
+    bool reached_top = false, reached_bottom = false;
+    while (!stack.empty()) {
+      const Node at = stack.back();
+      stack.pop_back();
+      const Interval a = interval(at);
+      if (a.hi == kInf) reached_top = true;
+      if (a.lo == -kInf) reached_bottom = true;
+      // Settled: the face's free space reaches both ends.
+      if (reached_top && (reached_bottom || !p_.two_sided)) return 2;
+      for (uint32_t o : nbr[at.column]) {
+        // Every interval of column o that can overlap a, traced.
+        sides_[o][0]->extend(scene_, mesh_, a.hi);
+        if (p_.two_sided) sides_[o][1]->extend(scene_, mesh_, -a.lo);
+        for (uint8_t side = 0; side < (p_.two_sided ? 2 : 1); ++side) {
+          const size_t count = sides_[o][side]->out.size();
+          for (uint32_t k = side; k < count; ++k) {
+            const Node other{o, side, k};
+            if (seen(other)) continue;
+            const Interval b = interval(other);
+            const double lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
+            if (hi - lo <= p_.overlap) continue;
+            // Past the face's own free space (an interval beyond material),
+            // a wall along d between the columns, which no column's ray
+            // sees, may part them: a ray across, at mid-overlap, must be
+            // free.
+            if ((at.index != 0 || k != 0) && p_.lateral_check &&
+                blocked_across(scene_, columns_[at.column].origin,
+                               columns_[o].origin, d,
+                               hi == kInf    ? lo + 2 * p_.overlap
+                               : lo == -kInf ? hi - 2 * p_.overlap
+                                             : 0.5 * (lo + hi)))
+              continue;
+            mark(other);
+            stack.push_back(other);
+          }
+        }
       }
+    }
+    // Several bodies in Bswept − O (Eq. 2) if the face's free space misses
+    // an end of the sweep.
+    const bool split = !reached_top || (p_.two_sided && !reached_bottom);
+    return split ? 1 : 2;
   }
-  // Several bodies in Bswept − O (Eq. 2) if the face's free space misses an
-  // end of the sweep.
-  const bool split = !reached_top || (p.two_sided && !reached_bottom);
-  return split ? 1 : 2;
+
+ private:
+  struct Node {
+    uint32_t column;
+    uint8_t side;    // 0 up, 1 down
+    uint32_t index;  // on that side; (0, 0) is the start
+  };
+
+  // The start interval of column c, along d.
+  Interval start(size_t c) const {
+    const Interval up = sides_[c][0]->out[0];
+    if (!p_.two_sided) return up;
+    return {-sides_[c][1]->out[0].hi, up.hi};
+  }
+
+  // An interval along d.
+  Interval interval(const Node& n) const {
+    if (n.index == 0) return start(n.column);
+    const Interval& i = sides_[n.column][n.side]->out[n.index];
+    return n.side == 0 ? i : Interval{-i.hi, -i.lo};
+  }
+
+  std::vector<char>& seen_side(const Node& n) {
+    return seen_[n.column][n.side];
+  }
+  bool seen(const Node& n) {
+    const std::vector<char>& s = seen_side(n);
+    return n.index < s.size() && s[n.index];
+  }
+  void mark(const Node& n) {
+    std::vector<char>& s = seen_side(n);
+    if (s.size() <= n.index) s.resize(n.index + 1, 0);
+    s[n.index] = 1;
+  }
+
+  const RayScene& scene_;
+  const TaggedMesh& mesh_;
+  const SweepParams& p_;
+  std::vector<SweepColumn> columns_;
+  std::vector<std::array<Tracer*, 2>> sides_;
+  std::vector<std::array<std::vector<char>, 2>> seen_;
+};
+
+}  // namespace
+
+std::vector<int> inaccessible_types(const RayScene& scene,
+                                    const TaggedMesh& mesh,
+                                    const std::vector<SweepJob>& jobs) {
+  // The first interval of every column, of every job, traced together.
+  std::vector<std::vector<SweepColumn>> columns(jobs.size());
+  std::vector<size_t> first(jobs.size() + 1, 0);
+  std::vector<Tracer> tracers;
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const SweepParams& p = jobs[j].params;
+    columns[j] = thinned(jobs[j].columns, p.max_columns);
+    first[j] = tracers.size();
+    for (const SweepColumn& c : columns[j])
+      tracers.emplace_back(c.origin, p.direction, p);
+    if (p.two_sided)
+      for (const SweepColumn& c : columns[j])
+        tracers.emplace_back(c.origin, -p.direction, p);
+  }
+  first[jobs.size()] = tracers.size();
+  trace_first_intervals(scene, mesh, tracers);
+  // The floods trace on, each in its own columns: in parallel.
+  std::vector<int> types(jobs.size(), 1);
+  tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t j) {
+    const SweepParams& p = jobs[j].params;
+    Tracer* up = tracers.data() + first[j];
+    Tracer* down = p.two_sided ? up + columns[j].size() : nullptr;
+    Sweep sweep(scene, mesh, std::move(columns[j]), up, down, p);
+    types[j] = sweep.type();
+  });
+  return types;
+}
+
+int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
+                      const std::vector<SweepColumn>& columns,
+                      const SweepParams& params) {
+  return inaccessible_types(scene, mesh, {SweepJob{columns, params}})[0];
 }
 
 }  // namespace demold

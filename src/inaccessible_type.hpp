@@ -32,11 +32,29 @@ struct SweepParams {
 
 /// Returns 1 if the free space touching the face is cut off from the end of
 /// the sweep (Bswept − O has several bodies: one connected obstacle shadows
-/// the face), else 2. Traces the columns through every layer of material
-/// and links free intervals of neighbouring columns (nearest in the plane
-/// across the sweep) where they overlap.
+/// the face), else 2. Follows the columns through the layers of material
+/// (up to max_layers, as far as the links need) and links free intervals of
+/// neighbouring columns (nearest in the plane across the sweep) where they
+/// overlap.
 int inaccessible_type(const RayScene& scene, const TaggedMesh& mesh,
                       const std::vector<SweepColumn>& columns,
                       const SweepParams& params);
+
+/// One sweep of inaccessible_types: its columns and parameters.
+struct SweepJob {
+  std::vector<SweepColumn> columns;
+  SweepParams params;
+};
+
+/// inaccessible_type of every job, the same answers, faster: the first
+/// free interval of every column of every job is traced in one bundle of
+/// rays per layer, and each job's flood then traces its columns further,
+/// one ray at a time, only where a neighbour's interval reaches past what
+/// is known (a trace through every layer of every column, one ray at a
+/// time, took 420 of the 526 ms of the rays' classification of
+/// sparkfun/M.2-E.step along +x). The floods run in parallel (oneTBB).
+std::vector<int> inaccessible_types(const RayScene& scene,
+                                    const TaggedMesh& mesh,
+                                    const std::vector<SweepJob>& jobs);
 
 }  // namespace demold

@@ -107,5 +107,76 @@ TEST(InaccessibleType, AWallAlongTheSweepPartsTheColumnsBesideIt) {
   EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, p), 2);
 }
 
+// A floor (z = 0, x 0..10) under two overhangs: block A (z 4..6) from the
+// left wall to x = 5, block B (z 8..10) from the right wall to x = 5,
+// extruded along y by 20:
+//
+//   z=12 _
+//   z=10| |     _____
+//       | |  B |     |
+//   z=8 | |    |___  |
+//   z=6 | |____    | |
+//       |  A   |   | |
+//   z=4 | |____|   | |
+//   z=0 | |________| |
+//   z=-1|____________|
+//     x=-1 0   5  10 11
+//
+// Every column of the floor meets a block, but its free space runs from
+// under B, between the blocks (z 6..8), to above A and out: type 2, found
+// only past A (the third interval of the columns under it). The columns
+// under A alone are cut off: type 1.
+std::vector<Point2> two_overhangs() {
+  return {{-1, -1}, {11, -1}, {11, 10}, {5, 10}, {5, 8}, {10, 8}, {10, 0},
+          {0, 0},   {0, 4},   {5, 4},   {5, 6},  {0, 6}, {0, 12}, {-1, 12}};
+}
+
+std::vector<SweepColumn> floor_between(double x0, double x1) {
+  std::vector<SweepColumn> out;
+  for (int i = 0; i <= 9; ++i)
+    for (int j = 0; j <= 9; ++j)
+      out.push_back({{x0 + (x1 - x0) * i / 9.0, 1.0 + 2.0 * j, 0.01}});
+  return out;
+}
+
+TEST(InaccessibleType, FreeSpaceRoundAnOverhangReachesTheTop) {
+  const PartData part = extruded_part(two_overhangs(), 20);
+  const RayScene scene(part.mesh);
+  const std::vector<SweepColumn> floor = floor_between(0.3, 9.7);
+  SweepParams p = up();
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 2);
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, floor_between(0.3, 4.7), p), 1);
+  // Traced no further than A, the columns under it end in material: the
+  // path above A is not seen.
+  p.max_layers = 1;
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 1);
+}
+
+// The sweeps of a part are traced in one bundle: each keeps its own
+// columns, parameters and answer.
+TEST(InaccessibleType, SweepsTracedTogetherKeepTheirOwnTypes) {
+  const PartData part = extruded_part(two_overhangs(), 20);
+  const RayScene scene(part.mesh);
+  std::vector<SweepJob> jobs;
+  jobs.push_back({floor_between(0.3, 4.7), up()});
+  jobs.push_back({floor_between(0.3, 9.7), up()});
+  jobs.push_back({floor_between(0.3, 9.7), up()});
+  jobs.back().params.max_layers = 1;
+  // Under A's bottom face, swept down: the floor below cuts it off.
+  SweepParams down = up();
+  down.direction = {0, 0, -1};
+  std::vector<SweepColumn> under_a;
+  for (const SweepColumn& c : floor_between(0.3, 4.7))
+    under_a.push_back({{c.origin.x, c.origin.y, 3.99}});
+  jobs.push_back({under_a, down});
+  const std::vector<int> types = inaccessible_types(scene, part.mesh, jobs);
+  ASSERT_EQ(types.size(), jobs.size());
+  EXPECT_EQ(types, (std::vector<int>{1, 2, 1, 1}));
+  for (size_t j = 0; j < jobs.size(); ++j)
+    EXPECT_EQ(types[j], inaccessible_type(scene, part.mesh, jobs[j].columns,
+                                          jobs[j].params))
+        << j;
+}
+
 }  // namespace
 }  // namespace demold
