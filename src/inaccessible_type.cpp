@@ -275,13 +275,12 @@ class Sweep {
         sides_[o][0]->extend(scene_, mesh_, a.hi);
         if (p_.two_sided) sides_[o][1]->extend(scene_, mesh_, -a.lo);
         for (uint8_t side = 0; side < (p_.two_sided ? 2 : 1); ++side) {
-          const size_t count = sides_[o][side]->out.size();
-          for (uint32_t k = side; k < count; ++k) {
+          auto visit = [&](uint32_t k) {
             const Node other{o, side, k};
-            if (seen(other)) continue;
+            if (seen(other)) return;
             const Interval b = interval(other);
             const double lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
-            if (hi - lo <= p_.overlap) continue;
+            if (hi - lo <= p_.overlap) return;
             // Past the face's own free space (an interval beyond material),
             // a wall along d between the columns, which no column's ray
             // sees, may part them: a ray across, at mid-overlap, must be
@@ -292,10 +291,23 @@ class Sweep {
                                hi == kInf    ? lo + 2 * p_.overlap
                                : lo == -kInf ? hi - 2 * p_.overlap
                                              : 0.5 * (lo + hi)))
-              continue;
+              return;
             mark(other);
             stack.push_back(other);
-          }
+          };
+          if (side == 0) visit(0);  // the start
+          // Past the start, a side's intervals run away from the face (up
+          // along d, down against it, each in its own coordinate): those
+          // that can overlap a run from the first that ends past it (by
+          // bisection) to the last that starts before its other end.
+          const std::vector<Interval>& out = sides_[o][side]->out;
+          const double near = side == 0 ? a.lo : -a.hi;
+          const double far = side == 0 ? a.hi : -a.lo;
+          auto k = std::partition_point(
+              out.begin() + 1, out.end(),
+              [&](const Interval& i) { return i.hi <= near; });
+          for (; k != out.end() && k->lo < far; ++k)
+            visit(static_cast<uint32_t>(k - out.begin()));
         }
       }
     }
@@ -356,6 +368,10 @@ std::vector<int> inaccessible_types(const RayScene& scene,
   std::vector<std::vector<SweepColumn>> columns(jobs.size());
   std::vector<size_t> first(jobs.size() + 1, 0);
   std::vector<Tracer> tracers;
+  size_t count = 0;
+  for (const SweepJob& job : jobs)
+    count += job.columns.size() * (job.params.two_sided ? 2 : 1);
+  tracers.reserve(count);  // (at most: thinning drops some)
   for (size_t j = 0; j < jobs.size(); ++j) {
     const SweepParams& p = jobs[j].params;
     columns[j] = thinned(jobs[j].columns, p.max_columns);
