@@ -206,16 +206,31 @@ LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
     // face and faces the line's way (sparkfun/Tactal_Switch_THRU along
     // +x: of 16 faces whose lines did not all agree, 14 failed only
     // there).
-    if (!s.exact_point && (!impl_->project(s.face, s.point, point, normal) ||
-                           (!s.both_ways && dot(normal, s.direction) <= 0)))
+    if (!s.exact_point && !impl_->project(s.face, s.point, point, normal))
+      return LineVerdict::kUnsure;
+    bool both_ways = s.both_ways;
+    Vec3 direction = s.direction;
+    FaceId hint = s.hit[0];
+    if (both_ways && s.by_normal) {
+      // Along the side the exact normal faces, as on a directed piece.
+      const double nd = dot(normal, s.direction);
+      if (nd != 0) {
+        both_ways = false;
+        if (nd < 0) {
+          direction = s.direction * -1.0;
+          hint = s.hit[1];
+        }
+      }
+    }
+    if (!s.exact_point && !both_ways && dot(normal, direction) <= 0)
       return LineVerdict::kUnsure;
     const Vec3 origin =
-        s.both_ways ? point + normal * impl_->perpendicular_offset : point;
+        both_ways ? point + normal * impl_->perpendicular_offset : point;
     // As the exact path's offset body, a perpendicular face's lines ignore
     // the face itself.
-    const FaceId skip = s.both_ways ? s.face : 0;
-    const LineVerdict a = impl_->cast(origin, s.direction, s.hit[0], skip);
-    if (!s.both_ways || a == LineVerdict::kFree) return a;
+    const FaceId skip = both_ways ? s.face : 0;
+    const LineVerdict a = impl_->cast(origin, direction, hint, skip);
+    if (!both_ways || a == LineVerdict::kFree) return a;
     const LineVerdict b =
         impl_->cast(origin, s.direction * -1.0, s.hit[1], skip);
     if (b == LineVerdict::kFree) return b;

@@ -181,6 +181,24 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
   return true;
 }
 
+// The sample as the exact path sees it. A dual cylinder, cone, sphere or
+// torus is split at its silhouette (n.d = 0) into a positive and a negative
+// piece, never a perpendicular one: a sample of the rays' perpendicular
+// strip along its silhouette lies on one of them, and is decided, as there,
+// along that piece's way (+d or -d), from the face itself
+// (DoubtfulSample::by_normal). As a perpendicular one, its line ignored the
+// face and was not followed past it: on occt/r0901_ec.stp along +y, lines
+// from such samples of 8 cylinders and spheres came out free where the
+// face curves into them, and exact finds all 8 fully inaccessible.
+DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
+  const bool curved =
+      f.surface == SurfaceType::kCylinder || f.surface == SurfaceType::kCone ||
+      f.surface == SurfaceType::kSphere || f.surface == SurfaceType::kTorus;
+  DoubtfulSample q = s;
+  q.by_normal = s.both_ways && f.orientation == Orientation::kDual && curved;
+  return q;
+}
+
 }  // namespace
 
 void confirm_by_lines(const PartData& part, AccessResult& access,
@@ -220,7 +238,7 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
         if (!s.witness || need[s.free] == 0) continue;
         ++stats.lines_cast;
         ++cast;
-        const LineVerdict v = lines->verdict(s);
+        const LineVerdict v = lines->verdict(as_exact_sees(s, f));
         if (v != LineVerdict::kUnsure && (v == LineVerdict::kFree) == s.free)
           --need[s.free];
         if (need[0] == 0 && need[1] == 0) break;
@@ -249,7 +267,7 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
       if (!rests_on(i)) continue;
       const DoubtfulSample& s = access.doubtful_samples[i];
       ++stats.lines_cast;
-      if (!agrees(s, lines->verdict(s), f.access)) {
+      if (!agrees(s, lines->verdict(as_exact_sees(s, f)), f.access)) {
         all = false;
         break;
       }

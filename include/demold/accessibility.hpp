@@ -200,6 +200,12 @@ struct DoubtfulSample {
   Vec3 normal;             ///< unit outward normal of the exact surface
   Vec3 direction;          ///< unit: the region's +d or -d (perpendicular: +d)
   bool both_ways = false;  ///< perpendicular: free if free along +d or -d
+  /// With both_ways: decide it instead along +d or -d by the side of the
+  /// exact surface's normal at the point (n.d > 0: +d), from the face
+  /// itself, as on a directed face; both ways where n.d is 0. Set by
+  /// hybrid's lines for the strips of dual faces that the exact path splits
+  /// into directed pieces only (ExactLines::verdict).
+  bool by_normal = false;
   /// False where `point` is a mesh point off a curved surface (the
   /// centroid that stands in for an unsampled region): ExactLines starts
   /// its line from the point's foot on the exact surface.

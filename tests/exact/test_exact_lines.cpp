@@ -25,6 +25,7 @@ namespace demold {
 namespace {
 
 using datasets::detail::box;
+using datasets::detail::cut;
 using datasets::detail::fuse;
 
 // A 20 x 20 x 5 block with a lid over x 2..10 at z 8..9, on a pillar
@@ -178,6 +179,35 @@ TEST(ExactLines, AMeshPointOffACurvedFaceStartsOnItsFoot) {
   on.point = Vec3{5, 10, 7} + on.normal * 3.0;
   on.exact_point = true;
   EXPECT_EQ(lines.verdict(on), LineVerdict::kBlocked);
+}
+
+// A hole across d (along x, radius 2, at z 5) through a 20 x 20 x 10 block:
+// one dual cylinder face, which the exact path splits at its silhouette (z
+// = 5) into a lower and an upper half, both fully inaccessible along d = z.
+// A sample of the rays' perpendicular strip there, taken as perpendicular,
+// ignores the hole's own wall, is not followed past it, and comes out free;
+// decided by its normal's side (by_normal), as on the half it lies on, it
+// meets the hole's wall: blocked.
+TEST(ExactLines, AStripSampleOfADualCylinderIsDecidedAsItsPiece) {
+  const TopoDS_Shape shape =
+      cut(box({0, 0, 0}, {20, 20, 10}),
+          datasets::detail::cylinder({-1, 10, 5}, {1, 0, 0}, {0, 0, 1}, 2, 22));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  const FaceId hole = datasets::face_at_probe(shape, {10, 12, 5}, 1e-6);
+  ASSERT_GT(hole, 0);
+  const Vec3 up{0, 0, 1};
+  ExactLines lines(part);
+  for (const double tilt : {-0.001, 0.001}) {
+    // On the wall at y = 8 (normal towards the axis, +y), tilted off
+    // perpendicular by `tilt` radians.
+    const Vec3 normal{0, std::cos(tilt), -std::sin(tilt)};
+    DoubtfulSample s =
+        sample(hole, Vec3{10, 10, 5} - normal * 2.0, normal, up, false);
+    s.both_ways = true;
+    EXPECT_EQ(lines.verdict(s), LineVerdict::kFree) << tilt;
+    s.by_normal = true;
+    EXPECT_EQ(lines.verdict(s), LineVerdict::kBlocked) << tilt;
+  }
 }
 
 // An AccessResult for the lid block where face `id` has the given class,
@@ -484,6 +514,42 @@ TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsSent) {
   EXPECT_EQ(h.lines_confirmed, 0);
   EXPECT_EQ(h.source, "exact");
   EXPECT_EQ(h.access, Access::kFullyInaccessible);
+}
+
+// On occt/r0901_ec.stp along +y, eight dual cylinders and spheres are fully
+// inaccessible by the rays, with doubts about samples of their
+// perpendicular strips. Lines from those, decided as the halves they lie on
+// (DoubtfulSample::by_normal), agree with the rays and keep the faces from
+// the sweeps; exact finds them fully inaccessible. As perpendicular
+// samples, their lines came out free and all eight were sent.
+TEST(ConfirmByLines, StripSamplesOfDualCylindersAndSpheresConfirmThem) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{0, 1, 0};
+  AnalyzeParams p;
+  p.recognize_features = false;
+  p.mode = "fast";
+  SolidReport fast = analyze_solid(part, d, p);
+  ExactStats stats;
+  confirm_by_lines(part, fast.access, patient_exact(), stats);
+  for (const FaceId id : {145, 150, 157, 186, 197, 267, 322, 368}) {
+    SCOPED_TRACE("face " + std::to_string(id));
+    const FaceAccess& f = fast.access.faces[static_cast<size_t>(id - 1)];
+    EXPECT_EQ(f.orientation, Orientation::kDual);
+    EXPECT_EQ(f.access, Access::kFullyInaccessible);
+    EXPECT_GT(f.lines_confirmed, 0);
+    EXPECT_FALSE(hybrid_sends(f));
+  }
+  // Exact agrees, on the smallest three (a few tenths of a second each).
+  ExactAnalyzer exact(part, d, patient_exact());
+  for (const FaceId id : {157, 186, 322}) {
+    const ExactFaceResult e = exact.face(id);
+    ASSERT_FALSE(e.failed || e.timed_out) << id;
+    EXPECT_EQ(e.access, Access::kFullyInaccessible) << id;
+  }
 }
 
 }  // namespace
