@@ -162,8 +162,11 @@ struct ExactParams {
   /// fewer, and changed no class.
   int max_lines_per_face = 2000;
   /// All of a solid's lines stop once they have taken this share of
-  /// part_timeout_s; the faces left go to the sweeps. Default 0.2.
-  double lines_budget_fraction = 0.2;
+  /// part_timeout_s; the faces left go to the sweeps. Default 0.5: at 0.2,
+  /// occt/Bottom.brep along +z (lines 450-650 ms from run to run) reached
+  /// the 600 ms of the default budget in some runs, and 17 faces more went
+  /// to the sweeps, which cost far more than their lines.
+  double lines_budget_fraction = 0.5;
   /// Hard budgets (run_exact_checks, src/exact_worker.cpp; ExactAnalyzer
   /// itself ignores these): OCCT's booleans poll the user break only between
   /// stages, and one face-face intersection can run for tens of seconds (a
