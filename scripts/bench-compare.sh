@@ -12,6 +12,9 @@
 # Usage: scripts/bench-compare.sh [DIR]
 #   DIRECTIONS="+x -x +y -y +z -z"  EXACT_TIMEOUT=10 (s per face)
 #   PART_TIMEOUT=600 (s per solid)   NAIVE=1 (0: skip the baseline)
+#   HYBRID_TIMEOUT, HYBRID_PART_TIMEOUT: the hybrid run's own budgets
+#   (default: the exact run's), e.g. 1 and 3 for hybrid as it ships against
+#   a patient exact reference.
 # Skips cleanly (exit 0) when DIR does not exist.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -30,6 +33,10 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 naive_flag=""
 [ "$naive" = 1 ] && naive_flag="--exact-naive"
+hybrid_flags=""
+[ -n "${HYBRID_TIMEOUT:-}" ] && hybrid_flags="--hybrid-timeout $HYBRID_TIMEOUT"
+[ -n "${HYBRID_PART_TIMEOUT:-}" ] &&
+  hybrid_flags="$hybrid_flags --hybrid-part-timeout $HYBRID_PART_TIMEOUT"
 
 # Valid parts: the MANIFEST's valid=1 rows when there is one, else all.
 if [ -f "$dir/MANIFEST.tsv" ]; then
@@ -49,7 +56,7 @@ while read -r name; do
     set +e
     "$exe" compare "$dir/$name" -d "$d" -q --json "$tmp/c.json" $naive_flag \
       --exact-timeout "$face_timeout" --exact-part-timeout "$part_timeout" \
-      2>"$tmp/err"
+      $hybrid_flags 2>"$tmp/err"
     code=$?
     set -e
     if [ $code -ne 0 ]; then

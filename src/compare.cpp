@@ -139,7 +139,8 @@ void accumulate_agreement(int32_t solid_index, const AccessResult& mode,
 }
 
 CompareReport compare_file(const std::string& path, const Vec3& direction,
-                           AnalyzeParams params, bool naive) {
+                           AnalyzeParams params, bool naive,
+                           const HybridBudgets& hybrid_budgets) {
   CompareReport report;
   report.input = path;
   report.direction = normalized(direction);
@@ -156,7 +157,12 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
 
     // Hybrid: the same rays, then the exact path on the ambiguous faces.
     AccessResult hybrid = fast.access;
-    const ExactStats hs = apply_exact(part, hybrid, "hybrid", params.exact);
+    ExactParams hybrid_exact = params.exact;
+    if (hybrid_budgets.face_timeout_s >= 0)
+      hybrid_exact.face_timeout_s = hybrid_budgets.face_timeout_s;
+    if (hybrid_budgets.part_timeout_s >= 0)
+      hybrid_exact.part_timeout_s = hybrid_budgets.part_timeout_s;
+    const ExactStats hs = apply_exact(part, hybrid, "hybrid", hybrid_exact);
     report.hybrid_ms += fast_ms + hs.ms;
     report.hybrid_sent += hs.sent;
 

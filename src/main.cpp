@@ -178,6 +178,17 @@ int main(int argc, char** argv) {
   // Benchmark only: also time the naive per-face prism-and-boolean.
   compare->add_flag("--exact-naive", compare_naive)->group("");
   add_exact_options(compare);
+  demold::HybridBudgets hybrid_budgets;
+  compare
+      ->add_option("--hybrid-timeout", hybrid_budgets.face_timeout_s,
+                   "the hybrid run's budget of one face's exact check, "
+                   "seconds (default: --exact-timeout's)")
+      ->check(CLI::NonNegativeNumber);
+  compare
+      ->add_option("--hybrid-part-timeout", hybrid_budgets.part_timeout_s,
+                   "the hybrid run's budget of one solid's exact checks, "
+                   "seconds (default: --exact-part-timeout's)")
+      ->check(CLI::NonNegativeNumber);
 
   demold::ScreenCommands catalogue_commands;
   demold::add_screen_commands(app, catalogue_commands);
@@ -222,8 +233,8 @@ int main(int argc, char** argv) {
     try {
       Watchdog watchdog(timeout_s);
       const demold::Vec3 d = demold::parse_direction(compare_direction);
-      const demold::CompareReport report =
-          demold::compare_file(compare_path, d, params, compare_naive);
+      const demold::CompareReport report = demold::compare_file(
+          compare_path, d, params, compare_naive, hybrid_budgets);
       const bool json_to_stdout = compare_json == "-";
       if (!compare_quiet && !json_to_stdout)
         demold::print_compare(std::cout, report);

@@ -63,11 +63,20 @@ struct CompareReport {
   double naive_ratio() const { return exact_ms > 0 ? naive_ms / exact_ms : 0; }
 };
 
+/// The budgets of compare's hybrid run where they differ from the exact
+/// run's (params.exact): a patient exact reference against hybrid as it
+/// ships. Seconds; negative: the exact run's.
+struct HybridBudgets {
+  double face_timeout_s = -1;  ///< ExactParams::face_timeout_s of hybrid
+  double part_timeout_s = -1;  ///< ExactParams::part_timeout_s of hybrid
+};
+
 /// Reads `path` once and runs fast, hybrid and exact on every solid along
 /// the unit `direction` (and the naive baseline when `naive`). params.mode
 /// is ignored. Throws demold::Error for bad input, like analyze_file.
 CompareReport compare_file(const std::string& path, const Vec3& direction,
-                           AnalyzeParams params, bool naive = false);
+                           AnalyzeParams params, bool naive = false,
+                           const HybridBudgets& hybrid_budgets = {});
 
 /// Compares a mode's classification with the exact one, face by face.
 void accumulate_agreement(int32_t solid_index, const AccessResult& mode,

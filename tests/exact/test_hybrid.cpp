@@ -12,6 +12,7 @@
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepTools.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <filesystem>
@@ -770,6 +771,29 @@ TEST_F(CliModes, CompareJsonHasAgreementsAndTimes) {
   EXPECT_EQ(run("compare /nonexistent.step -d +z").code, 3);
   EXPECT_EQ(run("compare " + part("t_slot") + " -d 0,0,0").code, 6);
   EXPECT_EQ(run("compare " + part("t_slot")).code, 2);
+}
+
+// compare's hybrid run can have budgets of its own (--hybrid-timeout,
+// --hybrid-part-timeout): a patient exact reference against hybrid as it
+// ships. Under the thin bridge, hybrid with the exact run's budgets finds
+// the shadow the rays miss; with no time for its exact checks it keeps the
+// rays' classes, and misses that undercut as fast does.
+TEST_F(CliModes, CompareGivesHybridItsOwnBudgets) {
+  const std::string path = (dir_ / "thin_bridge.brep").string();
+  ASSERT_TRUE(BRepTools::Write(thin_bridge(), path.c_str()));
+  const std::string base = "compare " + path + " -d +z --samples 2000 --json -";
+  const CliRun same = run(base);
+  ASSERT_EQ(same.code, 0);
+  const nlohmann::json a = nlohmann::json::parse(same.out);
+  EXPECT_GE(a["fast_vs_exact"]["missed_undercuts"].get<int>(), 1);
+  EXPECT_EQ(a["hybrid_vs_exact"]["missed_undercuts"], 0);
+  const CliRun starved = run(base + " --hybrid-part-timeout 0.000001");
+  ASSERT_EQ(starved.code, 0);
+  const nlohmann::json b = nlohmann::json::parse(starved.out);
+  EXPECT_EQ(b["hybrid_vs_exact"]["missed_undercuts"],
+            b["fast_vs_exact"]["missed_undercuts"]);
+  EXPECT_EQ(b["exact_unresolved"], a["exact_unresolved"]);
+  EXPECT_EQ(run(base + " --hybrid-timeout -1").code, 2);
 }
 
 }  // namespace
