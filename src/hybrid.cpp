@@ -38,6 +38,13 @@ Footprint footprint(const BBox& b, const Vec3& d, const Vec3& e1,
   return f;
 }
 
+// A cylinder, cone, sphere or torus: the curved surfaces whose silhouettes
+// the exact path finds exactly.
+bool curved_analytic(SurfaceType t) {
+  return t == SurfaceType::kCylinder || t == SurfaceType::kCone ||
+         t == SurfaceType::kSphere || t == SurfaceType::kTorus;
+}
+
 bool has_region(const FaceAccess& f, Orientation o) {
   for (const RegionAccess& r : f.regions)
     if (r.orientation == o) return true;
@@ -48,10 +55,7 @@ bool has_region(const FaceAccess& f, Orientation o) {
 
 int exact_cost_rank(const FaceAccess& f) {
   const bool plane = f.surface == SurfaceType::kPlane;
-  const bool analytic = plane || f.surface == SurfaceType::kCylinder ||
-                        f.surface == SurfaceType::kCone ||
-                        f.surface == SurfaceType::kSphere ||
-                        f.surface == SurfaceType::kTorus;
+  const bool analytic = plane || curved_analytic(f.surface);
   const bool dual = f.orientation == Orientation::kDual;
   if (!analytic) return dual ? 5 : 4;
   if (f.orientation == Orientation::kPerpendicular) return 0;
@@ -191,11 +195,9 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
 // from such samples of 8 cylinders and spheres came out free where the
 // face curves into them, and exact finds all 8 fully inaccessible.
 DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
-  const bool curved =
-      f.surface == SurfaceType::kCylinder || f.surface == SurfaceType::kCone ||
-      f.surface == SurfaceType::kSphere || f.surface == SurfaceType::kTorus;
   DoubtfulSample q = s;
-  q.by_normal = s.both_ways && f.orientation == Orientation::kDual && curved;
+  q.by_normal = s.both_ways && f.orientation == Orientation::kDual &&
+                curved_analytic(f.surface);
   return q;
 }
 
