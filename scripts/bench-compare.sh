@@ -9,12 +9,20 @@
 # agreements and counted in "unres"; naive timeouts cap its time (its ratio
 # is then a lower bound; "nunres" counts them).
 #
+# On large parts the naive baseline needs seconds a face: under the exact
+# run's budgets it times out on most faces and its time is the budget.
+# NAIVE_SAMPLE=N runs it on N faces of each part, evenly spaced, and scales
+# its time to all faces (naive_ms is then that estimate), with budgets of
+# its own: NAIVE_TIMEOUT (s per face), NAIVE_PART_TIMEOUT (s per solid).
+#
 # Usage: scripts/bench-compare.sh [DIR]
 #   DIRECTIONS="+x -x +y -y +z -z"  EXACT_TIMEOUT=10 (s per face)
 #   PART_TIMEOUT=600 (s per solid)   NAIVE=1 (0: skip the baseline)
 #   HYBRID_TIMEOUT, HYBRID_PART_TIMEOUT: the hybrid run's own budgets
 #   (default: the exact run's), e.g. 1 and 3 for hybrid as it ships against
 #   a patient exact reference.
+#   NAIVE_SAMPLE=0 (every face), NAIVE_TIMEOUT, NAIVE_PART_TIMEOUT (default:
+#   the exact run's budgets).
 # Skips cleanly (exit 0) when DIR does not exist.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -33,6 +41,12 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 naive_flag=""
 [ "$naive" = 1 ] && naive_flag="--exact-naive"
+[ "$naive" = 1 ] && [ -n "${NAIVE_SAMPLE:-}" ] &&
+  naive_flag="$naive_flag --naive-sample $NAIVE_SAMPLE"
+[ "$naive" = 1 ] && [ -n "${NAIVE_TIMEOUT:-}" ] &&
+  naive_flag="$naive_flag --naive-timeout $NAIVE_TIMEOUT"
+[ "$naive" = 1 ] && [ -n "${NAIVE_PART_TIMEOUT:-}" ] &&
+  naive_flag="$naive_flag --naive-part-timeout $NAIVE_PART_TIMEOUT"
 hybrid_flags=""
 [ -n "${HYBRID_TIMEOUT:-}" ] && hybrid_flags="--hybrid-timeout $HYBRID_TIMEOUT"
 [ -n "${HYBRID_PART_TIMEOUT:-}" ] &&
@@ -69,7 +83,7 @@ while read -r name; do
        100 * .fast_vs_exact.area_agreement, 100 * .hybrid_vs_exact.area_agreement,
        .fast_vs_exact.missed_undercuts, .hybrid_vs_exact.missed_undercuts,
        .timings_ms.fast, .timings_ms.hybrid, .timings_ms.exact,
-       (.timings_ms.naive // 0), .speedup_exact_over_hybrid,
+       (.naive_estimate_ms // 0), .speedup_exact_over_hybrid,
        (.naive_over_exact // 0), (.naive_unresolved // 0)] | @tsv' \
       "$tmp/c.json" | tee -a "$tmp/rows" | awk -F'\t' '{
         printf "%-40s %3s %5d %5d %8.3f %8.3f %6d %6d %9.0f %9.0f %10.0f %10.0f %7.1f %7.2f %6d\n",

@@ -2,7 +2,9 @@
 // (include/demold/compare.hpp).
 #include "demold/compare.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -139,7 +141,7 @@ void accumulate_agreement(int32_t solid_index, const AccessResult& mode,
 }
 
 CompareReport compare_file(const std::string& path, const Vec3& direction,
-                           AnalyzeParams params, bool naive,
+                           AnalyzeParams params, const NaiveBaseline& naive,
                            const HybridBudgets& hybrid_budgets) {
   CompareReport report;
   report.input = path;
@@ -148,49 +150,84 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   LoadResult loaded = load_part(path, params.load);
   if (loaded.solids.empty())
     throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");
-  for (PartData& part : loaded.solids) {
-    params.mode = "fast";
-    const SolidReport fast = analyze_solid(part, report.direction, params);
-    const double fast_ms =
-        fast.timings.bvh + fast.timings.rays + fast.timings.classify;
-    report.fast_ms += fast_ms;
 
+  // One pass per mode over all solids, so that no mode is timed in the wake
+  // of another. Each exact check forks a worker, and after a fork every page
+  // the parent writes costs a fault: run solid by solid, the exact run's
+  // forks slowed the next solid's rays (2x20_P2.54mm_Socket_SMD_RA, 21
+  // solids: fast 684 ms here against 200 ms in `analyze --mode fast`).
+  // The first pass is what `analyze --mode hybrid` does.
+  struct SolidRun {
+    AccessResult fast, hybrid;
+    double fast_ms = 0;
+  };
+  std::vector<SolidRun> runs(loaded.solids.size());
+  ExactParams hybrid_exact = params.exact;
+  if (hybrid_budgets.face_timeout_s >= 0)
+    hybrid_exact.face_timeout_s = hybrid_budgets.face_timeout_s;
+  if (hybrid_budgets.part_timeout_s >= 0)
+    hybrid_exact.part_timeout_s = hybrid_budgets.part_timeout_s;
+  params.mode = "fast";
+  for (size_t s = 0; s < loaded.solids.size(); ++s) {
+    PartData& part = loaded.solids[s];
+    SolidRun& run = runs[s];
+    {
+      SolidReport fast = analyze_solid(part, report.direction, params);
+      run.fast_ms =
+          fast.timings.bvh + fast.timings.rays + fast.timings.classify;
+      run.fast = std::move(fast.access);
+    }
+    report.fast_ms += run.fast_ms;
     // Hybrid: the same rays, then the exact path on the ambiguous faces.
-    AccessResult hybrid = fast.access;
-    ExactParams hybrid_exact = params.exact;
-    if (hybrid_budgets.face_timeout_s >= 0)
-      hybrid_exact.face_timeout_s = hybrid_budgets.face_timeout_s;
-    if (hybrid_budgets.part_timeout_s >= 0)
-      hybrid_exact.part_timeout_s = hybrid_budgets.part_timeout_s;
-    const ExactStats hs = apply_exact(part, hybrid, "hybrid", hybrid_exact);
-    report.hybrid_ms += fast_ms + hs.ms;
+    run.hybrid = run.fast;
+    const ExactStats hs = apply_exact(part, run.hybrid, "hybrid", hybrid_exact);
+    report.hybrid_ms += run.fast_ms + hs.ms;
     report.hybrid_sent += hs.sent;
+  }
 
-    // Exact: every face (the rays are its orientation hints and fall-back).
-    AccessResult exact = fast.access;
+  // Exact: every face (the rays are its orientation hints and fall-back).
+  for (size_t s = 0; s < loaded.solids.size(); ++s) {
+    PartData& part = loaded.solids[s];
+    const SolidRun& run = runs[s];
+    AccessResult exact = run.fast;
     const ExactStats es = apply_exact(part, exact, "exact", params.exact);
-    report.exact_ms += fast_ms + es.ms;
+    report.exact_ms += run.fast_ms + es.ms;
     std::vector<bool> resolved(exact.faces.size());
     for (size_t i = 0; i < exact.faces.size(); ++i) {
       resolved[i] = exact.faces[i].source == "exact";
       report.exact_unresolved += !resolved[i];
     }
     report.faces += static_cast<int>(exact.faces.size());
-    accumulate_agreement(part.solid_index, fast.access, exact, resolved,
+    accumulate_agreement(part.solid_index, run.fast, exact, resolved,
                          report.fast);
-    accumulate_agreement(part.solid_index, hybrid, exact, resolved,
+    accumulate_agreement(part.solid_index, run.hybrid, exact, resolved,
                          report.hybrid);
+  }
 
-    if (naive) {
-      report.naive_run = true;
-      ExactParams np = params.exact;
-      np.naive = true;
-      const auto start = Clock::now();
-      // Under the same hard budgets as the exact mode.
+  if (naive.run) {
+    report.naive_run = true;
+    ExactParams np = params.exact;
+    np.naive = true;
+    if (naive.face_timeout_s >= 0) np.face_timeout_s = naive.face_timeout_s;
+    if (naive.part_timeout_s >= 0) np.part_timeout_s = naive.part_timeout_s;
+    // Face k of the part's n (all solids in order) is in the sample when
+    // floor(k m / n) steps up: m faces, evenly spaced.
+    const int n = report.faces;
+    const int m = naive.sample > 0 ? std::min(naive.sample, n) : n;
+    int k = 0;
+    for (size_t s = 0; s < loaded.solids.size(); ++s) {
       std::vector<ExactJob> jobs;
-      for (const FaceAccess& f : exact.faces) jobs.push_back({f.id, nullptr});
+      for (const FaceAccess& f : runs[s].fast.faces) {
+        if (static_cast<int64_t>(k + 1) * m / n >
+            static_cast<int64_t>(k) * m / n)
+          jobs.push_back({f.id, nullptr});
+        ++k;
+      }
+      if (jobs.empty()) continue;
+      report.naive_faces += static_cast<int>(jobs.size());
+      const auto start = Clock::now();
       for (const ExactFaceResult& r :
-           run_exact_checks(part, report.direction, np, jobs))
+           run_exact_checks(loaded.solids[s], report.direction, np, jobs))
         report.naive_unresolved += r.timed_out || r.failed;
       report.naive_ms += ms_since(start);
     }
@@ -214,6 +251,8 @@ std::string compare_json(const CompareReport& r, int indent) {
   j["speedup_exact_over_hybrid"] = r.hybrid_speedup();
   if (r.naive_run) {
     j["timings_ms"]["naive"] = r.naive_ms;
+    j["naive_faces"] = r.naive_faces;
+    j["naive_estimate_ms"] = r.naive_estimate_ms();
     j["naive_unresolved"] = r.naive_unresolved;
     j["naive_over_exact"] = r.naive_ratio();
   }
@@ -229,7 +268,12 @@ void print_compare(std::ostream& out, const CompareReport& r) {
   out << std::fixed << std::setprecision(1) << "\ntimes ms: fast " << r.fast_ms
       << ", hybrid " << r.hybrid_ms << " (" << r.hybrid_sent
       << " faces sent), exact " << r.exact_ms;
-  if (r.naive_run) out << ", naive " << r.naive_ms;
+  if (r.naive_run) {
+    out << ", naive " << r.naive_ms;
+    if (r.naive_faces < r.faces)
+      out << " on " << r.naive_faces << " faces (" << r.naive_estimate_ms()
+          << " on all, estimated)";
+  }
   out << "\nspeedup: exact/fast " << std::setprecision(1) << r.speedup()
       << "x, exact/hybrid " << r.hybrid_speedup() << "x";
   if (r.naive_run) out << ", naive/exact " << r.naive_ratio() << "x";

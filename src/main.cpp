@@ -152,7 +152,8 @@ int main(int argc, char** argv) {
   add_exact_options(analyze);
 
   std::string compare_path, compare_direction, compare_json;
-  bool compare_naive = false, compare_quiet = false;
+  bool compare_quiet = false;
+  demold::NaiveBaseline compare_naive;
   CLI::App* compare = app.add_subcommand(
       "compare", "fast, hybrid and exact on every face, and where they differ");
   compare->add_option("part", compare_path, "STEP, IGES or BREP file")
@@ -175,8 +176,19 @@ int main(int argc, char** argv) {
                     "analyze solids that fail the validity check");
   add_limit_options(compare);
   compare->add_flag("-q,--quiet", compare_quiet, "print no table");
-  // Benchmark only: also time the naive per-face prism-and-boolean.
-  compare->add_flag("--exact-naive", compare_naive)->group("");
+  // Benchmark only: also time the naive per-face prism-and-boolean, on
+  // every face or on an even sample of them, under the exact run's budgets
+  // or its own (NaiveBaseline).
+  compare->add_flag("--exact-naive", compare_naive.run)->group("");
+  compare->add_option("--naive-sample", compare_naive.sample)
+      ->check(CLI::NonNegativeNumber)
+      ->group("");
+  compare->add_option("--naive-timeout", compare_naive.face_timeout_s)
+      ->check(CLI::NonNegativeNumber)
+      ->group("");
+  compare->add_option("--naive-part-timeout", compare_naive.part_timeout_s)
+      ->check(CLI::NonNegativeNumber)
+      ->group("");
   add_exact_options(compare);
   demold::HybridBudgets hybrid_budgets;
   compare

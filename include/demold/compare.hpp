@@ -56,11 +56,34 @@ struct CompareReport {
   double fast_ms = 0, hybrid_ms = 0, exact_ms = 0, naive_ms = 0;
   int hybrid_sent = 0, naive_unresolved = 0;
   bool naive_run = false;
+  /// Faces the naive baseline ran on: all of them, or an even sample
+  /// (NaiveBaseline::sample).
+  int naive_faces = 0;
   double speedup() const { return fast_ms > 0 ? exact_ms / fast_ms : 0; }
   double hybrid_speedup() const {
     return hybrid_ms > 0 ? exact_ms / hybrid_ms : 0;
   }
-  double naive_ratio() const { return exact_ms > 0 ? naive_ms / exact_ms : 0; }
+  /// The naive baseline's time on every face: measured when it ran on all,
+  /// else its time on the sample scaled by faces / naive_faces.
+  double naive_estimate_ms() const {
+    return naive_faces > 0 ? naive_ms * faces / naive_faces : 0;
+  }
+  double naive_ratio() const {
+    return exact_ms > 0 ? naive_estimate_ms() / exact_ms : 0;
+  }
+};
+
+/// The naive per-face prism-and-boolean baseline of `compare` (benchmark
+/// only). On large parts it needs seconds a face, so under the exact run's
+/// budgets it times out on most faces and its time is just the budget; an
+/// even sample of faces with budgets of its own measures its cost instead.
+struct NaiveBaseline {
+  bool run = false;
+  /// At most this many faces of the part, evenly spaced over the faces of
+  /// all solids in order; 0: every face.
+  int sample = 0;
+  /// Seconds; negative: the exact run's budgets.
+  double face_timeout_s = -1, part_timeout_s = -1;
 };
 
 /// The budgets of compare's hybrid run where they differ from the exact
@@ -72,10 +95,12 @@ struct HybridBudgets {
 };
 
 /// Reads `path` once and runs fast, hybrid and exact on every solid along
-/// the unit `direction` (and the naive baseline when `naive`). params.mode
-/// is ignored. Throws demold::Error for bad input, like analyze_file.
+/// the unit `direction` (and the naive baseline when `naive.run`).
+/// params.mode is ignored. Throws demold::Error for bad input, like
+/// analyze_file.
 CompareReport compare_file(const std::string& path, const Vec3& direction,
-                           AnalyzeParams params, bool naive = false,
+                           AnalyzeParams params,
+                           const NaiveBaseline& naive = {},
                            const HybridBudgets& hybrid_budgets = {});
 
 /// Compares a mode's classification with the exact one, face by face.

@@ -13,8 +13,10 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -794,6 +796,37 @@ TEST_F(CliModes, CompareGivesHybridItsOwnBudgets) {
             b["fast_vs_exact"]["missed_undercuts"]);
   EXPECT_EQ(b["exact_unresolved"], a["exact_unresolved"]);
   EXPECT_EQ(run(base + " --hybrid-timeout -1").code, 2);
+}
+
+// compare's naive baseline on an even sample of the faces (--naive-sample):
+// on large parts it needs seconds a face, and under the exact run's budgets
+// its time was just the budget. Two boxes, 12 faces: a sample of 4 runs on
+// 4 faces, counted over both solids, its time scaled by 12 / 4; no sample, or
+// one larger than the part, runs on every face and scales by nothing.
+TEST_F(CliModes, CompareNaiveSampleRunsAnEvenShareOfTheFacesAndScalesItsTime) {
+  BRep_Builder builder;
+  TopoDS_Compound two;
+  builder.MakeCompound(two);
+  builder.Add(two, BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape());
+  builder.Add(two, BRepPrimAPI_MakeBox(gp_Pnt(20, 0, 0), 10, 5, 8).Shape());
+  const std::string path = (dir_ / "two_boxes.brep").string();
+  ASSERT_TRUE(BRepTools::Write(two, path.c_str()));
+  const std::string base = "compare " + path + " -d +z --json - --exact-naive";
+  for (const int sample : {0, 4, 5, 100}) {
+    const CliRun r = run(base + " --naive-sample " + std::to_string(sample));
+    ASSERT_EQ(r.code, 0) << sample;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["faces"], 12);
+    const int expected = sample == 0 ? 12 : std::min(sample, 12);
+    EXPECT_EQ(j["naive_faces"], expected) << sample;
+    EXPECT_EQ(j["naive_unresolved"], 0) << sample;
+    const double naive = j["timings_ms"]["naive"].get<double>();
+    EXPECT_GT(naive, 0) << sample;
+    EXPECT_NEAR(j["naive_estimate_ms"].get<double>(), naive * 12 / expected,
+                1e-9 * naive)
+        << sample;
+  }
+  EXPECT_EQ(run(base + " --naive-sample -1").code, 2);
 }
 
 }  // namespace
