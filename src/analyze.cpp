@@ -2,6 +2,8 @@
 #include "demold/analyze.hpp"
 
 #include <chrono>
+#include <memory>
+#include <vector>
 
 #include "stopwatch.hpp"
 
@@ -77,22 +79,38 @@ SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
   return s;
 }
 
-SolidReport analyze_solid(PartData part, const Vec3& direction,
-                          const AnalyzeParams& params) {
-  SolidReport out;
-  out.part = std::move(part);
-  RayScene scene(out.part.mesh, params.scene);
+namespace {
+
+// The stages of one solid, split where analyze_file runs all solids' rays
+// before any exact check.
+void classify_solid(SolidReport& out, const RayScene& scene,
+                    const Vec3& direction, const AnalyzeParams& params) {
   out.timings.bvh = scene.build_ms();
   out.access =
       classify_accessibility(out.part, scene, direction, params.access);
   out.timings.rays = out.access.rays_ms;
   out.timings.classify = out.access.classify_ms;
-  out.exact = apply_exact(out.part, out.access, params.mode, params.exact);
-  out.timings.exact = out.exact.ms;
+}
+
+void finish_solid(SolidReport& out, const RayScene& scene,
+                  const AnalyzeParams& params) {
   out.summary = summarize(out.access, out.part.graph);
   if (params.recognize_features)
     out.features =
         recognize_features(out.part, out.access, scene, params.features);
+}
+
+}  // namespace
+
+SolidReport analyze_solid(PartData part, const Vec3& direction,
+                          const AnalyzeParams& params) {
+  SolidReport out;
+  out.part = std::move(part);
+  RayScene scene(out.part.mesh, params.scene);
+  classify_solid(out, scene, direction, params);
+  out.exact = apply_exact(out.part, out.access, params.mode, params.exact);
+  out.timings.exact = out.exact.ms;
+  finish_solid(out, scene, params);
   return out;
 }
 
@@ -119,14 +137,33 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
         choose_direction(loaded.solids, params.scene, params.access);
     report.direction = report.auto_direction.best;
   }
-  for (PartData& part : loaded.solids) {
-    report.solids.push_back(
-        analyze_solid(std::move(part), report.direction, params));
-    const StageTimings& t = report.solids.back().timings;
-    report.timings.bvh += t.bvh;
-    report.timings.rays += t.rays;
-    report.timings.classify += t.classify;
-    report.timings.exact += t.exact;
+  // Three passes over the solids: the rays of all, then the exact checks of
+  // all, then the summaries and features. The exact checks run in forked
+  // workers, and after each fork every page the parent writes first costs
+  // a fault: solid by solid, the rays of the solids after one with exact
+  // checks ran 3x slower (2x20_P2.54mm_Socket_SMD_RA.stp +y, 21 solids:
+  // BVH, rays and classification 230 ms in fast mode, 750 ms in hybrid).
+  const size_t n = loaded.solids.size();
+  report.solids.resize(n);  // no reallocation: each scene holds its mesh
+  std::vector<std::unique_ptr<RayScene>> scenes(n);
+  for (size_t i = 0; i < n; ++i) {
+    SolidReport& r = report.solids[i];
+    r.part = std::move(loaded.solids[i]);
+    scenes[i] = std::make_unique<RayScene>(r.part.mesh, params.scene);
+    classify_solid(r, *scenes[i], report.direction, params);
+  }
+  for (SolidReport& r : report.solids) {
+    r.exact = apply_exact(r.part, r.access, params.mode, params.exact);
+    r.timings.exact = r.exact.ms;
+  }
+  for (size_t i = 0; i < n; ++i) {
+    SolidReport& r = report.solids[i];
+    finish_solid(r, *scenes[i], params);
+    scenes[i].reset();
+    report.timings.bvh += r.timings.bvh;
+    report.timings.rays += r.timings.rays;
+    report.timings.classify += r.timings.classify;
+    report.timings.exact += r.timings.exact;
   }
   report.timings.total = ms_since(start);
   return report;

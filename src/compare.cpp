@@ -151,36 +151,37 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   if (loaded.solids.empty())
     throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");
 
-  // One pass per mode over all solids, so that no mode is timed in the wake
-  // of another. Each exact check forks a worker, and after a fork every page
-  // the parent writes costs a fault: run solid by solid, the exact run's
-  // forks slowed the next solid's rays (2x20_P2.54mm_Socket_SMD_RA, 21
-  // solids: fast 684 ms here against 200 ms in `analyze --mode fast`).
-  // The first pass is what `analyze --mode hybrid` does.
+  // One pass per mode over all solids, as analyze_file runs its stages, so
+  // that no mode is timed in the wake of another. Each exact check forks a
+  // worker, and after a fork every page the parent writes first costs a
+  // fault: run solid by solid, the exact run's forks slowed the next
+  // solid's rays (2x20_P2.54mm_Socket_SMD_RA, 21 solids: fast 684 ms here
+  // against 200 ms in `analyze --mode fast`).
   struct SolidRun {
     AccessResult fast, hybrid;
     double fast_ms = 0;
   };
   std::vector<SolidRun> runs(loaded.solids.size());
+  params.mode = "fast";
+  for (size_t s = 0; s < loaded.solids.size(); ++s) {
+    SolidReport fast =
+        analyze_solid(loaded.solids[s], report.direction, params);
+    runs[s].fast_ms =
+        fast.timings.bvh + fast.timings.rays + fast.timings.classify;
+    runs[s].fast = std::move(fast.access);
+    report.fast_ms += runs[s].fast_ms;
+  }
+  // Hybrid: the same rays, then the exact path on the ambiguous faces.
   ExactParams hybrid_exact = params.exact;
   if (hybrid_budgets.face_timeout_s >= 0)
     hybrid_exact.face_timeout_s = hybrid_budgets.face_timeout_s;
   if (hybrid_budgets.part_timeout_s >= 0)
     hybrid_exact.part_timeout_s = hybrid_budgets.part_timeout_s;
-  params.mode = "fast";
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
-    PartData& part = loaded.solids[s];
     SolidRun& run = runs[s];
-    {
-      SolidReport fast = analyze_solid(part, report.direction, params);
-      run.fast_ms =
-          fast.timings.bvh + fast.timings.rays + fast.timings.classify;
-      run.fast = std::move(fast.access);
-    }
-    report.fast_ms += run.fast_ms;
-    // Hybrid: the same rays, then the exact path on the ambiguous faces.
     run.hybrid = run.fast;
-    const ExactStats hs = apply_exact(part, run.hybrid, "hybrid", hybrid_exact);
+    const ExactStats hs =
+        apply_exact(loaded.solids[s], run.hybrid, "hybrid", hybrid_exact);
     report.hybrid_ms += run.fast_ms + hs.ms;
     report.hybrid_sent += hs.sent;
   }
