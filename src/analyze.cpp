@@ -138,9 +138,9 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
     report.direction = report.auto_direction.best;
   }
   // Three passes over the solids: the rays of all, then the exact checks of
-  // all, then the summaries and features. The exact checks run in forked
-  // workers, and after each fork every page the parent writes first costs
-  // a fault: solid by solid, the rays of the solids after one with exact
+  // all, then the summaries and features. The exact checks run in a forked
+  // worker, and after a fork every page the parent writes first costs a
+  // fault: solid by solid, the rays of the solids after one with exact
   // checks ran 3x slower (2x20_P2.54mm_Socket_SMD_RA.stp +y, 21 solids:
   // BVH, rays and classification 230 ms in fast mode, 750 ms in hybrid).
   const size_t n = loaded.solids.size();
@@ -152,9 +152,14 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
     scenes[i] = std::make_unique<RayScene>(r.part.mesh, params.scene);
     classify_solid(r, *scenes[i], report.direction, params);
   }
-  for (SolidReport& r : report.solids) {
-    r.exact = apply_exact(r.part, r.access, params.mode, params.exact);
-    r.timings.exact = r.exact.ms;
+  // All solids' checks in one exact worker (run_exact_tasks).
+  std::vector<ExactSolid> solids;
+  for (SolidReport& r : report.solids) solids.push_back({&r.part, &r.access});
+  const std::vector<ExactStats> exact =
+      apply_exact(solids, params.mode, params.exact);
+  for (size_t i = 0; i < n; ++i) {
+    report.solids[i].exact = exact[i];
+    report.solids[i].timings.exact = exact[i].ms;
   }
   for (size_t i = 0; i < n; ++i) {
     SolidReport& r = report.solids[i];

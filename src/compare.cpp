@@ -177,31 +177,39 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
     hybrid_exact.face_timeout_s = hybrid_budgets.face_timeout_s;
   if (hybrid_budgets.part_timeout_s >= 0)
     hybrid_exact.part_timeout_s = hybrid_budgets.part_timeout_s;
+  std::vector<ExactSolid> hybrid_solids;
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
-    SolidRun& run = runs[s];
-    run.hybrid = run.fast;
-    const ExactStats hs =
-        apply_exact(loaded.solids[s], run.hybrid, "hybrid", hybrid_exact);
-    report.hybrid_ms += run.fast_ms + hs.ms;
-    report.hybrid_sent += hs.sent;
+    runs[s].hybrid = runs[s].fast;
+    hybrid_solids.push_back({&loaded.solids[s], &runs[s].hybrid});
+  }
+  const std::vector<ExactStats> hybrid_stats =
+      apply_exact(hybrid_solids, "hybrid", hybrid_exact);
+  for (size_t s = 0; s < loaded.solids.size(); ++s) {
+    report.hybrid_ms += runs[s].fast_ms + hybrid_stats[s].ms;
+    report.hybrid_sent += hybrid_stats[s].sent;
   }
 
   // Exact: every face (the rays are its orientation hints and fall-back).
+  std::vector<AccessResult> exact(loaded.solids.size());
+  std::vector<ExactSolid> exact_solids;
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
-    PartData& part = loaded.solids[s];
-    const SolidRun& run = runs[s];
-    AccessResult exact = run.fast;
-    const ExactStats es = apply_exact(part, exact, "exact", params.exact);
-    report.exact_ms += run.fast_ms + es.ms;
-    std::vector<bool> resolved(exact.faces.size());
-    for (size_t i = 0; i < exact.faces.size(); ++i) {
-      resolved[i] = exact.faces[i].source == "exact";
+    exact[s] = runs[s].fast;
+    exact_solids.push_back({&loaded.solids[s], &exact[s]});
+  }
+  const std::vector<ExactStats> exact_stats =
+      apply_exact(exact_solids, "exact", params.exact);
+  for (size_t s = 0; s < loaded.solids.size(); ++s) {
+    const PartData& part = loaded.solids[s];
+    report.exact_ms += runs[s].fast_ms + exact_stats[s].ms;
+    std::vector<bool> resolved(exact[s].faces.size());
+    for (size_t i = 0; i < exact[s].faces.size(); ++i) {
+      resolved[i] = exact[s].faces[i].source == "exact";
       report.exact_unresolved += !resolved[i];
     }
-    report.faces += static_cast<int>(exact.faces.size());
-    accumulate_agreement(part.solid_index, run.fast, exact, resolved,
+    report.faces += static_cast<int>(exact[s].faces.size());
+    accumulate_agreement(part.solid_index, runs[s].fast, exact[s], resolved,
                          report.fast);
-    accumulate_agreement(part.solid_index, run.hybrid, exact, resolved,
+    accumulate_agreement(part.solid_index, runs[s].hybrid, exact[s], resolved,
                          report.hybrid);
   }
 
@@ -215,23 +223,28 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
     // floor(k m / n) steps up: m faces, evenly spaced.
     const int n = report.faces;
     const int m = naive.sample > 0 ? std::min(naive.sample, n) : n;
+    // In one worker for all solids, as the exact run (run_exact_tasks).
+    std::vector<ExactTask> tasks;
     int k = 0;
     for (size_t s = 0; s < loaded.solids.size(); ++s) {
-      std::vector<ExactJob> jobs;
+      ExactTask task;
+      task.part = &loaded.solids[s];
+      task.direction = report.direction;
+      task.params = np;
       for (const FaceAccess& f : runs[s].fast.faces) {
         if (static_cast<int64_t>(k + 1) * m / n >
             static_cast<int64_t>(k) * m / n)
-          jobs.push_back({f.id, nullptr});
+          task.jobs.push_back({f.id, nullptr});
         ++k;
       }
-      if (jobs.empty()) continue;
-      report.naive_faces += static_cast<int>(jobs.size());
-      const auto start = Clock::now();
-      for (const ExactFaceResult& r :
-           run_exact_checks(loaded.solids[s], report.direction, np, jobs))
-        report.naive_unresolved += r.timed_out || r.failed;
-      report.naive_ms += ms_since(start);
+      report.naive_faces += static_cast<int>(task.jobs.size());
+      if (!task.jobs.empty()) tasks.push_back(std::move(task));
     }
+    const auto start = Clock::now();
+    for (const std::vector<ExactFaceResult>& results : run_exact_tasks(tasks))
+      for (const ExactFaceResult& r : results)
+        report.naive_unresolved += r.timed_out || r.failed;
+    report.naive_ms = ms_since(start);
   }
   return report;
 }

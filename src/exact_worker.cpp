@@ -121,10 +121,11 @@ RegionAccess get_region(Reader& in) {
   return r;
 }
 
-// One message: its length, the job's index, the result.
-std::string encode(uint32_t job, const ExactFaceResult& r) {
+// One message: its length, the task's and the job's index, the result.
+std::string encode(uint32_t task, uint32_t job, const ExactFaceResult& r) {
   Writer w;
   w.put<uint32_t>(0);  // length, filled in below
+  w.put(task);
   w.put(job);
   w.put(r.id);
   w.put(r.orientation);
@@ -148,9 +149,11 @@ std::string encode(uint32_t job, const ExactFaceResult& r) {
   return s;
 }
 
-bool decode(const char* p, size_t n, uint32_t& job, ExactFaceResult& r) {
+bool decode(const char* p, size_t n, uint32_t& task, uint32_t& job,
+            ExactFaceResult& r) {
   Reader in(p, n);
   in.get<uint32_t>();
+  task = in.get<uint32_t>();
   job = in.get<uint32_t>();
   r.id = in.get<FaceId>();
   r.orientation = in.get<Orientation>();
@@ -183,20 +186,48 @@ bool write_all(int fd, const std::string& s) {
   return true;
 }
 
-// The child: checks jobs[first..] in order, one message per face.
-[[noreturn]] void child_main(int fd, const PartData& part, const Vec3& d,
-                             const ExactParams& params,
-                             const std::vector<ExactJob>& jobs, size_t first,
+// Whether a task's checks need a worker: under a budget, isolated.
+bool needs_worker(const ExactParams& p) {
+  return p.isolate && (p.face_timeout_s > 0 || p.part_timeout_s > 0);
+}
+
+// A position in the tasks' jobs: task t, job j.
+struct Cursor {
+  size_t t = 0, j = 0;
+};
+
+// The first position at or after `c` that holds a job.
+Cursor settle(const std::vector<ExactTask>& tasks, Cursor c) {
+  while (c.t < tasks.size() && c.j >= tasks[c.t].jobs.size()) {
+    ++c.t;
+    c.j = 0;
+  }
+  return c;
+}
+
+// The child: checks every job from `from` on, task by task, one message per
+// face. `first_params` are the first task's (its part budget may be what is
+// left of it); each later task starts with its own budgets.
+[[noreturn]] void child_main(int fd, const std::vector<ExactTask>& tasks,
+                             Cursor from, const ExactParams& first_params,
                              pid_t parent) {
   // Dies with the parent (its watchdog ends the process with _Exit).
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(1);
   try {
-    ExactAnalyzer analyzer(part, d, params);
-    for (size_t i = first; i < jobs.size(); ++i) {
-      const ExactFaceResult r =
-          analyzer.face(jobs[i].id, jobs[i].occluder_hint, jobs[i].rays_type);
-      if (!write_all(fd, encode(static_cast<uint32_t>(i), r))) _exit(1);
+    for (Cursor c = from; c.t < tasks.size(); c = settle(tasks, {c.t + 1, 0})) {
+      const ExactTask& task = tasks[c.t];
+      if (!needs_worker(task.params)) break;  // the parent runs it
+      ExactAnalyzer analyzer(*task.part, task.direction,
+                             c.t == from.t ? first_params : task.params);
+      for (size_t i = c.j; i < task.jobs.size(); ++i) {
+        const ExactJob& job = task.jobs[i];
+        const ExactFaceResult r =
+            analyzer.face(job.id, job.occluder_hint, job.rays_type);
+        if (!write_all(fd, encode(static_cast<uint32_t>(c.t),
+                                  static_cast<uint32_t>(i), r)))
+          _exit(1);
+      }
     }
   } catch (const std::bad_alloc&) {
     _exit(static_cast<int>(ExitCode::kOutOfMemory));
@@ -218,14 +249,12 @@ std::string death_of(int status) {
          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
 }
 
-void run_in_process(const PartData& part, const Vec3& d,
-                    const ExactParams& params,
-                    const std::vector<ExactJob>& jobs, size_t first,
-                    std::vector<ExactFaceResult>& out) {
-  ExactAnalyzer analyzer(part, d, params);
-  for (size_t i = first; i < jobs.size(); ++i)
-    out[i] =
-        analyzer.face(jobs[i].id, jobs[i].occluder_hint, jobs[i].rays_type);
+void run_in_process(const ExactTask& task, const ExactParams& params,
+                    size_t first, std::vector<ExactFaceResult>& out) {
+  ExactAnalyzer analyzer(*task.part, task.direction, params);
+  for (size_t i = first; i < task.jobs.size(); ++i)
+    out[i] = analyzer.face(task.jobs[i].id, task.jobs[i].occluder_hint,
+                           task.jobs[i].rays_type);
 }
 
 }  // namespace
@@ -235,80 +264,135 @@ std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
                                               const ExactParams& params,
                                               const std::vector<ExactJob>& jobs,
                                               ExactRunStats* stats) {
-  std::vector<ExactFaceResult> out(jobs.size());
-  for (size_t i = 0; i < jobs.size(); ++i) out[i].id = jobs[i].id;
-  ExactRunStats local;
-  ExactRunStats& st = stats ? *stats : local;
-  if (jobs.empty()) return out;
-  const bool face_bound = params.face_timeout_s > 0;
-  const bool part_bound = params.part_timeout_s > 0;
-  if (!params.isolate || (!face_bound && !part_bound)) {
-    run_in_process(part, direction, params, jobs, 0, out);
-    return out;
+  std::vector<ExactTask> tasks(1);
+  tasks[0].part = &part;
+  tasks[0].direction = direction;
+  tasks[0].params = params;
+  tasks[0].jobs = jobs;
+  std::vector<ExactRunStats> task_stats;
+  std::vector<ExactFaceResult> out =
+      std::move(run_exact_tasks(tasks, &task_stats)[0]);
+  if (stats) *stats = task_stats[0];
+  return out;
+}
+
+std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
+    const std::vector<ExactTask>& tasks, std::vector<ExactRunStats>* task_stats,
+    std::vector<double>* task_ms) {
+  std::vector<std::vector<ExactFaceResult>> out(tasks.size());
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    out[t].resize(tasks[t].jobs.size());
+    for (size_t i = 0; i < tasks[t].jobs.size(); ++i)
+      out[t][i].id = tasks[t].jobs[i].id;
   }
-  auto margin = [&](double budget) {
-    return budget * params.overrun_fraction + params.overrun_s;
+  if (task_ms) task_ms->assign(tasks.size(), 0.0);
+  std::vector<ExactRunStats> local;
+  std::vector<ExactRunStats>& st = task_stats ? *task_stats : local;
+  st.assign(tasks.size(), ExactRunStats{});
+  // Tasks that need no worker run here, each when its turn comes.
+  auto in_process = [&](size_t t, const ExactParams& params, size_t first) {
+    const auto t0 = Clock::now();
+    run_in_process(tasks[t], params, first, out[t]);
+    if (task_ms) (*task_ms)[t] += 1000.0 * seconds_between(t0, Clock::now());
   };
-  const Clock::time_point start = Clock::now();
-  const Clock::time_point part_end =
-      part_bound
-          ? after(start, params.part_timeout_s + margin(params.part_timeout_s))
-          : Clock::time_point::max();
-  const double face_limit =
-      face_bound ? params.face_timeout_s + margin(params.face_timeout_s) : 0;
+  auto margin = [](const ExactParams& p, double budget) {
+    return budget * p.overrun_fraction + p.overrun_s;
+  };
   const pid_t self = getpid();
-  size_t next = 0;
-  while (next < jobs.size()) {
-    ExactParams child_params = params;
-    if (part_bound) {
+  Cursor next = settle(tasks, {});
+  // When the current task started (its part budget runs from then on), and
+  // which task that is.
+  Clock::time_point task_start = Clock::now();
+  size_t started = tasks.size();
+  auto account = [&](size_t t, Clock::time_point now) {
+    if (task_ms) (*task_ms)[t] += 1000.0 * seconds_between(task_start, now);
+  };
+  while (next.t < tasks.size()) {
+    const ExactTask& task = tasks[next.t];
+    const ExactParams& params = task.params;
+    if (started != next.t) {
+      started = next.t;
+      task_start = Clock::now();
+    }
+    if (!needs_worker(params)) {
+      in_process(next.t, params, next.j);
+      next = settle(tasks, {next.t + 1, 0});
+      continue;
+    }
+    ExactParams first_params = params;
+    if (params.part_timeout_s > 0) {
       const double left =
-          params.part_timeout_s - seconds_between(start, Clock::now());
+          params.part_timeout_s - seconds_between(task_start, Clock::now());
       if (left <= 0) {
-        for (; next < jobs.size(); ++next) out[next].timed_out = true;
-        break;
+        for (size_t i = next.j; i < task.jobs.size(); ++i)
+          out[next.t][i].timed_out = true;
+        account(next.t, Clock::now());
+        next = settle(tasks, {next.t + 1, 0});
+        continue;
       }
-      child_params.part_timeout_s = left;
+      first_params.part_timeout_s = left;
     }
     int fds[2];
     if (pipe(fds) != 0) {
-      run_in_process(part, direction, child_params, jobs, next, out);
-      return out;
+      in_process(next.t, first_params, next.j);
+      next = settle(tasks, {next.t + 1, 0});
+      continue;
     }
     std::fflush(nullptr);  // nothing buffered is written twice
     const pid_t pid = fork();
     if (pid < 0) {
       close(fds[0]);
       close(fds[1]);
-      run_in_process(part, direction, child_params, jobs, next, out);
-      return out;
+      in_process(next.t, first_params, next.j);
+      next = settle(tasks, {next.t + 1, 0});
+      continue;
     }
     if (pid == 0) {
       close(fds[0]);
-      child_main(fds[1], part, direction, child_params, jobs, next, self);
+      child_main(fds[1], tasks, next, first_params, self);
     }
     close(fds[1]);
-    ++st.children;
+    ++st[next.t].children;
     std::string buffer;
     Clock::time_point face_start = Clock::now();
+    // The worker goes on through the tasks until one that needs none.
     for (;;) {
+      const ExactParams& p = tasks[next.t].params;
+      const bool face_bound = p.face_timeout_s > 0;
+      const Clock::time_point part_end =
+          p.part_timeout_s > 0
+              ? after(task_start,
+                      p.part_timeout_s + margin(p, p.part_timeout_s))
+              : Clock::time_point::max();
       const Clock::time_point deadline =
-          face_bound ? std::min(part_end, after(face_start, face_limit))
-                     : part_end;
+          face_bound
+              ? std::min(part_end,
+                         after(face_start,
+                               p.face_timeout_s + margin(p, p.face_timeout_s)))
+              : part_end;
       const double wait_s = seconds_between(Clock::now(), deadline);
-      pollfd p{fds[0], POLLIN, 0};
+      pollfd pf{fds[0], POLLIN, 0};
       const int ready =
-          wait_s <= 0 ? 0 : poll(&p, 1, static_cast<int>(wait_s * 1000.0) + 1);
+          wait_s <= 0 ? 0 : poll(&pf, 1, static_cast<int>(wait_s * 1000.0) + 1);
       if (ready < 0 && errno == EINTR) continue;
       if (ready == 0) {
         if (Clock::now() < deadline) continue;
         // Past the hard budget: the face keeps the rays' result.
         kill(pid, SIGKILL);
         waitpid(pid, nullptr, 0);
-        out[next].timed_out = true;
-        out[next].error = "killed past the hard budget";
-        out[next].ms = 1000.0 * seconds_between(face_start, Clock::now());
-        ++st.killed;
-        ++next;
+        const Clock::time_point now = Clock::now();
+        ExactFaceResult& r = out[next.t][next.j];
+        r.timed_out = true;
+        r.error = "killed past the hard budget";
+        r.ms = 1000.0 * seconds_between(face_start, now);
+        ++st[next.t].killed;
+        const Cursor after_kill = settle(tasks, {next.t, next.j + 1});
+        if (after_kill.t != next.t) {
+          account(next.t, now);
+          task_start = now;
+          started = after_kill.t;
+        }
+        next = after_kill;
         break;
       }
       char chunk[65536];
@@ -317,35 +401,63 @@ std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
       if (n <= 0) {
         int status = 0;
         waitpid(pid, &status, 0);
-        if (next < jobs.size()) {
-          out[next].failed = true;
-          out[next].error = death_of(status);
-          out[next].ms = 1000.0 * seconds_between(face_start, Clock::now());
-          ++st.crashed;
-          ++next;
+        const Clock::time_point now = Clock::now();
+        if (next.t < tasks.size()) {
+          ExactFaceResult& r = out[next.t][next.j];
+          r.failed = true;
+          r.error = death_of(status);
+          r.ms = 1000.0 * seconds_between(face_start, now);
+          ++st[next.t].crashed;
+          const Cursor after_crash = settle(tasks, {next.t, next.j + 1});
+          if (after_crash.t != next.t) {
+            account(next.t, now);
+            task_start = now;
+            started = after_crash.t;
+          }
+          next = after_crash;
         }
         break;
       }
       buffer.append(chunk, static_cast<size_t>(n));
       size_t used = 0;
+      bool done = false;
       while (buffer.size() - used >= sizeof(uint32_t)) {
         uint32_t length = 0;
         std::memcpy(&length, buffer.data() + used, sizeof length);
-        if (length < 2 * sizeof(uint32_t)) {  // cannot be: drop the rest
+        if (length < 3 * sizeof(uint32_t)) {  // cannot be: drop the rest
           used = buffer.size();
           break;
         }
         if (buffer.size() - used < length) break;
-        uint32_t job = 0;
+        uint32_t t = 0, job = 0;
         ExactFaceResult r;
-        if (decode(buffer.data() + used, length, job, r) && job < jobs.size()) {
-          out[job] = std::move(r);
-          next = job + 1;
-        }
         used += length;
-        face_start = Clock::now();
+        if (!decode(buffer.data() + used - length, length, t, job, r) ||
+            t < next.t || t >= tasks.size() || job >= tasks[t].jobs.size())
+          continue;
+        const Clock::time_point now = Clock::now();
+        out[t][job] = std::move(r);
+        const Cursor following = settle(tasks, {t, job + 1});
+        if (following.t != t) {
+          // Task t is done; the next one starts in the worker now.
+          account(t, now);
+          task_start = now;
+          started = following.t;
+        }
+        next = following;
+        face_start = now;
+        if (next.t < tasks.size() && !needs_worker(tasks[next.t].params)) {
+          // The worker stops at a task that needs none; this one runs here.
+          done = true;
+          break;
+        }
       }
       buffer.erase(0, used);
+      if (done || next.t >= tasks.size()) {
+        // The worker has no more to do, and ends.
+        waitpid(pid, nullptr, 0);
+        break;
+      }
     }
     close(fds[0]);
   }

@@ -309,20 +309,26 @@ void merge_exact(const ExactFaceResult& exact, FaceAccess& face) {
   face.regions = std::move(regions);
 }
 
-ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       const std::string& mode, const ExactParams& params) {
-  check_mode(mode);
-  ExactStats stats;
-  if (mode == "fast" || !part.solid) return stats;
-  const auto start = std::chrono::steady_clock::now();
+namespace {
+
+// One solid's share of apply_exact: the faces it sends and their task.
+struct SentFaces {
+  std::vector<FaceAccess*> faces;
+  ExactTask task;
+};
+
+// Before the checks: the marks, hybrid's lines, and the faces to send, in
+// the order they are checked.
+SentFaces select_faces(const PartData& part, AccessResult& access,
+                       const std::string& mode, const ExactParams& params,
+                       ExactStats& stats) {
+  SentFaces sent;
   mark_thin_occluders(part, access);
   mark_edge_partials(access);
   if (mode == "hybrid") confirm_by_lines(part, access, params, stats);
-  std::vector<ExactJob> jobs;
-  std::vector<FaceAccess*> sent;
   for (FaceAccess& f : access.faces) {
     if (mode == "hybrid" && !hybrid_sends(f)) continue;
-    sent.push_back(&f);
+    sent.faces.push_back(&f);
   }
   // Faces the rays find fully accessible first: if they are wrong there,
   // hybrid misses an undercut, the costly error. Then the cheapest kind
@@ -331,30 +337,35 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
   auto order = [](const FaceAccess& f) {
     return 10 * (f.access != Access::kFullyAccessible) + exact_cost_rank(f);
   };
-  std::stable_sort(sent.begin(), sent.end(),
+  std::stable_sort(sent.faces.begin(), sent.faces.end(),
                    [&](const FaceAccess* a, const FaceAccess* b) {
                      return order(*a) < order(*b);
                    });
   // Hybrid lends the exact path the rays' type, to stand where exact
   // confirms the class (ExactParams::type_from_rays); exact mode runs Eq. 2
   // on every face it finds fully inaccessible.
-  for (FaceAccess* f : sent)
-    jobs.push_back({f->id, &f->occluders,
-                    mode == "hybrid" && f->access == Access::kFullyInaccessible
-                        ? f->inaccessible_type
-                        : 0});
-  ExactRunStats run;
+  for (FaceAccess* f : sent.faces)
+    sent.task.jobs.push_back(
+        {f->id, &f->occluders,
+         mode == "hybrid" && f->access == Access::kFullyInaccessible
+             ? f->inaccessible_type
+             : 0});
+  sent.task.part = &part;
+  sent.task.direction = access.direction;
   // The lines' time comes out of the part's budget.
-  ExactParams sweeps = params;
-  if (sweeps.part_timeout_s > 0)
-    sweeps.part_timeout_s =
-        std::max(1e-3, sweeps.part_timeout_s - 1e-3 * stats.lines_ms);
-  const std::vector<ExactFaceResult> results =
-      run_exact_checks(part, access.direction, sweeps, jobs, &run);
-  stats.killed = run.killed;
-  stats.crashed = run.crashed;
-  for (size_t i = 0; i < jobs.size(); ++i) {
-    FaceAccess& f = *sent[i];
+  sent.task.params = params;
+  if (params.part_timeout_s > 0)
+    sent.task.params.part_timeout_s =
+        std::max(1e-3, params.part_timeout_s - 1e-3 * stats.lines_ms);
+  return sent;
+}
+
+// After the checks: each result onto its face.
+void merge_results(const SentFaces& sent,
+                   const std::vector<ExactFaceResult>& results,
+                   ExactStats& stats) {
+  for (size_t i = 0; i < sent.faces.size(); ++i) {
+    FaceAccess& f = *sent.faces[i];
     const ExactFaceResult& r = results[i];
     ++stats.sent;
     if (r.timed_out) {
@@ -371,8 +382,46 @@ ExactStats apply_exact(const PartData& part, AccessResult& access,
       if (r.type_from_rays) add_reason(f, "exact_type_from_rays");
     }
   }
-  stats.ms = ms_since(start);
+}
+
+}  // namespace
+
+std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
+                                    const std::string& mode,
+                                    const ExactParams& params) {
+  check_mode(mode);
+  std::vector<ExactStats> stats(solids.size());
+  if (mode == "fast") return stats;
+  std::vector<SentFaces> sent(solids.size());
+  std::vector<ExactTask> tasks;
+  std::vector<size_t> task_of(solids.size(), solids.size());
+  for (size_t s = 0; s < solids.size(); ++s) {
+    if (!solids[s].part->solid) continue;
+    const auto start = std::chrono::steady_clock::now();
+    sent[s] = select_faces(*solids[s].part, *solids[s].access, mode, params,
+                           stats[s]);
+    stats[s].ms += ms_since(start);
+    task_of[s] = tasks.size();
+    tasks.push_back(sent[s].task);
+  }
+  std::vector<ExactRunStats> run;
+  std::vector<double> task_ms;
+  const std::vector<std::vector<ExactFaceResult>> results =
+      run_exact_tasks(tasks, &run, &task_ms);
+  for (size_t s = 0; s < solids.size(); ++s) {
+    if (task_of[s] == solids.size()) continue;
+    const auto start = std::chrono::steady_clock::now();
+    merge_results(sent[s], results[task_of[s]], stats[s]);
+    stats[s].killed = run[task_of[s]].killed;
+    stats[s].crashed = run[task_of[s]].crashed;
+    stats[s].ms += task_ms[task_of[s]] + ms_since(start);
+  }
   return stats;
+}
+
+ExactStats apply_exact(const PartData& part, AccessResult& access,
+                       const std::string& mode, const ExactParams& params) {
+  return apply_exact({{&part, &access}}, mode, params)[0];
 }
 
 }  // namespace demold

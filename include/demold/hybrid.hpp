@@ -113,6 +113,29 @@ std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
                                               const std::vector<ExactJob>& jobs,
                                               ExactRunStats* stats = nullptr);
 
+/// The exact checks of one solid: run_exact_tasks runs those of many
+/// solids in one worker process.
+struct ExactTask {
+  const PartData* part = nullptr;
+  Vec3 direction;
+  ExactParams params;
+  std::vector<ExactJob> jobs;
+};
+
+/// run_exact_checks on many solids, task after task, in one worker process
+/// where it can (each fork of this process costs 10-15 ms, and each page it
+/// writes after it a fault: a worker per solid made hybrid's exact checks
+/// of the 21 solids of 2x20_P2.54mm_Socket_SMD_RA.stp along +y 3x dearer
+/// than the checks themselves). Each task keeps its own budgets: its part
+/// budget runs from when its first check starts. results[t][i] is
+/// tasks[t].jobs[i]'s, and (optional) task_stats[t] and task_ms[t] its run
+/// stats and wall time (a worker's fork counts for the task it starts
+/// with). The parts must live, unchanged, until it returns.
+std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
+    const std::vector<ExactTask>& tasks,
+    std::vector<ExactRunStats>* task_stats = nullptr,
+    std::vector<double>* task_ms = nullptr);
+
 /// How dear a face's exact check is, by the rays' orientation and the
 /// surface, from cheap to dear (mean ms on four real parts along x):
 /// 0 perpendicular analytic (60), 1 directed plane (145), 2 directed
@@ -135,6 +158,19 @@ int exact_cost_rank(const FaceAccess& f);
 /// (procedural test data) are left as they are.
 ExactStats apply_exact(const PartData& part, AccessResult& access,
                        const std::string& mode, const ExactParams& params);
+
+/// One solid for apply_exact on many.
+struct ExactSolid {
+  const PartData* part = nullptr;
+  AccessResult* access = nullptr;
+};
+
+/// apply_exact on many solids, with the exact checks of all in one worker
+/// process (run_exact_tasks); each solid keeps its own budgets and gets its
+/// own stats (its ms: its marks, lines, checks and merge).
+std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
+                                    const std::string& mode,
+                                    const ExactParams& params);
 
 /// Copies one exact result onto a face (the policy of apply_exact).
 void merge_exact(const ExactFaceResult& exact, FaceAccess& face);

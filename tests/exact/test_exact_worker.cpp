@@ -1,6 +1,8 @@
-// run_exact_checks (src/exact_worker.cpp): the exact checks in a child
-// process give the same results as in this one, and a face stuck inside an
-// OCCT boolean past its hard budget is killed without losing the next one.
+// run_exact_checks and run_exact_tasks (src/exact_worker.cpp): the exact
+// checks in a child process give the same results as in this one, the
+// checks of many solids share one child, each with its own budgets, and a
+// face stuck inside an OCCT boolean past its hard budget is killed without
+// losing the next one.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -63,6 +65,100 @@ TEST(ExactWorker, ChildGivesTheResultsOfThisProcess) {
   EXPECT_GT(parts, 1);
 }
 
+// The checks of several solids (tasks) in one worker: one child in all, and
+// each task's results are those of its own run in this process. An empty
+// task in between is skipped.
+TEST(ExactWorker, TasksOfManySolidsShareOneWorker) {
+  std::vector<PartData> parts;
+  std::vector<Vec3> directions;
+  for (const std::string& name : datasets::labelled_part_names()) {
+    if (parts.size() == 3) break;
+    const datasets::LabelledPart lp = datasets::build_labelled_part(name);
+    parts.push_back(prepare_solid(lp.shape, 1, LoadParams{}, nullptr));
+    directions.push_back(lp.direction);
+  }
+  ASSERT_EQ(parts.size(), 3u);
+  ExactParams params;
+  params.face_timeout_s = 30;
+  params.part_timeout_s = 120;
+  std::vector<ExactTask> tasks;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    tasks.push_back({&parts[i], directions[i], params, every_face(parts[i])});
+    if (i == 0) tasks.push_back({&parts[1], directions[1], params, {}});
+  }
+  std::vector<ExactRunStats> stats;
+  std::vector<double> ms;
+  const std::vector<std::vector<ExactFaceResult>> isolated =
+      run_exact_tasks(tasks, &stats, &ms);
+  ASSERT_EQ(isolated.size(), tasks.size());
+  ASSERT_EQ(stats.size(), tasks.size());
+  ASSERT_EQ(ms.size(), tasks.size());
+  int children = 0;
+  for (const ExactRunStats& s : stats) children += s.children;
+  EXPECT_EQ(children, 1);
+  EXPECT_EQ(stats[0].children, 1);
+  EXPECT_TRUE(isolated[1].empty());
+  ExactParams local_params = params;
+  local_params.isolate = false;
+  for (size_t t = 0; t < tasks.size(); ++t) {
+    if (tasks[t].jobs.empty()) continue;
+    EXPECT_GT(ms[t], 0) << t;
+    const std::vector<ExactFaceResult> local = run_exact_checks(
+        *tasks[t].part, tasks[t].direction, local_params, tasks[t].jobs);
+    ASSERT_EQ(isolated[t].size(), local.size());
+    for (size_t i = 0; i < local.size(); ++i) {
+      SCOPED_TRACE("task " + std::to_string(t) + " face " +
+                   std::to_string(local[i].id));
+      EXPECT_EQ(isolated[t][i].id, tasks[t].jobs[i].id);
+      EXPECT_FALSE(isolated[t][i].timed_out || isolated[t][i].failed);
+      EXPECT_EQ(isolated[t][i].access, local[i].access);
+      EXPECT_EQ(isolated[t][i].inaccessible_type, local[i].inaccessible_type);
+      EXPECT_NEAR(isolated[t][i].accessible_fraction,
+                  local[i].accessible_fraction, 1e-9);
+    }
+  }
+}
+
+// Each task has its own part budget, from when its first check starts,
+// also within one worker: a task with no time gets none of the one before
+// it and times out all its faces at once, and the task after it still has
+// its whole budget and resolves every face.
+TEST(ExactWorker, EachTaskKeepsItsOwnPartBudget) {
+  const datasets::LabelledPart lp =
+      datasets::build_labelled_part(datasets::labelled_part_names().front());
+  const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
+  ExactParams patient;
+  patient.face_timeout_s = 30;
+  patient.part_timeout_s = 120;
+  ExactParams starved = patient;
+  starved.part_timeout_s = 1e-6;
+  const std::vector<ExactJob> jobs = every_face(part);
+  std::vector<ExactRunStats> stats;
+  const std::vector<std::vector<ExactFaceResult>> r =
+      run_exact_tasks({{&part, lp.direction, patient, jobs},
+                       {&part, lp.direction, starved, jobs},
+                       {&part, lp.direction, patient, jobs}},
+                      &stats);
+  ASSERT_EQ(r.size(), 3u);
+  int children = 0;
+  for (const ExactRunStats& s : stats) children += s.children;
+  EXPECT_EQ(children, 1);
+  for (size_t t = 0; t < 3; ++t) {
+    ASSERT_EQ(r[t].size(), jobs.size());
+    for (size_t i = 0; i < jobs.size(); ++i) {
+      SCOPED_TRACE("task " + std::to_string(t) + " face " +
+                   std::to_string(jobs[i].id));
+      if (t == 1) {
+        EXPECT_TRUE(r[t][i].timed_out);
+      } else {
+        EXPECT_FALSE(r[t][i].timed_out || r[t][i].failed);
+        EXPECT_NE(r[t][i].access, Access::kUnknown);
+        EXPECT_EQ(r[t][i].access, r[0][i].access);
+      }
+    }
+  }
+}
+
 // occt/Bottom.brep along +x: a cut of face 288 (a B-spline across the part)
 // runs 11-28 s inside OCCT without looking at its user break. With a 2 s
 // face budget the worker is killed at 2.75 s; face 24 after it still gets
@@ -88,6 +184,21 @@ TEST(ExactWorker, KillsAFaceStuckInsideABoolean) {
   EXPECT_FALSE(r[1].timed_out || r[1].failed);
   EXPECT_EQ(r[1].id, 24);
   EXPECT_NE(r[1].access, Access::kUnknown);
+
+  // The same as tasks: the stuck face alone in the first, face 24 in the
+  // second. The fresh worker after the kill starts the second task.
+  std::vector<ExactRunStats> task_stats;
+  const std::vector<std::vector<ExactFaceResult>> t =
+      run_exact_tasks({{&part, {1, 0, 0}, params, {{288, nullptr}}},
+                       {&part, {1, 0, 0}, params, {{24, nullptr}}}},
+                      &task_stats);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_TRUE(t[0][0].timed_out);
+  EXPECT_EQ(task_stats[0].killed, 1);
+  EXPECT_EQ(task_stats[0].children, 1);
+  EXPECT_EQ(task_stats[1].children, 1);
+  EXPECT_FALSE(t[1][0].timed_out || t[1][0].failed);
+  EXPECT_EQ(t[1][0].access, r[1].access);
 }
 
 // apply_exact checks the cheap kinds first: a perpendicular plane before a
