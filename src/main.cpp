@@ -18,7 +18,6 @@
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
 #include "demold/error.hpp"
-#include "malloc_tuning.hpp"
 
 namespace {
 
@@ -69,7 +68,6 @@ class Watchdog {
 }  // namespace
 
 int main(int argc, char** argv) {
-  demold::keep_freed_memory();
   CLI::App app{
       "demold: which faces of a part the core and cavity of a two-piece mold "
       "can form along a parting direction, and which need side cores."};
