@@ -189,16 +189,23 @@ TEST(ClassifyAccessibility, WireSamplesTheInteriorOverridesAreDoubtful) {
     EXPECT_TRUE(s.doubt);
     EXPECT_FALSE(s.held);
     EXPECT_TRUE(has_reason(f, "wire_only"));
-    if (f.access == Access::kFullyInaccessible) EXPECT_TRUE(s.free);
-    if (f.access == Access::kFullyAccessible) EXPECT_FALSE(s.free);
+    if (f.access == Access::kFullyInaccessible) {
+      EXPECT_TRUE(s.free);
+    }
+    if (f.access == Access::kFullyAccessible) {
+      EXPECT_FALSE(s.free);
+    }
     if (s.face != kFloorUnderLip) continue;
     ++on_floor;
     EXPECT_GT(s.point.x, 7.99);
   }
   EXPECT_GT(on_floor, 0);
   // Every free wire sample of the floor is overridden.
-  for (const DoubtfulSample& s : r.doubtful_samples)
-    if (s.face == kFloorUnderLip && s.free) EXPECT_TRUE(s.overridden);
+  for (const DoubtfulSample& s : r.doubtful_samples) {
+    if (s.face == kFloorUnderLip && s.free) {
+      EXPECT_TRUE(s.overridden);
+    }
+  }
 }
 
 // Two lips over a channel, overlapping in plan (paper Fig. 2 S3, Fig. 4b):
