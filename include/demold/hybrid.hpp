@@ -123,10 +123,11 @@ struct ExactTask {
 };
 
 /// run_exact_checks on many solids, task after task, in one worker process
-/// where it can (each fork of this process costs 10-15 ms, and each page it
-/// writes after it a fault: a worker per solid made hybrid's exact checks
-/// of the 21 solids of 2x20_P2.54mm_Socket_SMD_RA.stp along +y 3x dearer
-/// than the checks themselves). Each task keeps its own budgets: its part
+/// where it can. A fork costs 10-15 ms here and the faults after it more:
+/// with the rays of all solids kept for the features (analyze_file), a
+/// worker per solid made hybrid's exact checks of the 21 solids of
+/// 2x20_P2.54mm_Socket_SMD_RA.stp along +y take 1.0 s, against 0.3 s in
+/// one worker (idle machine). Each task keeps its own budgets: its part
 /// budget runs from when its first check starts. results[t][i] is
 /// tasks[t].jobs[i]'s, and (optional) task_stats[t] and task_ms[t] its run
 /// stats and wall time (a worker's fork counts for the task it starts
