@@ -307,6 +307,18 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
   auto account = [&](size_t t, Clock::time_point now) {
     if (task_ms) (*task_ms)[t] += 1000.0 * seconds_between(task_start, now);
   };
+  // Moves `next` past job `at` (its result in, or given up): when that was
+  // its task's last, the task's time is counted and the next task's clock
+  // starts.
+  auto step_past = [&](Cursor at, Clock::time_point now) {
+    const Cursor following = settle(tasks, {at.t, at.j + 1});
+    if (following.t != at.t) {
+      account(at.t, now);
+      task_start = now;
+      started = following.t;
+    }
+    next = following;
+  };
   while (next.t < tasks.size()) {
     const ExactTask& task = tasks[next.t];
     const ExactParams& params = task.params;
@@ -386,13 +398,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
         r.error = "killed past the hard budget";
         r.ms = 1000.0 * seconds_between(face_start, now);
         ++st[next.t].killed;
-        const Cursor after_kill = settle(tasks, {next.t, next.j + 1});
-        if (after_kill.t != next.t) {
-          account(next.t, now);
-          task_start = now;
-          started = after_kill.t;
-        }
-        next = after_kill;
+        step_past(next, now);
         break;
       }
       char chunk[65536];
@@ -408,13 +414,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
           r.error = death_of(status);
           r.ms = 1000.0 * seconds_between(face_start, now);
           ++st[next.t].crashed;
-          const Cursor after_crash = settle(tasks, {next.t, next.j + 1});
-          if (after_crash.t != next.t) {
-            account(next.t, now);
-            task_start = now;
-            started = after_crash.t;
-          }
-          next = after_crash;
+          step_past(next, now);
         }
         break;
       }
@@ -437,14 +437,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
           continue;
         const Clock::time_point now = Clock::now();
         out[t][job] = std::move(r);
-        const Cursor following = settle(tasks, {t, job + 1});
-        if (following.t != t) {
-          // Task t is done; the next one starts in the worker now.
-          account(t, now);
-          task_start = now;
-          started = following.t;
-        }
-        next = following;
+        step_past({t, job}, now);
         face_start = now;
         if (next.t < tasks.size() && !needs_worker(tasks[next.t].params)) {
           // The worker stops at a task that needs none; this one runs here.
