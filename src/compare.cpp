@@ -158,7 +158,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   // solid's rays (2x20_P2.54mm_Socket_SMD_RA, 21 solids: fast 684 ms here
   // against 200 ms in `analyze --mode fast`).
   struct SolidRun {
-    AccessResult fast, hybrid;
+    AccessResult fast, hybrid, exact;
     double fast_ms = 0;
   };
   std::vector<SolidRun> runs(loaded.solids.size());
@@ -171,46 +171,44 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
     runs[s].fast = std::move(fast.access);
     report.fast_ms += runs[s].fast_ms;
   }
+  // A mode's exact checks on the rays' result of every solid, in one worker
+  // (apply_exact on many solids); each solid's time is its rays' and its
+  // checks'.
+  auto run_mode = [&](AccessResult SolidRun::*result, const char* mode,
+                      const ExactParams& exact_params, double& ms) {
+    std::vector<ExactSolid> solids;
+    for (size_t s = 0; s < loaded.solids.size(); ++s) {
+      runs[s].*result = runs[s].fast;
+      solids.push_back({&loaded.solids[s], &(runs[s].*result)});
+    }
+    const std::vector<ExactStats> stats =
+        apply_exact(solids, mode, exact_params);
+    for (size_t s = 0; s < loaded.solids.size(); ++s)
+      ms += runs[s].fast_ms + stats[s].ms;
+    return stats;
+  };
   // Hybrid: the same rays, then the exact path on the ambiguous faces.
   ExactParams hybrid_exact = params.exact;
   if (hybrid_budgets.face_timeout_s >= 0)
     hybrid_exact.face_timeout_s = hybrid_budgets.face_timeout_s;
   if (hybrid_budgets.part_timeout_s >= 0)
     hybrid_exact.part_timeout_s = hybrid_budgets.part_timeout_s;
-  std::vector<ExactSolid> hybrid_solids;
-  for (size_t s = 0; s < loaded.solids.size(); ++s) {
-    runs[s].hybrid = runs[s].fast;
-    hybrid_solids.push_back({&loaded.solids[s], &runs[s].hybrid});
-  }
-  const std::vector<ExactStats> hybrid_stats =
-      apply_exact(hybrid_solids, "hybrid", hybrid_exact);
-  for (size_t s = 0; s < loaded.solids.size(); ++s) {
-    report.hybrid_ms += runs[s].fast_ms + hybrid_stats[s].ms;
-    report.hybrid_sent += hybrid_stats[s].sent;
-  }
-
+  for (const ExactStats& s :
+       run_mode(&SolidRun::hybrid, "hybrid", hybrid_exact, report.hybrid_ms))
+    report.hybrid_sent += s.sent;
   // Exact: every face (the rays are its orientation hints and fall-back).
-  std::vector<AccessResult> exact(loaded.solids.size());
-  std::vector<ExactSolid> exact_solids;
+  run_mode(&SolidRun::exact, "exact", params.exact, report.exact_ms);
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
-    exact[s] = runs[s].fast;
-    exact_solids.push_back({&loaded.solids[s], &exact[s]});
-  }
-  const std::vector<ExactStats> exact_stats =
-      apply_exact(exact_solids, "exact", params.exact);
-  for (size_t s = 0; s < loaded.solids.size(); ++s) {
-    const PartData& part = loaded.solids[s];
-    report.exact_ms += runs[s].fast_ms + exact_stats[s].ms;
-    std::vector<bool> resolved(exact[s].faces.size());
-    for (size_t i = 0; i < exact[s].faces.size(); ++i) {
-      resolved[i] = exact[s].faces[i].source == "exact";
+    const SolidRun& run = runs[s];
+    std::vector<bool> resolved(run.exact.faces.size());
+    for (size_t i = 0; i < run.exact.faces.size(); ++i) {
+      resolved[i] = run.exact.faces[i].source == "exact";
       report.exact_unresolved += !resolved[i];
     }
-    report.faces += static_cast<int>(exact[s].faces.size());
-    accumulate_agreement(part.solid_index, runs[s].fast, exact[s], resolved,
-                         report.fast);
-    accumulate_agreement(part.solid_index, runs[s].hybrid, exact[s], resolved,
-                         report.hybrid);
+    report.faces += static_cast<int>(run.exact.faces.size());
+    const int32_t solid = loaded.solids[s].solid_index;
+    accumulate_agreement(solid, run.fast, run.exact, resolved, report.fast);
+    accumulate_agreement(solid, run.hybrid, run.exact, resolved, report.hybrid);
   }
 
   if (naive.run) {

@@ -289,12 +289,6 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
   std::vector<ExactRunStats> local;
   std::vector<ExactRunStats>& st = task_stats ? *task_stats : local;
   st.assign(tasks.size(), ExactRunStats{});
-  // Tasks that need no worker run here, each when its turn comes.
-  auto in_process = [&](size_t t, const ExactParams& params, size_t first) {
-    const auto t0 = Clock::now();
-    run_in_process(tasks[t], params, first, out[t]);
-    if (task_ms) (*task_ms)[t] += 1000.0 * seconds_between(t0, Clock::now());
-  };
   auto margin = [](const ExactParams& p, double budget) {
     return budget * p.overrun_fraction + p.overrun_s;
   };
@@ -310,6 +304,15 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
   // Moves `next` past job `at` (its result in, or given up): when that was
   // its task's last, the task's time is counted and the next task's clock
   // starts.
+  // The rest of the current task, here: it needs no worker, or none could
+  // be started. Then on to the next task.
+  auto finish_here = [&](const ExactParams& params) {
+    const auto t0 = Clock::now();
+    run_in_process(tasks[next.t], params, next.j, out[next.t]);
+    if (task_ms)
+      (*task_ms)[next.t] += 1000.0 * seconds_between(t0, Clock::now());
+    next = settle(tasks, {next.t + 1, 0});
+  };
   auto step_past = [&](Cursor at, Clock::time_point now) {
     const Cursor following = settle(tasks, {at.t, at.j + 1});
     if (following.t != at.t) {
@@ -327,8 +330,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
       task_start = Clock::now();
     }
     if (!needs_worker(params)) {
-      in_process(next.t, params, next.j);
-      next = settle(tasks, {next.t + 1, 0});
+      finish_here(params);
       continue;
     }
     ExactParams first_params = params;
@@ -346,8 +348,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
     }
     int fds[2];
     if (pipe(fds) != 0) {
-      in_process(next.t, first_params, next.j);
-      next = settle(tasks, {next.t + 1, 0});
+      finish_here(first_params);
       continue;
     }
     std::fflush(nullptr);  // nothing buffered is written twice
@@ -355,8 +356,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
     if (pid < 0) {
       close(fds[0]);
       close(fds[1]);
-      in_process(next.t, first_params, next.j);
-      next = settle(tasks, {next.t + 1, 0});
+      finish_here(first_params);
       continue;
     }
     if (pid == 0) {
