@@ -140,6 +140,18 @@ void accumulate_agreement(int32_t solid_index, const AccessResult& mode,
   }
 }
 
+namespace {
+
+// `p` with a run's own budgets (seconds) where they are given (>= 0).
+ExactParams with_budgets(ExactParams p, double face_timeout_s,
+                         double part_timeout_s) {
+  if (face_timeout_s >= 0) p.face_timeout_s = face_timeout_s;
+  if (part_timeout_s >= 0) p.part_timeout_s = part_timeout_s;
+  return p;
+}
+
+}  // namespace
+
 CompareReport compare_file(const std::string& path, const Vec3& direction,
                            AnalyzeParams params, const NaiveBaseline& naive,
                            const HybridBudgets& hybrid_budgets) {
@@ -188,11 +200,9 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
     return stats;
   };
   // Hybrid: the same rays, then the exact path on the ambiguous faces.
-  ExactParams hybrid_exact = params.exact;
-  if (hybrid_budgets.face_timeout_s >= 0)
-    hybrid_exact.face_timeout_s = hybrid_budgets.face_timeout_s;
-  if (hybrid_budgets.part_timeout_s >= 0)
-    hybrid_exact.part_timeout_s = hybrid_budgets.part_timeout_s;
+  const ExactParams hybrid_exact =
+      with_budgets(params.exact, hybrid_budgets.face_timeout_s,
+                   hybrid_budgets.part_timeout_s);
   for (const ExactStats& s :
        run_mode(&SolidRun::hybrid, "hybrid", hybrid_exact, report.hybrid_ms))
     report.hybrid_sent += s.sent;
@@ -213,10 +223,9 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
 
   if (naive.run) {
     report.naive_run = true;
-    ExactParams np = params.exact;
+    ExactParams np =
+        with_budgets(params.exact, naive.face_timeout_s, naive.part_timeout_s);
     np.naive = true;
-    if (naive.face_timeout_s >= 0) np.face_timeout_s = naive.face_timeout_s;
-    if (naive.part_timeout_s >= 0) np.part_timeout_s = naive.part_timeout_s;
     // Face k of the part's n (all solids in order) is in the sample when
     // floor(k m / n) steps up: m faces, evenly spaced.
     const int n = report.faces;
