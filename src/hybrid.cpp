@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <utility>
 
 #include "demold/error.hpp"
 #include "demold/projected_faces.hpp"
@@ -402,7 +403,7 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
                            stats[s]);
     stats[s].ms += ms_since(start);
     task_of[s] = tasks.size();
-    tasks.push_back(sent[s].task);
+    tasks.push_back(std::move(sent[s].task));  // only its faces stay needed
   }
   std::vector<ExactRunStats> run;
   std::vector<double> task_ms;
