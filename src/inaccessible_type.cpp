@@ -119,81 +119,6 @@ std::vector<SweepColumn> thinned(const std::vector<SweepColumn>& all,
   return columns;
 }
 
-// Symmetric k-nearest-neighbour links between 2D points, through a uniform
-// grid of about two points a cell (points across a perpendicular face's
-// sweep fall on a line; the grid copes, its cells then being long thin).
-std::vector<std::vector<uint32_t>> nearest_neighbours(
-    const std::vector<std::pair<double, double>>& q, size_t k) {
-  const size_t n = q.size();
-  std::vector<std::vector<uint32_t>> nbr(n);
-  if (k == 0) return nbr;
-  double x0 = q[0].first, x1 = x0, y0 = q[0].second, y1 = y0;
-  for (const auto& [x, y] : q) {
-    x0 = std::min(x0, x);
-    x1 = std::max(x1, x);
-    y0 = std::min(y0, y);
-    y1 = std::max(y1, y);
-  }
-  const double w = std::max(x1 - x0, 1e-12), h = std::max(y1 - y0, 1e-12);
-  const double cells = std::max(1.0, n / 2.0);
-  // Cells of aspect matching the extent, about `cells` of them.
-  int gx = std::max(1, static_cast<int>(std::sqrt(cells * w / h)));
-  int gy = std::max(1, static_cast<int>(cells / gx));
-  gx = std::min(gx, static_cast<int>(n));
-  gy = std::min(gy, static_cast<int>(n));
-  auto cell_of = [&](size_t i) {
-    const int cx =
-        std::min(gx - 1, static_cast<int>((q[i].first - x0) / w * gx));
-    const int cy =
-        std::min(gy - 1, static_cast<int>((q[i].second - y0) / h * gy));
-    return std::make_pair(cx, cy);
-  };
-  std::vector<std::vector<uint32_t>> grid(static_cast<size_t>(gx) * gy);
-  for (size_t i = 0; i < n; ++i) {
-    const auto [cx, cy] = cell_of(i);
-    grid[static_cast<size_t>(cy) * gx + cx].push_back(static_cast<uint32_t>(i));
-  }
-  // Only split axes bound the distance to points beyond a ring.
-  const double inf = std::numeric_limits<double>::infinity();
-  const double step = std::min(gx > 1 ? w / gx : inf, gy > 1 ? h / gy : inf);
-  std::vector<std::pair<double, uint32_t>> cand;
-  for (size_t a = 0; a < n; ++a) {
-    const auto [cx, cy] = cell_of(a);
-    cand.clear();
-    for (int ring = 0;; ++ring) {
-      // Add the cells on this ring.
-      for (int dy = -ring; dy <= ring; ++dy)
-        for (int dx = -ring; dx <= ring; ++dx) {
-          if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
-          const int x = cx + dx, y = cy + dy;
-          if (x < 0 || y < 0 || x >= gx || y >= gy) continue;
-          for (uint32_t b : grid[static_cast<size_t>(y) * gx + x]) {
-            if (b == a) continue;
-            const double ddx = q[a].first - q[b].first,
-                         ddy = q[a].second - q[b].second;
-            cand.push_back({ddx * ddx + ddy * ddy, b});
-          }
-        }
-      // Points beyond this ring are at least `ring` cells away.
-      const double reach = ring * step;
-      if (cand.size() >= k) {
-        std::nth_element(cand.begin(), cand.begin() + static_cast<long>(k - 1),
-                         cand.end());
-        if (cand[k - 1].first <= reach * reach) break;
-      }
-      if (ring > gx && ring > gy) break;
-    }
-    const size_t take = std::min(k, cand.size());
-    std::partial_sort(cand.begin(), cand.begin() + static_cast<long>(take),
-                      cand.end());
-    for (size_t j = 0; j < take; ++j) {
-      nbr[a].push_back(cand[j].second);
-      nbr[cand[j].second].push_back(static_cast<uint32_t>(a));
-    }
-  }
-  return nbr;
-}
-
 // Whether a ray across from column a to column b, at coordinate `z` along
 // d, meets the part before b.
 bool blocked_across(const RayScene& scene, const Vec3& a, const Vec3& b,
@@ -360,6 +285,95 @@ class Sweep {
 };
 
 }  // namespace
+
+// Through a uniform grid of about four points a cell (points across a
+// perpendicular face's sweep fall on a line; the grid copes, its cells then
+// being long thin). Exact: a point's rings of cells are searched until its
+// k-th nearest is nearer than any cell farther out. With four points a
+// cell the first ring mostly holds the k = 8 nearest, and each point keeps
+// its k best so far in a small sorted array. (The search it replaced, two
+// points a cell and an nth_element per ring, gave the same links in 1.6-2.4
+// times the time, and took most of the floods' time: 11 of 16 ms of the
+// sweeps of Screw_Terminal_3.5mm_2P_Black along +x.)
+std::vector<std::vector<uint32_t>> nearest_neighbours(
+    const std::vector<std::pair<double, double>>& q, size_t k) {
+  const size_t n = q.size();
+  std::vector<std::vector<uint32_t>> nbr(n);
+  if (k == 0 || n < 2) return nbr;
+  double x0 = q[0].first, x1 = x0, y0 = q[0].second, y1 = y0;
+  for (const auto& [x, y] : q) {
+    x0 = std::min(x0, x);
+    x1 = std::max(x1, x);
+    y0 = std::min(y0, y);
+    y1 = std::max(y1, y);
+  }
+  const double w = std::max(x1 - x0, 1e-12), h = std::max(y1 - y0, 1e-12);
+  const double cells = std::max(1.0, n / 4.0);
+  // Cells of aspect matching the extent, about `cells` of them.
+  int gx = std::max(1, static_cast<int>(std::sqrt(cells * w / h)));
+  int gy = std::max(1, static_cast<int>(cells / gx));
+  gx = std::min(gx, static_cast<int>(n));
+  gy = std::min(gy, static_cast<int>(n));
+  std::vector<uint32_t> cell(n);
+  for (size_t i = 0; i < n; ++i) {
+    const int cx =
+        std::min(gx - 1, static_cast<int>((q[i].first - x0) / w * gx));
+    const int cy =
+        std::min(gy - 1, static_cast<int>((q[i].second - y0) / h * gy));
+    cell[i] = static_cast<uint32_t>(cy) * gx + cx;
+  }
+  // The points of each cell, contiguous (counting sort).
+  std::vector<uint32_t> begin(static_cast<size_t>(gx) * gy + 1, 0), points(n);
+  for (size_t i = 0; i < n; ++i) ++begin[cell[i] + 1];
+  for (size_t c = 1; c < begin.size(); ++c) begin[c] += begin[c - 1];
+  {
+    std::vector<uint32_t> at(begin.begin(), begin.end() - 1);
+    for (size_t i = 0; i < n; ++i) points[at[cell[i]]++] = uint32_t(i);
+  }
+  for (auto& v : nbr) v.reserve(2 * k);
+  // Only split axes bound the distance to points beyond a ring.
+  const double inf = std::numeric_limits<double>::infinity();
+  const double step = std::min(gx > 1 ? w / gx : inf, gy > 1 ? h / gy : inf);
+  // The k best so far, ascending by (squared distance, index).
+  std::vector<std::pair<double, uint32_t>> best(k);
+  for (size_t a = 0; a < n; ++a) {
+    const int cx = static_cast<int>(cell[a] % gx);
+    const int cy = static_cast<int>(cell[a] / gx);
+    size_t found = 0;
+    for (int ring = 0;; ++ring) {
+      for (int y = std::max(0, cy - ring); y <= std::min(gy - 1, cy + ring);
+           ++y) {
+        // On the ring's top and bottom rows every cell, else its two ends.
+        const bool full = y == cy - ring || y == cy + ring;
+        const int xstep = full || ring == 0 ? 1 : 2 * ring;
+        for (int x = cx - ring; x <= cx + ring; x += xstep) {
+          if (x < 0 || x >= gx) continue;
+          const size_t c = static_cast<size_t>(y) * gx + x;
+          for (uint32_t i = begin[c]; i < begin[c + 1]; ++i) {
+            const uint32_t b = points[i];
+            if (b == a) continue;
+            const double ddx = q[a].first - q[b].first,
+                         ddy = q[a].second - q[b].second;
+            const std::pair<double, uint32_t> cand{ddx * ddx + ddy * ddy, b};
+            if (found == k && !(cand < best[k - 1])) continue;
+            size_t j = found < k ? found++ : k - 1;
+            for (; j > 0 && cand < best[j - 1]; --j) best[j] = best[j - 1];
+            best[j] = cand;
+          }
+        }
+      }
+      // Points beyond this ring are at least `ring` cells away.
+      const double reach = ring * step;
+      if (found == k && best[k - 1].first <= reach * reach) break;
+      if (ring > gx && ring > gy) break;
+    }
+    for (size_t j = 0; j < found; ++j) {
+      nbr[a].push_back(best[j].second);
+      nbr[best[j].second].push_back(static_cast<uint32_t>(a));
+    }
+  }
+  return nbr;
+}
 
 std::vector<int> inaccessible_types(const RayScene& scene,
                                     const TaggedMesh& mesh,

@@ -3,6 +3,8 @@
 // next to the face cannot reach the far end of the sweep.
 #pragma once
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "demold/part.hpp"
@@ -29,6 +31,14 @@ struct SweepParams {
   /// Links beyond the face's own free space need a free ray across.
   bool lateral_check = true;
 };
+
+/// Symmetric k-nearest-neighbour links between 2D points: entry a lists a's
+/// k nearest (by distance, ties by index) and every point that has a among
+/// its own k nearest, in no set order (a point may appear twice). The
+/// lateral links of inaccessible_type's columns, in the plane across the
+/// sweep. Precondition: k < points.size() unless points has fewer than two.
+std::vector<std::vector<uint32_t>> nearest_neighbours(
+    const std::vector<std::pair<double, double>>& points, size_t k);
 
 /// Returns 1 if the free space touching the face is cut off from the end of
 /// the sweep (Bswept − O has several bodies: one connected obstacle shadows

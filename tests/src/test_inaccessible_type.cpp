@@ -2,6 +2,11 @@
 // columns placed by hand.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
 #include "demold/rays.hpp"
 #include "inaccessible_type.hpp"
 #include "synthetic_part.hpp"
@@ -176,6 +181,56 @@ TEST(InaccessibleType, SweepsTracedTogetherKeepTheirOwnTypes) {
     EXPECT_EQ(types[j], inaccessible_type(scene, part.mesh, jobs[j].columns,
                                           jobs[j].params))
         << j;
+}
+
+// The lateral links against a brute-force search, on point sets the grid
+// finds hard: uniform, on a line (a perpendicular face's columns), on a
+// coarse lattice with duplicates and ties, in two far clusters, and tiny.
+TEST(NearestNeighbours, AreTheExactSymmetricKNearestOnHardLayouts) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int layout = 0; layout < 5; ++layout)
+    for (const size_t n : {size_t{2}, size_t{9}, size_t{40}, size_t{700}}) {
+      std::vector<std::pair<double, double>> q(n);
+      for (auto& [x, y] : q) {
+        x = u(rng);
+        y = u(rng);
+        if (layout == 1) y = 0.25;
+        if (layout == 2) x = std::round(x * 6) / 6, y = std::round(y * 6) / 6;
+        if (layout == 3 && u(rng) < 0.5) x = 1e3 + 1e-3 * x, y *= 1e-3;
+        if (layout == 4) x *= 1e-6;
+      }
+      const size_t k = std::min<size_t>(8, n - 1);
+      const auto links = nearest_neighbours(q, k);
+      ASSERT_EQ(links.size(), n);
+      // Brute force: each point's k nearest by (squared distance, index).
+      std::vector<std::vector<uint32_t>> knn(n);
+      for (size_t a = 0; a < n; ++a) {
+        std::vector<std::pair<double, uint32_t>> all;
+        for (size_t b = 0; b < n; ++b) {
+          if (b == a) continue;
+          const double dx = q[a].first - q[b].first,
+                       dy = q[a].second - q[b].second;
+          all.push_back({dx * dx + dy * dy, static_cast<uint32_t>(b)});
+        }
+        std::sort(all.begin(), all.end());
+        for (size_t j = 0; j < k; ++j) knn[a].push_back(all[j].second);
+      }
+      for (size_t a = 0; a < n; ++a) {
+        // Its own k nearest, and once more each point it is a k nearest of.
+        std::set<uint32_t> expected(knn[a].begin(), knn[a].end());
+        size_t count = k;
+        for (size_t b = 0; b < n; ++b)
+          if (std::count(knn[b].begin(), knn[b].end(), a)) {
+            expected.insert(static_cast<uint32_t>(b));
+            ++count;
+          }
+        EXPECT_EQ(links[a].size(), count);
+        const std::set<uint32_t> got(links[a].begin(), links[a].end());
+        EXPECT_EQ(got, expected)
+            << "layout " << layout << " n " << n << " point " << a;
+      }
+    }
 }
 
 }  // namespace
