@@ -633,6 +633,28 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     }
   }
 
+  // Appends the sweeps of face fi's regions (Eq. 2), one a region, whose
+  // columns are the region's ray origins.
+  auto add_sweeps = [&](size_t fi, const std::vector<RegionAccess>& rs,
+                        std::vector<SweepJob>& jobs,
+                        std::vector<size_t>& job_face) {
+    for (size_t r = 0; r < rs.size(); ++r) {
+      std::vector<SweepColumn> columns;
+      for (size_t i = probe_begin[fi]; i < probe_begin[fi + 1]; ++i) {
+        if (probes[i].region != static_cast<int32_t>(r)) continue;
+        columns.push_back({rays[i].origin});
+        if (rs[r].orientation == Orientation::kPerpendicular) ++i;
+      }
+      if (columns.empty()) continue;
+      SweepParams sp;
+      sp.direction = rs[r].orientation == Orientation::kNegative ? -d : d;
+      sp.two_sided = rs[r].orientation == Orientation::kPerpendicular;
+      sp.step = 1e-5 * size;
+      sp.overlap = deflection;
+      jobs.push_back({std::move(columns), sp});
+      job_face.push_back(fi);
+    }
+  };
   // Faces with an unsampled piece, and that piece's orientation.
   std::vector<std::pair<FaceId, Orientation>> unsampled_pieces;
   // Per face and region, where the interior overrode the wire samples
@@ -861,23 +883,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // Type 1 only if every region's sweep is cut off by the part: the
       // sweeps of all faces are traced together below.
       fa.inaccessible_type = 1;
-      for (size_t r = 0; r < rs.size(); ++r) {
-        // The region's ray origins are the columns of the sweep.
-        std::vector<SweepColumn> columns;
-        for (size_t i = probe_begin[fi]; i < probe_begin[fi + 1]; ++i) {
-          if (probes[i].region != static_cast<int32_t>(r)) continue;
-          columns.push_back({rays[i].origin});
-          if (rs[r].orientation == Orientation::kPerpendicular) ++i;
-        }
-        if (columns.empty()) continue;
-        SweepParams sp;
-        sp.direction = rs[r].orientation == Orientation::kNegative ? -d : d;
-        sp.two_sided = rs[r].orientation == Orientation::kPerpendicular;
-        sp.step = 1e-5 * size;
-        sp.overlap = deflection;
-        sweeps.push_back({std::move(columns), sp});
-        sweep_face.push_back(fi);
-      }
+      add_sweeps(fi, rs, sweeps, sweep_face);
     }
     fa.regions = std::move(rs);
   }
@@ -980,6 +986,28 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       q.side = side;
       result.doubtful_samples.push_back(q);
     }
+  }
+  // A partial face whose free side is the smaller one has every free
+  // sample listed above (as doubtful or of its side): where hybrid's lines
+  // block each of them, the face is fully inaccessible (confirm_by_lines).
+  // Its type for that case, by the sweeps of a fully inaccessible face.
+  {
+    std::vector<char> free_side(result.faces.size(), 0);
+    for (const DoubtfulSample& q : result.doubtful_samples)
+      if (q.side && q.free && q.face >= 1 &&
+          static_cast<size_t>(q.face) <= free_side.size())
+        free_side[static_cast<size_t>(q.face - 1)] = 1;
+    std::vector<SweepJob> jobs;
+    std::vector<size_t> job_face;
+    for (size_t fi = 0; fi < result.faces.size(); ++fi) {
+      FaceAccess& fa = result.faces[fi];
+      if (!free_side[fi] || fa.access != Access::kPartiallyAccessible) continue;
+      fa.type_if_blocked = 1;
+      add_sweeps(fi, fa.regions, jobs, job_face);
+    }
+    const std::vector<int> t = inaccessible_types(scene, part.mesh, jobs);
+    for (size_t k = 0; k < t.size(); ++k)
+      if (t[k] == 2) result.faces[job_face[k]].type_if_blocked = 2;
   }
   result.classify_ms = ms_since(start) - result.rays_ms;
   return result;

@@ -202,6 +202,21 @@ DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   return q;
 }
 
+// Face `f` and every region of it fully inaccessible, of type `type`.
+void set_fully_inaccessible(FaceAccess& f, int type) {
+  f.access = Access::kFullyInaccessible;
+  f.inaccessible_type = type;
+  f.accessible_fraction = 0;
+  f.boundary = Boundary::kNone;
+  f.element = Element::kSideCore;
+  for (RegionAccess& r : f.regions) {
+    r.access = Access::kFullyInaccessible;
+    r.accessible_fraction = r.free_plus_fraction = r.free_minus_fraction = 0;
+    r.boundary = Boundary::kNone;
+    r.element = Element::kSideCore;
+  }
+}
+
 }  // namespace
 
 void confirm_by_lines(const PartData& part, AccessResult& access,
@@ -250,6 +265,43 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
         f.lines_confirmed = cast;
         ++stats.lines_confirmed;
         ++stats.witnesses_confirmed;
+        continue;
+      }
+    }
+    // A partial face whose free side is its smaller one (type_if_blocked):
+    // where a line blocks every free sample, no sample of it is free, and
+    // it is fully inaccessible, of the type its sweeps give (type 2 still
+    // goes to the sweeps, below). Over six runs of four real parts that
+    // sent 96 partial faces (Bottom.brep +y, r0901_ec.stp +y, r103ec.stp
+    // +x, MagJack_PoE_RJ45.step +x), 28 had their free sides blocked so,
+    // and exact found all 28 fully inaccessible. Not on a face with a piece
+    // no ray probes, nor one that curves into its own rays.
+    if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
+        !has_reason(f, "unsampled_piece") && !has_reason(f, "curved_in_band")) {
+      if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
+      int blocked = 0;
+      bool all = true;
+      for (size_t i : mine) {
+        const DoubtfulSample& s = access.doubtful_samples[i];
+        if (s.held || !s.free) continue;
+        ++stats.lines_cast;
+        if (lines->verdict(as_exact_sees(s, f)) != LineVerdict::kBlocked) {
+          all = false;
+          break;
+        }
+        ++blocked;
+      }
+      if (all && blocked > 0) {
+        set_fully_inaccessible(f, f.type_if_blocked);
+        add_reason(f, "lines_blocked");
+        ++stats.lines_blocked;
+        // The rays' type 1 stands as on any face (exact_type_from_rays);
+        // type 2 is theirs to doubt: the face still goes to the sweeps for
+        // Eq. 2, and keeps this class should they run out of time.
+        if (f.type_if_blocked == 1) {
+          f.lines_confirmed = blocked;
+          ++stats.lines_confirmed;
+        }
         continue;
       }
     }

@@ -166,6 +166,11 @@ struct FaceAccess {
   /// re-decided, all as the rays did (confirm_by_lines). > 0: the face is not
   /// sent to the sweeps, and its classes stay the rays'.
   int lines_confirmed = 0;
+  /// A partially accessible face whose free side is its smaller one (every
+  /// free sample is among AccessResult::doubtful_samples): its type (1 or
+  /// 2) were it fully inaccessible, by the rays' sweeps, for hybrid's lines
+  /// to use when they block every free sample. Else 0.
+  int type_if_blocked = 0;
 };
 
 /// Whether `why` is among the face's ambiguity reasons.

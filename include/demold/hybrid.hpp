@@ -25,9 +25,13 @@ struct ExactStats {
   double ms = 0;                ///< wall time of the exact checks
   int lines_confirmed = 0;      ///< faces kept from the sweeps by exact lines
   int witnesses_confirmed = 0;  ///< of those, partial ones by witnesses
-  int lines_cast = 0;           ///< lines cast (a face's stop at the first
-                                ///< that disagrees with its ray)
-  double lines_ms = 0;          ///< wall time of the lines (within `ms`)
+  /// Partial faces made fully inaccessible: the lines blocked every free
+  /// sample (reason "lines_blocked"); those of type 1 count in
+  /// lines_confirmed too, those of type 2 in `sent`.
+  int lines_blocked = 0;
+  int lines_cast = 0;   ///< lines cast (a face's stop at the first
+                        ///< that disagrees with its ray)
+  double lines_ms = 0;  ///< wall time of the lines (within `ms`)
 };
 
 /// Whether hybrid mode sends face `f` to the exact path: every face the rays
@@ -66,7 +70,15 @@ void mark_edge_partials(AccessResult& access);
 /// (DoubtfulSample::witness): once params.witness_lines lines from free
 /// witnesses come out free and as many from blocked ones blocked, it is
 /// partial whatever its doubts say, keeps the rays' classes (and their
-/// fraction), and counts in stats.witnesses_confirmed. Else: a face that
+/// fraction), and counts in stats.witnesses_confirmed. Else, a partial
+/// face whose free side is its smaller one (FaceAccess::type_if_blocked,
+/// and no "unsampled_piece" or "curved_in_band"): when a line blocks each
+/// of its free samples, it is fully inaccessible (every region too), of
+/// type type_if_blocked, with the reason "lines_blocked", and counts in
+/// stats.lines_blocked. Of type 1 it is not sent (lines_confirmed, as the
+/// rays' type 1 stands on any face exact finds fully inaccessible); of type
+/// 2 it still is, for exact's Eq. 2, and keeps this class if that check
+/// runs out of time. Else: a face that
 /// hybrid would send only for
 /// doubts about single samples (near_hit, grazing_hit, inside_hit,
 /// offset_sensitive, near_perpendicular: its samples within that angle of

@@ -330,8 +330,11 @@ TopoDS_Shape plate_with_filleted_hole(double r, double f) {
 // Across the hole (d = +x) every point of the rim fillet looks at the
 // fillet's far side. Rays that start a few deflections off it near the rim
 // start below the plate and pass under it; they are marked
-// offset_sensitive, and hybrid gives the exact class. Fillets of 0.04 and
-// 0.025 mm are about a deflection (0.029 mm here) wide.
+// offset_sensitive, and hybrid gives the exact class: by the exact path, or
+// where the rays call the fillet partial with its free side the smaller,
+// by exact lines that block every free sample ("lines_blocked"), with the
+// class the exact path gives (and of the rays' type 2, still typed by it).
+// Fillets of 0.04 and 0.025 mm are about a deflection (0.029 mm here) wide.
 TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
   for (const auto& [r, f] : {std::pair{1.5, 0.5}, std::pair{0.7, 0.4},
                              std::pair{1.0, 0.04}, std::pair{1.0, 0.025}}) {
@@ -354,10 +357,46 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     const AccessResult rays = classify_accessibility(part, scene, {1, 0, 0});
     const FaceAccess& fast = rays.faces[torus - 1];
     EXPECT_NE(fast.access, Access::kFullyAccessible);
+    // type_if_blocked is set exactly on the partial faces whose free side
+    // is listed for the lines (their smaller side).
+    for (const FaceAccess& g : rays.faces) {
+      bool free_side = false;
+      for (const DoubtfulSample& q : rays.doubtful_samples)
+        free_side = free_side || (q.face == g.id && q.side && q.free);
+      const bool listed = free_side && g.access == Access::kPartiallyAccessible;
+      EXPECT_EQ(g.type_if_blocked > 0, listed) << "face " << g.id;
+      EXPECT_LE(g.type_if_blocked, 2) << "face " << g.id;
+    }
     const FaceAccess& h = hybrid.access.faces[torus - 1];
     EXPECT_TRUE(has_reason(h, "offset_sensitive"));
-    EXPECT_EQ(h.source, "exact");
     EXPECT_EQ(h.access, Access::kFullyInaccessible);
+    if (has_reason(h, "lines_blocked")) {
+      // Only a partial face whose free side is the smaller one, and then
+      // fully inaccessible in every region, of the type its sweeps gave.
+      EXPECT_EQ(fast.access, Access::kPartiallyAccessible);
+      ASSERT_GE(fast.type_if_blocked, 1);
+      ASSERT_LE(fast.type_if_blocked, 2);
+      // The rays' type 1 stands; type 2 goes on to exact's Eq. 2.
+      if (fast.type_if_blocked == 1) {
+        EXPECT_EQ(h.source, "rays");
+        EXPECT_GT(h.lines_confirmed, 0);
+        EXPECT_EQ(h.inaccessible_type, 1);
+      } else {
+        EXPECT_EQ(h.source, "exact");
+        EXPECT_GE(h.inaccessible_type, 1);
+      }
+      EXPECT_EQ(h.accessible_fraction, 0);
+      EXPECT_EQ(h.element, Element::kSideCore);
+      for (const RegionAccess& reg : h.regions)
+        EXPECT_EQ(reg.access, Access::kFullyInaccessible);
+      EXPECT_GE(hybrid.exact.lines_blocked, 1);
+      const ExactFaceResult e =
+          exact_face_access(part, torus, {1, 0, 0}, patient_exact());
+      ASSERT_FALSE(e.failed || e.timed_out) << e.error;
+      EXPECT_EQ(e.access, Access::kFullyInaccessible);
+    } else {
+      EXPECT_EQ(h.source, "exact");
+    }
   }
 }
 
