@@ -271,11 +271,12 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // A partial face whose free side is its smaller one (type_if_blocked):
     // where a line blocks every free sample, no sample of it is free, and
     // it is fully inaccessible, of the type its sweeps give (type 2 still
-    // goes to the sweeps, below). Over six runs of four real parts that
-    // sent 96 partial faces (Bottom.brep +y, r0901_ec.stp +y, r103ec.stp
-    // +x, MagJack_PoE_RJ45.step +x), 28 had their free sides blocked so,
-    // and exact found all 28 fully inaccessible. Not on a face with a piece
-    // no ray probes, nor one that curves into its own rays.
+    // goes to the sweeps, below). Six runs that sent 96 partial faces
+    // (Bottom.brep +y, r0901_ec.stp +y, r103ec.stp +x, bug33398.step +y,
+    // MagJack_PoE_RJ45.step +x, Tactal_Switch +x): 28 had their free sides
+    // blocked so, and exact found all 28 fully inaccessible; of the partial
+    // faces exact kept partial, none. Not on a face with a piece no ray
+    // probes, nor one that curves into its own rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
         !has_reason(f, "unsampled_piece") && !has_reason(f, "curved_in_band")) {
       if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
