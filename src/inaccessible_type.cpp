@@ -293,8 +293,9 @@ class Sweep {
 // cell the first ring mostly holds the k = 8 nearest, and each point keeps
 // its k best so far in a small sorted array. (The search it replaced, two
 // points a cell and an nth_element per ring, gave the same links in 1.6-2.4
-// times the time, and took most of the floods' time: 11 of 16 ms of the
-// sweeps of Screw_Terminal_3.5mm_2P_Black along +x.)
+// times the time, and most of the floods' samples in a profile: the sweeps
+// of Screw_Terminal_3.5mm_2P_Black along +x took 15.9 ms with it, 11.1 ms
+// now.)
 std::vector<std::vector<uint32_t>> nearest_neighbours(
     const std::vector<std::pair<double, double>>& q, size_t k) {
   const size_t n = q.size();
