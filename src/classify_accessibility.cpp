@@ -881,15 +881,12 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     fa.occluders.assign(occluders[fi].begin(), occluders[fi].end());
     if (fa.access == Access::kFullyInaccessible) {
       // Type 1 only if every region's sweep is cut off by the part: the
-      // sweeps of all faces are traced together below.
+      // sweeps of all faces are traced together at the end.
       fa.inaccessible_type = 1;
       add_sweeps(fi, rs, sweeps, sweep_face);
     }
     fa.regions = std::move(rs);
   }
-  const std::vector<int> types = inaccessible_types(scene, part.mesh, sweeps);
-  for (size_t k = 0; k < types.size(); ++k)
-    if (types[k] == 2) result.faces[sweep_face[k]].inaccessible_type = 2;
   // An unsampled piece can shadow the faces beside it as well: its surface
   // rises within the chordal error, where the rays pass under its chords.
   // On r0901_ec.stp along +x, the strip of face 80 past its silhouette
@@ -990,24 +987,27 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // A partial face whose free side is the smaller one has every free
   // sample listed above (as doubtful or of its side): where hybrid's lines
   // block each of them, the face is fully inaccessible (confirm_by_lines).
-  // Its type for that case, by the sweeps of a fully inaccessible face.
+  // Its type for that case, by the sweeps of a fully inaccessible face,
+  // traced in one bundle with theirs.
   {
+    const size_t fully = sweeps.size();
     std::vector<char> free_side(result.faces.size(), 0);
     for (const DoubtfulSample& q : result.doubtful_samples)
       if (q.side && q.free && q.face >= 1 &&
           static_cast<size_t>(q.face) <= free_side.size())
         free_side[static_cast<size_t>(q.face - 1)] = 1;
-    std::vector<SweepJob> jobs;
-    std::vector<size_t> job_face;
     for (size_t fi = 0; fi < result.faces.size(); ++fi) {
       FaceAccess& fa = result.faces[fi];
       if (!free_side[fi] || fa.access != Access::kPartiallyAccessible) continue;
       fa.type_if_blocked = 1;
-      add_sweeps(fi, fa.regions, jobs, job_face);
+      add_sweeps(fi, fa.regions, sweeps, sweep_face);
     }
-    const std::vector<int> t = inaccessible_types(scene, part.mesh, jobs);
-    for (size_t k = 0; k < t.size(); ++k)
-      if (t[k] == 2) result.faces[job_face[k]].type_if_blocked = 2;
+    const std::vector<int> types = inaccessible_types(scene, part.mesh, sweeps);
+    for (size_t k = 0; k < types.size(); ++k) {
+      if (types[k] != 2) continue;
+      FaceAccess& fa = result.faces[sweep_face[k]];
+      (k < fully ? fa.inaccessible_type : fa.type_if_blocked) = 2;
+    }
   }
   result.classify_ms = ms_since(start) - result.rays_ms;
   return result;
