@@ -301,9 +301,6 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
   auto account = [&](size_t t, Clock::time_point now) {
     if (task_ms) (*task_ms)[t] += 1000.0 * seconds_between(task_start, now);
   };
-  // Moves `next` past job `at` (its result in, or given up): when that was
-  // its task's last, the task's time is counted and the next task's clock
-  // starts.
   // The rest of the current task, here: it needs no worker, or none could
   // be started. Then on to the next task.
   auto finish_here = [&](const ExactParams& params) {
@@ -313,6 +310,9 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
       (*task_ms)[next.t] += 1000.0 * seconds_between(t0, Clock::now());
     next = settle(tasks, {next.t + 1, 0});
   };
+  // Moves `next` past job `at` (its result in, or given up): when that was
+  // its task's last, the task's time is counted and the next task's clock
+  // starts.
   auto step_past = [&](Cursor at, Clock::time_point now) {
     const Cursor following = settle(tasks, {at.t, at.j + 1});
     if (following.t != at.t) {
