@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <utility>
 
@@ -238,6 +239,18 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
   LineParams line_params;
   line_params.perpendicular_offset_relative = 0.5 * params.offset_relative;
   std::unique_ptr<ExactLines> lines;
+  // Each sample's line, cast once: the witnesses, the free side and the
+  // doubts below may ask for the same sample.
+  std::vector<int8_t> cast_verdict(access.doubtful_samples.size(), -1);
+  auto verdict = [&](size_t i, const FaceAccess& f) {
+    if (cast_verdict[i] < 0) {
+      if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
+      ++stats.lines_cast;
+      cast_verdict[i] = static_cast<int8_t>(
+          lines->verdict(as_exact_sees(access.doubtful_samples[i], f)));
+    }
+    return static_cast<LineVerdict>(cast_verdict[i]);
+  };
   for (size_t fi = 0; fi < access.faces.size(); ++fi) {
     FaceAccess& f = access.faces[fi];
     const std::vector<size_t>& mine = of_face[fi];
@@ -248,15 +261,13 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
       // point is partial: lines from its witnesses that agree with the rays
       // on both sides settle its class. A witness whose line disagrees
       // proves nothing; the next one of its side is tried.
-      if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
       int need[2] = {params.witness_lines, params.witness_lines};
       int cast = 0;
       for (size_t i : mine) {
         const DoubtfulSample& s = access.doubtful_samples[i];
         if (!s.witness || need[s.free] == 0) continue;
-        ++stats.lines_cast;
         ++cast;
-        const LineVerdict v = lines->verdict(as_exact_sees(s, f));
+        const LineVerdict v = verdict(i, f);
         if (v != LineVerdict::kUnsure && (v == LineVerdict::kFree) == s.free)
           --need[s.free];
         if (need[0] == 0 && need[1] == 0) break;
@@ -279,14 +290,12 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // probes, nor one that curves into its own rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
         !has_reason(f, "unsampled_piece") && !has_reason(f, "curved_in_band")) {
-      if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
       int blocked = 0;
       bool all = true;
       for (size_t i : mine) {
         const DoubtfulSample& s = access.doubtful_samples[i];
         if (s.held || !s.free) continue;
-        ++stats.lines_cast;
-        if (lines->verdict(as_exact_sees(s, f)) != LineVerdict::kBlocked) {
+        if (verdict(i, f) != LineVerdict::kBlocked) {
           all = false;
           break;
         }
@@ -316,14 +325,11 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     if (!about_single_samples(f) || count == 0 ||
         count > params.max_lines_per_face)
       continue;
-    if (!lines) lines = std::make_unique<ExactLines>(part, line_params);
     // The first line that disagrees sends the face: no need for the rest.
     bool all = true;
     for (size_t i : mine) {
       if (!rests_on(i)) continue;
-      const DoubtfulSample& s = access.doubtful_samples[i];
-      ++stats.lines_cast;
-      if (!agrees(s, lines->verdict(as_exact_sees(s, f)), f.access)) {
+      if (!agrees(access.doubtful_samples[i], verdict(i, f), f.access)) {
         all = false;
         break;
       }
