@@ -86,6 +86,20 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
     if (g != id && !ctx.face_box(g).IsOut(box) &&
         ctx.may_overlap_along_d(id, g, sign > 0 ? +1 : -1, sign > 0 ? +1 : -1))
       tools.Append(ctx.face(g));
+  // The face's other pieces are sheets of ∂O too: the cells lie wholly
+  // inside or outside O only if every sheet in the sweep divides it. The
+  // far half of a bore across d cuts off the near half's sweep, whatever
+  // else does: on occt/r0901_ec.stp along +z (face 3, a 46 mm bore through
+  // a 2.5 mm plate), the 24 other faces in its sweep split off nothing,
+  // and without its far half the one cell ran from the bore to the far
+  // end: type 2, on that bore and ten more of the part's dual cylinders.
+  const std::vector<SilhouettePiece>& own = ctx.pieces(id);
+  for (size_t j = 0; j < own.size(); ++j) {
+    if (j == k || own[j].area <= 0) continue;
+    Bnd_Box piece_box;
+    BRepBndLib::Add(own[j].face, piece_box);
+    if (!piece_box.IsOut(box)) tools.Append(own[j].face);
+  }
   if (tools.IsEmpty()) return 2;
   BRepAlgoAPI_Splitter op;
   ctx.run_builder(op, objects, tools, "BRepAlgoAPI_Splitter");

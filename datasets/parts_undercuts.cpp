@@ -132,10 +132,11 @@ LabelledPart half_ledge_wall() {
 // faces down (n points to the axis): going down it crosses the hole and
 // enters the material under it. Its lower half faces up and runs into the
 // material above. Every point is blocked -> fully inaccessible, side_core;
-// both regions fully inaccessible. The type is left unchecked (the paper
-// types the regions only after splitting, and the obstruction is the face
-// itself). The y faces (with the hole's circle) are free both ways ->
-// core_cavity.
+// both regions fully inaccessible. Type 1: split at the silhouettes (as
+// the paper types regions), each half is shadowed by the other alone, one
+// connected sheet, and its sweep minus the part falls into two bodies, the
+// hole's air and the space above the box (Eq. 2). The y faces (with the
+// hole's circle) are free both ways -> core_cavity.
 LabelledPart box_through_side_hole() {
   LabelledPart part;
   part.name = "box_through_side_hole";
@@ -154,15 +155,15 @@ LabelledPart box_through_side_hole() {
       accessible("wall_y40", {{10, 40, 10}, kY}, kPerpendicular, kCoreCavity),
       dual("hole_wall", {{30, 20, 12}, kZ}, kFullyInaccessible, kSideCore,
            {{kPositive, kFullyInaccessible}, {kNegative, kFullyInaccessible}},
-           /*type=*/std::nullopt, /*boundary=*/""),
+           /*type=*/1, /*boundary=*/""),
   };
   return part;
 }
 
 // The same box with a blind hole r 8 from y = 0 to y = 25. The hole wall is
-// dual and fully inaccessible as in box_through_side_hole. The flat hole
-// bottom (y 25, normal -y) is perpendicular; offset into the hole, up and
-// down both hit the hole wall -> fully inaccessible.
+// dual and fully inaccessible, type 1, as in box_through_side_hole. The
+// flat hole bottom (y 25, normal -y) is perpendicular; offset into the
+// hole, up and down both hit the hole wall -> fully inaccessible.
 LabelledPart box_blind_side_hole() {
   LabelledPart part;
   part.name = "box_blind_side_hole";
@@ -180,7 +181,7 @@ LabelledPart box_blind_side_hole() {
       accessible("wall_y40", {{30, 40, 20}, kY}, kPerpendicular, kCoreCavity),
       dual("hole_wall", {{30, 12, 12}, kZ}, kFullyInaccessible, kSideCore,
            {{kPositive, kFullyInaccessible}, {kNegative, kFullyInaccessible}},
-           /*type=*/std::nullopt, /*boundary=*/""),
+           /*type=*/1, /*boundary=*/""),
       inaccessible("hole_bottom", {{30, 25, 20}, -kY}, kPerpendicular,
                    std::nullopt),
   };

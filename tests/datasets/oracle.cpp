@@ -170,7 +170,9 @@ OracleFace Oracle::classify(int id, double spacing) const {
   int pos = 0, neg = 0, perp = 0;
   int pos_free = 0, neg_free = 0, perp_free = 0;
   bool perp_all_up = true, perp_all_down = true;
-  std::set<int> entries;
+  // The faces the rays first enter through, from the positive and from the
+  // negative samples: a dual face is typed region by region.
+  std::set<int> pos_entries, neg_entries;
   // Off-centre fractions keep sample coordinates off the round numbers the
   // parts are built on, so rays do not run exactly along other faces.
   for (int i = 0; i < nu; ++i) {
@@ -188,14 +190,14 @@ OracleFace Oracle::classify(int id, double spacing) const {
         ++pos;
         const int e = m.first_entry(p, m.d);
         if (e)
-          entries.insert(e);
+          pos_entries.insert(e);
         else
           ++pos_free;
       } else if (c < -kBand) {
         ++neg;
         const int e = m.first_entry(p, m.d.Reversed());
         if (e)
-          entries.insert(e);
+          neg_entries.insert(e);
         else
           ++neg_free;
       } else {
@@ -251,17 +253,28 @@ OracleFace Oracle::classify(int id, double spacing) const {
   }
 
   const bool signed_face = o == kPositive || o == kNegative;
-  if (signed_face && out.access == kFullyInaccessible) {
-    // Type 1 iff the faces the rays first enter through are connected.
-    std::set<int> seen{*entries.begin()};
-    std::vector<int> stack{*entries.begin()};
+  // Whether the faces in `set` (not empty) are connected.
+  auto connected = [&](const std::set<int>& set) {
+    std::set<int> seen{*set.begin()};
+    std::vector<int> stack{*set.begin()};
     while (!stack.empty()) {
       const int a = stack.back();
       stack.pop_back();
       for (int b : m.adjacency[a])
-        if (entries.count(b) && seen.insert(b).second) stack.push_back(b);
+        if (set.count(b) && seen.insert(b).second) stack.push_back(b);
     }
-    out.inaccessible_type = seen.size() == entries.size() ? 1 : 2;
+    return seen.size() == set.size();
+  };
+  // Type 1 iff the faces the rays first enter through are connected: on a
+  // dual face, those of each region's samples, as the paper types the
+  // pieces after splitting at the silhouettes (samples within the band of
+  // a silhouette, taken as perpendicular, are none of them); type 2 if
+  // either region's are not.
+  if ((signed_face || o == kDual) && out.access == kFullyInaccessible) {
+    bool one = true;
+    for (const std::set<int>* set : {&pos_entries, &neg_entries})
+      if (!set->empty()) one = one && connected(*set);
+    out.inaccessible_type = one ? 1 : 2;
   }
 
   if (signed_face && out.access == kPartiallyAccessible) {

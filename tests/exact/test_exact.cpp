@@ -185,6 +185,33 @@ TEST(ExactDirected, SweepsFromBehindAFaceDoNotCutIt) {
   EXPECT_EQ(r.accessible_fraction, 1);
 }
 
+// occt/r0901_ec.stp along +z, face 3: a bore of radius 23 mm across d,
+// through a 2.5 mm plate, that its own far half shadows: each half's sweep
+// crosses the hole into the plate. Both regions are fully inaccessible,
+// and of type 1 (one sheet, the other half, cuts off each sweep: Eq. 2).
+// Eq. 2 split the lower half's sweep by every face in it but the bore
+// itself, and found one cell from the bore to the far end: type 2.
+TEST(ExactTypes, TheFarHalfOfABoreCutsOffTheNearHalfsSweep) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const ExactParams params = patient_exact();
+  const ExactFaceResult r =
+      exact_face_access(loaded.solids[0], 3, {0, 0, 1}, params);
+  ASSERT_FALSE(r.failed || r.timed_out || r.type_timed_out) << r.error;
+  EXPECT_EQ(r.orientation, Orientation::kDual);
+  EXPECT_EQ(r.access, Access::kFullyInaccessible);
+  int directed = 0;
+  for (const RegionAccess& region : r.regions)
+    if (region.orientation != Orientation::kPerpendicular) {
+      ++directed;
+      EXPECT_EQ(region.access, Access::kFullyInaccessible);
+    }
+  EXPECT_EQ(directed, 2);
+  EXPECT_EQ(r.inaccessible_type, 1);
+}
+
 // A face the exact path resolved: negative, partially accessible, with a
 // free fraction in (lo, hi).
 void expect_negative_partial(const ExactFaceResult& r, double lo, double hi) {
