@@ -86,31 +86,48 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
     if (g != id && !ctx.face_box(g).IsOut(box) &&
         ctx.may_overlap_along_d(id, g, sign > 0 ? +1 : -1, sign > 0 ? +1 : -1))
       tools.Append(ctx.face(g));
-  // The face's other pieces are sheets of ∂O too: the cells lie wholly
-  // inside or outside O only if every sheet in the sweep divides it. The
+  // Whether a cell of the sweep split by `tools` joins both its ends.
+  auto joins_both_ends = [&](const TopTools_ListOfShape& tools) {
+    BRepAlgoAPI_Splitter op;
+    ctx.run_builder(op, objects, tools, "BRepAlgoAPI_Splitter");
+    const TopTools_IndexedMapOfShape base = images_of(op, mk.FirstShape());
+    const TopTools_IndexedMapOfShape cap = images_of(op, mk.LastShape());
+    for (TopExp_Explorer ex(op.Shape(), TopAbs_SOLID); ex.More(); ex.Next()) {
+      ctx.check_deadline();
+      if (has_face_in(ex.Current(), base) && has_face_in(ex.Current(), cap))
+        return true;
+    }
+    return false;
+  };
+  if (!tools.IsEmpty() && !joins_both_ends(tools)) return 1;
+  // The face's other pieces are sheets of ∂O too, and the cells lie wholly
+  // inside or outside O only if every sheet in the sweep divides it: the
   // far half of a bore across d cuts off the near half's sweep, whatever
-  // else does: on occt/r0901_ec.stp along +z (face 3, a 46 mm bore through
-  // a 2.5 mm plate), the 24 other faces in its sweep split off nothing,
-  // and without its far half the one cell ran from the bore to the far
-  // end: type 2, on that bore and ten more of the part's dual cylinders.
+  // else does. On occt/r0901_ec.stp along +z (face 3, a 46 mm bore through
+  // a 2.5 mm plate), the 24 other faces in its sweep split off nothing, and
+  // the one cell ran from the bore to the far end: type 2, on that bore and
+  // ten more dual cylinders of the part. They are added only to a split
+  // that found type 2: more sheets can only part cells, but a piece beside
+  // this one meets its sweep's wall tangentially along their silhouette,
+  // which OCCT's splitter does not always survive (a B-spline of
+  // occt/ec_soapbox-A.stp along +y came out one cell with its neighbour
+  // piece in, and apart without it).
   const std::vector<SilhouettePiece>& own = ctx.pieces(id);
+  bool more = false;
   for (size_t j = 0; j < own.size(); ++j) {
     if (j == k || own[j].area <= 0) continue;
     Bnd_Box piece_box;
     BRepBndLib::Add(own[j].face, piece_box);
-    if (!piece_box.IsOut(box)) tools.Append(own[j].face);
+    if (piece_box.IsOut(box)) continue;
+    tools.Append(own[j].face);
+    more = true;
   }
-  if (tools.IsEmpty()) return 2;
-  BRepAlgoAPI_Splitter op;
-  ctx.run_builder(op, objects, tools, "BRepAlgoAPI_Splitter");
-  const TopTools_IndexedMapOfShape base = images_of(op, mk.FirstShape());
-  const TopTools_IndexedMapOfShape cap = images_of(op, mk.LastShape());
-  for (TopExp_Explorer ex(op.Shape(), TopAbs_SOLID); ex.More(); ex.Next()) {
-    ctx.check_deadline();
-    if (has_face_in(ex.Current(), base) && has_face_in(ex.Current(), cap))
-      return 2;
+  if (!more) return 2;
+  try {
+    return joins_both_ends(tools) ? 2 : 1;
+  } catch (const ExactFailure&) {
+    return 2;  // the split without them stands
   }
-  return 1;
 }
 
 // Eq. 2 for the pieces `ks` under its own share of the face's budget: the
