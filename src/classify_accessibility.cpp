@@ -366,7 +366,16 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // fillets smaller than the offset (a torus of occt/r103ec.stp, 1 mm
   // across, whose rays from a quarter still passed over the part's top);
   // from so close the ray may start behind its own facets, so back hits
-  // within the chordal band are crossed as above. Samples on the outer wire
+  // within the chordal band are crossed as above. Last from the sample's
+  // own point: a sample on a fillet tangent to the part's top plane, 0.4 um
+  // below it (occt/r103ec.stp face 54, along -x), meets 24 mm away a land
+  // of that plane 1.6 mm wide between two other fillets (faces 59 and 3),
+  // as the exact line from it does; from any height above the plane its
+  // ray passes over the land (exact finds the face fully inaccessible).
+  // Over 54 reference runs (18 parts x +x, +y, +z) that gave 45 faces
+  // exact's class and took it from none: fast's area agreement 99.68 ->
+  // 99.74 %, r103ec +x 98.66 -> 99.59 %; hybrid sent 510 faces instead of
+  // 538, at the same agreement (99.91 %). Samples on the outer wire
   // too: a shadow along a face's edge thinner than the offset may hold only
   // them (fillets of occt/bug33398.step solid 3 along +y, 6 mm under face
   // 98, shadowed 1-4 % in a strip along one edge). Where the face the
@@ -382,7 +391,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     return exact_normals[t];
   };
   std::vector<char> offset_sensitive(rays.size(), 0);
-  for (const double fraction : {0.25, 0.0625}) {
+  for (const double fraction : {0.25, 0.0625, 0.0}) {
     std::vector<Ray> close;
     std::vector<size_t> which;
     for (size_t i = 0; i < rays.size(); ++i) {

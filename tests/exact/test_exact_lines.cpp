@@ -438,9 +438,11 @@ TEST(ConfirmByLines, ConfirmedFacesOfARealPartHaveExactsClass) {
 //   points of a region no sample reached, whose lines start on their feet on
 //   the exact surface (before, such lines were unsure and the face was
 //   sent);
-// - occt/Bottom.brep along +y, face 160 (a small B-spline, offset_sensitive
-//   and wire_only): the free wire samples its blocked interior overrode,
-//   whose lines are blocked.
+// - occt/Bottom.brep along +y, face 289 (a cylinder of 62 mm2,
+//   offset_sensitive and wire_only): the free wire samples its blocked
+//   interior overrode, whose lines are blocked. (Face 160, a small B-spline
+//   that was the case here, has its wire samples blocked by the rays since
+//   they are also cast from the samples' own points.)
 TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
   struct Case {
     const char* part;
@@ -453,7 +455,7 @@ TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
              {1, 0, 0},
              88,
              "near_perpendicular"},
-        Case{"occt/Bottom.brep", {0, 1, 0}, 160, "wire_only"}}) {
+        Case{"occt/Bottom.brep", {0, 1, 0}, 289, "wire_only"}}) {
     SCOPED_TRACE(std::string(c.part) + " face " + std::to_string(c.face));
     const std::string path = real_part_or_empty(c.part);
     if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
@@ -485,11 +487,14 @@ TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
   }
 }
 
-// occt/r103ec.stp along +x, face 49: 2 of its 24 rays are free and 3 of the
-// blocked ones doubtful (offset_sensitive). The doubtful lines agree with
-// the rays, but every line from the free samples is blocked: its partial
-// class rests on them, so the face is not confirmed and hybrid sends it.
-// Exact finds it fully inaccessible.
+// occt/r103ec.stp along +x, face 47 (a torus in a hole's rim): the rays
+// find it partial, its free side the smaller, of plain samples near the
+// part's top (offset_sensitive). Every line from the free samples is
+// blocked: its partial class rests on them, so the face is not confirmed.
+// It is fully inaccessible by the lines (lines_blocked) and, of the rays'
+// type 2, hybrid still sends it for Eq. 2. Exact finds it fully
+// inaccessible. (Face 49, the case here before, is fully inaccessible by
+// the rays since they are also cast from the samples' own points.)
 TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsSent) {
   const std::string path = real_part_or_empty("occt/r103ec.stp");
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
@@ -501,17 +506,19 @@ TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsSent) {
   p.recognize_features = false;
   p.mode = "fast";
   const SolidReport fast = analyze_solid(part, d, p);
-  const FaceAccess& rays = fast.access.faces[48];
+  const FaceAccess& rays = fast.access.faces[46];
   ASSERT_EQ(rays.access, Access::kPartiallyAccessible);
+  EXPECT_EQ(rays.type_if_blocked, 2);
   int free_kept = 0;
   for (const DoubtfulSample& s : fast.access.doubtful_samples)
-    if (s.face == 49 && !s.doubt && s.free) ++free_kept;
+    if (s.face == 47 && !s.doubt && s.free) ++free_kept;
   EXPECT_GT(free_kept, 0);
   p.mode = "hybrid";
   p.exact = patient_exact();
   const SolidReport hybrid = analyze_solid(part, d, p);
-  const FaceAccess& h = hybrid.access.faces[48];
+  const FaceAccess& h = hybrid.access.faces[46];
   EXPECT_EQ(h.lines_confirmed, 0);
+  EXPECT_TRUE(has_reason(h, "lines_blocked"));
   EXPECT_EQ(h.source, "exact");
   EXPECT_EQ(h.access, Access::kFullyInaccessible);
 }

@@ -400,6 +400,73 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
   }
 }
 
+// A 60 x 20 x 20 block with a groove along y (x 20..30, down to z 10), the
+// top edge of its x = 30 wall rounded by a fillet of radius r, which is
+// tangent to the top (z = 20). Along -x (d = +x, the fillet is negative)
+// every point of the fillet below the top looks at the far wall (x = 20,
+// up to z 20): fully inaccessible. A ray that starts a few deflections off
+// a point within that offset of the top passes over the far wall.
+TopoDS_Shape groove_with_rounded_far_edge(double r) {
+  TopoDS_Shape s =
+      BRepAlgoAPI_Cut(box(0, 0, 0, 60, 20, 20), box(20, -1, 10, 30, 21, 21))
+          .Shape();
+  BRepFilletAPI_MakeFillet fillet(s);
+  for (TopExp_Explorer e(s, TopAbs_EDGE); e.More(); e.Next()) {
+    const BRepAdaptor_Curve c(TopoDS::Edge(e.Current()));
+    const gp_Pnt a = c.Value(c.FirstParameter()),
+                 b = c.Value(c.LastParameter());
+    if (std::abs(a.X() - 30) < 1e-6 && std::abs(b.X() - 30) < 1e-6 &&
+        std::abs(a.Z() - 20) < 1e-6 && std::abs(b.Z() - 20) < 1e-6)
+      fillet.Add(r, TopoDS::Edge(e.Current()));
+  }
+  return fillet.Shape();
+}
+
+// The rays of such points are cast again from closer, last from the
+// point itself: they meet the far wall, and the fast path finds the fillet
+// fully inaccessible, as the exact path does. Casts from a quarter and a
+// sixteenth of the offset alone left the fillet of radius 2 partially
+// accessible: 2.8 % free at the default offset, 12 % at 16 times it.
+TEST(Rays, AFilletTangentToTheTopSeesTheWallAcrossTheGroove) {
+  for (const double r : {2.0, 6.0}) {
+    SCOPED_TRACE("fillet " + std::to_string(r));
+    const PartData part = prepare_solid(groove_with_rounded_far_edge(r), 1,
+                                        LoadParams{}, nullptr);
+    FaceId fillet = 0;
+    for (const FaceData& face : part.faces)
+      if (face.surface == SurfaceType::kCylinder) fillet = face.id;
+    ASSERT_GT(fillet, 0);
+    const Vec3 d{1, 0, 0};
+    const ExactFaceResult e =
+        exact_face_access(part, fillet, d, patient_exact());
+    ASSERT_FALSE(e.failed || e.timed_out) << e.error;
+    EXPECT_EQ(e.orientation, Orientation::kNegative);
+    EXPECT_EQ(e.access, Access::kFullyInaccessible);
+    const RayScene scene(part.mesh);
+    for (const double offset : {0.5, 8.0}) {
+      SCOPED_TRACE("offset " + std::to_string(offset) + " deflections");
+      AccessParams params;
+      params.origin_offset_deflections = offset;
+      const AccessResult rays = classify_accessibility(part, scene, d, params);
+      const FaceAccess& f = rays.faces[fillet - 1];
+      EXPECT_EQ(f.orientation, Orientation::kNegative);
+      EXPECT_EQ(f.access, Access::kFullyInaccessible);
+      EXPECT_EQ(f.accessible_fraction, 0);
+      // And the far wall (x = 20, facing +x) looks at the near one.
+      int walls = 0;
+      for (const FaceData& g : part.faces)
+        if (g.surface == SurfaceType::kPlane &&
+            std::abs(g.bbox.lo.x - 20) < 1e-3 &&
+            std::abs(g.bbox.hi.x - 20) < 1e-3) {
+          ++walls;
+          EXPECT_EQ(rays.faces[g.id - 1].orientation, Orientation::kPositive);
+          EXPECT_EQ(rays.faces[g.id - 1].access, Access::kFullyInaccessible);
+        }
+      EXPECT_EQ(walls, 1);
+    }
+  }
+}
+
 // occt/bug33398.step, solid 3, d = +y: faces 5, 259, 294 (tori), 260 (a
 // cylinder) and 296 (a B-spline) lie 6-7 mm under face 98, which shadows a
 // strip of each along its edge, 1-4 % of it (a corner by the silhouette
