@@ -86,10 +86,10 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
     if (g != id && !ctx.face_box(g).IsOut(box) &&
         ctx.may_overlap_along_d(id, g, sign > 0 ? +1 : -1, sign > 0 ? +1 : -1))
       tools.Append(ctx.face(g));
-  // Whether a cell of the sweep split by `tools` joins both its ends.
-  auto joins_both_ends = [&](const TopTools_ListOfShape& tools) {
+  // Whether a cell of the sweep split by `sheets` joins both its ends.
+  auto joins_both_ends = [&](const TopTools_ListOfShape& sheets) {
     BRepAlgoAPI_Splitter op;
-    ctx.run_builder(op, objects, tools, "BRepAlgoAPI_Splitter");
+    ctx.run_builder(op, objects, sheets, "BRepAlgoAPI_Splitter");
     const TopTools_IndexedMapOfShape base = images_of(op, mk.FirstShape());
     const TopTools_IndexedMapOfShape cap = images_of(op, mk.LastShape());
     for (TopExp_Explorer ex(op.Shape(), TopAbs_SOLID); ex.More(); ex.Next()) {
@@ -126,7 +126,7 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   try {
     return joins_both_ends(tools) ? 2 : 1;
   } catch (const ExactFailure&) {
-    return 2;  // the split without them stands
+    return 2;  // as without them
   }
 }
 
