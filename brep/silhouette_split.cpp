@@ -47,6 +47,13 @@ constexpr int kGrid = 15;
 constexpr int kFaceGrid = 11;      // on a whole face (with its mesh nodes)
 constexpr int kContourCells = 32;  // grid of silhouette_contours, per side
 constexpr size_t kFewPieces = 6;   // of a bisection, before the contours
+// Cuts deep of that bisection before the contours: a piece still dual three
+// cuts down is most often a curved silhouette being stair-stepped. On every
+// curved face of the 18 real parts along +x, +y and +z, the pieces came out
+// the same (area of each orientation to 0.1 %), and the bisections that gave
+// up split 346 times instead of 900 (occt/Bottom.brep along +y: hybrid's
+// splits 1.54 -> 1.08 s).
+constexpr int kFewDepth = 3;
 
 Orientation orientation_of(double lo, double hi, double sin_band) {
   if (lo > sin_band) return Orientation::kPositive;
@@ -162,7 +169,8 @@ TopoDS_Edge iso_edge(const TopoDS_Face& face, bool iso_u, double value,
 
 // Appends the pieces of `face`, each with its area by `area_of`. With a
 // `limit` (> 0), gives up (returns false) once `out` would hold more than
-// `limit` pieces or a piece still straddles at the depth limit.
+// `limit` pieces, a piece is still dual kFewDepth cuts down, or a piece
+// still straddles at the depth limit.
 bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
             double fuzzy, int depth, std::vector<SilhouettePiece>& out,
             size_t limit = 0,
@@ -184,7 +192,7 @@ bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
   if (!sampled) return keep(Orientation::kPerpendicular, false);  // a sliver
   const Orientation o = orientation_of(lo, hi, sin_band);
   if (o != Orientation::kDual) return keep(o, false);
-  if (limit > 0 && out.size() + 2 > limit) return false;
+  if (limit > 0 && (out.size() + 2 > limit || depth >= kFewDepth)) return false;
   if (depth < kMaxDepth) {
     double u0, u1, v0, v1;
     BRepTools::UVBounds(face, u0, u1, v0, v1);
