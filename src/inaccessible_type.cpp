@@ -66,12 +66,28 @@ struct Tracer {
       in_material = false;
     }
     t_near = h.t + static_cast<float>(step);
-    if (++layers >= max_layers) finish();
+    ++layers;
+    // Cut short by max_layers in material, the column has no known path to
+    // infinity. In free space it is traced on to the next material it
+    // enters: an interval cut short there taken as escaping let the flood
+    // out through the 32nd hit of a ray along a row of 40 pins: over the 54
+    // exact reference runs, 19 faces exact finds type 1 were type 2 (16 of
+    // them pin ends of sparkfun/M.2-E.step along +x), and 2 of type 2 were
+    // right by that chance.
+    if (layers >= max_layers && in_material) done = true;
+    if (layers >= 2 * max_layers) cut_short();
   }
 
-  // A column cut short by max_layers in material has no path to infinity.
+  // The ray escaped: the last free interval runs to infinity.
   void finish() {
     if (!in_material) out.push_back({base + free_from, kInf});
+    done = true;
+  }
+
+  // Past every limit, still in free space (hits that enter nothing): the
+  // last interval ends where the trace stopped.
+  void cut_short() {
+    if (!in_material) out.push_back({base + free_from, base + t_near});
     done = true;
   }
 

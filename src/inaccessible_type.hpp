@@ -23,9 +23,11 @@ struct SweepParams {
   Vec3 direction;  ///< unit sweep direction (+d or −d)
   /// Perpendicular faces are swept both ways (the paper's Bcombined, Eq. 4).
   bool two_sided = false;
-  double step = 1e-5;      ///< how far past a hit the next ray starts, mm
-  double overlap = 1e-4;   ///< free intervals must overlap this much, mm
-  int max_layers = 32;     ///< hits followed along one column
+  double step = 1e-5;     ///< how far past a hit the next ray starts, mm
+  double overlap = 1e-4;  ///< free intervals must overlap this much, mm
+  /// Hits followed along one column; one cut short in free space is
+  /// followed on to the next material it enters (no path out seen).
+  int max_layers = 32;
   int neighbours = 8;      ///< lateral links per column
   int max_columns = 1500;  ///< columns used (evenly thinned beyond this)
   /// Links beyond the face's own free space need a free ray across.

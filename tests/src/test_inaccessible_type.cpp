@@ -157,6 +157,41 @@ TEST(InaccessibleType, FreeSpaceRoundAnOverhangReachesTheTop) {
   EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 1);
 }
 
+// The notch of notch() with a comb of 18 slats (0.1 thick, 0.1 apart,
+// z 3.1..6.6) from its inner wall to x = 8, under the upper arm (raised to
+// z = 7.2, clear of the top slat): the floor's
+// free space is cut off (type 1), but a column under the slats meets 36
+// faces before the arm. Cut short by max_layers in the free space between
+// two slats, such a column took that space for a path to infinity, and the
+// floor for type 2 (16 pin ends along a row of pins of sparkfun/M.2-E.step
+// along +x, all type 1 by the exact path).
+std::vector<Point2> notch_with_comb() {
+  std::vector<Point2> out = {{0, 0}, {10, 0}, {10, 3}, {3, 3}};
+  for (int k = 0; k < 18; ++k) {
+    const double bottom = 3.1 + 0.2 * k, top = bottom + 0.1;
+    for (const Point2& q :
+         std::vector<Point2>{{3, bottom}, {8, bottom}, {8, top}, {3, top}})
+      out.push_back(q);
+  }
+  for (const Point2& q :
+       std::vector<Point2>{{3, 7.2}, {10, 7.2}, {10, 10}, {0, 10}})
+    out.push_back(q);
+  return out;
+}
+
+TEST(InaccessibleType, AColumnCutShortBetweenLayersIsNoPathOut) {
+  const PartData part = extruded_part(notch_with_comb(), 20);
+  const RayScene scene(part.mesh);
+  const std::vector<SweepColumn> floor = floor_columns(3.2, 9.8);
+  SweepParams p = up();
+  ASSERT_EQ(p.max_layers, 32);  // fewer than the 37 faces over the floor
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 1);
+  p.max_layers = 3;
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 1);
+  p.max_layers = 100;
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 1);
+}
+
 // The sweeps of a part are traced in one bundle: each keeps its own
 // columns, parameters and answer.
 TEST(InaccessibleType, SweepsTracedTogetherKeepTheirOwnTypes) {

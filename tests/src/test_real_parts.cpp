@@ -75,5 +75,29 @@ TEST(RealParts, EveryValidPartClassifiesAlongSixDirections) {
   }
 }
 
+// sparkfun/M.2-E.step along +x: the end faces of contacts in a row of 40
+// pins (0.01-0.1 mm2 each). Each is shadowed by the next pin, and the exact
+// path finds each fully inaccessible of type 1 (Eq. 2). Their sweeps' rays
+// run through more pins than the layers they follow: cut short in the free
+// space between two pins, a ray was taken for a path out, and all were
+// type 2.
+TEST(RealParts, PinEndsInARowOfPinsAreTypeOne) {
+  const fs::path file =
+      fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real" / "sparkfun/M.2-E.step";
+  if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+  const LoadResult loaded = load_part(file.string());
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  AnalyzeParams params;
+  params.mode = "fast";
+  params.recognize_features = false;
+  const SolidReport r = analyze_solid(loaded.solids[0], {1, 0, 0}, params);
+  for (FaceId id :
+       {640, 645, 658, 663, 676, 681, 685, 690, 791, 792, 809, 810, 827, 828}) {
+    const FaceAccess& f = r.access.faces.at(static_cast<size_t>(id - 1));
+    EXPECT_EQ(f.access, Access::kFullyInaccessible) << "face " << id;
+    EXPECT_EQ(f.inaccessible_type, 1) << "face " << id;
+  }
+}
+
 }  // namespace
 }  // namespace demold
