@@ -649,12 +649,25 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
                         std::vector<size_t>& job_face) {
     for (size_t r = 0; r < rs.size(); ++r) {
       std::vector<SweepColumn> columns;
+      std::vector<bool> wire;
       for (size_t i = probe_begin[fi]; i < probe_begin[fi + 1]; ++i) {
         if (probes[i].region != static_cast<int32_t>(r)) continue;
         columns.push_back({rays[i].origin});
+        wire.push_back(probes[i].wire);
         if (rs[r].orientation == Orientation::kPerpendicular) ++i;
       }
       if (columns.empty()) continue;
+      // A wire sample's ray starts on the face's edge. Where that edge lies
+      // in a face of the part along d (a slot's wall whose edge is on the
+      // part's side plane), the ray grazes that face, and its hits and
+      // gaps there are noise: the free space it found, linked in, made the
+      // face type 2. Moved in by a deflection, 12 faces of exact's type 1
+      // over the 54 reference runs came out type 1 (21 left), none of its
+      // type 2 lost. Not on perpendicular regions: their two-sided columns,
+      // moved, made a face of exact's type 1 (Power_Jack_PTH.step +x, face
+      // 27) type 2.
+      if (rs[r].orientation != Orientation::kPerpendicular)
+        inset_wire_columns(columns, wire, d, deflection);
       SweepParams sp;
       sp.direction = rs[r].orientation == Orientation::kNegative ? -d : d;
       sp.two_sided = rs[r].orientation == Orientation::kPerpendicular;

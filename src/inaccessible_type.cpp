@@ -302,6 +302,33 @@ class Sweep {
 
 }  // namespace
 
+void inset_wire_columns(std::vector<SweepColumn>& columns,
+                        const std::vector<bool>& wire, const Vec3& direction,
+                        double by) {
+  const Vec3 d = normalized(direction);
+  std::vector<Vec3> inner;
+  for (size_t c = 0; c < columns.size(); ++c)
+    if (!wire[c]) inner.push_back(columns[c].origin);
+  if (inner.empty()) return;
+  for (size_t c = 0; c < columns.size(); ++c) {
+    if (!wire[c]) continue;
+    const Vec3 o = columns[c].origin;
+    double best = std::numeric_limits<double>::infinity();
+    Vec3 toward{0, 0, 0};
+    for (const Vec3& q : inner) {
+      Vec3 v = q - o;
+      v = v - d * dot(v, d);  // across d only
+      const double len = std::sqrt(dot(v, v));
+      if (len < best) {
+        best = len;
+        toward = v;
+      }
+    }
+    if (best > 0)
+      columns[c].origin = o + toward * (std::min(by, 0.5 * best) / best);
+  }
+}
+
 // Through a uniform grid of about four points a cell (points across a
 // perpendicular face's sweep fall on a line; the grid copes, its cells then
 // being long thin). Exact: a point's rings of cells are searched until its

@@ -42,6 +42,14 @@ struct SweepParams {
 std::vector<std::vector<uint32_t>> nearest_neighbours(
     const std::vector<std::pair<double, double>>& points, size_t k);
 
+/// Moves each column whose `wire[c]` is set across `direction` (the sweep's
+/// axis) towards the nearest column that is not, by `by` (mm; at most half
+/// the way there). The other columns stay; with none, nothing moves.
+/// Precondition: wire.size() == columns.size().
+void inset_wire_columns(std::vector<SweepColumn>& columns,
+                        const std::vector<bool>& wire, const Vec3& direction,
+                        double by);
+
 /// Returns 1 if the free space touching the face is cut off from the end of
 /// the sweep (Bswept − O has several bodies: one connected obstacle shadows
 /// the face), else 2. Follows the columns through the layers of material

@@ -192,6 +192,49 @@ TEST(InaccessibleType, AColumnCutShortBetweenLayersIsNoPathOut) {
   EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 1);
 }
 
+// Wire columns move in across the sweep's axis, towards the nearest
+// interior column, by the given distance or half the way; interior columns
+// and the coordinate along the axis stay.
+TEST(InsetWireColumns, MoveEdgeColumnsInAcrossTheAxisOnly) {
+  // A 4 x 2 face at z = 0 swept along +z: a ring of wire columns on its
+  // edge, interior ones 0.5 inside.
+  std::vector<SweepColumn> columns;
+  std::vector<bool> wire;
+  for (int i = 0; i <= 8; ++i) {
+    columns.push_back({{0.5 * i, 0, 0.01 * i}});
+    wire.push_back(true);
+    columns.push_back({{0.5 * i, 2, 0}});
+    wire.push_back(true);
+  }
+  for (int i = 1; i <= 7; ++i) {
+    columns.push_back({{0.5 * i, 1, 0}});
+    wire.push_back(false);
+  }
+  const std::vector<SweepColumn> before = columns;
+  inset_wire_columns(columns, wire, {0, 0, 2}, 0.1);
+  for (size_t c = 0; c < columns.size(); ++c) {
+    const Vec3 a = before[c].origin, b = columns[c].origin;
+    EXPECT_DOUBLE_EQ(b.z, a.z) << c;  // along the axis: unmoved
+    if (!wire[c]) {
+      EXPECT_EQ(b.x, a.x);
+      EXPECT_EQ(b.y, a.y);
+      continue;
+    }
+    EXPECT_NEAR(std::hypot(b.x - a.x, b.y - a.y), 0.1, 1e-12) << c;
+    EXPECT_GT(b.y, 0.05) << c;  // inside the face, off both long edges
+    EXPECT_LT(b.y, 1.95) << c;
+  }
+  // Half the way at most: a wire column 0.1 from an interior one.
+  std::vector<SweepColumn> close = {{{0, 0, 0}}, {{0.1, 0, 0}}};
+  inset_wire_columns(close, {true, false}, {0, 0, 1}, 1.0);
+  EXPECT_NEAR(close[0].origin.x, 0.05, 1e-12);
+  // No interior column: nothing to move towards.
+  std::vector<SweepColumn> only_wire = {{{0, 0, 0}}, {{1, 0, 0}}};
+  inset_wire_columns(only_wire, {true, true}, {0, 0, 1}, 0.1);
+  EXPECT_EQ(only_wire[0].origin.x, 0);
+  EXPECT_EQ(only_wire[1].origin.x, 1);
+}
+
 // The sweeps of a part are traced in one bundle: each keeps its own
 // columns, parameters and answer.
 TEST(InaccessibleType, SweepsTracedTogetherKeepTheirOwnTypes) {

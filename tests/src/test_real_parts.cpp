@@ -99,5 +99,28 @@ TEST(RealParts, PinEndsInARowOfPinsAreTypeOne) {
   }
 }
 
+// sparkfun/MagJack_PoE_RJ45.step along +x: two walls of slots (0.2 x 8
+// mm), each with an edge on the part's side plane (y = 17.3, face 189). The
+// exact path finds both fully inaccessible of type 1. The rays of their wire
+// samples on that edge graze face 189, and the gaps they saw there, linked
+// into the flood, made both type 2 until the wire columns moved in off the
+// edge.
+TEST(RealParts, SlotWallsWithAnEdgeOnTheSidePlaneAreTypeOne) {
+  const fs::path file = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real" /
+                        "sparkfun/MagJack_PoE_RJ45.step";
+  if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+  const LoadResult loaded = load_part(file.string());
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  AnalyzeParams params;
+  params.mode = "fast";
+  params.recognize_features = false;
+  const SolidReport r = analyze_solid(loaded.solids[0], {1, 0, 0}, params);
+  for (FaceId id : {346, 354}) {
+    const FaceAccess& f = r.access.faces.at(static_cast<size_t>(id - 1));
+    EXPECT_EQ(f.access, Access::kFullyInaccessible) << "face " << id;
+    EXPECT_EQ(f.inaccessible_type, 1) << "face " << id;
+  }
+}
+
 }  // namespace
 }  // namespace demold
