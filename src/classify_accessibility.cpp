@@ -671,6 +671,12 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       SweepParams sp;
       sp.direction = rs[r].orientation == Orientation::kNegative ? -d : d;
       sp.two_sided = rs[r].orientation == Orientation::kPerpendicular;
+      // The offset along a curved face's normal moves its columns across d,
+      // out past its silhouette where the normal turns across d: there they
+      // run beside the sweep, not in it, and their free space made 14 faces
+      // of exact's type 1 (54 reference runs) type 2, none of type 2 right.
+      if (!sp.two_sided)
+        keep_columns_over_face(scene, columns, sp.direction, part.faces[fi].id);
       sp.step = 1e-5 * size;
       sp.overlap = deflection;
       jobs.push_back({std::move(columns), sp});

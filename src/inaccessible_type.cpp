@@ -302,6 +302,20 @@ class Sweep {
 
 }  // namespace
 
+void keep_columns_over_face(const RayScene& scene,
+                            std::vector<SweepColumn>& columns,
+                            const Vec3& direction, FaceId face) {
+  std::vector<Ray> back;
+  back.reserve(columns.size());
+  for (const SweepColumn& c : columns) back.push_back({c.origin, -direction});
+  std::vector<RayHit> hits;
+  scene.intersect(back, hits);
+  std::vector<SweepColumn> kept;
+  for (size_t c = 0; c < columns.size(); ++c)
+    if (hits[c].face == face) kept.push_back(columns[c]);
+  if (!kept.empty()) columns = std::move(kept);
+}
+
 void inset_wire_columns(std::vector<SweepColumn>& columns,
                         const std::vector<bool>& wire, const Vec3& direction,
                         double by) {

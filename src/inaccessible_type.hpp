@@ -50,6 +50,12 @@ void inset_wire_columns(std::vector<SweepColumn>& columns,
                         const std::vector<bool>& wire, const Vec3& direction,
                         double by);
 
+/// Keeps the columns that lie over face `face`: a ray from the column back
+/// along −`direction` meets it first. Where none does, keeps them all.
+void keep_columns_over_face(const RayScene& scene,
+                            std::vector<SweepColumn>& columns,
+                            const Vec3& direction, FaceId face);
+
 /// Returns 1 if the free space touching the face is cut off from the end of
 /// the sweep (Bswept − O has several bodies: one connected obstacle shadows
 /// the face), else 2. Follows the columns through the layers of material

@@ -192,6 +192,28 @@ TEST(InaccessibleType, AColumnCutShortBetweenLayersIsNoPathOut) {
   EXPECT_EQ(inaccessible_type(scene, part.mesh, floor, p), 1);
 }
 
+// The columns over the notch's floor (face 4: x 3..10 at z = 3) stay; one
+// past its open end (x > 10, over nothing) and one beside it (x < 3, in the
+// material, whose ray back meets the bottom, face 2) go. With none over the
+// face, all stay.
+TEST(KeepColumnsOverFace, DropsColumnsBesideTheSweep) {
+  const PartData part = extruded_part(notch(), 20);
+  const RayScene scene(part.mesh);
+  std::vector<SweepColumn> columns = floor_columns(3.2, 9.8);
+  const size_t over = columns.size();
+  columns.push_back({{10.5, 10, 3.01}});
+  columns.insert(columns.begin(), {{2.5, 10, 3.01}});
+  keep_columns_over_face(scene, columns, {0, 0, 1}, 4);
+  ASSERT_EQ(columns.size(), over);
+  for (const SweepColumn& c : columns) {
+    EXPECT_GT(c.origin.x, 3.0);
+    EXPECT_LT(c.origin.x, 10.0);
+  }
+  std::vector<SweepColumn> beside = {{{10.5, 10, 3.01}}, {{11, 5, 3.01}}};
+  keep_columns_over_face(scene, beside, {0, 0, 1}, 4);
+  EXPECT_EQ(beside.size(), 2u);
+}
+
 // Wire columns move in across the sweep's axis, towards the nearest
 // interior column, by the given distance or half the way; interior columns
 // and the coordinate along the axis stay.

@@ -122,5 +122,27 @@ TEST(RealParts, SlotWallsWithAnEdgeOnTheSidePlaneAreTypeOne) {
   }
 }
 
+// occt/r103ec.stp along +x: a torus and a cylinder (faces 48 and 50) that
+// the exact path finds fully inaccessible of type 1. Their rays start off
+// the surface along its normal, which near a silhouette points across d:
+// those columns stood beside the sweep, not in it, and their free space
+// made both faces type 2 until only the columns over the face were kept.
+TEST(RealParts, CurvedFacesKeepOnlyTheColumnsOverThem) {
+  const fs::path file =
+      fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real" / "occt/r103ec.stp";
+  if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+  const LoadResult loaded = load_part(file.string());
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  AnalyzeParams params;
+  params.mode = "fast";
+  params.recognize_features = false;
+  const SolidReport r = analyze_solid(loaded.solids[0], {1, 0, 0}, params);
+  for (FaceId id : {48, 50}) {
+    const FaceAccess& f = r.access.faces.at(static_cast<size_t>(id - 1));
+    EXPECT_EQ(f.access, Access::kFullyInaccessible) << "face " << id;
+    EXPECT_EQ(f.inaccessible_type, 1) << "face " << id;
+  }
+}
+
 }  // namespace
 }  // namespace demold
