@@ -69,11 +69,11 @@ struct Tracer {
     ++layers;
     // Cut short by max_layers in material, the column has no known path to
     // infinity. In free space it is traced on to the next material it
-    // enters: an interval cut short there taken as escaping let the flood
-    // out through the 32nd hit of a ray along a row of 40 pins: over the 54
-    // exact reference runs, 19 faces exact finds type 1 were type 2 (16 of
-    // them pin ends of sparkfun/M.2-E.step along +x), and 2 of type 2 were
-    // right by that chance.
+    // enters. An interval cut short there, taken as escaping, let the flood
+    // out through the 32nd hit of a ray along a row of 21 pins (42 hits
+    // before the wall behind them). Over the 54 exact reference runs, 19
+    // faces exact finds type 1 were type 2 by it (17 of sparkfun/M.2-E.step
+    // along +x, 14 of them pin ends), and 2 of type 2 were right by chance.
     if (layers >= max_layers && in_material) done = true;
     if (layers >= 2 * max_layers) cut_short();
   }

@@ -163,8 +163,8 @@ TEST(InaccessibleType, FreeSpaceRoundAnOverhangReachesTheTop) {
 // free space is cut off (type 1), but a column under the slats meets 36
 // faces before the arm. Cut short by max_layers in the free space between
 // two slats, such a column took that space for a path to infinity, and the
-// floor for type 2 (16 pin ends along a row of pins of sparkfun/M.2-E.step
-// along +x, all type 1 by the exact path).
+// floor for type 2 (17 faces of sparkfun/M.2-E.step along +x, 14 of them
+// the ends of pins in a row, all type 1 by the exact path).
 std::vector<Point2> notch_with_comb() {
   std::vector<Point2> out = {{0, 0}, {10, 0}, {10, 3}, {3, 3}};
   for (int k = 0; k < 18; ++k) {
