@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <initializer_list>
 
 #include "demold/analyze.hpp"
 #include "real_parts.hpp"
@@ -75,28 +76,39 @@ TEST(RealParts, EveryValidPartClassifiesAlongSixDirections) {
   }
 }
 
-// sparkfun/M.2-E.step along +x: the end faces of contacts in a row of 40
-// pins (0.01-0.1 mm2 each). Each is shadowed by the next pin, and the exact
-// path finds each fully inaccessible of type 1 (Eq. 2). Their sweeps' rays
-// run through more pins than the layers they follow: cut short in the free
-// space between two pins, a ray was taken for a path out, and all were
-// type 2.
-TEST(RealParts, PinEndsInARowOfPinsAreTypeOne) {
-  const fs::path file =
-      fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real" / "sparkfun/M.2-E.step";
-  if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+// A real part's file under ../shared/datasets/real.
+fs::path real_part(const char* name) {
+  return fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real" / name;
+}
+
+// The fast path's classification of the one solid of `file` along +x:
+// each face of `ids` fully inaccessible, of type 1.
+void expect_type_one_along_x(const fs::path& file,
+                             std::initializer_list<FaceId> ids) {
   const LoadResult loaded = load_part(file.string());
   ASSERT_EQ(loaded.solids.size(), 1u);
   AnalyzeParams params;
   params.mode = "fast";
   params.recognize_features = false;
   const SolidReport r = analyze_solid(loaded.solids[0], {1, 0, 0}, params);
-  for (FaceId id :
-       {640, 645, 658, 663, 676, 681, 685, 690, 791, 792, 809, 810, 827, 828}) {
+  for (FaceId id : ids) {
     const FaceAccess& f = r.access.faces.at(static_cast<size_t>(id - 1));
     EXPECT_EQ(f.access, Access::kFullyInaccessible) << "face " << id;
     EXPECT_EQ(f.inaccessible_type, 1) << "face " << id;
   }
+}
+
+// sparkfun/M.2-E.step along +x: the end faces of contacts in a row of pins
+// (0.01-0.1 mm2 each). Each is shadowed by the next pin, and the exact
+// path finds each fully inaccessible of type 1 (Eq. 2). Their sweeps' rays
+// run through more pins than the layers they follow: cut short in the free
+// space between two pins, a ray was taken for a path out, and all were
+// type 2.
+TEST(RealParts, PinEndsInARowOfPinsAreTypeOne) {
+  const fs::path file = real_part("sparkfun/M.2-E.step");
+  if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
+  expect_type_one_along_x(file, {640, 645, 658, 663, 676, 681, 685, 690, 791,
+                                 792, 809, 810, 827, 828});
 }
 
 // sparkfun/MagJack_PoE_RJ45.step along +x: two walls of slots (0.2 x 8
@@ -106,20 +118,9 @@ TEST(RealParts, PinEndsInARowOfPinsAreTypeOne) {
 // into the flood, made both type 2 until the wire columns moved in off the
 // edge.
 TEST(RealParts, SlotWallsWithAnEdgeOnTheSidePlaneAreTypeOne) {
-  const fs::path file = fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real" /
-                        "sparkfun/MagJack_PoE_RJ45.step";
+  const fs::path file = real_part("sparkfun/MagJack_PoE_RJ45.step");
   if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
-  const LoadResult loaded = load_part(file.string());
-  ASSERT_EQ(loaded.solids.size(), 1u);
-  AnalyzeParams params;
-  params.mode = "fast";
-  params.recognize_features = false;
-  const SolidReport r = analyze_solid(loaded.solids[0], {1, 0, 0}, params);
-  for (FaceId id : {346, 354}) {
-    const FaceAccess& f = r.access.faces.at(static_cast<size_t>(id - 1));
-    EXPECT_EQ(f.access, Access::kFullyInaccessible) << "face " << id;
-    EXPECT_EQ(f.inaccessible_type, 1) << "face " << id;
-  }
+  expect_type_one_along_x(file, {346, 354});
 }
 
 // occt/r103ec.stp along +x: a torus and a cylinder (faces 48 and 50) that
@@ -128,20 +129,9 @@ TEST(RealParts, SlotWallsWithAnEdgeOnTheSidePlaneAreTypeOne) {
 // those columns stood beside the sweep, not in it, and their free space
 // made both faces type 2 until only the columns over the face were kept.
 TEST(RealParts, CurvedFacesKeepOnlyTheColumnsOverThem) {
-  const fs::path file =
-      fs::path(DEMOLD_SHARED_DIR) / "datasets" / "real" / "occt/r103ec.stp";
+  const fs::path file = real_part("occt/r103ec.stp");
   if (!fs::exists(file)) GTEST_SKIP() << "no " << file;
-  const LoadResult loaded = load_part(file.string());
-  ASSERT_EQ(loaded.solids.size(), 1u);
-  AnalyzeParams params;
-  params.mode = "fast";
-  params.recognize_features = false;
-  const SolidReport r = analyze_solid(loaded.solids[0], {1, 0, 0}, params);
-  for (FaceId id : {48, 50}) {
-    const FaceAccess& f = r.access.faces.at(static_cast<size_t>(id - 1));
-    EXPECT_EQ(f.access, Access::kFullyInaccessible) << "face " << id;
-    EXPECT_EQ(f.inaccessible_type, 1) << "face " << id;
-  }
+  expect_type_one_along_x(file, {48, 50});
 }
 
 }  // namespace
