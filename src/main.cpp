@@ -18,6 +18,7 @@
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
 #include "demold/error.hpp"
+#include "heap_pages.hpp"
 
 namespace {
 
@@ -224,6 +225,8 @@ int main(int argc, char** argv) {
   params.load.heal = !no_heal;
   params.recognize_features = !no_features;
   demold::cap_address_space(max_memory_mb);
+  // After the cap, which sizes the reservation; before any part is read.
+  demold::back_heap_with_huge_pages();
 
   try {
     char self[4096];

@@ -6,6 +6,7 @@ add_executable(test_core
   test_classify_accessibility.cpp
   test_features_real_parts.cpp
   test_gltf.cpp
+  test_heap_pages.cpp
   test_inaccessible_type.cpp
   test_parse_direction.cpp
   test_real_parts.cpp
