@@ -3,6 +3,7 @@
 #include "demold/projected_faces.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace demold {
@@ -38,6 +39,53 @@ bool triangles_overlap(const T& a, const T& b, double depth) {
   return true;
 }
 
+// The polygon common to two triangles' projections (Sutherland-Hodgman:
+// b's triangle clipped by each edge of a's), counter-clockwise.
+template <class T>
+std::vector<std::array<double, 2>> common_polygon(const T& a, const T& b) {
+  std::vector<std::array<double, 2>> poly;
+  for (int k = 0; k < 3; ++k) poly.push_back({b.x[k], b.y[k]});
+  const double area2 = (a.x[1] - a.x[0]) * (a.y[2] - a.y[0]) -
+                       (a.x[2] - a.x[0]) * (a.y[1] - a.y[0]);
+  const double turn = area2 > 0 ? 1.0 : -1.0;
+  for (int i = 0; i < 3 && !poly.empty(); ++i) {
+    const int j = (i + 1) % 3;
+    const double ex = a.x[j] - a.x[i], ey = a.y[j] - a.y[i];
+    // > 0 inside (left of the edge, for a counter-clockwise a).
+    auto side = [&](const std::array<double, 2>& q) {
+      return turn * (ex * (q[1] - a.y[i]) - ey * (q[0] - a.x[i]));
+    };
+    std::vector<std::array<double, 2>> out;
+    for (size_t m = 0; m < poly.size(); ++m) {
+      const auto& p = poly[m];
+      const auto& q = poly[(m + 1) % poly.size()];
+      const double sp = side(p), sq = side(q);
+      if (sp >= 0) out.push_back(p);
+      if ((sp >= 0) != (sq >= 0)) {
+        const double t = sp / (sp - sq);
+        out.push_back({p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])});
+      }
+    }
+    poly = std::move(out);
+  }
+  return poly;
+}
+
+// The height along d of triangle t's plane over point (x, y) of its
+// projection (barycentric; t must not be flat).
+template <class T>
+double height_at(const T& t, double x, double y) {
+  const double det = (t.x[1] - t.x[0]) * (t.y[2] - t.y[0]) -
+                     (t.x[2] - t.x[0]) * (t.y[1] - t.y[0]);
+  const double u =
+      ((x - t.x[0]) * (t.y[2] - t.y[0]) - (t.x[2] - t.x[0]) * (y - t.y[0])) /
+      det;
+  const double v =
+      ((t.x[1] - t.x[0]) * (y - t.y[0]) - (x - t.x[0]) * (t.y[1] - t.y[0])) /
+      det;
+  return t.z[0] + u * (t.z[1] - t.z[0]) + v * (t.z[2] - t.z[0]);
+}
+
 }  // namespace
 
 ProjectedFaces::ProjectedFaces(const PartData& part, const Vec3& d)
@@ -65,6 +113,7 @@ const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {
       const Vec3& v = part_.mesh.vertices[tri[k]];
       p.x[k] = dot(v, e1_);
       p.y[k] = dot(v, e2_);
+      p.z[k] = dot(v, d_);
       p.lo_d = std::min(p.lo_d, dot(v, d_));
       p.hi_d = std::max(p.hi_d, dot(v, d_));
     }
@@ -127,6 +176,68 @@ bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
     }
   }
   return false;
+}
+
+std::vector<Vec3> ProjectedFaces::shadow_points(FaceId a, FaceId b,
+                                                double depth, int toward,
+                                                double lead,
+                                                size_t max_points) {
+  std::vector<Vec3> points;
+  if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
+      static_cast<size_t>(b) >= tris_.size() || max_points == 0)
+    return points;
+  const int dir = toward >= 0 ? 1 : -1;
+  const std::vector<Tri2>& ta = of(a);
+  const std::vector<Tri2>& tb = of(b);
+  const double size = part_.scale();
+  const double min_area = 1e-14 * size * size;
+  for (const Tri2& p : ta) {
+    if (p.flat || dir * p.nd < -kFacingSlack) continue;
+    for (const Tri2& q : tb) {
+      if (q.flat || dir * q.nd > kFacingSlack ||
+          (dir > 0 && q.hi_d <= p.lo_d + lead) ||
+          (dir < 0 && q.lo_d >= p.hi_d - lead))
+        continue;
+      if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
+          std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth ||
+          !triangles_overlap(p, q, depth))
+        continue;
+      const std::vector<std::array<double, 2>> poly = common_polygon(p, q);
+      if (poly.size() < 3) continue;
+      double cx = 0, cy = 0, area2 = 0;
+      for (size_t m = 0; m < poly.size(); ++m) {
+        const auto& u = poly[m];
+        const auto& w = poly[(m + 1) % poly.size()];
+        const double c = u[0] * w[1] - w[0] * u[1];
+        area2 += c;
+        cx += (u[0] + w[0]) * c;
+        cy += (u[1] + w[1]) * c;
+      }
+      if (!(std::abs(area2) > min_area)) continue;
+      cx /= 3 * area2;
+      cy /= 3 * area2;
+      // b's lead over a is linear over the polygon: largest at a corner.
+      double best = -1e300, bx = cx, by = cy;
+      for (const auto& u : poly) {
+        const double l =
+            dir * (height_at(q, u[0], u[1]) - height_at(p, u[0], u[1]));
+        if (l > best) {
+          best = l;
+          bx = u[0];
+          by = u[1];
+        }
+      }
+      const double x = bx + 0.5 * (cx - bx), y = by + 0.5 * (cy - by);
+      points.push_back(e1_ * x + e2_ * y + d_ * height_at(p, x, y));
+    }
+  }
+  if (points.size() > max_points) {
+    std::vector<Vec3> spread;
+    for (size_t k = 0; k < max_points; ++k)
+      spread.push_back(points[k * points.size() / max_points]);
+    points = std::move(spread);
+  }
+  return points;
 }
 
 }  // namespace demold

@@ -47,6 +47,12 @@ bool curved_analytic(SurfaceType t) {
          t == SurfaceType::kSphere || t == SurfaceType::kTorus;
 }
 
+// Exact lines per thin occluder of a face, and per face (spread evenly over
+// its occluders' probes): each line costs a fraction of a millisecond, a
+// face's sweeps tens to hundreds.
+constexpr size_t kShadowProbesPerOccluder = 8;
+constexpr size_t kShadowProbesPerFace = 32;
+
 bool has_region(const FaceAccess& f, Orientation o) {
   for (const RegionAccess& r : f.regions)
     if (r.orientation == o) return true;
@@ -90,9 +96,12 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
     if (f.access != Access::kFullyAccessible) continue;
     const int samples = std::max(1, f.samples);
     const double spacing = std::sqrt(part.faces[i].area / samples);
-    for (size_t j = 0; j < n && !(f.ambiguous && f.ambiguity.size() &&
-                                  f.ambiguity.back() == "thin_occluder");
-         ++j) {
+    const FaceId fid = static_cast<FaceId>(i + 1);
+    bool thin = false, unprobed = false;
+    std::vector<Vec3> probes;
+    std::vector<FaceId> probe_hit;
+    std::vector<int> probe_toward;
+    for (size_t j = 0; j < n; ++j) {
       if (j == i) continue;
       const FaceAccess& g = access.faces[j];
       const Footprint& a = fp[i];
@@ -114,14 +123,47 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       // the deflection (0.04 mm along an edge of r0901_ec.stp face 45, +y,
       // cast by a torus 10 mm away), and of 429 faces sent for boxes alone,
       // exact changed 4.
-      const FaceId fid = static_cast<FaceId>(i + 1);
       const FaceId gid = static_cast<FaceId>(j + 1);
       const double depth = 1e-7 * size;
-      if ((above &&
-           projected.overlap_in_front(fid, gid, depth, +1, deflection)) ||
-          (below &&
-           projected.overlap_in_front(fid, gid, depth, -1, deflection)))
-        add_reason(f, "thin_occluder");
+      for (const int toward : {+1, -1}) {
+        if (!(toward > 0 ? above : below)) continue;
+        // Only f's triangles that may face the sweep's way, and g's that
+        // may face back: a ray leaving f meets first a face that looks at
+        // it (kFacingSlack covers the triangles' normal error).
+        if (!projected.overlap_in_front(fid, gid, depth, toward, deflection,
+                                        toward, -toward))
+          continue;
+        thin = true;
+        // Where g's triangles overlap f's, the points an exact line
+        // re-decides: the rays passed beside g there, or g's shadow is not
+        // real (see hybrid_sends).
+        const std::vector<Vec3> at = projected.shadow_points(
+            fid, gid, depth, toward, deflection, kShadowProbesPerOccluder);
+        if (at.empty()) unprobed = true;
+        for (const Vec3& p : at) {
+          probes.push_back(p);
+          probe_hit.push_back(gid);
+          probe_toward.push_back(toward);
+        }
+      }
+    }
+    if (!thin) continue;
+    add_reason(f, "thin_occluder");
+    // A face with an occluder that gave no probe (its triangles facing
+    // away from the sweep) goes to the sweeps as it is.
+    if (unprobed) continue;
+    const size_t m = std::min(probes.size(), kShadowProbesPerFace);
+    for (size_t k = 0; k < m; ++k) {
+      const size_t at = k * probes.size() / m;
+      DoubtfulSample q;
+      q.face = fid;
+      q.point = probes[at];
+      q.direction = d * static_cast<double>(probe_toward[at]);
+      q.exact_point = false;
+      q.free = true;
+      q.shadow_probe = true;
+      q.hit[0] = probe_hit[at];
+      access.doubtful_samples.push_back(q);
     }
   }
 }
@@ -166,12 +208,15 @@ namespace {
 // silhouette or a rim, where a free line proves no free area (occt/r103ec
 // along +x and +y, faces 61 and 48, cylinders in holes: every line agreed
 // with the rays, and exact finds them fully inaccessible).
-bool about_single_samples(const FaceAccess& f) {
+// thin_occluder too, on a face with shadow probes (mark_thin_occluders):
+// the points where a thin face overlaps it, seen along d.
+bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
   for (const std::string& why : f.ambiguity)
     if (why != "near_hit" && why != "grazing_hit" && why != "inside_hit" &&
         why != "offset_sensitive" && why != "near_perpendicular" &&
         why != "small_face" &&
-        !(why == "wire_only" && f.access != Access::kPartiallyAccessible))
+        !(why == "wire_only" && f.access != Access::kPartiallyAccessible) &&
+        !(why == "thin_occluder" && shadow_probes))
       return false;
   return true;
 }
@@ -322,7 +367,10 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
       return s.doubt || s.side;
     };
     const auto count = std::count_if(mine.begin(), mine.end(), rests_on);
-    if (!about_single_samples(f) || count == 0 ||
+    const bool probed = std::any_of(mine.begin(), mine.end(), [&](size_t i) {
+      return access.doubtful_samples[i].shadow_probe;
+    });
+    if (!about_single_samples(f, probed) || count == 0 ||
         count > params.max_lines_per_face)
       continue;
     // The first line that disagrees sends the face: no need for the rest.

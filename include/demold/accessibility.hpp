@@ -233,6 +233,12 @@ struct DoubtfulSample {
   /// The class rests on its verdict being wrong: a line confirms it when it
   /// says the opposite of `free`. Always doubt too.
   bool overridden = false;
+  /// Placed by mark_thin_occluders where a thin face of the part overlaps
+  /// this face's mesh, seen along d (ProjectedFaces::shadow_points): a
+  /// mesh point (exact_point false) that the rays call free; a line that
+  /// confirms it free there shows the thin face's shadow is not real. Always
+  /// doubt too.
+  bool shadow_probe = false;
   /// The faces the rays met first along `direction` and its opposite (0:
   /// none): an exact line is tried against these first.
   FaceId hit[2] = {0, 0};

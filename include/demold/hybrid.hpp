@@ -50,12 +50,17 @@ bool hybrid_sends(const FaceAccess& f);
 /// along d, overlaps it and is narrower than twice the face's sample spacing
 /// sqrt(area / samples), and whose triangles, seen along d, overlap the
 /// face's (by more than 1e-7 of the part's size) while lying more than a
-/// deflection in front of them
+/// deflection in front of them, the face's triangles facing the sweep's way
+/// and the thin face's back, within ProjectedFaces::kFacingSlack
 /// (ProjectedFaces::overlap_in_front): a shadow the rays could miss. Only
-/// faces the rays
-/// find fully accessible are marked: a missed shadow could not change the
-/// class of the others. apply_exact runs it in
-/// hybrid and exact modes (not in fast mode, whose output it would change).
+/// faces the rays find fully accessible are marked: a missed shadow could
+/// not change the class of the others. Where every such thin face overlaps
+/// the face's mesh somewhere, the points of overlap
+/// (ProjectedFaces::shadow_points, up to 8 a thin face and 32 a face) join
+/// AccessResult::doubtful_samples as shadow probes: hybrid's exact lines
+/// from them confirm the face (confirm_by_lines) or send it. apply_exact
+/// runs it in hybrid and exact modes (not in fast mode, whose output it
+/// would change).
 void mark_thin_occluders(const PartData& part, AccessResult& access);
 
 /// Adds "edge_partial" to every partially accessible face whose accessible
@@ -82,8 +87,9 @@ void mark_edge_partials(AccessResult& access);
 /// hybrid would send only for
 /// doubts about single samples (near_hit, grazing_hit, inside_hit,
 /// offset_sensitive, near_perpendicular: its samples within that angle of
-/// perpendicular are doubtful; besides small_face) rests on those samples
-/// alone: the
+/// perpendicular are doubtful; besides small_face; and thin_occluder on a
+/// face with shadow probes, which must all come out free) rests on those
+/// samples alone: the
 /// rest of its samples are as sure as any face's that is not sent. Each of
 /// its doubtful samples (AccessResult::doubtful_samples) is re-decided by an
 /// exact line (ExactLines); when every line agrees with the rays

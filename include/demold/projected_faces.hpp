@@ -48,6 +48,18 @@ class ProjectedFaces {
   /// deflection (20 degrees by default).
   bool overlap_in_front(FaceId a, FaceId b, double depth, int toward,
                         double lead, int a_facing = 0, int b_facing = 0);
+  /// Where `b` may shadow `a` along `toward` (+1: +d, -1: -d): for each pair
+  /// of triangles that overlap_in_front(a, b, depth, toward, lead, toward,
+  /// -toward) would count (a's triangle facing along `toward`, b's back,
+  /// within kFacingSlack), the
+  /// point of their projections' common polygon where b's triangle lies
+  /// farthest in front of a's, a quarter of the way in toward the polygon's
+  /// centroid (off both triangles' edges), on a's triangle: a mesh point of
+  /// face a, from which an exact line tells whether b's shadow is real.
+  /// At most `max_points`, spread evenly over the pairs in mesh order; none
+  /// when no such pair overlaps by a polygon of positive area.
+  std::vector<Vec3> shadow_points(FaceId a, FaceId b, double depth, int toward,
+                                  double lead, size_t max_points);
   /// sin 30 degrees: the default angular deflection of 20 degrees, and a
   /// margin for the normal's turn inside a triangle.
   static constexpr double kFacingSlack = 0.5;
@@ -56,6 +68,7 @@ class ProjectedFaces {
   struct Tri2 {
     double x[3], y[3];
     double lo_x, hi_x, lo_y, hi_y;
+    double z[3];        ///< the corners along d
     double lo_d, hi_d;  ///< span along d
     double nd;          ///< n.d of the triangle's unit normal
     bool flat;          ///< of no projected area

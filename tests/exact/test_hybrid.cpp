@@ -9,9 +9,12 @@
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepAlgoAPI_Fuse.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepFilletAPI_MakeFillet.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <TopExp_Explorer.hxx>
@@ -27,6 +30,7 @@
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
 #include "demold/hybrid.hpp"
+#include "demold/projected_faces.hpp"
 #include "demold/rays.hpp"
 #include "labelled_parts.hpp"
 #include "real_parts.hpp"
@@ -148,6 +152,130 @@ TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
     EXPECT_EQ(hybrid.access.faces[id - 1].access,
               exact.access.faces[id - 1].access)
         << "face " << id;
+}
+
+// The thin bridge's beam over the block's top: its shadow probes lie on the
+// top (z = 5) under the beam's footprint (x 4..16, y 10..10.01), at most as
+// many as asked; the beam lies behind the top along -z, so none that way.
+// Their exact lines are blocked, and hybrid still sends the top.
+TEST(Hybrid, ShadowProbesLieUnderTheThinFace) {
+  const TopoDS_Shape shape = thin_bridge();
+  const PartData part = prepare_with_samples(shape, 2000);
+  const Vec3 d{0, 0, 1};
+  const FaceId top = datasets::face_at_probe(shape, {10, 5, 5}, 1e-3);
+  const FaceId beam = datasets::face_at_probe(shape, {10, 10.005, 8}, 1e-3);
+  ASSERT_GT(top, 0);
+  ASSERT_GT(beam, 0);
+  ProjectedFaces projected(part, d);
+  const double depth = 1e-7 * part.scale();
+  const double deflection = part.deflection_or_default();
+  const std::vector<Vec3> at =
+      projected.shadow_points(top, beam, depth, +1, deflection, 8);
+  ASSERT_FALSE(at.empty());
+  EXPECT_LE(at.size(), 8u);
+  for (const Vec3& p : at) {
+    EXPECT_NEAR(p.z, 5.0, 1e-6);
+    EXPECT_GE(p.x, 4.0);
+    EXPECT_LE(p.x, 16.0);
+    EXPECT_GE(p.y, 10.0);
+    EXPECT_LE(p.y, 10.01);
+  }
+  EXPECT_EQ(projected.shadow_points(top, beam, depth, +1, deflection, 1).size(),
+            1u);
+  EXPECT_TRUE(
+      projected.shadow_points(top, beam, depth, -1, deflection, 8).empty());
+
+  AnalyzeParams fast;
+  fast.mode = "fast";
+  fast.recognize_features = false;
+  AccessResult marked = analyze_solid(part, d, fast).access;
+  ASSERT_EQ(marked.faces[top - 1].access, Access::kFullyAccessible);
+  mark_thin_occluders(part, marked);
+  int probes = 0;
+  ExactLines lines(part);
+  for (const DoubtfulSample& q : marked.doubtful_samples) {
+    if (!q.shadow_probe) continue;
+    EXPECT_EQ(q.face, top);
+    EXPECT_EQ(q.hit[0], beam);
+    EXPECT_EQ(lines.verdict(q), LineVerdict::kBlocked);
+    ++probes;
+  }
+  EXPECT_GT(probes, 0);
+  EXPECT_LE(probes, 32);
+}
+
+// A ramp (z from 5 at x = 0 to 10 at x = 10, 20 mm along y) over a slot
+// 0.2 mm wide through the block (narrower than the ramp's sample spacing),
+// whose ceiling (z = 8, at x 8..8.2) lies over 1 mm under the ramp: seen
+// along +z its triangles overlap the ramp's, and
+// it rises above the ramp's lowest point, so the ramp is marked
+// thin_occluder. The shadow is not real: the exact lines from the ramp's
+// shadow probes come out free, and hybrid keeps the rays' fully accessible
+// without the sweeps (it sent the ramp before), as exact finds it.
+TopoDS_Shape ramp_over_a_slot() {
+  BRepBuilderAPI_MakePolygon outline;
+  outline.Add(gp_Pnt(0, 0, 0));
+  outline.Add(gp_Pnt(10, 0, 0));
+  outline.Add(gp_Pnt(10, 0, 10));
+  outline.Add(gp_Pnt(0, 0, 5));
+  outline.Close();
+  const TopoDS_Shape ramp =
+      BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(outline.Wire()).Face(),
+                            gp_Vec(0, 20, 0))
+          .Shape();
+  return BRepAlgoAPI_Cut(ramp, box(8, -1, 6, 8.2, 21, 8)).Shape();
+}
+
+TEST(Hybrid, LinesClearAThinFaceThatIsNoShadow) {
+  const TopoDS_Shape shape = ramp_over_a_slot();
+  const PartData part = prepare_with_samples(shape, 2000);
+  const Vec3 d{0, 0, 1};
+  const FaceId ramp = datasets::face_at_probe(shape, {2, 10, 6}, 1e-3);
+  ASSERT_GT(ramp, 0);
+  const auto [fast, hybrid, exact] = analyze_three_ways(part, d);
+  ASSERT_EQ(fast.access.faces[ramp - 1].access, Access::kFullyAccessible);
+  const FaceAccess& h = hybrid.access.faces[ramp - 1];
+  EXPECT_TRUE(has_reason(h, "thin_occluder"));
+  EXPECT_EQ(h.source, "rays");
+  EXPECT_GT(h.lines_confirmed, 0);
+  EXPECT_EQ(exact.access.faces[ramp - 1].source, "exact");
+  EXPECT_EQ(h.access, exact.access.faces[ramp - 1].access);
+  for (size_t i = 0; i < exact.access.faces.size(); ++i) {
+    SCOPED_TRACE("face " + std::to_string(i + 1));
+    EXPECT_EQ(hybrid.access.faces[i].access, exact.access.faces[i].access);
+  }
+}
+
+// On occt/r0901_ec.stp along +y, thin faces overlap faces 128, 203 and 298
+// seen along d (fully accessible, 596 to 1 308 mm2); exact finds all three
+// fully accessible, and the lines from their shadow probes come out free:
+// hybrid no longer sends them. Face 45 is partially accessible by exact (a
+// shadow 0.04 mm wide along an edge, cast by a torus 10 mm away, that the
+// rays miss): lines from its probes are blocked, and it is still sent.
+TEST(Hybrid, ShadowProbesSettleThinOccludersOfARealPart) {
+  const std::string path = real_part_or_empty("occt/r0901_ec.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{0, 1, 0};
+  const RayScene scene(part.mesh);
+  AccessResult access = classify_accessibility(part, scene, d);
+  mark_thin_occluders(part, access);
+  ExactStats stats;
+  confirm_by_lines(part, access, ExactParams{}, stats);
+  for (const FaceId id : {128, 203, 298}) {
+    const FaceAccess& f = access.faces[id - 1];
+    SCOPED_TRACE("face " + std::to_string(id));
+    EXPECT_EQ(f.access, Access::kFullyAccessible);
+    EXPECT_TRUE(has_reason(f, "thin_occluder"));
+    EXPECT_GT(f.lines_confirmed, 0);
+    EXPECT_FALSE(hybrid_sends(f));
+  }
+  const FaceAccess& f45 = access.faces[45 - 1];
+  EXPECT_TRUE(has_reason(f45, "thin_occluder"));
+  EXPECT_EQ(f45.lines_confirmed, 0);
+  EXPECT_TRUE(hybrid_sends(f45));
 }
 
 // Two upright cylinders of radius 10 and height 20, 19 mm apart, fused: where
