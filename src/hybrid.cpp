@@ -188,7 +188,8 @@ bool hybrid_sends(const FaceAccess& f) {
   // a cast from closer: every other sample is free. Over 48 reference runs
   // exact agreed on all 229 such faces it resolved (a shadow hidden in the
   // held samples alone would be thinner than a deflection: thin_occluder
-  // still sends the face under such a lip). Sending them cost 5 % of the
+  // still marks the face under such a lip, and the lines from its shadow
+  // probes or the sweeps decide it). Sending them cost 5 % of the
   // exact time, spent on faces that need every cut.
   const bool free = f.access == Access::kFullyAccessible;
   for (const std::string& why : f.ambiguity) {
