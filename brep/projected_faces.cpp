@@ -40,7 +40,7 @@ bool triangles_overlap(const T& a, const T& b, double depth) {
 }
 
 // The polygon common to two triangles' projections (Sutherland-Hodgman:
-// b's triangle clipped by each edge of a's), counter-clockwise.
+// b's triangle clipped by each edge of a's), in b's winding.
 template <class T>
 std::vector<std::array<double, 2>> common_polygon(const T& a, const T& b) {
   std::vector<std::array<double, 2>> poly;

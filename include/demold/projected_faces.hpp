@@ -53,8 +53,8 @@ class ProjectedFaces {
   /// -toward) would count (a's triangle facing along `toward`, b's back,
   /// within kFacingSlack), the
   /// point of their projections' common polygon where b's triangle lies
-  /// farthest in front of a's, a quarter of the way in toward the polygon's
-  /// centroid (off both triangles' edges), on a's triangle: a mesh point of
+  /// farthest in front of a's, half way in toward the polygon's centroid
+  /// (off both triangles' edges), on a's triangle: a mesh point of
   /// face a, from which an exact line tells whether b's shadow is real.
   /// At most `max_points`, spread evenly over the pairs in mesh order; none
   /// when no such pair overlaps by a polygon of positive area.
