@@ -39,6 +39,33 @@ bool triangles_overlap(const T& a, const T& b, double depth) {
   return true;
 }
 
+// Facing away by more than ProjectedFaces::kFacingSlack (facing +1: the
+// side along +d is wanted, -1: along -d, 0: either): no point of the wanted
+// side.
+template <class T>
+bool facing_away(const T& t, int facing) {
+  return (facing > 0 && t.nd < -ProjectedFaces::kFacingSlack) ||
+         (facing < 0 && t.nd > ProjectedFaces::kFacingSlack);
+}
+
+// Whether triangle q (of face b) counts against triangle p (of face a): q
+// has projected area and faces the wanted way, passes p by `lead` along
+// `toward` (0: either way, no lead), and their projections overlap by more
+// than `depth`. p's own tests (flat, facing) are the caller's, outside its
+// loop over q.
+template <class T>
+bool pair_counts(const T& p, const T& q, double depth, int toward, double lead,
+                 int b_facing) {
+  if (q.flat || facing_away(q, b_facing)) return false;
+  if ((toward > 0 && q.hi_d <= p.lo_d + lead) ||
+      (toward < 0 && q.lo_d >= p.hi_d - lead))
+    return false;
+  if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
+      std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth)
+    return false;
+  return triangles_overlap(p, q, depth);
+}
+
 // The polygon common to two triangles' projections (Sutherland-Hodgman:
 // b's triangle clipped by each edge of a's), in b's winding.
 template <class T>
@@ -157,23 +184,10 @@ bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
     return true;  // unknown faces: keep them
   const std::vector<Tri2>& ta = of(a);
   const std::vector<Tri2>& tb = of(b);
-  // Facing away by more than the slack: no point of the wanted side.
-  auto away = [](const Tri2& t, int facing) {
-    return (facing > 0 && t.nd < -kFacingSlack) ||
-           (facing < 0 && t.nd > kFacingSlack);
-  };
   for (const Tri2& p : ta) {
-    if (away(p, a_facing)) continue;
-    for (const Tri2& q : tb) {
-      if ((p.flat && !flat_a) || q.flat || away(q, b_facing)) continue;
-      if ((toward > 0 && q.hi_d <= p.lo_d + lead) ||
-          (toward < 0 && q.lo_d >= p.hi_d - lead))
-        continue;
-      if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
-          std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth)
-        continue;
-      if (triangles_overlap(p, q, depth)) return true;
-    }
+    if ((p.flat && !flat_a) || facing_away(p, a_facing)) continue;
+    for (const Tri2& q : tb)
+      if (pair_counts(p, q, depth, toward, lead, b_facing)) return true;
   }
   return false;
 }
@@ -192,16 +206,9 @@ std::vector<Vec3> ProjectedFaces::shadow_points(FaceId a, FaceId b,
   const double size = part_.scale();
   const double min_area = 1e-14 * size * size;
   for (const Tri2& p : ta) {
-    if (p.flat || dir * p.nd < -kFacingSlack) continue;
+    if (p.flat || facing_away(p, dir)) continue;
     for (const Tri2& q : tb) {
-      if (q.flat || dir * q.nd > kFacingSlack ||
-          (dir > 0 && q.hi_d <= p.lo_d + lead) ||
-          (dir < 0 && q.lo_d >= p.hi_d - lead))
-        continue;
-      if (std::min(p.hi_x, q.hi_x) - std::max(p.lo_x, q.lo_x) <= depth ||
-          std::min(p.hi_y, q.hi_y) - std::max(p.lo_y, q.lo_y) <= depth ||
-          !triangles_overlap(p, q, depth))
-        continue;
+      if (!pair_counts(p, q, depth, dir, lead, -dir)) continue;
       const std::vector<std::array<double, 2>> poly = common_polygon(p, q);
       if (poly.size() < 3) continue;
       double cx = 0, cy = 0, area2 = 0;

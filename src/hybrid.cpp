@@ -98,9 +98,7 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
     const double spacing = std::sqrt(part.faces[i].area / samples);
     const FaceId fid = static_cast<FaceId>(i + 1);
     bool thin = false, unprobed = false;
-    std::vector<Vec3> probes;
-    std::vector<FaceId> probe_hit;
-    std::vector<int> probe_toward;
+    std::vector<DoubtfulSample> probes;
     for (size_t j = 0; j < n; ++j) {
       if (j == i) continue;
       const FaceAccess& g = access.faces[j];
@@ -141,9 +139,15 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
             fid, gid, depth, toward, deflection, kShadowProbesPerOccluder);
         if (at.empty()) unprobed = true;
         for (const Vec3& p : at) {
-          probes.push_back(p);
-          probe_hit.push_back(gid);
-          probe_toward.push_back(toward);
+          DoubtfulSample q;
+          q.face = fid;
+          q.point = p;
+          q.direction = d * static_cast<double>(toward);
+          q.exact_point = false;
+          q.free = true;
+          q.shadow_probe = true;
+          q.hit[0] = gid;
+          probes.push_back(q);
         }
       }
     }
@@ -153,18 +157,8 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
     // away from the sweep) goes to the sweeps as it is.
     if (unprobed) continue;
     const size_t m = std::min(probes.size(), kShadowProbesPerFace);
-    for (size_t k = 0; k < m; ++k) {
-      const size_t at = k * probes.size() / m;
-      DoubtfulSample q;
-      q.face = fid;
-      q.point = probes[at];
-      q.direction = d * static_cast<double>(probe_toward[at]);
-      q.exact_point = false;
-      q.free = true;
-      q.shadow_probe = true;
-      q.hit[0] = probe_hit[at];
-      access.doubtful_samples.push_back(q);
-    }
+    for (size_t k = 0; k < m; ++k)
+      access.doubtful_samples.push_back(probes[k * probes.size() / m]);
   }
 }
 
