@@ -205,8 +205,10 @@ LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
     // starts from its foot on the exact surface, if that is inside the
     // face and faces the line's way (sparkfun/Tactal_Switch_THRU along
     // +x: of 16 faces whose lines did not all agree, 14 failed only
-    // there).
-    if (!s.exact_point && !impl_->project(s.face, s.point, point, normal))
+    // there). A shadow probe whose foot falls outside the face tries its
+    // fallback, by its polygon's centroid.
+    if (!s.exact_point && !impl_->project(s.face, s.point, point, normal) &&
+        !(s.has_fallback && impl_->project(s.face, s.fallback, point, normal)))
       return LineVerdict::kUnsure;
     bool both_ways = s.both_ways;
     Vec3 direction = s.direction;
@@ -221,6 +223,13 @@ LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
           hint = s.hit[1];
         }
       }
+    }
+    // A mesh point whose foot lies on the piece the exact path sweeps the
+    // other way is decided that way (DoubtfulSample::by_normal).
+    if (!s.exact_point && !both_ways && s.by_normal &&
+        dot(normal, direction) < 0) {
+      direction = direction * -1.0;
+      hint = s.hit[1];
     }
     if (!s.exact_point && !both_ways && dot(normal, direction) <= 0)
       return LineVerdict::kUnsure;

@@ -194,9 +194,9 @@ bool ProjectedFaces::any_pair_overlaps(FaceId a, FaceId b, double depth,
 
 std::vector<Vec3> ProjectedFaces::shadow_points(FaceId a, FaceId b,
                                                 double depth, int toward,
-                                                double lead,
-                                                size_t max_points) {
-  std::vector<Vec3> points;
+                                                double lead, size_t max_points,
+                                                std::vector<Vec3>* centroids) {
+  std::vector<Vec3> points, inner;
   if (a < 1 || b < 1 || static_cast<size_t>(a) >= tris_.size() ||
       static_cast<size_t>(b) >= tris_.size() || max_points == 0)
     return points;
@@ -236,14 +236,19 @@ std::vector<Vec3> ProjectedFaces::shadow_points(FaceId a, FaceId b,
       }
       const double x = bx + 0.5 * (cx - bx), y = by + 0.5 * (cy - by);
       points.push_back(e1_ * x + e2_ * y + d_ * height_at(p, x, y));
+      inner.push_back(e1_ * cx + e2_ * cy + d_ * height_at(p, cx, cy));
     }
   }
   if (points.size() > max_points) {
-    std::vector<Vec3> spread;
-    for (size_t k = 0; k < max_points; ++k)
+    std::vector<Vec3> spread, spread_inner;
+    for (size_t k = 0; k < max_points; ++k) {
       spread.push_back(points[k * points.size() / max_points]);
+      spread_inner.push_back(inner[k * points.size() / max_points]);
+    }
     points = std::move(spread);
+    inner = std::move(spread_inner);
   }
+  if (centroids) *centroids = std::move(inner);
   return points;
 }
 

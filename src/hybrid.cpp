@@ -135,13 +135,17 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
         // Where g's triangles overlap f's, the points an exact line
         // re-decides: the rays passed beside g there, or g's shadow is not
         // real (see hybrid_sends).
-        const std::vector<Vec3> at = projected.shadow_points(
-            fid, gid, depth, toward, deflection, kShadowProbesPerOccluder);
+        std::vector<Vec3> inner;
+        const std::vector<Vec3> at =
+            projected.shadow_points(fid, gid, depth, toward, deflection,
+                                    kShadowProbesPerOccluder, &inner);
         if (at.empty()) unprobed = true;
-        for (const Vec3& p : at) {
+        for (size_t k = 0; k < at.size(); ++k) {
           DoubtfulSample q;
           q.face = fid;
-          q.point = p;
+          q.point = at[k];
+          q.fallback = inner[k];
+          q.has_fallback = true;
           q.direction = d * static_cast<double>(toward);
           q.exact_point = false;
           q.free = true;
@@ -240,6 +244,11 @@ DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   DoubtfulSample q = s;
   q.by_normal = s.both_ways && f.orientation == Orientation::kDual &&
                 curved_analytic(f.surface);
+  // A shadow probe of a dual face (B-spline ones too) is a mesh point: by
+  // the silhouette its exact foot can lie on the piece swept the other way.
+  // On r0901_ec.stp +y, faces 181 and 338 were sent for such probes alone
+  // ("faces away", unsure), and exact finds both fully accessible.
+  if (s.shadow_probe && f.orientation == Orientation::kDual) q.by_normal = true;
   return q;
 }
 

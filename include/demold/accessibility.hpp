@@ -209,7 +209,11 @@ struct DoubtfulSample {
   /// exact surface's normal at the point (n.d > 0: +d), from the face
   /// itself, as on a directed face; both ways where n.d is 0. Set by
   /// hybrid's lines for the strips of dual faces that the exact path splits
-  /// into directed pieces only (ExactLines::verdict).
+  /// into directed pieces only (ExactLines::verdict). Without both_ways, on
+  /// a mesh point (exact_point false) of such a face: where the exact
+  /// normal at its foot faces against `direction`, the foot lies on the
+  /// piece the exact path sweeps the other way, and is decided along
+  /// -direction.
   bool by_normal = false;
   /// False where `point` is a mesh point off a curved surface (the
   /// centroid that stands in for an unsampled region): ExactLines starts
@@ -239,6 +243,12 @@ struct DoubtfulSample {
   /// confirms it free there shows the thin face's shadow is not real. Always
   /// doubt too.
   bool shadow_probe = false;
+  /// A second start for a mesh point (exact_point false), deeper inside the
+  /// face's mesh: tried where `point`'s foot on the exact surface falls
+  /// outside the face (a shadow probe by the face's outline, where the
+  /// mesh's chords stand off the exact edges). Used only with has_fallback.
+  Vec3 fallback;
+  bool has_fallback = false;
   /// The faces the rays met first along `direction` and its opposite (0:
   /// none): an exact line is tried against these first.
   FaceId hit[2] = {0, 0};

@@ -57,9 +57,12 @@ class ProjectedFaces {
   /// (off both triangles' edges), on a's triangle: a mesh point of
   /// face a, from which an exact line tells whether b's shadow is real.
   /// At most `max_points`, spread evenly over the pairs in mesh order; none
-  /// when no such pair overlaps by a polygon of positive area.
+  /// when no such pair overlaps by a polygon of positive area. With
+  /// `centroids`, also each point's polygon centroid on a's triangle, in
+  /// the same order (a start farther from the triangles' edges).
   std::vector<Vec3> shadow_points(FaceId a, FaceId b, double depth, int toward,
-                                  double lead, size_t max_points);
+                                  double lead, size_t max_points,
+                                  std::vector<Vec3>* centroids = nullptr);
   /// sin 30 degrees: the default angular deflection of 20 degrees, and a
   /// margin for the normal's turn inside a triangle.
   static constexpr double kFacingSlack = 0.5;

@@ -181,6 +181,51 @@ TEST(ExactLines, AMeshPointOffACurvedFaceStartsOnItsFoot) {
   EXPECT_EQ(lines.verdict(on), LineVerdict::kBlocked);
 }
 
+// A rod along x (radius 3, axis at z 7) on a 20 x 20 x 5 block, overhanging
+// it by 10 mm: its one face is dual along z. A shadow probe is a mesh point
+// that the rays found free along +z. On the rod's lower half past the block
+// its exact normal faces -z: there the exact path sweeps the lower piece
+// along -z, and the line goes that way (by_normal), where nothing lies. A
+// probe past the rod's end has no foot inside the face; its fallback, by
+// the polygon's centroid, decides it instead.
+TEST(ExactLines, AShadowProbeIsDecidedAsTheExactPathSeesIt) {
+  TopoDS_Shape shape = box({0, 0, 0}, {20, 20, 5});
+  shape = fuse(shape, datasets::detail::cylinder({0, 10, 7}, {1, 0, 0},
+                                                 {0, 0, -1}, 3, 30));
+  const PartData part = prepare_solid(shape, 1, LoadParams{}, nullptr);
+  const FaceId rod = datasets::face_at_probe(shape, {25, 10, 10}, 1e-6);
+  ASSERT_GT(rod, 0);
+  const Vec3 up{0, 0, 1};
+  auto probe = [&](double x, double angle) {
+    const Vec3 n{0, std::sin(angle), std::cos(angle)};
+    DoubtfulSample s = sample(rod, Vec3{x, 10, 7} + n * 2.99, n, up, true);
+    s.exact_point = false;
+    s.shadow_probe = true;
+    return s;
+  };
+  const double below = 2.0;  // radians from the top: n.z = cos 2 < 0
+  ExactLines lines(part);
+  DoubtfulSample low = probe(25, below);
+  EXPECT_EQ(lines.verdict(low), LineVerdict::kUnsure);
+  low.by_normal = true;
+  EXPECT_EQ(lines.verdict(low), LineVerdict::kFree);
+  // Over the block, the lower piece's way down meets the block's top.
+  DoubtfulSample over = probe(15, below);
+  over.by_normal = true;
+  EXPECT_EQ(lines.verdict(over), LineVerdict::kBlocked);
+  // On the upper half by_normal changes nothing: free along +z.
+  DoubtfulSample high = probe(25, 0.5);
+  high.by_normal = true;
+  EXPECT_EQ(lines.verdict(high), LineVerdict::kFree);
+  // Past the rod's end (x 30): no foot inside the face.
+  DoubtfulSample past = probe(31, 0.5);
+  EXPECT_EQ(lines.verdict(past), LineVerdict::kUnsure);
+  past.fallback =
+      Vec3{25, 10, 7} + Vec3{0, std::sin(0.5), std::cos(0.5)} * 2.99;
+  past.has_fallback = true;
+  EXPECT_EQ(lines.verdict(past), LineVerdict::kFree);
+}
+
 // A hole across d (along x, radius 2, at z 5) through a 20 x 20 x 10 block:
 // one dual cylinder face, which the exact path splits at its silhouette (z
 // = 5) into a lower and an upper half, both fully inaccessible along d = z.

@@ -264,7 +264,9 @@ TEST(Hybrid, ShadowProbesSettleThinOccludersOfARealPart) {
   mark_thin_occluders(part, access);
   ExactStats stats;
   confirm_by_lines(part, access, ExactParams{}, stats);
-  for (const FaceId id : {128, 203, 298}) {
+  // 181 and 338 are dual: some of their probes lie where the exact normal
+  // faces -y, and are decided along -y, as the exact path sweeps them.
+  for (const FaceId id : {128, 181, 203, 298, 338}) {
     const FaceAccess& f = access.faces[id - 1];
     SCOPED_TRACE("face " + std::to_string(id));
     EXPECT_EQ(f.access, Access::kFullyAccessible);
