@@ -1,7 +1,11 @@
 // back_heap_with_huge_pages: the reservation lies at the heap's top, the
 // next blocks come from it, the kernel holds the advice, and a cap on the
 // address space or the opt-out variable shrink or stop it. Each case runs in
-// a child process: the call changes malloc's settings for good.
+// a fresh process (this binary again, filtered to the test): the call
+// changes malloc's settings for good, and it needs a heap as demold's is
+// when main calls it. A child forked after other tests (real parts loaded,
+// 100 MB of free chunks in the heap) found a free chunk for its block, and
+// the heap did not grow.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -24,10 +28,30 @@ bool kernel_has_huge_pages() {
   return std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled").good();
 }
 
-// Runs `body` in a child; its return value is the child's exit code.
-int in_child(const std::function<int()>& body) {
+constexpr const char* kCaseVariable = "DEMOLD_TEST_HEAP_PAGES_CASE";
+
+// Runs `body` at the start of a fresh process: this test binary, run again
+// on the current test alone with `key` in kCaseVariable, where this call
+// runs `body` and exits with its value. Returns that exit code. In such a
+// process, the calls for the test's other keys return -1 and run nothing.
+int in_fresh_process(const std::string& key, const std::function<int()>& body) {
+  const testing::TestInfo* test =
+      testing::UnitTest::GetInstance()->current_test_info();
+  const std::string name =
+      std::string(test->test_suite_name()) + "." + test->name();
+  const std::string full = name + "/" + key;
+  if (const char* chosen = std::getenv(kCaseVariable)) {
+    if (full != chosen) return -1;
+    _exit(body());
+  }
   const pid_t pid = fork();
-  if (pid == 0) _exit(body());
+  if (pid == 0) {
+    setenv(kCaseVariable, full.c_str(), 1);
+    const std::string filter = "--gtest_filter=" + name;
+    execl("/proc/self/exe", "/proc/self/exe", filter.c_str(),
+          static_cast<char*>(nullptr));
+    _exit(99);
+  }
   int status = 0;
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
@@ -53,7 +77,7 @@ std::string vm_flags_at(uintptr_t address) {
 
 TEST(HeapPages, ReservesTheHeapTopAndAdvisesIt) {
   if (!kernel_has_huge_pages()) GTEST_SKIP() << "no transparent huge pages";
-  const int code = in_child([] {
+  const int code = in_fresh_process("", [] {
     unsetenv("DEMOLD_NO_HUGE_PAGES");
     const HeapPagesParams params;
     const HeapPagesResult r = back_heap_with_huge_pages(params);
@@ -77,7 +101,7 @@ TEST(HeapPages, ReservesTheHeapTopAndAdvisesIt) {
 
 TEST(HeapPages, ACapOnTheAddressSpaceCutsTheReservation) {
   if (!kernel_has_huge_pages()) GTEST_SKIP() << "no transparent huge pages";
-  const int code = in_child([] {
+  const int code = in_fresh_process("", [] {
     unsetenv("DEMOLD_NO_HUGE_PAGES");
     // The cap: what the process maps now plus 1 GiB, an eighth of which is
     // below the default reservation once the test binary's libraries count.
@@ -104,7 +128,7 @@ TEST(HeapPages, ACapOnTheAddressSpaceCutsTheReservation) {
 TEST(HeapPages, TheVariableTurnsItOffUnlessEmptyOrZero) {
   if (!kernel_has_huge_pages()) GTEST_SKIP() << "no transparent huge pages";
   auto advised_with = [](const char* value) {
-    return in_child([value] {
+    return in_fresh_process(value, [value] {
       setenv("DEMOLD_NO_HUGE_PAGES", value, 1);
       return back_heap_with_huge_pages().advised() ? 1 : 0;
     });
