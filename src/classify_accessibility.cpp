@@ -1031,6 +1031,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       add_sweeps(fi, fa.regions, sweeps, sweep_face);
     }
     const std::vector<int> types = inaccessible_types(scene, part.mesh, sweeps);
+    // A sweep that tells no type (0) leaves the face to its other regions'
+    // sweeps, as one that finds type 1.
     for (size_t k = 0; k < types.size(); ++k) {
       if (types[k] != 2) continue;
       FaceAccess& fa = result.faces[sweep_face[k]];

@@ -165,7 +165,7 @@ class Sweep {
 
   int type() {
     size_t n = columns_.size();
-    if (n == 0) return 1;
+    if (n == 0) return 0;
     // The face is fully inaccessible: a column that runs straight out of
     // the sweep is one whose sample the class did not count (a wire sample
     // off the face's edge, a sample held back), and no path of the face's
@@ -180,7 +180,13 @@ class Sweep {
       sides_[kept] = sides_[c];
       ++kept;
     }
-    if (kept == 0) return 2;  // every column runs out: not cut off
+    // Every column runs out: none is a path of the face's free space, and
+    // the sweep says nothing of the type. So for the silhouette strip of a
+    // dual face, whose few samples the rays find free, when hybrid's lines
+    // block every free sample of a partial face (type_if_blocked): it made
+    // 21 of 22 such faces over the 54 reference runs type 2, each then
+    // sent to the sweeps for Eq. 2, and exact found all 21 type 1.
+    if (kept == 0) return 0;
     n = kept;
     columns_.resize(n);
     sides_.resize(n);

@@ -58,7 +58,12 @@ void keep_columns_over_face(const RayScene& scene,
 
 /// Returns 1 if the free space touching the face is cut off from the end of
 /// the sweep (Bswept − O has several bodies: one connected obstacle shadows
-/// the face), else 2. Follows the columns through the layers of material
+/// the face), else 2; 0 when every column runs straight out of the sweep
+/// (or there is none): no column is then a path of the face's free space
+/// (each is a sample its class did not count), and the sweep tells neither
+/// type. A face's type is 2 where one of its regions' sweeps gives 2, else
+/// 1 (exact's type 1 is 99 % of the fully inaccessible faces of the real
+/// parts). Follows the columns through the layers of material
 /// (up to max_layers, as far as the links need) and links free intervals of
 /// neighbouring columns (nearest in the plane across the sweep) where they
 /// overlap.

@@ -532,15 +532,16 @@ TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
   }
 }
 
-// occt/r103ec.stp along +x, face 47 (a torus in a hole's rim): the rays
-// find it partial, its free side the smaller, of plain samples near the
-// part's top (offset_sensitive). Every line from the free samples is
-// blocked: its partial class rests on them, so the face is not confirmed.
-// It is fully inaccessible by the lines (lines_blocked) and, of the rays'
-// type 2, hybrid still sends it for Eq. 2. Exact finds it fully
-// inaccessible. (Face 49, the case here before, is fully inaccessible by
-// the rays since they are also cast from the samples' own points.)
-TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsSent) {
+// occt/r103ec.stp along +x, faces 47, 55, 56, 61 and 66 (tori in holes'
+// rims): the rays find each partial, its free side the smaller, of samples
+// near the part's top. Every line from the free samples is blocked, so each
+// is fully inaccessible by the lines (lines_blocked), of the type its
+// sweeps give were those samples blocked (type_if_blocked). Those sweeps'
+// columns are the face's; the silhouette strip's few ones, all free, run
+// straight out and tell no type, and the face is type 1: kept from the
+// sweeps. Exact finds each fully inaccessible, of type 1. (The strip's
+// sweep gave type 2 before, and all five went to the sweeps for Eq. 2.)
+TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsType1) {
   const std::string path = real_part_or_empty("occt/r103ec.stp");
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
   const LoadResult loaded = load_part(path);
@@ -551,21 +552,25 @@ TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsSent) {
   p.recognize_features = false;
   p.mode = "fast";
   const SolidReport fast = analyze_solid(part, d, p);
-  const FaceAccess& rays = fast.access.faces[46];
-  ASSERT_EQ(rays.access, Access::kPartiallyAccessible);
-  EXPECT_EQ(rays.type_if_blocked, 2);
-  int free_kept = 0;
-  for (const DoubtfulSample& s : fast.access.doubtful_samples)
-    if (s.face == 47 && !s.doubt && s.free) ++free_kept;
-  EXPECT_GT(free_kept, 0);
   p.mode = "hybrid";
   p.exact = patient_exact();
   const SolidReport hybrid = analyze_solid(part, d, p);
-  const FaceAccess& h = hybrid.access.faces[46];
-  EXPECT_EQ(h.lines_confirmed, 0);
-  EXPECT_TRUE(has_reason(h, "lines_blocked"));
-  EXPECT_EQ(h.source, "exact");
-  EXPECT_EQ(h.access, Access::kFullyInaccessible);
+  for (const FaceId id : {47, 55, 56, 61, 66}) {
+    SCOPED_TRACE("face " + std::to_string(id));
+    const FaceAccess& rays = fast.access.faces[id - 1];
+    ASSERT_EQ(rays.access, Access::kPartiallyAccessible);
+    EXPECT_EQ(rays.type_if_blocked, 1);
+    const FaceAccess& h = hybrid.access.faces[id - 1];
+    EXPECT_TRUE(has_reason(h, "lines_blocked"));
+    EXPECT_GT(h.lines_confirmed, 0);
+    EXPECT_EQ(h.source, "rays");
+    EXPECT_EQ(h.access, Access::kFullyInaccessible);
+    EXPECT_EQ(h.inaccessible_type, 1);
+    const ExactFaceResult e = exact_face_access(part, id, d, patient_exact());
+    ASSERT_FALSE(e.failed || e.timed_out);
+    EXPECT_EQ(e.access, Access::kFullyInaccessible);
+    EXPECT_EQ(e.inaccessible_type, 1);
+  }
 }
 
 // On occt/r0901_ec.stp along +y, eight dual cylinders and spheres are fully

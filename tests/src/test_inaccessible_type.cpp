@@ -67,13 +67,17 @@ TEST(InaccessibleType, AColumnThatRunsOutIsNoPathOfTheFace) {
   EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, up()), 1);
 }
 
-// Every column free: nothing cuts the sweep off.
-TEST(InaccessibleType, ColumnsThatAllRunOutAreNotCutOff) {
+// Every column free: none is a path of the face's free space, and the sweep
+// tells neither type (0). One column that meets the arm is again evidence.
+TEST(InaccessibleType, ColumnsThatAllRunOutTellNoType) {
   const PartData part = extruded_part(notch(), 20);
   const RayScene scene(part.mesh);
   std::vector<SweepColumn> columns;
   for (int j = 0; j <= 18; ++j) columns.push_back({{10.5, 1.0 + j, 3.01}});
-  EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, up()), 2);
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, up()), 0);
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, {}, up()), 0);
+  columns.push_back(floor_columns(3.2, 9.8).front());
+  EXPECT_EQ(inaccessible_type(scene, part.mesh, columns, up()), 1);
 }
 
 // A floor (z = 0, x 0..10) under a ceiling on its left half (z = 6) and a
