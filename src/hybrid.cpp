@@ -220,6 +220,52 @@ bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
   return true;
 }
 
+// Whether a free line from `s` has free space beside it on the face: a
+// line from a point `spread` away, across d (both ways along the face's
+// tangent across d, and on a face turned towards d both ways along its
+// other tangent too), that is free as well; or none that is blocked (all
+// unsure: nothing tells). A free line with only blocked ones or ones off
+// the face around it stands alone: it runs along a face of the part and
+// slips past it (OCCT's intersector finds no point on a line that lies in
+// a face: sparkfun/MagJack_PoE_RJ45.step along +x, slot walls whose edge
+// lies on the side plane), or it is tangent to its own face at the
+// silhouette. Over the 54 reference runs such lines sent 41 fully
+// inaccessible faces to the sweeps, and exact found all 41 fully
+// inaccessible. Where the rays miss a real free patch, lines beside the
+// free one are free too (it is wider than 2 spread).
+bool free_around(ExactLines& lines, const DoubtfulSample& s, double spread,
+                 int& cast) {
+  const Vec3 d = normalized(s.direction);
+  Vec3 t = cross(d, s.normal);
+  std::vector<Vec3> ways;
+  if (norm(t) > 0.1) {
+    t = normalized(t);
+    ways = {t, t * -1.0};
+    if (std::abs(dot(s.normal, d)) > 0.5) {
+      const Vec3 t2 = normalized(cross(s.normal, t));
+      ways.push_back(t2);
+      ways.push_back(t2 * -1.0);
+    }
+  } else {
+    const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    const Vec3 e1 = normalized(cross(d, helper));
+    const Vec3 e2 = cross(d, e1);
+    ways = {e1, e1 * -1.0, e2, e2 * -1.0};
+  }
+  bool blocked = false;
+  for (const Vec3& w : ways) {
+    DoubtfulSample q = s;
+    q.point = s.point + w * spread;
+    q.exact_point = false;
+    q.has_fallback = false;
+    const LineVerdict v = lines.verdict(q);
+    ++cast;
+    if (v == LineVerdict::kFree) return true;
+    blocked = blocked || v == LineVerdict::kBlocked;
+  }
+  return !blocked;
+}
+
 // Whether a line's verdict is the one the rays' face result rests on.
 bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
   if (v == LineVerdict::kUnsure) return false;
@@ -288,6 +334,7 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
   LineParams line_params;
   line_params.perpendicular_offset_relative = 0.5 * params.offset_relative;
   std::unique_ptr<ExactLines> lines;
+  const double spread = params.free_line_spread_relative * part.scale();
   // Each sample's line, cast once: the witnesses, the free side and the
   // doubts below may ask for the same sample.
   std::vector<int8_t> cast_verdict(access.doubtful_samples.size(), -1);
@@ -381,10 +428,17 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     bool all = true;
     for (size_t i : mine) {
       if (!rests_on(i)) continue;
-      if (!agrees(access.doubtful_samples[i], verdict(i, f), f.access)) {
-        all = false;
-        break;
+      const DoubtfulSample& s = access.doubtful_samples[i];
+      const LineVerdict v = verdict(i, f);
+      if (agrees(s, v, f.access)) continue;
+      if (spread > 0 && v == LineVerdict::kFree &&
+          f.access == Access::kFullyInaccessible && !s.held &&
+          !free_around(*lines, as_exact_sees(s, f), spread, stats.lines_cast)) {
+        ++stats.lines_free_alone;
+        continue;
       }
+      all = false;
+      break;
     }
     if (!all) continue;
     f.lines_confirmed = static_cast<int>(count);

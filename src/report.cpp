@@ -145,6 +145,7 @@ std::string report_json(const AnalysisReport& r, int indent) {
                    {"lines_confirmed", s.exact.lines_confirmed},
                    {"witnesses_confirmed", s.exact.witnesses_confirmed},
                    {"lines_blocked", s.exact.lines_blocked},
+                   {"lines_free_alone", s.exact.lines_free_alone},
                    {"lines_cast", s.exact.lines_cast},
                    {"lines_ms", s.exact.lines_ms}};
     json faces = json::array();

@@ -167,6 +167,11 @@ struct ExactParams {
   /// the 600 ms of the default budget in some runs, and 17 faces more went
   /// to the sweeps, which cost far more than their lines.
   double lines_budget_fraction = 0.5;
+  /// On a face the rays find fully inaccessible, a line that comes out free
+  /// sends the face only if lines from points this far away on the face,
+  /// x the diagonal, are free too (confirm_by_lines, free_around). 0: any
+  /// free line sends it. Default 1e-4 (ten times sliver_width_relative).
+  double free_line_spread_relative = 1e-4;
   /// Hard budgets (run_exact_checks, src/exact_worker.cpp; ExactAnalyzer
   /// itself ignores these): OCCT's booleans poll the user break only between
   /// stages, and one face-face intersection can run for tens of seconds (a

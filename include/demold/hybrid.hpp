@@ -29,6 +29,9 @@ struct ExactStats {
   /// sample (reason "lines_blocked"); those of type 1 count in
   /// lines_confirmed too, those of type 2 in `sent`.
   int lines_blocked = 0;
+  /// Free lines on fully inaccessible faces outvoted by the blocked lines
+  /// around them (free_around): samples, not faces.
+  int lines_free_alone = 0;
   int lines_cast = 0;   ///< lines cast (a face's stop at the first
                         ///< that disagrees with its ray)
   double lines_ms = 0;  ///< wall time of the lines (within `ms`)

@@ -390,6 +390,75 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
   EXPECT_EQ(r.faces[static_cast<size_t>(b.top - 1)].lines_confirmed, 0);
 }
 
+// A free line on a face the rays find fully inaccessible sends the face
+// only where a line beside it (free_line_spread_relative x the diagonal
+// away, on the face) is free too. On the lid block's top, just past the
+// lid's end (x = 10), the line is free and so is the one 3 um farther out:
+// the top is partial, and goes to the sweeps. (Where every line around is
+// blocked, or leaves the face, the free one stands alone: real parts below.)
+TEST(ConfirmByLines, AFreeLineBesideFreeOnesSendsTheFace) {
+  const LidBlock b = lid_block();
+  const Vec3 up{0, 0, 1};
+  const double x = 10 + 1e-6 * b.part.size();
+  ExactLines lines(b.part);
+  DoubtfulSample inside = sample(b.top, {x, 10, 5}, up, up, false);
+  ASSERT_EQ(lines.verdict(inside), LineVerdict::kFree);
+  inside.point.x -= 1e-4 * b.part.size();
+  ASSERT_EQ(lines.verdict(inside), LineVerdict::kBlocked);
+  for (const double spread : {1e-4, 0.0}) {
+    SCOPED_TRACE("spread " + std::to_string(spread));
+    AccessResult r = one_doubtful_face(
+        b.part, b.top, Access::kFullyInaccessible, {"near_hit"},
+        {sample(b.top, {x, 10, 5}, up, up, false)});
+    ExactParams params;
+    params.free_line_spread_relative = spread;
+    ExactStats stats;
+    confirm_by_lines(b.part, r, params, stats);
+    const FaceAccess& f = r.faces[static_cast<size_t>(b.top - 1)];
+    EXPECT_EQ(f.lines_confirmed, 0);
+    EXPECT_TRUE(hybrid_sends(f));
+    EXPECT_EQ(stats.lines_free_alone, 0);
+  }
+}
+
+// sparkfun/MagJack_PoE_RJ45.step along +x: faces 346 and 354, slot walls
+// whose edge lies on the part's side plane (face 189, y = 17.3), are fully
+// inaccessible by the rays, but a wire sample's ray was free (wire_only).
+// The exact line from it runs along face 189 and comes out free too; every
+// line 3 um beside it, on the wall, is blocked or leaves the face. Kept from
+// the sweeps; exact finds both fully inaccessible. Without the lines beside
+// (spread 0), both are sent.
+TEST(ConfirmByLines, AFreeLineAloneOnARealPartSendsNoFace) {
+  const std::string path = real_part_or_empty("sparkfun/MagJack_PoE_RJ45.step");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{1, 0, 0};
+  const RayScene scene(part.mesh);
+  for (const double spread : {ExactParams{}.free_line_spread_relative, 0.0}) {
+    SCOPED_TRACE("spread " + std::to_string(spread));
+    AccessResult access = classify_accessibility(part, scene, d);
+    ExactParams params = patient_exact();
+    params.free_line_spread_relative = spread;
+    ExactStats stats;
+    confirm_by_lines(part, access, params, stats);
+    EXPECT_EQ(stats.lines_free_alone > 0, spread > 0);
+    for (const FaceId id : {346, 354}) {
+      SCOPED_TRACE("face " + std::to_string(id));
+      const FaceAccess& f = access.faces[id - 1];
+      EXPECT_EQ(f.access, Access::kFullyInaccessible);
+      EXPECT_TRUE(has_reason(f, "wire_only"));
+      EXPECT_EQ(hybrid_sends(f), spread == 0);
+    }
+  }
+  for (const FaceId id : {346, 354}) {
+    const ExactFaceResult e = exact_face_access(part, id, d, patient_exact());
+    ASSERT_FALSE(e.failed || e.timed_out);
+    EXPECT_EQ(e.access, Access::kFullyInaccessible);
+  }
+}
+
 // A partial face is partial whatever its doubts say once lines find two
 // free and two blocked points on it: its witnesses settle it, also for a
 // reason no line could settle (few_samples), and only when both sides hold.
