@@ -120,9 +120,9 @@ ProjectedFaces::ProjectedFaces(const PartData& part, const Vec3& d)
       tris_(part.faces.size() + 1),
       done_(part.faces.size() + 1, 0) {
   d_ = normalized(d);
-  const Vec3 helper = std::abs(d_.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  e1_ = normalized(cross(d_, helper));
-  e2_ = cross(d_, e1_);
+  const AxesAcross across = axes_across(d_);
+  e1_ = across.e1;
+  e2_ = across.e2;
 }
 
 const std::vector<ProjectedFaces::Tri2>& ProjectedFaces::of(FaceId id) {

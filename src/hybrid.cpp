@@ -73,9 +73,7 @@ int exact_cost_rank(const FaceAccess& f) {
 
 void mark_thin_occluders(const PartData& part, AccessResult& access) {
   const Vec3 d = normalized(access.direction);
-  const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  const Vec3 e1 = normalized(cross(d, helper));
-  const Vec3 e2 = cross(d, e1);
+  const auto [e1, e2] = axes_across(d);
   const size_t n = std::min(part.faces.size(), access.faces.size());
   std::vector<Footprint> fp(n);
   ProjectedFaces projected(part, d);
@@ -247,9 +245,7 @@ bool free_around(ExactLines& lines, const DoubtfulSample& s, double spread,
       ways.push_back(t2 * -1.0);
     }
   } else {
-    const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-    const Vec3 e1 = normalized(cross(d, helper));
-    const Vec3 e2 = cross(d, e1);
+    const auto [e1, e2] = axes_across(d);
     ways = {e1, e1 * -1.0, e2, e2 * -1.0};
   }
   bool blocked = false;

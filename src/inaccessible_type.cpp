@@ -193,8 +193,7 @@ class Sweep {
 
     // Lateral neighbours: nearest columns in the plane across d.
     const Vec3 d = p_.direction;
-    const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-    const Vec3 e1 = normalized(cross(d, helper)), e2 = cross(d, e1);
+    const auto [e1, e2] = axes_across(d);
     std::vector<std::pair<double, double>> q(n);
     for (size_t c = 0; c < n; ++c)
       q[c] = {dot(columns_[c].origin, e1), dot(columns_[c].origin, e2)};

@@ -43,6 +43,17 @@ inline Vec3 normalized(const Vec3& a) {
   return n > 0 ? a / n : Vec3{};
 }
 
+/// Two unit axes across unit `d`, with d a right-handed frame (e1, e2, d):
+/// e1 = d x (x axis, or y axis where d lies near x), e2 = d x e1.
+struct AxesAcross {
+  Vec3 e1, e2;
+};
+inline AxesAcross axes_across(const Vec3& d) {
+  const Vec3 helper = std::abs(d.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 e1 = normalized(cross(d, helper));
+  return {e1, cross(d, e1)};
+}
+
 /// Axis-aligned bounding box. Empty until a point is added.
 struct BBox {
   Vec3 lo{std::numeric_limits<double>::max(),
