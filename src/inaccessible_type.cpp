@@ -181,11 +181,12 @@ class Sweep {
       ++kept;
     }
     // Every column runs out: none is a path of the face's free space, and
-    // the sweep says nothing of the type. So for the silhouette strip of a
-    // dual face, whose few samples the rays find free, when hybrid's lines
-    // block every free sample of a partial face (type_if_blocked): it made
-    // 21 of 22 such faces over the 54 reference runs type 2, each then
-    // sent to the sweeps for Eq. 2, and exact found all 21 type 1.
+    // the sweep says nothing of the type. That is the case of a dual face's
+    // silhouette strip, whose few samples the rays find free, when hybrid's
+    // lines block every free sample of a partial face (type_if_blocked).
+    // Taken as type 2, it made 21 of 22 such faces over the 54 reference
+    // runs type 2, each then sent to the sweeps for Eq. 2, and exact found
+    // all 21 type 1.
     if (kept == 0) return 0;
     n = kept;
     columns_.resize(n);
