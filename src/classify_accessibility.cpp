@@ -689,6 +689,9 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // (wire_only, no strip): the interior's verdict, 1 free, 0 blocked; else
   // -1.
   std::vector<std::vector<int8_t>> wire_override(part.faces.size());
+  // Per face and region, whether its few free samples were taken as none
+  // (few_samples on a region the rays call fully inaccessible).
+  std::vector<std::vector<char>> few_free_taken(part.faces.size());
   // The sweeps of the fully inaccessible faces' regions (Eq. 2), and whose.
   std::vector<SweepJob> sweeps;
   std::vector<size_t> sweep_face;
@@ -700,6 +703,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     fa.area = face.area;
     std::vector<RegionAccess>& rs = regions[fi];
     wire_override[fi].assign(rs.size(), -1);
+    few_free_taken[fi].assign(rs.size(), 0);
     if (rs.empty()) {
       // Meshing failed (a sliver face, mostly): nothing to probe. Reported
       // as null and left to the exact path.
@@ -781,8 +785,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // whose ray slips past face 2's chords, where every OCCT line meets
       // face 2). Taken as none: over 48 reference runs 51 faces got exact's
       // class and none lost it. The face stays marked "few_samples", and
-      // hybrid sends it. Never the other way: a few blocked samples make no
-      // face fully accessible.
+      // hybrid's lines re-decide those samples (below). Never the other
+      // way: a few blocked samples make no face fully accessible.
       const bool few_free =
           counted_free > 0 && total_free < params.min_partial_samples &&
           counted - counted_free >= params.min_partial_samples;
@@ -791,6 +795,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         t.free_weight = t.free_plus_weight = t.free_minus_weight = 0;
         t.plus_free = t.minus_free = 0;
         add_reason(fa, "few_samples");
+        few_free_taken[fi][r] = 1;
       }
       if (counted_free == counted) {
         reg.access = Access::kFullyAccessible;
@@ -980,6 +985,20 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const size_t reg = static_cast<size_t>(p.region);
       if (reg < o.size() && o[reg] >= 0 && q.free != (o[reg] == 1))
         q.doubt = q.overridden = true;
+    }
+    // Where a region's few free samples were taken as none, its class rests
+    // on each of them being wrong, as on an overridden wire sample: its line
+    // must find it blocked. Without these lines hybrid sent every such face
+    // to the sweeps: over 42 runs (7 parts x 6 directions) the lines keep
+    // 58 of them, 56 on sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp (pin faces
+    // by a shoulder, 14 a run along +y, -y, +z and -z), and exact finds all
+    // 58 fully inaccessible.
+    for (Record& q : records) {
+      const Probe& p = probe_of(q);
+      if (!q.free || q.held || p.region < 0) continue;
+      const std::vector<char>& taken = few_free_taken[p.face];
+      const size_t reg = static_cast<size_t>(p.region);
+      if (reg < taken.size() && taken[reg]) q.doubt = q.overridden = true;
     }
     for (const Record& q : records) {
       const size_t fi = face_of(q);

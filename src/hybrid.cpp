@@ -206,13 +206,16 @@ namespace {
 // along +x and +y, faces 61 and 48, cylinders in holes: every line agreed
 // with the rays, and exact finds them fully inaccessible).
 // thin_occluder too, on a face with shadow probes (mark_thin_occluders):
-// the points where a thin face overlaps it, seen along d.
+// the points where a thin face overlaps it, seen along d. few_samples too,
+// on a face fully inaccessible: the few free samples taken as none must be
+// blocked (overridden, as wire samples are).
 bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
   for (const std::string& why : f.ambiguity)
     if (why != "near_hit" && why != "grazing_hit" && why != "inside_hit" &&
         why != "offset_sensitive" && why != "near_perpendicular" &&
         why != "small_face" &&
         !(why == "wire_only" && f.access != Access::kPartiallyAccessible) &&
+        !(why == "few_samples" && f.access == Access::kFullyInaccessible) &&
         !(why == "thin_occluder" && shadow_probes))
       return false;
   return true;

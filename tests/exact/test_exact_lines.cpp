@@ -352,9 +352,24 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
        {"wire_only", "wire_strip"},
        wire_under,
        false},
-      {"a reason no line can settle",
+      {"few samples: the free samples taken as none are blocked",
        Access::kFullyInaccessible,
        {"near_hit", "few_samples"},
+       wire_under,
+       true},
+      {"few samples: a free sample taken as none is free",
+       Access::kFullyInaccessible,
+       {"few_samples"},
+       wire_open,
+       false},
+      {"few samples on a partial face: no line settles it",
+       Access::kPartiallyAccessible,
+       {"near_hit", "few_samples"},
+       under,
+       false},
+      {"a reason no line can settle",
+       Access::kFullyInaccessible,
+       {"near_hit", "beside_unsampled_piece"},
        under,
        false},
       {"no doubtful sample recorded",
@@ -457,6 +472,42 @@ TEST(ConfirmByLines, AFreeLineAloneOnARealPartSendsNoFace) {
     ASSERT_FALSE(e.failed || e.timed_out);
     EXPECT_EQ(e.access, Access::kFullyInaccessible);
   }
+}
+
+// A blocked face whose few free samples the rays take as none
+// (few_samples) rests on each of them being wrong: their lines settle it.
+// On the 2x20 socket along +y, face 27 of the second solid (a pin's
+// underside by its shoulder) has such samples, each blocked by its line,
+// and exact finds the face fully inaccessible.
+TEST(ConfirmByLines, AFewFreeSamplesTakenAsNoneAreSettledByLines) {
+  const std::string path =
+      real_part_or_empty("sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_GE(loaded.solids.size(), 2u);
+  const PartData& part = loaded.solids[1];
+  ASSERT_EQ(part.solid_index, 2);
+  const Vec3 d{0, 1, 0};
+  const FaceId id = 27;
+  const RayScene scene(part.mesh);
+  AccessResult access = classify_accessibility(part, scene, d);
+  const FaceAccess& f = access.faces[id - 1];
+  ASSERT_EQ(f.access, Access::kFullyInaccessible);
+  ASSERT_TRUE(has_reason(f, "few_samples"));
+  int taken = 0;
+  for (const DoubtfulSample& s : access.doubtful_samples)
+    taken += s.face == id && s.free && s.overridden;
+  EXPECT_GT(taken, 0);
+  EXPECT_LT(taken, AccessParams{}.min_partial_samples);
+  EXPECT_TRUE(hybrid_sends(f));
+  ExactStats stats;
+  confirm_by_lines(part, access, patient_exact(), stats);
+  EXPECT_GT(f.lines_confirmed, taken);
+  EXPECT_FALSE(hybrid_sends(f));
+  EXPECT_EQ(f.access, Access::kFullyInaccessible);
+  const ExactFaceResult e = exact_face_access(part, id, d, patient_exact());
+  ASSERT_FALSE(e.failed || e.timed_out);
+  EXPECT_EQ(e.access, Access::kFullyInaccessible);
 }
 
 // A partial face is partial whatever its doubts say once lines find two
