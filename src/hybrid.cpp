@@ -284,11 +284,17 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
 // (DoubtfulSample::by_normal). As a perpendicular one, its line ignored the
 // face and was not followed past it: on occt/r0901_ec.stp along +y, lines
 // from such samples of 8 cylinders and spheres came out free where the
-// face curves into them, and exact finds all 8 fully inaccessible.
+// face curves into them, and exact finds all 8 fully inaccessible. Other
+// dual surfaces (B-splines) are split numerically into directed pieces, a
+// piece left straddling labelled by its majority: their strip samples too.
+// On occt/Bottom.brep along +x and -x, five fillet patches partial only by
+// their strips (free either way) had every free line blocked so, and exact
+// finds all five fully inaccessible. Over 42 runs (7 parts x 6
+// directions) 68 fewer faces went to the sweeps (534 -> 466); 13 faces
+// moved to exact's class, none away from it but by the part budget.
 DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   DoubtfulSample q = s;
-  q.by_normal = s.both_ways && f.orientation == Orientation::kDual &&
-                curved_analytic(f.surface);
+  q.by_normal = s.both_ways && f.orientation == Orientation::kDual;
   // A shadow probe of a dual face (B-spline ones too) is a mesh point: by
   // the silhouette its exact foot can lie on the piece swept the other way.
   // On r0901_ec.stp +y, faces 181 and 338 were sent for such probes alone

@@ -729,5 +729,47 @@ TEST(ConfirmByLines, StripSamplesOfDualCylindersAndSpheresConfirmThem) {
   }
 }
 
+// The same for dual B-spline faces, which the exact path splits
+// numerically into directed pieces. On occt/Bottom.brep along +x, four small
+// fillet patches are partial by the rays only through their perpendicular
+// strips, whose samples are free either way. Decided as the pieces they lie
+// on, every free sample's line is blocked: the faces are fully
+// inaccessible (lines_blocked, type 1) and kept from the sweeps; exact
+// agrees. Both ways, their lines came out free and all four were sent.
+TEST(ConfirmByLines, StripSamplesOfDualBSplinesAreDecidedAsTheirPieces) {
+  const std::string path = real_part_or_empty("occt/Bottom.brep");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_FALSE(loaded.solids.empty());
+  const PartData& part = loaded.solids[0];
+  const Vec3 d{1, 0, 0};
+  const RayScene scene(part.mesh);
+  AccessResult access = classify_accessibility(part, scene, d);
+  const std::vector<FaceId> ids = {4, 8, 163, 173};
+  for (const FaceId id : ids) {
+    const FaceAccess& f = access.faces[static_cast<size_t>(id - 1)];
+    ASSERT_EQ(f.surface, SurfaceType::kBSpline) << id;
+    ASSERT_EQ(f.orientation, Orientation::kDual) << id;
+    ASSERT_EQ(f.access, Access::kPartiallyAccessible) << id;
+    ASSERT_LT(f.accessible_fraction, 0.05) << id;
+  }
+  ExactStats stats;
+  confirm_by_lines(part, access, patient_exact(), stats);
+  for (const FaceId id : ids) {
+    SCOPED_TRACE("face " + std::to_string(id));
+    const FaceAccess& f = access.faces[static_cast<size_t>(id - 1)];
+    EXPECT_EQ(f.access, Access::kFullyInaccessible);
+    EXPECT_TRUE(has_reason(f, "lines_blocked"));
+    EXPECT_EQ(f.inaccessible_type, 1);
+    EXPECT_FALSE(hybrid_sends(f));
+  }
+  ExactAnalyzer exact(part, d, patient_exact());
+  for (const FaceId id : {163, 173}) {
+    const ExactFaceResult e = exact.face(id);
+    ASSERT_FALSE(e.failed || e.timed_out) << id;
+    EXPECT_EQ(e.access, Access::kFullyInaccessible) << id;
+  }
+}
+
 }  // namespace
 }  // namespace demold
