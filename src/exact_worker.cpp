@@ -371,10 +371,13 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
     for (;;) {
       const ExactParams& p = tasks[next.t].params;
       const bool face_bound = p.face_timeout_s > 0;
+      // Past the part's budget every face left times out (its deadline is
+      // the part's at most): the child is killed overrun_s after it, not
+      // after a margin in proportion. On occt/Bottom.brep along +y, a cut
+      // running at the deadline kept hybrid's 3 s solid busy for 3.4 s.
       const Clock::time_point part_end =
           p.part_timeout_s > 0
-              ? after(task_start,
-                      p.part_timeout_s + margin(p, p.part_timeout_s))
+              ? after(task_start, p.part_timeout_s + p.overrun_s)
               : Clock::time_point::max();
       const Clock::time_point deadline =
           face_bound

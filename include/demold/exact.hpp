@@ -177,11 +177,11 @@ struct ExactParams {
   /// stages, and one face-face intersection can run for tens of seconds (a
   /// cut of occt/Bottom.brep face 288 took 28 s on a 4 s budget). With
   /// `isolate` the checks run in a child process, which is killed once a
-  /// face has run face_timeout_s x (1 + overrun_fraction) + overrun_s (or
-  /// the part its part_timeout_s plus the same margin); the face is then
-  /// timed out, and a fresh child goes on with the next one. A child that
-  /// crashes costs its face only ("exact_failed"). Defaults true, 0.25, 0.25
-  /// s.
+  /// face has run face_timeout_s x (1 + overrun_fraction) + overrun_s, or
+  /// the part part_timeout_s + overrun_s (past the part's budget every face
+  /// times out anyway); the face is then timed out, and a fresh child goes
+  /// on with the next one. A child that crashes costs its face only
+  /// ("exact_failed"). Defaults true, 0.25, 0.25 s.
   bool isolate = true;
   double overrun_fraction = 0.25;
   double overrun_s = 0.25;

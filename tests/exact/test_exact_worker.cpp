@@ -201,6 +201,37 @@ TEST(ExactWorker, KillsAFaceStuckInsideABoolean) {
   EXPECT_EQ(t[1][0].access, r[1].access);
 }
 
+// The part's budget is hard too, and tighter: past it no face can give a
+// result (each face's deadline is the part's at most), so the worker is
+// killed overrun_s after it. Face 288 of occt/Bottom.brep along +x, stuck
+// in a cut, under a 2 s part budget and a face budget it never reaches:
+// killed at 2.25 s, not at 2 x 1.25 + 0.25 = 2.75 s.
+TEST(ExactWorker, KillsAtThePartBudgetPlusTheFixedOverrun) {
+  const std::string path = real_part_or_empty("occt/Bottom.brep");
+  if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
+  const LoadResult loaded = load_part(path);
+  ASSERT_EQ(loaded.solids.size(), 1u);
+  const PartData& part = loaded.solids[0];
+  ExactParams params;
+  params.face_timeout_s = 60;
+  params.part_timeout_s = 2;
+  std::vector<ExactRunStats> stats;
+  std::vector<double> ms;
+  const std::vector<std::vector<ExactFaceResult>> r = run_exact_tasks(
+      {{&part, {1, 0, 0}, params, {{288, nullptr}, {24, nullptr}}}}, &stats,
+      &ms);
+  ASSERT_EQ(r.size(), 1u);
+  ASSERT_EQ(r[0].size(), 2u);
+  EXPECT_TRUE(r[0][0].timed_out);
+  EXPECT_TRUE(r[0][1].timed_out);  // the part's budget is spent
+  EXPECT_EQ(stats[0].killed, 1);
+  const double hard_ms = 1e3 * (params.part_timeout_s + params.overrun_s);
+  EXPECT_GE(ms[0], hard_ms - 50);
+  // Well below the proportional margin (2.75 s), with room for a late
+  // wake-up on a loaded machine.
+  EXPECT_LT(ms[0], hard_ms + 400);
+}
+
 // apply_exact checks the cheap kinds first: a perpendicular plane before a
 // directed one, analytic before free-form, single-orientation before dual.
 TEST(ExactWorker, CostRankOrdersTheKindsOfFaces) {
