@@ -977,28 +977,23 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
     // strip), its class rests on the wire samples of the other verdict
     // being wrong: each is doubtful, and its line must say the opposite of
     // its ray (a free wire sample under a lip, whose ray slipped through
-    // the chords of the lip's rim).
+    // the chords of the lip's rim). So where a region's few free samples
+    // were taken as none: each must be blocked. Without these lines hybrid
+    // sent every such face to the sweeps: over 42 runs (7 parts x 6
+    // directions) the lines keep 58 of them, 56 on
+    // sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp (pin faces by a shoulder, 14 a
+    // run along +y, -y, +z and -z), and exact finds all 58 fully
+    // inaccessible.
     for (Record& q : records) {
       const Probe& p = probe_of(q);
-      if (!p.wire || q.held || p.region < 0) continue;
+      if (q.held || p.region < 0) continue;
+      const size_t reg = static_cast<size_t>(p.region);
       const std::vector<int8_t>& o = wire_override[p.face];
-      const size_t reg = static_cast<size_t>(p.region);
-      if (reg < o.size() && o[reg] >= 0 && q.free != (o[reg] == 1))
-        q.doubt = q.overridden = true;
-    }
-    // Where a region's few free samples were taken as none, its class rests
-    // on each of them being wrong, as on an overridden wire sample: its line
-    // must find it blocked. Without these lines hybrid sent every such face
-    // to the sweeps: over 42 runs (7 parts x 6 directions) the lines keep
-    // 58 of them, 56 on sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp (pin faces
-    // by a shoulder, 14 a run along +y, -y, +z and -z), and exact finds all
-    // 58 fully inaccessible.
-    for (Record& q : records) {
-      const Probe& p = probe_of(q);
-      if (!q.free || q.held || p.region < 0) continue;
       const std::vector<char>& taken = few_free_taken[p.face];
-      const size_t reg = static_cast<size_t>(p.region);
-      if (reg < taken.size() && taken[reg]) q.doubt = q.overridden = true;
+      if ((p.wire && reg < o.size() && o[reg] >= 0 &&
+           q.free != (o[reg] == 1)) ||
+          (q.free && reg < taken.size() && taken[reg]))
+        q.doubt = q.overridden = true;
     }
     for (const Record& q : records) {
       const size_t fi = face_of(q);
