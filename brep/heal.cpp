@@ -16,6 +16,7 @@
 #include <string>
 
 #include "brep/prepare.hpp"
+#include "demold/stage.hpp"
 
 namespace demold {
 namespace {
@@ -85,6 +86,7 @@ namespace {
 
 /// BRepCheck_Analyzer's verdict on `shape`, with the first defect.
 void check_solid(HealedSolid& out) {
+  enter_stage(Stage::kCheck);
   try {
     BRepCheck_Analyzer analyzer(out.shape, true, false);
     out.valid = analyzer.IsValid();
@@ -98,6 +100,7 @@ void check_solid(HealedSolid& out) {
 
 /// ShapeFix_Shape on `solid`; what it did goes to out.warnings.
 void fix_solid(const TopoDS_Shape& solid, HealedSolid& out) {
+  enter_stage(Stage::kHeal);
   try {
     Handle(ShapeFix_Shape) fixer = new ShapeFix_Shape(solid);
     fixer->Perform();

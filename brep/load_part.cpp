@@ -15,6 +15,7 @@
 #include "brep/prepare.hpp"
 #include "brep/stages.hpp"
 #include "demold/brep.hpp"
+#include "demold/stage.hpp"
 
 namespace demold {
 
@@ -27,10 +28,12 @@ std::vector<FileSolid> read_solids(const std::string& path,
                                    const LoadParams& params, LoadResult& info) {
   info.format = format_of_path(path);
 
+  enter_stage(Stage::kRead);
   brep_detail::Stopwatch read_watch;
   const TopoDS_Shape shape = read_shape(path, info.format, info.warnings);
   info.timings.read += read_watch.ms();
 
+  enter_stage(Stage::kHeal);
   brep_detail::Stopwatch heal_watch;
   std::vector<TopoDS_Shape> solids;
   try {

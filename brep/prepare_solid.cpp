@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "brep/prepare.hpp"
+#include "demold/stage.hpp"
 #include "brep/stages.hpp"
 
 namespace demold {
@@ -50,6 +51,7 @@ PartData prepare_solid(const TopoDS_Shape& solid, int32_t solid_index,
   if (topology->faces.Extent() == 0)
     throw Error(ExitCode::kInvalidShape, "the solid has no face");
 
+  enter_stage(Stage::kTessellate);
   Stopwatch tessellate_watch;
   // A triangulation read with the shape (BREP files carry one) would have
   // its own deflection and maybe no UV nodes: mesh afresh.
@@ -75,6 +77,7 @@ PartData prepare_solid(const TopoDS_Shape& solid, int32_t solid_index,
   }
   if (timings) timings->tessellate += tessellate_watch.ms();
 
+  enter_stage(Stage::kSample);
   Stopwatch sample_watch;
   const brep_detail::SurfaceList surfaces =
       brep_detail::make_surfaces(*topology);
@@ -82,6 +85,7 @@ PartData prepare_solid(const TopoDS_Shape& solid, int32_t solid_index,
   brep_detail::compute_face_samples(*topology, meshes, surfaces, params, part);
   if (timings) timings->sample += sample_watch.ms();
 
+  enter_stage(Stage::kGraph);
   Stopwatch graph_watch;
   part.graph =
       brep_detail::build_face_graph(*topology, surfaces, params, part.warnings);

@@ -34,7 +34,8 @@ target_link_libraries(demold_core PUBLIC demold_brep demold_rays
                                   SQLite::SQLite3)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 
-add_executable(demold main.cpp cli_render.cpp cli_screen.cpp)
+add_executable(demold main.cpp cli_checks.cpp cli_render.cpp cli_screen.cpp
+                      supervisor.cpp)
 target_link_libraries(demold PRIVATE demold_core CLI11::CLI11)
 target_compile_options(demold PRIVATE ${DEMOLD_WARNINGS})
 install(TARGETS demold RUNTIME DESTINATION bin)

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "demold/stage.hpp"
 #include "stopwatch.hpp"
 
 namespace demold {
@@ -85,6 +86,7 @@ namespace {
 // before any exact check.
 void classify_solid(SolidReport& out, const RayScene& scene,
                     const Vec3& direction, const AnalyzeParams& params) {
+  enter_stage(Stage::kClassify);
   out.timings.bvh = scene.build_ms();
   out.access =
       classify_accessibility(out.part, scene, direction, params.access);
@@ -95,6 +97,7 @@ void classify_solid(SolidReport& out, const RayScene& scene,
 void finish_solid(SolidReport& out, const RayScene& scene,
                   const AnalyzeParams& params) {
   out.summary = summarize(out.access, out.part.graph);
+  enter_stage(Stage::kFeatures);
   if (params.recognize_features)
     out.features =
         recognize_features(out.part, out.access, scene, params.features);
@@ -108,6 +111,7 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
   out.part = std::move(part);
   RayScene scene(out.part.mesh, params.scene);
   classify_solid(out, scene, direction, params);
+  enter_stage(Stage::kExact);
   out.exact = apply_exact(out.part, out.access, params.mode, params.exact);
   out.timings.exact = out.exact.ms;
   finish_solid(out, scene, params);
@@ -133,6 +137,7 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.timings.sample = loaded.timings.sample;
   report.timings.graph = loaded.timings.graph;
   if (params.auto_direction) {
+    enter_stage(Stage::kClassify);
     report.auto_direction =
         choose_direction(loaded.solids, params.scene, params.access);
     report.direction = report.auto_direction.best;
@@ -157,6 +162,7 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   // All solids' checks in one exact worker (run_exact_tasks).
   std::vector<ExactSolid> solids;
   for (SolidReport& r : report.solids) solids.push_back({&r.part, &r.access});
+  enter_stage(Stage::kExact);
   const std::vector<ExactStats> exact =
       apply_exact(solids, params.mode, params.exact);
   for (size_t i = 0; i < n; ++i) {

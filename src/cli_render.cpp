@@ -1,6 +1,10 @@
 #include "cli_render.hpp"
 
+#include <limits>
+
+#include "cli_checks.hpp"
 #include "demold/error.hpp"
+#include "demold/stage.hpp"
 #include "demold/visual.hpp"
 
 namespace demold {
@@ -21,6 +25,16 @@ void add_render_outputs(CLI::App* cmd, RenderOutputs& o, bool render_command) {
       ->capture_default_str();
 }
 
+void check_render_outputs(const RenderOutputs& o, bool render_command) {
+  if (!o.png.empty() || render_command) {
+    PictureOptions opts;
+    opts.views = parse_views(o.views);
+    parse_size(o.size, opts.width, opts.height);
+  }
+  check_output_path(o.png, "PNG picture");
+  check_output_path(o.gltf, "glTF model");
+}
+
 void write_render_outputs(const AnalysisReport& report,
                           const RenderOutputs& o) {
   if (!o.png.empty()) {
@@ -29,7 +43,7 @@ void write_render_outputs(const AnalysisReport& report,
     parse_size(o.size, opts.width, opts.height);
     const Image image = render_report(report, opts);
     if (!write_png(image, o.png))
-      throw Error(ExitCode::kBadOption, "cannot write PNG to '" + o.png + "'");
+      throw Error(ExitCode::kWriteFailed, "cannot write PNG to '" + o.png + "'");
   }
   if (!o.gltf.empty()) write_glb(report, o.gltf);
 }
@@ -48,23 +62,20 @@ void add_render_command(CLI::App& app, RenderCommand& c,
   c.cmd
       ->add_option("--deflection", params.load.relative_deflection,
                    "tessellation deflection relative to the part's diagonal")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, std::numeric_limits<double>::infinity(), true));
   c.cmd
       ->add_option("--samples", params.load.samples_per_solid,
                    "interior ray samples per solid, spread by area")
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0, std::numeric_limits<double>::infinity(), true));
   c.cmd->add_flag("--allow-invalid", params.load.allow_invalid,
                   "analyze solids that fail the validity check");
 }
 
 int run_render_command(const RenderCommand& c, const AnalyzeParams& params) {
   if (!c.cmd || !c.cmd->parsed()) return -1;
-  // Check the outputs' options before the analysis.
-  PictureOptions opts;
-  opts.views = parse_views(c.out.views);
-  parse_size(c.out.size, opts.width, opts.height);
   const Vec3 d = parse_direction(c.direction);
   const AnalysisReport report = analyze_file(c.part, d, params);
+  enter_stage(Stage::kWrite);
   write_render_outputs(report, c.out);
   if (report.solids.empty())
     throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");

@@ -18,8 +18,12 @@ struct RenderOutputs {
 /// Adds --png (or, for `render`, --out), --gltf, --views and --size.
 void add_render_outputs(CLI::App* cmd, RenderOutputs& o, bool render_command);
 
-/// Writes the outputs asked for; throws Error(kBadOption) for bad views,
-/// sizes or unwritable files.
+/// Throws Error(kBadOption) for bad views or sizes (when a picture is asked
+/// for) and for output paths that cannot be written: checked before the work.
+void check_render_outputs(const RenderOutputs& o, bool render_command);
+
+/// Writes the outputs asked for; throws Error(kBadOption) for bad views or
+/// sizes, Error(kWriteFailed) for a file that could not be written.
 void write_render_outputs(const AnalysisReport& report, const RenderOutputs& o);
 
 struct RenderCommand {

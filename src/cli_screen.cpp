@@ -4,6 +4,7 @@
 
 #include <iostream>
 
+#include "cli_checks.hpp"
 #include "demold/error.hpp"
 #include "demold/visual.hpp"
 
@@ -29,16 +30,16 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
   c.screen
       ->add_option("-j,--jobs", p.jobs,
                    "worker processes (default: the core count)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0));
   c.screen
       ->add_option("--timeout", p.timeout_s,
                    "seconds per part before its worker is stopped (0: none)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(finite_number(0))
       ->capture_default_str();
   c.screen
       ->add_option("--max-memory", p.max_memory_mb,
                    "address-space limit per worker, MB (0: none)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0));
   c.screen->add_flag("--force", p.force, "redo parts already in the database");
   c.screen->add_option("--shard", c.shard_text,
                        "I/N: this node's share (default from SLURM_ARRAY_*)");

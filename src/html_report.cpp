@@ -161,7 +161,7 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "img", ec);
   if (ec)
-    throw Error(ExitCode::kBadOption,
+    throw Error(ExitCode::kWriteFailed,
                 "cannot create '" + dir + "': " + ec.message());
   SqliteDb db(db_path);
   const bool have_images = table_exists(db, "image");
@@ -318,8 +318,9 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
       out << "</tbody></table>\n";
     }
     out << "</body></html>\n";
+    out.close();
     if (!out)
-      throw Error(ExitCode::kBadOption,
+      throw Error(ExitCode::kWriteFailed,
                   "cannot write '" + (fs::path(dir) / page).string() + "'");
   }
 
@@ -347,8 +348,10 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
            "<th>direction, mode</th></tr></thead><tbody>\n"
         << rows.str() << "</tbody></table>\n<script>" << kScript
         << "</script>\n</body></html>\n";
+  index.close();
   if (!index)
-    throw Error(ExitCode::kBadOption, "cannot write '" + dir + "/index.html'");
+    throw Error(ExitCode::kWriteFailed,
+                "cannot write '" + dir + "/index.html'");
   return count;
 }
 

@@ -3,22 +3,22 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <mutex>
 #include <new>
+#include <limits>
 #include <thread>
 
-#include "address_space.hpp"
+#include "cli_checks.hpp"
 #include "cli_render.hpp"
 #include "cli_screen.hpp"
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
 #include "demold/error.hpp"
-#include "heap_pages.hpp"
+#include "demold/stage.hpp"
+#include "supervisor.hpp"
 
 namespace {
 
@@ -31,40 +31,7 @@ int fail(ExitCode code, const std::string& message) {
   return static_cast<int>(code);
 }
 
-// Ends the process with kTimeout when the budget runs out. OCCT readers and
-// meshers cannot be interrupted from outside, so a clean exit is the only
-// reliable stop; batch runs use worker processes for the same reason.
-class Watchdog {
- public:
-  explicit Watchdog(double seconds) {
-    if (seconds <= 0) return;
-    thread_ = std::thread([this, seconds] {
-      std::unique_lock<std::mutex> lock(mutex_);
-      if (!cv_.wait_for(lock, std::chrono::duration<double>(seconds),
-                        [this] { return done_; })) {
-        std::fprintf(stderr,
-                     "demold: error: timeout: analysis exceeded %.3g s\n",
-                     seconds);
-        std::fflush(stderr);
-        std::_Exit(static_cast<int>(ExitCode::kTimeout));
-      }
-    });
-  }
-  ~Watchdog() {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      done_ = true;
-    }
-    cv_.notify_all();
-    if (thread_.joinable()) thread_.join();
-  }
-
- private:
-  std::thread thread_;
-  std::mutex mutex_;
-  std::condition_variable cv_;
-  bool done_ = false;
-};
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -93,30 +60,37 @@ int main(int argc, char** argv) {
   analyze
       ->add_option("--deflection", params.load.relative_deflection,
                    "tessellation deflection relative to the part's diagonal")
-      ->check(CLI::PositiveNumber)
+      ->check(demold::finite_number(0, kNoLimit, true))
       ->capture_default_str();
   analyze
       ->add_option("--samples", params.load.samples_per_solid,
                    "interior ray samples per solid, spread by area")
-      ->check(CLI::PositiveNumber)
+      ->check(demold::finite_number(0, kNoLimit, true))
       ->capture_default_str();
   analyze
       ->add_option("--band", params.access.perpendicular_band_deg,
                    "half-width of the perpendicular band, degrees")
-      ->check(CLI::Range(0.0, 45.0))
+      ->check(demold::finite_number(0, 45))
       ->capture_default_str();
   analyze->add_flag("--allow-invalid", params.load.allow_invalid,
                     "analyze solids that fail the validity check");
   analyze->add_flag("--no-heal", no_heal, "skip ShapeFix healing");
   // Limits of one run, shared by compare.
-  auto add_limit_options = [&timeout_s, &max_memory_mb](CLI::App* cmd) {
+  double read_timeout_s = demold::SupervisorParams{}.read_timeout_s;
+  auto add_limit_options = [&timeout_s, &max_memory_mb,
+                            &read_timeout_s](CLI::App* cmd) {
+    cmd->add_option("--read-timeout", read_timeout_s,
+                    "give up reading, healing and checking the file after "
+                    "this many seconds (exit code 7; 0: no limit)")
+        ->check(demold::finite_number(0))
+        ->capture_default_str();
     cmd->add_option("--timeout", timeout_s,
                     "give up after this many seconds (exit code 7)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(demold::finite_number(0));
     cmd->add_option("--max-memory", max_memory_mb,
                     "cap the address space at this many MB (exit code 8 when "
                     "it runs out)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(demold::finite_number(0));
   };
   add_limit_options(analyze);
   analyze->add_flag("-q,--quiet", quiet, "print no table");
@@ -128,11 +102,11 @@ int main(int argc, char** argv) {
     cmd->add_option("--exact-timeout", params.exact.face_timeout_s,
                     "time budget of one face's exact check, seconds (0: "
                     "none); a face that runs out keeps the rays' result")
-        ->check(CLI::NonNegativeNumber)
+        ->check(demold::finite_number(0))
         ->capture_default_str();
     cmd->add_option("--exact-part-timeout", params.exact.part_timeout_s,
                     "time budget of all exact checks of one solid, seconds")
-        ->check(CLI::NonNegativeNumber)
+        ->check(demold::finite_number(0))
         ->capture_default_str();
     cmd->add_flag_callback(
         "--exact-in-process", [&params] { params.exact.isolate = false; },
@@ -168,11 +142,11 @@ int main(int argc, char** argv) {
   compare
       ->add_option("--deflection", params.load.relative_deflection,
                    "tessellation deflection relative to the part's diagonal")
-      ->check(CLI::PositiveNumber);
+      ->check(demold::finite_number(0, kNoLimit, true));
   compare
       ->add_option("--samples", params.load.samples_per_solid,
                    "interior ray samples per solid, spread by area")
-      ->check(CLI::PositiveNumber);
+      ->check(demold::finite_number(0, kNoLimit, true));
   compare->add_flag("--allow-invalid", params.load.allow_invalid,
                     "analyze solids that fail the validity check");
   add_limit_options(compare);
@@ -182,13 +156,13 @@ int main(int argc, char** argv) {
   // or its own (NaiveBaseline).
   compare->add_flag("--exact-naive", compare_naive.run)->group("");
   compare->add_option("--naive-sample", compare_naive.sample)
-      ->check(CLI::NonNegativeNumber)
+      ->check(demold::finite_number(0))
       ->group("");
   compare->add_option("--naive-timeout", compare_naive.face_timeout_s)
-      ->check(CLI::NonNegativeNumber)
+      ->check(demold::finite_number(0))
       ->group("");
   compare->add_option("--naive-part-timeout", compare_naive.part_timeout_s)
-      ->check(CLI::NonNegativeNumber)
+      ->check(demold::finite_number(0))
       ->group("");
   add_exact_options(compare);
   demold::HybridBudgets hybrid_budgets;
@@ -196,12 +170,12 @@ int main(int argc, char** argv) {
       ->add_option("--hybrid-timeout", hybrid_budgets.face_timeout_s,
                    "the hybrid run's budget of one face's exact check, "
                    "seconds (default: --exact-timeout's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(demold::finite_number(0));
   compare
       ->add_option("--hybrid-part-timeout", hybrid_budgets.part_timeout_s,
                    "the hybrid run's budget of one solid's exact checks, "
                    "seconds (default: --exact-part-timeout's)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(demold::finite_number(0));
 
   demold::ScreenCommands catalogue_commands;
   demold::add_screen_commands(app, catalogue_commands);
@@ -224,18 +198,15 @@ int main(int argc, char** argv) {
   }
   params.load.heal = !no_heal;
   params.recognize_features = !no_features;
-  demold::cap_address_space(max_memory_mb);
-  // After the cap, which sizes the reservation; before any part is read.
-  demold::back_heap_with_huge_pages();
 
+  // Commands that read no part: screen (its workers are analyze runs),
+  // merge, report.
   try {
     char self[4096];
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
     const std::string self_exe = n > 0 ? std::string(self, n) : argv[0];
     const int code = demold::run_screen_commands(catalogue_commands, self_exe);
     if (code >= 0) return code;
-    const int rendered = demold::run_render_command(render_command, params);
-    if (rendered >= 0) return rendered;
   } catch (const Error& e) {
     return fail(e.code(), e.what());
   } catch (const std::bad_alloc&) {
@@ -244,28 +215,11 @@ int main(int argc, char** argv) {
     return fail(ExitCode::kInternal, e.what());
   }
 
-  if (*compare) {
+  // Commands that read a part run in a supervised child (supervisor.hpp):
+  // no input file can kill this process. Their outputs are checked first.
+  const auto guarded = [](const std::function<int()>& body) {
     try {
-      Watchdog watchdog(timeout_s);
-      const demold::Vec3 d = demold::parse_direction(compare_direction);
-      const demold::CompareReport report = demold::compare_file(
-          compare_path, d, params, compare_naive, hybrid_budgets);
-      const bool json_to_stdout = compare_json == "-";
-      if (!compare_quiet && !json_to_stdout)
-        demold::print_compare(std::cout, report);
-      if (!compare_json.empty()) {
-        const std::string text = demold::compare_json(report);
-        if (json_to_stdout) {
-          std::cout << text << std::endl;
-        } else {
-          std::ofstream out(compare_json);
-          out << text << "\n";
-          if (!out)
-            return fail(ExitCode::kBadOption,
-                        "cannot write JSON to '" + compare_json + "'");
-        }
-      }
-      return 0;
+      return body();
     } catch (const Error& e) {
       return fail(e.code(), e.what());
     } catch (const std::bad_alloc&) {
@@ -273,46 +227,87 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       return fail(ExitCode::kInternal, e.what());
     }
+  };
+  demold::SupervisorParams supervision;
+  supervision.read_timeout_s = read_timeout_s;
+  supervision.timeout_s = timeout_s;
+  supervision.max_memory_mb = max_memory_mb;
+  supervision.in_process = std::getenv("DEMOLD_UNSUPERVISED") != nullptr;
+
+  if (render_command.cmd->parsed()) {
+    const int checked = guarded([&] {
+      demold::check_render_outputs(render_command.out, true);
+      return 0;
+    });
+    if (checked != 0) return checked;
+    supervision.input = render_command.part;
+    supervision.reader = demold::reader_name(render_command.part);
+    return demold::run_supervised(supervision, [&] {
+      return guarded(
+          [&] { return demold::run_render_command(render_command, params); });
+    });
   }
 
-  try {
-    Watchdog watchdog(timeout_s);
-    // "auto": analyze_file ranks candidate directions after loading.
-    params.auto_direction = direction_text == "auto";
-    const demold::Vec3 d = params.auto_direction
-                               ? demold::Vec3{0, 0, 1}
-                               : demold::parse_direction(direction_text);
-    // Testing aid: the screening tests need workers that are still busy
-    // when they kill them or the screener.
-    if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
-      std::this_thread::sleep_for(
-          std::chrono::duration<double>(std::atof(delay)));
-    const demold::AnalysisReport report =
-        demold::analyze_file(part_path, d, params);
-    const bool json_to_stdout = json_path == "-";
-    if (!quiet && !json_to_stdout)
-      demold::print_report_table(std::cout, report);
-    if (!json_path.empty()) {
-      const std::string text = demold::report_json(report);
-      if (json_to_stdout) {
-        std::cout << text << std::endl;
-      } else {
-        std::ofstream out(json_path);
-        out << text << "\n";
-        if (!out)
-          return fail(ExitCode::kBadOption,
-                      "cannot write JSON report to '" + json_path + "'");
-      }
-    }
-    demold::write_render_outputs(report, analyze_outputs);
-    if (report.solids.empty())
-      return fail(ExitCode::kInvalidShape, "no solid could be analyzed");
-    return 0;
-  } catch (const Error& e) {
-    return fail(e.code(), e.what());
-  } catch (const std::bad_alloc&) {
-    return fail(ExitCode::kOutOfMemory, "out of memory");
-  } catch (const std::exception& e) {
-    return fail(ExitCode::kInternal, e.what());
+  if (*compare) {
+    const int checked = guarded([&] {
+      demold::check_output_path(compare_json, "JSON comparison");
+      return 0;
+    });
+    if (checked != 0) return checked;
+    supervision.input = compare_path;
+    supervision.reader = demold::reader_name(compare_path);
+    return demold::run_supervised(supervision, [&] {
+      return guarded([&] {
+        const demold::Vec3 d = demold::parse_direction(compare_direction);
+        const demold::CompareReport report = demold::compare_file(
+            compare_path, d, params, compare_naive, hybrid_budgets);
+        demold::enter_stage(demold::Stage::kWrite);
+        const bool json_to_stdout = compare_json == "-";
+        if (!compare_quiet && !json_to_stdout)
+          demold::print_compare(std::cout, report);
+        if (!compare_json.empty())
+          demold::write_text_output(compare_json, demold::compare_json(report),
+                                    "JSON comparison");
+        demold::check_stdout();
+        return 0;
+      });
+    });
   }
+
+  const int checked = guarded([&] {
+    demold::check_output_path(json_path, "JSON report");
+    demold::check_render_outputs(analyze_outputs, false);
+    return 0;
+  });
+  if (checked != 0) return checked;
+  supervision.input = part_path;
+  supervision.reader = demold::reader_name(part_path);
+  return demold::run_supervised(supervision, [&] {
+    return guarded([&] {
+      // "auto": analyze_file ranks candidate directions after loading.
+      params.auto_direction = direction_text == "auto";
+      const demold::Vec3 d = params.auto_direction
+                                 ? demold::Vec3{0, 0, 1}
+                                 : demold::parse_direction(direction_text);
+      // Testing aid: the screening tests need workers that are still busy
+      // when they kill them or the screener.
+      if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
+        std::this_thread::sleep_for(
+            std::chrono::duration<double>(std::atof(delay)));
+      const demold::AnalysisReport report =
+          demold::analyze_file(part_path, d, params);
+      demold::enter_stage(demold::Stage::kWrite);
+      const bool json_to_stdout = json_path == "-";
+      if (!quiet && !json_to_stdout)
+        demold::print_report_table(std::cout, report);
+      if (!json_path.empty())
+        demold::write_text_output(json_path, demold::report_json(report),
+                                  "JSON report");
+      demold::write_render_outputs(report, analyze_outputs);
+      demold::check_stdout();
+      if (report.solids.empty())
+        return fail(ExitCode::kInvalidShape, "no solid could be analyzed");
+      return 0;
+    });
+  });
 }

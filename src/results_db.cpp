@@ -1,6 +1,9 @@
 #include "results_db.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <chrono>
 #include <ctime>
@@ -76,6 +79,10 @@ CREATE TABLE IF NOT EXISTS face (
   inaccessible_type INTEGER, boundary TEXT, accessible_fraction REAL,
   element TEXT, source TEXT, ambiguous INTEGER, feature INTEGER,
   PRIMARY KEY (part_id, face_id));
+CREATE TABLE IF NOT EXISTS claim (
+  path TEXT NOT NULL, content_hash TEXT NOT NULL, options_key TEXT NOT NULL,
+  run_id INTEGER, host TEXT, pid INTEGER, expires REAL,
+  PRIMARY KEY (path, content_hash, options_key));
 CREATE TABLE IF NOT EXISTS feature (
   part_id INTEGER REFERENCES part(id), feature_id INTEGER,
   type TEXT, faces TEXT, release_direction TEXT, verified INTEGER,
@@ -134,6 +141,71 @@ void forget_part(SqliteDb& db, const std::string& path,
   tx.commit();
 }
 
+namespace {
+
+std::string host_name() {
+  char host[256] = "";
+  gethostname(host, sizeof host - 1);
+  return host;
+}
+
+double unix_seconds() {
+  return std::chrono::duration<double>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// A claim is stale when its lease ran out, or when it was made on this host
+// by a process that no longer runs.
+bool claim_is_stale(const std::string& host, int64_t pid, double expires) {
+  if (expires < unix_seconds()) return true;
+  if (host != host_name()) return false;
+  return kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
+void drop_claim(SqliteDb& db, const PartOutcome& o) {
+  SqliteStatement st(db.handle(),
+                     "DELETE FROM claim WHERE path = ? AND content_hash = ? "
+                     "AND options_key = ?");
+  st.bind(1, o.path).bind(2, o.hash).bind(3, o.options_key);
+  st.step();
+}
+
+}  // namespace
+
+ClaimResult claim_part(SqliteDb& db, int64_t run_id, const std::string& path,
+                       const std::string& hash, const std::string& options_key,
+                       double lease_s) {
+  SqliteTransaction tx(db);
+  if (part_done(db, path, hash, options_key)) return ClaimResult::kDone;
+  {
+    SqliteStatement st(db.handle(),
+                       "SELECT host, pid, expires, run_id FROM claim WHERE "
+                       "path = ? AND content_hash = ? AND options_key = ?");
+    st.bind(1, path).bind(2, hash).bind(3, options_key);
+    if (st.step() && st.column_int(3) != run_id &&
+        !claim_is_stale(st.column_text(0), st.column_int(1),
+                        st.column_double(2)))
+      return ClaimResult::kTaken;
+  }
+  SqliteStatement ins(db.handle(),
+                      "INSERT OR REPLACE INTO claim (path, content_hash, "
+                      "options_key, run_id, host, pid, expires) VALUES (?, ?, "
+                      "?, ?, ?, ?, ?)");
+  ins.bind(1, path).bind(2, hash).bind(3, options_key).bind(4, run_id);
+  ins.bind(5, host_name()).bind(6, static_cast<int64_t>(getpid()));
+  ins.bind(7, unix_seconds() + lease_s);
+  ins.step();
+  tx.commit();
+  return ClaimResult::kClaimed;
+}
+
+void release_claims(SqliteDb& db, int64_t run_id) {
+  SqliteStatement st(db.handle(), "DELETE FROM claim WHERE run_id = ?");
+  st.bind(1, run_id);
+  st.step();
+}
+
 void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
                  const nlohmann::json* report) {
   SqliteTransaction tx(db);
@@ -159,6 +231,7 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
     common(0, "error");
     part.bind(7, static_cast<int64_t>(o.exit_code)).bind(8, o.error);
     part.step();
+    drop_claim(db, o);
     tx.commit();
     return;
   }
@@ -255,6 +328,7 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
         .bind(8, std::string("no solid could be analyzed"));
     part.step();
   }
+  drop_claim(db, o);
   tx.commit();
 }
 

@@ -25,6 +25,25 @@ void forget_part(SqliteDb& db, const std::string& path,
                  const std::string& options_key);
 
 /// What the screener knows about one worker run.
+/// What claim_part found.
+enum class ClaimResult {
+  kClaimed,  ///< this run screens the part
+  kDone,     ///< a row for it is in the database already
+  kTaken,    ///< another screener holds a live claim on it
+};
+
+/// Claims a part for `run_id` in one transaction, so that concurrent
+/// screeners of one database screen each part once. A claim lasts
+/// `lease_s` seconds, or until its process is seen dead on its own host;
+/// record_part drops it. Tests: tests/src/test_screen.cpp
+/// (Screen.ConcurrentScreenersScreenEveryPartOnce).
+ClaimResult claim_part(SqliteDb& db, int64_t run_id, const std::string& path,
+                       const std::string& hash, const std::string& options_key,
+                       double lease_s);
+
+/// Drops every claim of `run_id` (parts it will not finish).
+void release_claims(SqliteDb& db, int64_t run_id);
+
 struct PartOutcome {
   std::string path, hash, options_key, direction, mode;
   int exit_code = 0;   ///< the worker's exit status (0 = report present)

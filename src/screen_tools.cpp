@@ -140,7 +140,7 @@ std::string csv_field(const std::string& v) {
 }
 
 std::string error_name(int64_t code) {
-  if (code >= 0 && code <= static_cast<int64_t>(ExitCode::kOutOfMemory))
+  if (code >= 0 && code <= static_cast<int64_t>(kLastExitCode))
     return exit_code_name(static_cast<ExitCode>(code));
   if (code > 128) return "crashed (signal " + std::to_string(code - 128) + ")";
   return "exit " + std::to_string(code);
@@ -158,7 +158,7 @@ void export_parts(const std::string& db_path, const std::string& format,
                                       " FROM part ORDER BY path, solid_index");
   std::ofstream out(out_path);
   if (!out)
-    throw Error(ExitCode::kBadOption, "cannot write '" + out_path + "'");
+    throw Error(ExitCode::kWriteFailed, "cannot write '" + out_path + "'");
   const int n = st.column_count();
   std::vector<std::string> names;
   for (int c = 0; c < n; ++c) names.push_back(st.column_name(c));
@@ -188,6 +188,9 @@ void export_parts(const std::string& db_path, const std::string& format,
       out << row.dump() << "\n";
     }
   }
+  out.close();
+  if (!out)
+    throw Error(ExitCode::kWriteFailed, "cannot write '" + out_path + "'");
 }
 
 std::string screening_report(const std::string& db_path) {

@@ -563,7 +563,7 @@ void write_glb(const AnalysisReport& report, const std::string& path) {
   out.write(reinterpret_cast<const char*>(bytes.data()),
             static_cast<std::streamsize>(bytes.size()));
   if (!out)
-    throw Error(ExitCode::kBadOption, "cannot write glTF to '" + path + "'");
+    throw Error(ExitCode::kWriteFailed, "cannot write glTF to '" + path + "'");
 }
 
 }  // namespace demold

@@ -18,7 +18,12 @@ enum class ExitCode : int {
   kInvalidDirection = 6,  ///< zero, NaN or unparsable parting direction
   kTimeout = 7,           ///< a time budget ran out
   kOutOfMemory = 8,       ///< memory ran out (--max-memory, or the machine's)
+  kCrashed = 9,           ///< the analysis died by a signal (a crash in OCCT)
+  kWriteFailed = 10,      ///< a report, picture or database could not be written
 };
+
+/// The largest exit code demold gives.
+constexpr ExitCode kLastExitCode = ExitCode::kWriteFailed;
 
 /// Short machine name of an exit code ("no_solid", ...), used in reports.
 inline const char* exit_code_name(ExitCode code) {
@@ -41,6 +46,10 @@ inline const char* exit_code_name(ExitCode code) {
       return "timeout";
     case ExitCode::kOutOfMemory:
       return "out_of_memory";
+    case ExitCode::kCrashed:
+      return "crashed";
+    case ExitCode::kWriteFailed:
+      return "write_failed";
   }
   return "internal_error";
 }
