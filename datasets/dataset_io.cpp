@@ -5,6 +5,8 @@
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <BRepTools.hxx>
+#include <IGESControl_Writer.hxx>
 #include <STEPControl_Writer.hxx>
 #include <charconv>
 #include <nlohmann/json.hpp>
@@ -30,6 +32,21 @@ void write_step(const TopoDS_Shape& shape, const std::string& path) {
   if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone)
     throw std::runtime_error("STEP transfer failed for " + path);
   if (writer.Write(path.c_str()) != IFSelect_RetDone)
+    throw std::runtime_error("cannot write " + path);
+}
+
+void write_brep(const TopoDS_Shape& shape, const std::string& path) {
+  if (!BRepTools::Write(shape, path.c_str()))
+    throw std::runtime_error("cannot write " + path);
+}
+
+void write_iges(const TopoDS_Shape& shape, const std::string& path) {
+  Interface_Static::SetIVal("write.iges.brep.mode", 1);
+  IGESControl_Writer writer("MM", 1);
+  if (!writer.AddShape(shape))
+    throw std::runtime_error("IGES transfer failed for " + path);
+  writer.ComputeModel();
+  if (!writer.Write(path.c_str()))
     throw std::runtime_error("cannot write " + path);
 }
 

@@ -17,6 +17,13 @@ void silence_occt_messages();
 /// Throws std::runtime_error when OCCT cannot transfer or write it.
 void write_step(const TopoDS_Shape& shape, const std::string& path);
 
+/// Writes `shape` as an OCCT BREP file. Throws std::runtime_error.
+void write_brep(const TopoDS_Shape& shape, const std::string& path);
+
+/// Writes `shape` as an IGES 5.3 file (BRep mode, millimetres). Throws
+/// std::runtime_error.
+void write_iges(const TopoDS_Shape& shape, const std::string& path);
+
 /// The NAME.expected.json document (pretty-printed, keys in a fixed order):
 ///   {"name", "description", "direction": [x, y, z], "faces": [{"name",
 ///    "probe": [x, y, z], "normal": [x, y, z], "orientation", "access",

@@ -1,7 +1,8 @@
-// demold-datasets OUTDIR: writes every labelled part as OUTDIR/NAME.step,
+// demold-datasets OUTDIR [--formats step,brep,iges]: writes every labelled part as OUTDIR/NAME.step,
 // its expectations as OUTDIR/NAME.expected.json, and OUTDIR/catalogue.tsv
 // (file, direction "x,y,z", name; one header line). One line per part on
-// stderr. Exit 0 on success, 1 on any failure, 2 on bad usage.
+// stderr. --formats also writes NAME.brep and NAME.igs (not in the
+// catalogue), for tests of the other readers. Exit 0 on success, 1 on any failure, 2 on bad usage.
 
 #include <exception>
 #include <filesystem>
@@ -16,10 +17,14 @@ namespace fs = std::filesystem;
 namespace ds = demold::datasets;
 
 int main(int argc, char** argv) {
-  if (argc != 2 || std::string(argv[1]) == "--help") {
-    std::cerr << "usage: demold-datasets OUTDIR\n";
+  const bool formats_given = argc == 4 && std::string(argv[2]) == "--formats";
+  if ((argc != 2 && !formats_given) || std::string(argv[1]) == "--help") {
+    std::cerr << "usage: demold-datasets OUTDIR [--formats step,brep,iges]\n";
     return 2;
   }
+  const std::string formats = formats_given ? argv[3] : "step";
+  const bool brep = formats.find("brep") != std::string::npos;
+  const bool iges = formats.find("iges") != std::string::npos;
   try {
     const fs::path out = argv[1];
     fs::create_directories(out);
@@ -31,6 +36,8 @@ int main(int argc, char** argv) {
       const ds::LabelledPart part = ds::build_labelled_part(name);
       const std::string step = part.name + ".step";
       ds::write_step(part.shape, (out / step).string());
+      if (brep) ds::write_brep(part.shape, (out / (part.name + ".brep")).string());
+      if (iges) ds::write_iges(part.shape, (out / (part.name + ".igs")).string());
       std::ofstream json(out / (part.name + ".expected.json"));
       json << ds::expected_json(part);
       if (!json) throw std::runtime_error("cannot write the JSON of " + name);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "cli_checks.hpp"
@@ -41,6 +42,16 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
                    "address-space limit per worker, MB (0: none)")
       ->check(finite_number(0));
   c.screen->add_flag("--force", p.force, "redo parts already in the database");
+  c.screen->add_option(
+      "--scratch", c.scratch_text,
+      "node-local folder for the working database, published to --out as "
+      "snapshots (default under Slurm: $TMPDIR; 'none': write --out "
+      "directly)");
+  c.screen
+      ->add_option("--snapshot-every", p.snapshot_every,
+                   "parts between two snapshots of the scratch database")
+      ->check(finite_number(1))
+      ->capture_default_str();
   c.screen->add_option("--shard", c.shard_text,
                        "I/N: this node's share (default from SLURM_ARRAY_*)");
   c.screen
@@ -62,17 +73,37 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
                        "also write a browsable HTML report to this folder");
 }
 
+namespace {
+
+// --scratch as given, else $TMPDIR inside a Slurm job: its output folder is
+// usually on a network filesystem, where SQLite's WAL is unsafe.
+std::string scratch_folder(const std::string& option) {
+  if (option == "none") return "";
+  if (!option.empty()) return option;
+  if (!std::getenv("SLURM_JOB_ID")) return "";
+  const char* tmpdir = std::getenv("TMPDIR");
+  return tmpdir && *tmpdir ? tmpdir : "/tmp";
+}
+
+}  // namespace
+
 int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
   if (c.screen->parsed()) {
     ScreenParams& p = c.params;
     p.shard = c.shard_text.empty() ? shard_from_environment()
                                    : parse_shard(c.shard_text);
     p.self_exe = self_exe;
+    p.scratch = scratch_folder(c.scratch_text);
+    check_output_path(p.out, "results database");
+    if (!p.export_format.empty())
+      check_output_path(p.out + "." + p.export_format, "export");
     p.progress_tty = isatty(STDERR_FILENO);
     const ScreenSummary s = screen_catalogue(p);
     std::cout << "screened " << s.total << " parts (shard " << p.shard.index
               << "/" << p.shard.count << "): " << s.ok << " ok, " << s.failed
               << " failed, " << s.skipped << " already done";
+    if (s.taken > 0)
+      std::cout << ", " << s.taken << " taken by another screener";
     if (s.interrupted)
       std::cout << ", " << s.not_run << " not run (interrupted)";
     std::cout << " in " << s.wall_s << " s -> " << p.out << std::endl;

@@ -15,6 +15,7 @@ struct ScreenCommands {
   CLI::App* report = nullptr;
   ScreenParams params;
   std::string shard_text;
+  std::string scratch_text;  ///< --scratch DIR|none
   std::string merge_out;
   std::vector<std::string> merge_inputs;
   std::string report_db;

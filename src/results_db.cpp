@@ -5,7 +5,9 @@
 
 #include <cerrno>
 
+#include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <ctime>
 
 #include "demold/error.hpp"
@@ -330,6 +332,58 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
   }
   drop_claim(db, o);
   tx.commit();
+}
+
+WorkDatabase::WorkDatabase(const std::string& out, const std::string& scratch,
+                           int snapshot_every)
+    : out_(out), work_(out), every_(std::max(1, snapshot_every)) {
+  if (!scratch.empty()) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(scratch, ec);
+    work_ = (fs::path(scratch) / ("demold-" + std::to_string(getpid()) + "-" +
+                                  fs::path(out).filename().string()))
+                .string();
+    for (const char* suffix : {"", "-wal", "-shm"})
+      fs::remove(work_ + suffix, ec);
+    if (fs::exists(out, ec)) {  // resume from the last snapshot
+      SqliteDb last(out);
+      copy_database(last.handle(), work_);
+    }
+  }
+  db_ = std::make_unique<SqliteDb>(work_);
+}
+
+WorkDatabase::~WorkDatabase() = default;
+
+void WorkDatabase::part_recorded() {
+  if (work_ == out_ || ++since_snapshot_ < every_) return;
+  snapshot();
+}
+
+void WorkDatabase::snapshot() {
+  namespace fs = std::filesystem;
+  since_snapshot_ = 0;
+  const std::string partial = out_ + ".partial-" + std::to_string(getpid());
+  std::error_code ec;
+  fs::remove(partial, ec);
+  copy_database(db_->handle(), partial);
+  // A stale WAL beside `out` would be replayed into the new file.
+  fs::remove(out_ + "-wal", ec);
+  fs::remove(out_ + "-shm", ec);
+  fs::rename(partial, out_, ec);
+  if (ec)
+    throw Error(ExitCode::kWriteFailed,
+                "cannot publish '" + out_ + "': " + ec.message());
+}
+
+void WorkDatabase::finish() {
+  if (work_ == out_) return;
+  snapshot();
+  db_.reset();
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm"})
+    std::filesystem::remove(work_ + suffix, ec);
 }
 
 }  // namespace demold

@@ -2,6 +2,7 @@
 // resume lookup. Schema documented in README ("Results database").
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -43,6 +44,32 @@ ClaimResult claim_part(SqliteDb& db, int64_t run_id, const std::string& path,
 
 /// Drops every claim of `run_id` (parts it will not finish).
 void release_claims(SqliteDb& db, int64_t run_id);
+
+/// The database a screener writes: `out` itself, or a working copy on
+/// node-local scratch that is published to `out` as consistent snapshots
+/// (copy_database, then an atomic rename) every `snapshot_every` parts and
+/// at finish(). A new run resumes from the last snapshot. Tests:
+/// tests/src/test_screen.cpp (Screen.ScratchDatabase*).
+class WorkDatabase {
+ public:
+  /// @param out the results database the user named
+  /// @param scratch node-local folder for the working copy ("" = none)
+  /// @param snapshot_every parts between two snapshots
+  WorkDatabase(const std::string& out, const std::string& scratch,
+               int snapshot_every);
+  ~WorkDatabase();
+  SqliteDb& db() { return *db_; }
+  /// Counts a recorded part; publishes a snapshot every `snapshot_every`.
+  void part_recorded();
+  /// Publishes the last snapshot and removes the working copy.
+  void finish();
+
+ private:
+  void snapshot();
+  std::string out_, work_;
+  int every_ = 0, since_snapshot_ = 0;
+  std::unique_ptr<SqliteDb> db_;
+};
 
 struct PartOutcome {
   std::string path, hash, options_key, direction, mode;

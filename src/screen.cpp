@@ -5,6 +5,7 @@
 #include "demold/screen.hpp"
 
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -93,12 +94,16 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   if (p.thumbnails)
     args.insert(args.end(),
                 {"--png", r.json_path + ".png", "--size", "960x360"});
+  const pid_t screener = getpid();
   const pid_t pid = fork();
   if (pid > 0) setpgid(pid, pid);  // both sides, so no kill can race it
   if (pid != 0) return pid;
   // Child: its own process group (a Ctrl-C reaches the screener, which
-  // stops the workers itself), bounded memory, no stdout.
+  // stops the workers itself), dies with the screener (even by kill -9),
+  // bounded memory, no stdout.
   setpgid(0, 0);
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != screener) _exit(static_cast<int>(ExitCode::kInternal));
   cap_address_space(p.max_memory_mb);
   FILE* devnull = std::fopen("/dev/null", "w");
   if (devnull) dup2(fileno(devnull), STDOUT_FILENO);
@@ -111,6 +116,31 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   std::fprintf(stderr, "demold: error: internal_error: cannot run %s: %s\n",
                p.self_exe.c_str(), std::strerror(errno));
   _exit(static_cast<int>(ExitCode::kInternal));
+}
+
+// True when `pid` runs a demold process (a screener whose folder is in use).
+bool is_live_demold(pid_t pid) {
+  if (kill(pid, 0) != 0 && errno == ESRCH) return false;
+  std::ifstream comm("/proc/" + std::to_string(pid) + "/comm");
+  std::string name;
+  std::getline(comm, name);
+  return name.rfind("demold", 0) == 0;
+}
+
+// Removes the work folders (demold-screen-PID) of screeners that died
+// without cleaning up (kill -9, a node's crash).
+void remove_dead_screeners_folders(const fs::path& tmp_root) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(tmp_root, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string prefix = "demold-screen-";
+    if (name.rfind(prefix, 0) != 0 || !entry.is_directory(ec)) continue;
+    char* end = nullptr;
+    const long pid = std::strtol(name.c_str() + prefix.size(), &end, 10);
+    if (*end != '\0' || pid <= 0) continue;
+    if (!is_live_demold(static_cast<pid_t>(pid)))
+      fs::remove_all(entry.path(), ec);
+  }
 }
 
 class Progress {
@@ -162,7 +192,11 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     if (in_shard(e.path, p.shard)) entries.push_back(std::move(e));
   summary.total = static_cast<int>(entries.size());
 
-  SqliteDb db(p.out);
+  // On a cluster the output folder is a network filesystem, where SQLite's
+  // WAL is unsafe: the shard then works on node-local scratch and publishes
+  // snapshots (results_db.hpp, WorkDatabase).
+  WorkDatabase work(p.out, p.scratch, p.snapshot_every);
+  SqliteDb& db = work.db();
   create_results_schema(db);
   nlohmann::json options = {
       {"direction", p.direction},       {"mode", p.mode},
@@ -204,6 +238,7 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     return a.bytes > b.bytes;
   });
 
+  remove_dead_screeners_folders(fs::temp_directory_path());
   const fs::path tmp =
       fs::temp_directory_path() / ("demold-screen-" + std::to_string(getpid()));
   fs::create_directories(tmp);
@@ -225,9 +260,22 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
   // The worker enforces --timeout itself; this is the backstop for a worker
   // that hangs where its watchdog cannot help.
   const double kill_after = p.timeout_s > 0 ? p.timeout_s + 10 : 0;
+  // A claim outlives its worker's backstop; without a timeout it lasts
+  // until its screener is seen dead (same host) or a week has passed.
+  const double lease_s = kill_after > 0 ? kill_after + 60 : 7 * 86400.0;
   while (true) {
     while (!g_stop && running.size() < static_cast<size_t>(jobs) &&
            next < queue.size()) {
+      const Job& job = queue[next];
+      const ClaimResult claim = claim_part(db, run_id, job.entry.path,
+                                           job.hash, job.options_key, lease_s);
+      if (claim != ClaimResult::kClaimed) {
+        // Another screener of this database did it, or is doing it.
+        ++(claim == ClaimResult::kDone ? summary.skipped : summary.taken);
+        ++next;
+        ++done;
+        continue;
+      }
       Running r;
       r.job = queue[next];
       r.start = Clock::now();
@@ -325,10 +373,13 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     fs::remove(r.err_path, ec);
     progress.update(done, summary.failed,
                     done == static_cast<int>(queue.size()));
+    work.part_recorded();
   }
   summary.interrupted = g_stop != 0;
   summary.not_run += static_cast<int>(queue.size() - next);
-  if (!summary.interrupted) end_run(db, run_id);
+  if (summary.interrupted) release_claims(db, run_id);
+  else end_run(db, run_id);
+  work.finish();
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
   std::error_code ec;

@@ -113,4 +113,28 @@ void SqliteTransaction::commit() {
   done_ = true;
 }
 
+void copy_database(sqlite3* from, const std::string& to_path) {
+  sqlite3* to = nullptr;
+  const auto fail = [&](const std::string& why) {
+    const std::string msg = to ? sqlite3_errmsg(to) : why;
+    sqlite3_close(to);
+    throw Error(ExitCode::kWriteFailed,
+                "cannot write database '" + to_path + "': " + msg);
+  };
+  if (sqlite3_open(to_path.c_str(), &to) != SQLITE_OK) fail("cannot open");
+  sqlite3_backup* backup = sqlite3_backup_init(to, "main", from, "main");
+  if (!backup) fail("cannot start the backup");
+  int rc;
+  do {
+    rc = sqlite3_backup_step(backup, -1);
+    if (rc == SQLITE_BUSY || rc == SQLITE_LOCKED) sqlite3_sleep(50);
+  } while (rc == SQLITE_OK || rc == SQLITE_BUSY || rc == SQLITE_LOCKED);
+  sqlite3_backup_finish(backup);
+  if (rc != SQLITE_DONE) fail("backup failed");
+  if (sqlite3_exec(to, "PRAGMA journal_mode=DELETE", nullptr, nullptr,
+                   nullptr) != SQLITE_OK)
+    fail("cannot set the journal mode");
+  sqlite3_close(to);
+}
+
 }  // namespace demold

@@ -68,4 +68,10 @@ class SqliteTransaction {
   bool done_ = false;
 };
 
+/// Copies the database `from` (an open connection) into the file `to_path`
+/// with SQLite's online backup API, a consistent snapshot even while other
+/// connections write. The copy uses a rollback journal (no WAL), which is
+/// safe on network filesystems. Throws Error(kWriteFailed).
+void copy_database(sqlite3* from, const std::string& to_path);
+
 }  // namespace demold

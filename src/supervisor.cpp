@@ -41,6 +41,31 @@ std::string signal_name(int sig) {
   return abbrev ? std::string("SIG") + abbrev : "signal " + std::to_string(sig);
 }
 
+// Testing aid: DEMOLD_TEST_FAULT=crash:STAGE raises SIGSEGV, stop:STAGE
+// SIGSTOP (a hang), when the child enters STAGE (stage_key), so that tests
+// of the supervisor need no OCCT bug.
+std::string& test_fault_stage() {
+  static std::string key;
+  return key;
+}
+bool g_fault_stops = false;
+
+void on_stage_for_test(Stage stage) {
+  if (test_fault_stage() == stage_key(stage))
+    raise(g_fault_stops ? SIGSTOP : SIGSEGV);
+}
+
+void arm_test_fault() {
+  const char* fault = std::getenv("DEMOLD_TEST_FAULT");
+  if (!fault) return;
+  const std::string text = fault;
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos) return;
+  g_fault_stops = text.substr(0, colon) == "stop";
+  test_fault_stage() = text.substr(colon + 1);
+  stage_hook() = on_stage_for_test;
+}
+
 // The child's side: bound, tied to the parent, publishing its stage.
 [[noreturn]] void run_child(const SupervisorParams& params, pid_t parent,
                             std::atomic<int32_t>* slot,
@@ -51,6 +76,7 @@ std::string signal_name(int sig) {
   // After the cap, which sizes the reservation; before any part is read.
   if (params.huge_pages) back_heap_with_huge_pages();
   stage_slot() = slot;
+  arm_test_fault();
   const int code = body();
   std::fflush(nullptr);
   std::exit(code);

@@ -61,12 +61,20 @@ struct ScreenParams {
   /// analyze --png; `demold report --html` shows them).
   bool thumbnails = false;
   bool progress_tty = false;  ///< draw a bar (else plain periodic lines)
+  /// Node-local folder for the working database ("" = work on `out`
+  /// directly). With one, `out` gets a consistent snapshot (SQLite's backup
+  /// API, then an atomic rename) every `snapshot_every` parts and at the
+  /// end, and a new run resumes from it: a killed shard loses at most one
+  /// batch, and `out` may sit on a network filesystem.
+  std::string scratch;
+  int snapshot_every = 25;  ///< parts between snapshots (with `scratch`)
   std::string self_exe;       ///< the demold executable to run as a worker
 };
 
 struct ScreenSummary {
   int total = 0;    ///< entries in this shard
   int skipped = 0;  ///< already in the database (resume)
+  int taken = 0;    ///< being screened by another screener of the database
   int ok = 0;       ///< analyzed
   int failed = 0;   ///< error rows written
   int not_run = 0;  ///< left when interrupted

@@ -53,6 +53,16 @@ inline const char* stage_phrase(Stage stage) {
   return "in an unknown stage";
 }
 
+/// Short names: "start", "read", "heal", "check", "tessellate", "sample",
+/// "graph", "classify", "exact", "features", "write".
+inline const char* stage_key(Stage stage) {
+  static const char* const kKeys[] = {
+      "start", "read",     "heal",  "check",    "tessellate", "sample",
+      "graph", "classify", "exact", "features", "write"};
+  const auto i = static_cast<int32_t>(stage);
+  return i >= 0 && i <= static_cast<int32_t>(Stage::kWrite) ? kKeys[i] : "?";
+}
+
 /// True for the stages that parse and check untrusted input, which
 /// `--read-timeout` bounds.
 inline bool is_reading_stage(Stage stage) {
@@ -67,10 +77,19 @@ inline std::atomic<int32_t>*& stage_slot() {
   return slot;
 }
 
-/// Marks the start of `stage`. Lock-free and async-signal-safe.
+/// Called by enter_stage after publishing, when set (the supervisor's
+/// fault injection for its tests).
+using StageHook = void (*)(Stage);
+inline StageHook& stage_hook() {
+  static StageHook hook = nullptr;
+  return hook;
+}
+
+/// Marks the start of `stage`. Lock-free.
 inline void enter_stage(Stage stage) {
   if (std::atomic<int32_t>* slot = stage_slot())
     slot->store(static_cast<int32_t>(stage), std::memory_order_relaxed);
+  if (StageHook hook = stage_hook()) hook(stage);
 }
 
 }  // namespace demold
