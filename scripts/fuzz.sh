@@ -6,7 +6,8 @@
 # exits 1 when any run died by a signal, ended in an internal error, overran
 # its limit or wrote bad JSON (kept in out/fuzz-bad/ to reproduce).
 #   scripts/fuzz.sh [COUNT] [SEED]      (default 2000 mutants, seed 1)
-# Environment: JOBS (default: cores), TIMEOUT (30 s), READ_TIMEOUT (10 s).
+# Environment: JOBS (default: cores), TIMEOUT (30 s), READ_TIMEOUT (10 s),
+# DEMOLD_EXE (default: the build's demold).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$root/scripts/build.sh" >/dev/null
@@ -23,7 +24,7 @@ for corpus in real real2; do
 done
 mkdir -p "$root/docs/benchmarks"
 status=0
-"$build/tests/fuzz/demold-fuzz" --demold "$build/src/demold" \
+"$build/tests/fuzz/demold-fuzz" --demold "${DEMOLD_EXE:-$build/src/demold}" \
   --out "$root/docs/benchmarks/fuzz.tsv" --count "$count" --seed "$seed" \
   --jobs "${JOBS:-$(nproc)}" --timeout "${TIMEOUT:-30}" \
   --read-timeout "${READ_TIMEOUT:-10}" --keep "$root/out/fuzz-bad" \
