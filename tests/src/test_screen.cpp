@@ -433,3 +433,136 @@ TEST_F(Screen, ReportComparesFastAndExactRunsOfTheSameParts) {
 }
 
 }  // namespace
+
+namespace {
+
+// Live (not zombie) processes whose command line contains `mark`.
+std::vector<pid_t> processes_with(const std::string& mark) {
+  std::vector<pid_t> out;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (slurp(e.path() / "cmdline").find(mark) == std::string::npos) continue;
+    std::ifstream stat(e.path() / "stat");
+    std::string pid, comm, state;
+    stat >> pid >> comm >> state;
+    if (state != "Z" && state != "X") out.push_back(std::stoi(name));
+  }
+  return out;
+}
+
+TEST_F(Screen, ConcurrentScreenersScreenEveryPartOnce) {
+  const fs::path db = dir_ / "r.db";
+  const std::string args =
+      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 1";
+  const pid_t a = start_screen(args, 0.3);
+  const pid_t b = start_screen(args, 0.3);
+  for (pid_t p : {a, b}) {
+    int status = 0;
+    waitpid(p, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  }
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM part")[0], std::to_string(good_));
+  EXPECT_EQ(query(db,
+                  "SELECT COUNT(*) FROM (SELECT path FROM part GROUP BY path "
+                  "HAVING COUNT(*) > 1)")[0],
+            "0");
+  // Both took a share: the runs overlapped, and the claims parted them.
+  EXPECT_EQ(query(db, "SELECT COUNT(DISTINCT run_id) FROM part")[0], "2");
+  EXPECT_EQ(query(db, "SELECT COUNT(*) FROM claim")[0], "0");
+}
+
+TEST_F(Screen, WorkersDieWithAKilledScreener) {
+  const fs::path db = dir_ / "r.db";
+  const pid_t screen = start_screen(
+      "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2",
+      30);
+  const std::string mark = "demold-screen-" + std::to_string(screen) + "/";
+  std::vector<pid_t> workers;
+  // Each worker is a supervisor and its analysing child: wait for both.
+  for (int i = 0; i < 500 && workers.size() < 4; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    workers = processes_with(mark);
+  }
+  ASSERT_GE(workers.size(), 2u);
+  kill(screen, SIGKILL);
+  waitpid(screen, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  EXPECT_TRUE(processes_with(mark).empty());
+}
+
+TEST_F(Screen, FoldersOfDeadScreenersAreRemoved) {
+  const pid_t dead = fork();
+  if (dead == 0) _exit(0);
+  waitpid(dead, nullptr, 0);
+  const fs::path stale =
+      fs::temp_directory_path() / ("demold-screen-" + std::to_string(dead));
+  fs::create_directories(stale);
+  std::ofstream(stale / "0.json") << "{}";
+  const fs::path one = dir_ / "one";
+  fs::create_directories(one);
+  fs::copy(root_ / "parts" / "plain_box.step", one / "plain_box.step");
+  ASSERT_EQ(run("screen " + one.string() + " -o " + (dir_ / "r.db").string()),
+            0);
+  EXPECT_FALSE(fs::exists(stale));
+}
+
+TEST_F(Screen, MaxMemoryStopsAWorkerWithAnOutOfMemoryRow) {
+  const fs::path one = dir_ / "one";
+  fs::create_directories(one);
+  fs::copy(root_ / "parts" / "plain_box.step", one / "plain_box.step");
+  ASSERT_EQ(run("screen " + one.string() + " -o " + (dir_ / "small.db").string() +
+                " --max-memory 150"),
+            0);
+  EXPECT_EQ(query(dir_ / "small.db", "SELECT status, error_code FROM part")[0],
+            "error|8");
+  // The same part under a roomy cap is analyzed: the cap is what stopped it.
+  ASSERT_EQ(run("screen " + one.string() + " -o " + (dir_ / "roomy.db").string() +
+                " --max-memory 4000"),
+            0);
+  EXPECT_EQ(query(dir_ / "roomy.db", "SELECT status FROM part")[0], "ok");
+}
+
+TEST_F(Screen, ScratchDatabaseIsPublishedAsSnapshots) {
+  const fs::path scratch = dir_ / "scratch";
+  const fs::path out = dir_ / "shared" / "r.db";
+  fs::create_directories(out.parent_path());
+  const std::string args = "screen " + (root_ / "parts").string() + " -o " +
+                           out.string() + " -j 2 --scratch " +
+                           scratch.string() + " --snapshot-every 2";
+  // Killed after its first snapshots: the output holds whole batches.
+  const pid_t screen = start_screen(args, 0.4);
+  for (int i = 0; i < 1000; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const auto n = query(out, "SELECT COUNT(*) FROM part");
+    if (!n.empty() && std::stoi(n[0]) >= 4) break;
+  }
+  kill(screen, SIGKILL);
+  waitpid(screen, nullptr, 0);
+  const int before = std::stoi(query(out, "SELECT COUNT(*) FROM part")[0]);
+  EXPECT_GE(before, 4);
+  EXPECT_LT(before, good_);
+  EXPECT_EQ(before % 2, 0);  // whole batches of two
+  // The next run resumes from the snapshot and publishes everything.
+  std::string text;
+  ASSERT_EQ(run(args, &text), 0) << text;
+  EXPECT_NE(text.find(std::to_string(before) + " already done"),
+            std::string::npos)
+      << text;
+  EXPECT_EQ(query(out, "SELECT COUNT(*) FROM part")[0], std::to_string(good_));
+  EXPECT_EQ(query(out,
+                  "SELECT COUNT(*) FROM (SELECT path FROM part GROUP BY path "
+                  "HAVING COUNT(*) > 1)")[0],
+            "0");
+  // Published with a rollback journal (no WAL on a network filesystem), and
+  // the finished run leaves nothing on scratch but the dead run's copy.
+  EXPECT_EQ(query(out, "PRAGMA journal_mode")[0], "delete");
+  EXPECT_FALSE(fs::exists(out.string() + "-wal"));
+  int left = 0;
+  for (const auto& e : fs::directory_iterator(scratch))
+    left += e.path().filename().string().find(
+                "demold-" + std::to_string(screen) + "-") != 0;
+  EXPECT_EQ(left, 0);
+}
+
+}  // namespace
