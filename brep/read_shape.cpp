@@ -14,6 +14,8 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <iterator>
+#include <sstream>
 #include <fstream>
 #include <iostream>
 #include <new>
@@ -122,7 +124,60 @@ TopoDS_Shape read_iges(const std::string& path,
   return shape;
 }
 
+// OCCT's BREP reader trusts the file's counts and loops on a stream that has
+// failed, so a truncated file or a count such as "Curves 999999999" spins
+// for minutes. The structure is checked first: every section's count fits
+// in the lines that follow it, the TShapes section is there with room for
+// its shapes, and the file ends with the root shape's reference ("+1 0").
+// Tests: tests/fuzz/test_fuzz.cpp (Fuzz.TruncatedOrMiscountedBrepFails*).
+void check_brep_structure(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  static const char* const kSections[] = {
+      "Locations",      "Curve2ds", "Curves",         "Polygon3D",
+      "PolygonOnTriangulations", "Surfaces", "Triangulations", "TShapes"};
+  bool have_shapes = false;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    std::istringstream words(lines[i]);
+    std::string name, rest;
+    long long count = -1;
+    if (!(words >> name >> count) || (words >> rest)) continue;
+    const bool section = std::find(std::begin(kSections), std::end(kSections),
+                                   name) != std::end(kSections);
+    if (!section) continue;
+    const long long remaining = static_cast<long long>(lines.size() - i - 1);
+    // Each shape takes at least its type, its flags and its sub-shape list.
+    const long long lines_each = name == "TShapes" ? 3 : 1;
+    if (count < 0 || count > remaining / lines_each)
+      fail_to_read(path, "not a valid BREP file (" + name + " " +
+                             std::to_string(count) + " in " +
+                             std::to_string(lines.size()) + " lines)");
+    have_shapes |= name == "TShapes";
+  }
+  size_t last = lines.size();
+  while (last > 0 && lines[last - 1].find_first_not_of(" \t") ==
+                         std::string::npos)
+    --last;
+  std::istringstream root(last > 0 ? lines[last - 1] : "");
+  char sign = 0;
+  long long index = 0, location = -1;
+  std::string extra;
+  const bool ends_with_root = (root >> sign >> index >> location) &&
+                              (sign == '+' || sign == '-') && index > 0 &&
+                              !(root >> extra);
+  if (!have_shapes || !ends_with_root)
+    fail_to_read(path, "not a valid BREP file (truncated: no " +
+                           std::string(have_shapes ? "root shape at the end"
+                                                   : "TShapes section") +
+                           ")");
+}
+
 TopoDS_Shape read_brep(const std::string& path) {
+  check_brep_structure(path);
   TopoDS_Shape shape;
   BRep_Builder builder;
   if (!BRepTools::Read(shape, path.c_str(), builder))

@@ -121,6 +121,29 @@ TEST(Fuzz, SeededMutantsOfEveryFormatEndCleanly) {
   EXPECT_EQ(runs, 30);
 }
 
+TEST(Fuzz, TruncatedOrMiscountedBrepFailsAtOnce) {
+  const std::string brep = read_file(test_parts() / "box_top_pocket.brep");
+  std::vector<std::pair<std::string, std::string>> mutants = {
+      {"miscounted.brep", std::regex_replace(brep, std::regex(R"(Curves [0-9]+)"),
+                                             "Curves 999999999")},
+      {"no_root.brep", brep.substr(0, brep.rfind('+'))}};
+  for (int percent : {10, 30, 50, 70, 90, 99})
+    mutants.push_back({"cut" + std::to_string(percent) + ".brep",
+                       brep.substr(0, brep.size() * percent / 100)});
+  for (const auto& [name, text] : mutants) {
+    RunResult r;
+    run_verdict(write_mutant(name, text), &r);
+    EXPECT_EQ(r.exit_code, 3) << name << ": " << r.last_error_line;
+    EXPECT_NE(r.last_error_line.find("not a valid BREP file"), std::string::npos)
+        << name << ": " << r.last_error_line;
+    EXPECT_LT(r.wall_s, 4.0) << name;
+  }
+  // The whole file still reads.
+  RunResult whole;
+  EXPECT_EQ(run_verdict(test_parts() / "box_top_pocket.brep", &whole), "ok")
+      << whole.last_error_line;
+}
+
 TEST(Fuzz, MutationsAreReproducibleAndChangeTheFile) {
   const std::string text = step_text();
   for (Mutation m : all_mutations()) {
