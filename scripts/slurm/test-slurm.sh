@@ -101,7 +101,15 @@ rows=$(sqlite3 "$tmp/out/results.db" "SELECT COUNT(*) FROM part")
 distinct=$(sqlite3 "$tmp/out/results.db" "SELECT COUNT(DISTINCT path) FROM part")
 ok=$(sqlite3 "$tmp/out/results.db" "SELECT COUNT(*) FROM part WHERE status='ok'")
 shards=$(ls "$tmp"/out/shard-*.db | wc -l)
-echo "parts $n, shards $shards, rows $rows, distinct $distinct, ok $ok"
+# Each shard worked on node-local scratch and published snapshots: rollback
+# journals beside the shards, no WAL files on the (network) output folder.
+journals=$(for db in "$tmp"/out/shard-*.db; do sqlite3 "$db" "PRAGMA journal_mode"; done | sort -u | tr '\n' ' ')
+wal=$(ls "$tmp"/out/*-wal 2>/dev/null | wc -l)
+echo "parts $n, shards $shards, rows $rows, distinct $distinct, ok $ok, journals $journals, wal files $wal"
+if [ "$journals" != "delete " ] || [ "$wal" -ne 0 ]; then
+  echo "FAIL: shards must publish snapshots from scratch"
+  exit 1
+fi
 if [ "$shards" -eq 3 ] && [ "$rows" -eq "$n" ] && [ "$distinct" -eq "$n" ] &&
    [ "$ok" -eq "$n" ]; then
   echo "OK: every part appears exactly once"
