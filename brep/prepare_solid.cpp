@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "brep/prepare.hpp"
-#include "demold/stage.hpp"
 #include "brep/stages.hpp"
+#include "demold/stage.hpp"
 
 namespace demold {
 

@@ -14,11 +14,11 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <iterator>
-#include <sstream>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <new>
+#include <sstream>
 #include <streambuf>
 #include <string>
 #include <system_error>
@@ -137,9 +137,14 @@ void check_brep_structure(const std::string& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     lines.push_back(line);
   }
-  static const char* const kSections[] = {
-      "Locations",      "Curve2ds", "Curves",         "Polygon3D",
-      "PolygonOnTriangulations", "Surfaces", "Triangulations", "TShapes"};
+  static const char* const kSections[] = {"Locations",
+                                          "Curve2ds",
+                                          "Curves",
+                                          "Polygon3D",
+                                          "PolygonOnTriangulations",
+                                          "Surfaces",
+                                          "Triangulations",
+                                          "TShapes"};
   bool have_shapes = false;
   for (size_t i = 0; i < lines.size(); ++i) {
     std::istringstream words(lines[i]);
@@ -159,8 +164,8 @@ void check_brep_structure(const std::string& path) {
     have_shapes |= name == "TShapes";
   }
   size_t last = lines.size();
-  while (last > 0 && lines[last - 1].find_first_not_of(" \t") ==
-                         std::string::npos)
+  while (last > 0 &&
+         lines[last - 1].find_first_not_of(" \t") == std::string::npos)
     --last;
   std::istringstream root(last > 0 ? lines[last - 1] : "");
   char sign = 0;

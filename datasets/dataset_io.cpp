@@ -1,12 +1,12 @@
 #include "dataset_io.hpp"
 
+#include <BRepTools.hxx>
 #include <IFSelect_ReturnStatus.hxx>
+#include <IGESControl_Writer.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
-#include <BRepTools.hxx>
-#include <IGESControl_Writer.hxx>
 #include <STEPControl_Writer.hxx>
 #include <charconv>
 #include <nlohmann/json.hpp>

@@ -1,8 +1,9 @@
-// demold-datasets OUTDIR [--formats step,brep,iges]: writes every labelled part as OUTDIR/NAME.step,
-// its expectations as OUTDIR/NAME.expected.json, and OUTDIR/catalogue.tsv
-// (file, direction "x,y,z", name; one header line). One line per part on
-// stderr. --formats also writes NAME.brep and NAME.igs (not in the
-// catalogue), for tests of the other readers. Exit 0 on success, 1 on any failure, 2 on bad usage.
+// demold-datasets OUTDIR [--formats step,brep,iges]: writes every labelled part
+// as OUTDIR/NAME.step, its expectations as OUTDIR/NAME.expected.json, and
+// OUTDIR/catalogue.tsv (file, direction "x,y,z", name; one header line). One
+// line per part on stderr. --formats also writes NAME.brep and NAME.igs (not in
+// the catalogue), for tests of the other readers. Exit 0 on success, 1 on any
+// failure, 2 on bad usage.
 
 #include <exception>
 #include <filesystem>
@@ -36,8 +37,10 @@ int main(int argc, char** argv) {
       const ds::LabelledPart part = ds::build_labelled_part(name);
       const std::string step = part.name + ".step";
       ds::write_step(part.shape, (out / step).string());
-      if (brep) ds::write_brep(part.shape, (out / (part.name + ".brep")).string());
-      if (iges) ds::write_iges(part.shape, (out / (part.name + ".igs")).string());
+      if (brep)
+        ds::write_brep(part.shape, (out / (part.name + ".brep")).string());
+      if (iges)
+        ds::write_iges(part.shape, (out / (part.name + ".igs")).string());
       std::ofstream json(out / (part.name + ".expected.json"));
       json << ds::expected_json(part);
       if (!json) throw std::runtime_error("cannot write the JSON of " + name);

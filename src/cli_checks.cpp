@@ -24,7 +24,8 @@ std::string number_text(double v) {
 }
 
 std::string range_text(double lo, double hi, bool lo_open) {
-  if (std::isinf(hi)) return std::string(lo_open ? "> " : ">= ") + number_text(lo);
+  if (std::isinf(hi))
+    return std::string(lo_open ? "> " : ">= ") + number_text(lo);
   if (lo_open) return "> " + number_text(lo) + " and <= " + number_text(hi);
   return "from " + number_text(lo) + " to " + number_text(hi);
 }
@@ -57,8 +58,7 @@ void check_output_path(const std::string& path, const std::string& what) {
   std::error_code ec;
   const fs::path p(path);
   if (fs::is_directory(p, ec)) fail("it is a folder");
-  const fs::path folder =
-      p.has_parent_path() ? p.parent_path() : fs::path(".");
+  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
   if (!fs::exists(folder, ec)) fail("no folder '" + folder.string() + "'");
   if (!fs::is_directory(folder, ec))
     fail("'" + folder.string() + "' is not a folder");

@@ -43,7 +43,8 @@ void write_render_outputs(const AnalysisReport& report,
     parse_size(o.size, opts.width, opts.height);
     const Image image = render_report(report, opts);
     if (!write_png(image, o.png))
-      throw Error(ExitCode::kWriteFailed, "cannot write PNG to '" + o.png + "'");
+      throw Error(ExitCode::kWriteFailed,
+                  "cannot write PNG to '" + o.png + "'");
   }
   if (!o.gltf.empty()) write_glb(report, o.gltf);
 }

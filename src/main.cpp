@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
-#include <new>
 #include <limits>
+#include <new>
 #include <thread>
 
 #include "cli_checks.hpp"

@@ -3,12 +3,11 @@
 #include <signal.h>
 #include <unistd.h>
 
-#include <cerrno>
-
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
-#include <filesystem>
 #include <ctime>
+#include <filesystem>
 
 #include "demold/error.hpp"
 

@@ -267,8 +267,8 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     while (!g_stop && running.size() < static_cast<size_t>(jobs) &&
            next < queue.size()) {
       const Job& job = queue[next];
-      const ClaimResult claim = claim_part(db, run_id, job.entry.path,
-                                           job.hash, job.options_key, lease_s);
+      const ClaimResult claim = claim_part(db, run_id, job.entry.path, job.hash,
+                                           job.options_key, lease_s);
       if (claim != ClaimResult::kClaimed) {
         // Another screener of this database did it, or is doing it.
         ++(claim == ClaimResult::kDone ? summary.skipped : summary.taken);
@@ -377,8 +377,10 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
   }
   summary.interrupted = g_stop != 0;
   summary.not_run += static_cast<int>(queue.size() - next);
-  if (summary.interrupted) release_claims(db, run_id);
-  else end_run(db, run_id);
+  if (summary.interrupted)
+    release_claims(db, run_id);
+  else
+    end_run(db, run_id);
   work.finish();
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);

@@ -113,8 +113,9 @@ int run_supervised(const SupervisorParams& params,
     if (params.huge_pages) back_heap_with_huge_pages();
     return body();
   }
-  void* shared = mmap(nullptr, sizeof(std::atomic<int32_t>),
-                      PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  void* shared =
+      mmap(nullptr, sizeof(std::atomic<int32_t>), PROT_READ | PROT_WRITE,
+           MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   if (shared == MAP_FAILED) {
     report_line(ExitCode::kInternal, "cannot map the supervisor's page");
     return static_cast<int>(ExitCode::kInternal);

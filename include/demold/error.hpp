@@ -19,7 +19,7 @@ enum class ExitCode : int {
   kTimeout = 7,           ///< a time budget ran out
   kOutOfMemory = 8,       ///< memory ran out (--max-memory, or the machine's)
   kCrashed = 9,           ///< the analysis died by a signal (a crash in OCCT)
-  kWriteFailed = 10,      ///< a report, picture or database could not be written
+  kWriteFailed = 10,  ///< a report, picture or database could not be written
 };
 
 /// The largest exit code demold gives.

@@ -68,7 +68,7 @@ struct ScreenParams {
   /// batch, and `out` may sit on a network filesystem.
   std::string scratch;
   int snapshot_every = 25;  ///< parts between snapshots (with `scratch`)
-  std::string self_exe;       ///< the demold executable to run as a worker
+  std::string self_exe;     ///< the demold executable to run as a worker
 };
 
 struct ScreenSummary {

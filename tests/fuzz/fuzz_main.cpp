@@ -58,8 +58,7 @@ std::vector<fs::path> collect(const Options& o) {
   };
   for (const std::string& in : o.inputs) {
     if (fs::is_directory(in)) {
-      for (const auto& e : fs::recursive_directory_iterator(in))
-        take(e.path());
+      for (const auto& e : fs::recursive_directory_iterator(in)) take(e.path());
     } else {
       take(in);
     }
@@ -74,17 +73,28 @@ bool parse(int argc, char** argv, Options& o) {
     const auto value = [&]() -> std::string {
       return i + 1 < argc ? argv[++i] : "";
     };
-    if (a == "--demold") o.demold = value();
-    else if (a == "--out") o.out = value();
-    else if (a == "--keep") o.keep = value();
-    else if (a == "--count") o.count = std::stoi(value());
-    else if (a == "--jobs") o.jobs = std::max(1, std::stoi(value()));
-    else if (a == "--seed") o.seed = std::stoull(value());
-    else if (a == "--timeout") o.timeout_s = std::stod(value());
-    else if (a == "--read-timeout") o.read_timeout_s = std::stod(value());
-    else if (a == "--max-bytes") o.max_bytes = std::stoull(value());
-    else if (!a.empty() && a[0] == '-') return false;
-    else o.inputs.push_back(a);
+    if (a == "--demold")
+      o.demold = value();
+    else if (a == "--out")
+      o.out = value();
+    else if (a == "--keep")
+      o.keep = value();
+    else if (a == "--count")
+      o.count = std::stoi(value());
+    else if (a == "--jobs")
+      o.jobs = std::max(1, std::stoi(value()));
+    else if (a == "--seed")
+      o.seed = std::stoull(value());
+    else if (a == "--timeout")
+      o.timeout_s = std::stod(value());
+    else if (a == "--read-timeout")
+      o.read_timeout_s = std::stod(value());
+    else if (a == "--max-bytes")
+      o.max_bytes = std::stoull(value());
+    else if (!a.empty() && a[0] == '-')
+      return false;
+    else
+      o.inputs.push_back(a);
   }
   return !o.demold.empty() && !o.out.empty() && !o.inputs.empty();
 }
@@ -106,8 +116,8 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> texts;
   for (const fs::path& f : files) texts.push_back(slurp(f));
-  const fs::path work = fs::temp_directory_path() /
-                        ("demold-fuzz-" + std::to_string(::getpid()));
+  const fs::path work =
+      fs::temp_directory_path() / ("demold-fuzz-" + std::to_string(::getpid()));
   fs::create_directories(work);
   if (!o.keep.empty()) fs::create_directories(o.keep);
 
@@ -138,12 +148,12 @@ int main(int argc, char** argv) {
       char timeout[32], read_timeout[32];
       std::snprintf(timeout, sizeof timeout, "%g", o.timeout_s);
       std::snprintf(read_timeout, sizeof read_timeout, "%g", o.read_timeout_s);
-      const RunResult r = run_demold(
-          o.demold,
-          {"analyze", mutant.string(), "-d", "+z", "--mode", "fast", "--json",
-           json.string(), "-q", "--timeout", timeout, "--read-timeout",
-           read_timeout},
-          json.string(), o.timeout_s + 30);
+      const RunResult r =
+          run_demold(o.demold,
+                     {"analyze", mutant.string(), "-d", "+z", "--mode", "fast",
+                      "--json", json.string(), "-q", "--timeout", timeout,
+                      "--read-timeout", read_timeout},
+                     json.string(), o.timeout_s + 30);
       const std::string v = verdict(r, o.timeout_s);
       std::error_code ec;
       if (v.rfind("BAD", 0) == 0 && !o.keep.empty())
@@ -158,8 +168,8 @@ int main(int argc, char** argv) {
       std::string error = r.last_error_line;
       std::replace(error.begin(), error.end(), '\t', ' ');
       tsv << i << '\t' << files[input].string() << '\t' << format << '\t'
-          << name << '\t' << r.exit_code << '\t' << r.signal << '\t'
-          << r.wall_s << '\t' << v << '\t' << error.substr(0, 200) << '\n';
+          << name << '\t' << r.exit_code << '\t' << r.signal << '\t' << r.wall_s
+          << '\t' << v << '\t' << error.substr(0, 200) << '\n';
     }
   };
   std::vector<std::thread> threads;
@@ -175,6 +185,7 @@ int main(int argc, char** argv) {
     if (v.rfind("BAD", 0) == 0) bad += n;
   }
   std::cout << "by exit:\n";
-  for (const auto& [c, n] : by_code) std::cout << "  " << c << "\t" << n << "\n";
+  for (const auto& [c, n] : by_code)
+    std::cout << "  " << c << "\t" << n << "\n";
   return bad == 0 ? 0 : 1;
 }

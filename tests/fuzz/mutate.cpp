@@ -145,8 +145,8 @@ std::string reference_for_number(const std::string& text,
 
 std::string deep_nesting(const std::string& text, const std::string& format,
                          std::mt19937_64& rng) {
-  const std::string nest = std::string(200000, '(') + "1" +
-                           std::string(200000, ')');
+  const std::string nest =
+      std::string(200000, '(') + "1" + std::string(200000, ')');
   std::vector<std::string> lines = split_lines(text);
   if (lines.empty()) return nest;
   const std::vector<size_t> candidates = entity_lines(lines, format);
@@ -178,20 +178,22 @@ std::string bad_count(const std::string& text, std::mt19937_64& rng) {
   for (int k = 0; k < edits; ++k) {
     const std::vector<Token> ints = numbers(out, true);
     if (ints.empty()) break;
-    out = replace_token(out, ints[pick(rng, ints.size())], kValues[pick(rng, 4)]);
+    out =
+        replace_token(out, ints[pick(rng, ints.size())], kValues[pick(rng, 4)]);
   }
   return out;
 }
 
 std::string nan_number(const std::string& text, std::mt19937_64& rng) {
-  static const char* kValues[] = {"NaN", "nan", "inf", "-inf", "1e308",
-                                  "-1e308", "1.E308"};
+  static const char* kValues[] = {"NaN",   "nan",    "inf",   "-inf",
+                                  "1e308", "-1e308", "1.E308"};
   std::string out = text;
   const int edits = 1 + static_cast<int>(pick(rng, 8));
   for (int k = 0; k < edits; ++k) {
     const std::vector<Token> reals = numbers(out, false);
     if (reals.empty()) break;
-    out = replace_token(out, reals[pick(rng, reals.size())], kValues[pick(rng, 7)]);
+    out = replace_token(out, reals[pick(rng, reals.size())],
+                        kValues[pick(rng, 7)]);
   }
   return out;
 }
@@ -225,11 +227,11 @@ std::string bit_flips(const std::string& text, std::mt19937_64& rng) {
 
 const std::vector<Mutation>& all_mutations() {
   static const std::vector<Mutation> all = {
-      Mutation::kDeleteLine,  Mutation::kSelfReference,
+      Mutation::kDeleteLine,         Mutation::kSelfReference,
       Mutation::kReferenceForNumber, Mutation::kDeepNesting,
-      Mutation::kTruncate,    Mutation::kBadCount,
-      Mutation::kNanNumber,   Mutation::kGarbage,
-      Mutation::kSwapLines,   Mutation::kBitFlips};
+      Mutation::kTruncate,           Mutation::kBadCount,
+      Mutation::kNanNumber,          Mutation::kGarbage,
+      Mutation::kSwapLines,          Mutation::kBitFlips};
   return all;
 }
 

@@ -19,7 +19,8 @@ inline const std::filesystem::path& test_parts() {
                    ("demold_fuzz_parts_" + std::to_string(getpid()));
     std::filesystem::create_directories(d);
     const std::string cmd = std::string(DEMOLD_DATASETS_EXE) + " " +
-                            d.string() + " --formats step,brep,iges 2>/dev/null";
+                            d.string() +
+                            " --formats step,brep,iges 2>/dev/null";
     if (std::system(cmd.c_str()) != 0) ADD_FAILURE() << cmd;
     return d;
   }();

@@ -39,18 +39,18 @@ RunResult run_demold(const std::string& exe,
   while (true) {
     const pid_t done = waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
-    const double elapsed = std::chrono::duration<double>(
-                               std::chrono::steady_clock::now() - start)
-                               .count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
     if (!r.killed_by_backstop && elapsed > kill_after_s) {
       kill(pid, SIGKILL);
       r.killed_by_backstop = true;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                           start)
-                 .count();
+  r.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   {

@@ -20,8 +20,9 @@ namespace {
 RunResult analyze_with_fault(const std::string& part, const std::string& fault,
                              std::vector<std::string> extra = {}) {
   setenv("DEMOLD_TEST_FAULT", fault.c_str(), 1);
-  std::vector<std::string> args = {"analyze", (test_parts() / part).string(),
-                                   "-d", "+z", "--mode", "fast", "-q"};
+  std::vector<std::string> args = {
+      "analyze", (test_parts() / part).string(), "-d", "+z", "--mode", "fast",
+      "-q"};
   args.insert(args.end(), extra.begin(), extra.end());
   const RunResult r = run_demold(DEMOLD_EXE, args, "", 60);
   unsetenv("DEMOLD_TEST_FAULT");
@@ -36,15 +37,16 @@ TEST(Supervisor, ACrashInTheReaderIsExitNineNamingTheReader) {
     const RunResult r = analyze_with_fault(part, "crash:read");
     EXPECT_EQ(r.signal, 0) << part;
     EXPECT_EQ(r.exit_code, 9) << part;
-    EXPECT_EQ(r.last_error_line,
-              "demold: error: crashed: reading '" +
-                  (test_parts() / part).string() + "' crashed (SIGSEGV) in the " +
-                  reader + " reader");
+    EXPECT_EQ(r.last_error_line, "demold: error: crashed: reading '" +
+                                     (test_parts() / part).string() +
+                                     "' crashed (SIGSEGV) in the " + reader +
+                                     " reader");
   }
 }
 
 TEST(Supervisor, ACrashInALaterStageNamesThatStage) {
-  const RunResult check = analyze_with_fault("box_top_pocket.step", "crash:check");
+  const RunResult check =
+      analyze_with_fault("box_top_pocket.step", "crash:check");
   EXPECT_EQ(check.exit_code, 9);
   EXPECT_NE(check.last_error_line.find(
                 "crashed (SIGSEGV) in the validity check (BRepCheck)"),
@@ -70,15 +72,15 @@ TEST(Supervisor, AHungReaderEndsAtTheReadTimeout) {
 }
 
 TEST(Supervisor, AHungAnalysisEndsAtTheTimeout) {
-  const RunResult r = analyze_with_fault("box_top_pocket.step",
-                                         "stop:classify", {"--timeout", "1"});
+  const RunResult r = analyze_with_fault("box_top_pocket.step", "stop:classify",
+                                         {"--timeout", "1"});
   EXPECT_EQ(r.exit_code, 7);
   EXPECT_LT(r.wall_s, 6.0);
   EXPECT_NE(r.last_error_line.find("analysis exceeded 1 s"), std::string::npos)
       << r.last_error_line;
   // Without a fault the same run succeeds: the timeout is what stopped it.
-  const RunResult ok =
-      analyze_with_fault("box_top_pocket.step", "none:none", {"--timeout", "60"});
+  const RunResult ok = analyze_with_fault("box_top_pocket.step", "none:none",
+                                          {"--timeout", "60"});
   EXPECT_EQ(ok.exit_code, 0) << ok.last_error_line;
 }
 

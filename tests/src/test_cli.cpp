@@ -133,12 +133,14 @@ TEST_F(Cli, EachKindOfBadInputHasItsExitCode) {
 
 TEST_F(Cli, NumbersMustBeFiniteAndInRange) {
   for (const std::string option :
-       {"--band nan", "--band inf", "--band 50", "--band -1", "--deflection nan",
-        "--deflection 0", "--max-memory nan", "--timeout nan", "--timeout -inf",
-        "--read-timeout -1", "--samples 1e400", "--exact-timeout nan"}) {
+       {"--band nan", "--band inf", "--band 50", "--band -1",
+        "--deflection nan", "--deflection 0", "--max-memory nan",
+        "--timeout nan", "--timeout -inf", "--read-timeout -1",
+        "--samples 1e400", "--exact-timeout nan"}) {
     const CliRun r = run("analyze " + part(0) + " -d +z -q " + option);
     EXPECT_EQ(r.code, 2) << option << ": " << r.err;
-    EXPECT_NE(r.err.find("must be a"), std::string::npos) << option << ": " << r.err;
+    EXPECT_NE(r.err.find("must be a"), std::string::npos)
+        << option << ": " << r.err;
     // Readable: no 300-digit DBL_MAX in the message.
     EXPECT_LT(r.err.size(), 200u) << option << ": " << r.err;
   }
@@ -149,14 +151,14 @@ TEST_F(Cli, NumbersMustBeFiniteAndInRange) {
 TEST_F(Cli, AnUnwritableOutputIsRefusedBeforeTheWork) {
   // The analysis would sleep 5 s first: a refusal after the work would show.
   setenv("DEMOLD_TEST_DELAY_S", "5", 1);
-  for (const std::string& output :
-       std::vector<std::string>{"--json /missing/dir/x.json", "--png /missing/dir/x.png",
-        "--gltf /missing/dir/x.glb", "--json " + dir_.string()}) {
+  for (const std::string& output : std::vector<std::string>{
+           "--json /missing/dir/x.json", "--png /missing/dir/x.png",
+           "--gltf /missing/dir/x.glb", "--json " + dir_.string()}) {
     const auto start = std::chrono::steady_clock::now();
     const CliRun r = run("analyze " + part(0) + " -d +z -q " + output);
-    const double s = std::chrono::duration<double>(
-                         std::chrono::steady_clock::now() - start)
-                         .count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+            .count();
     EXPECT_EQ(r.code, 2) << output << ": " << r.err;
     EXPECT_NE(r.err.find("cannot write the"), std::string::npos) << r.err;
     EXPECT_LT(s, 4.0) << output;
@@ -168,8 +170,8 @@ TEST_F(Cli, AnUnwritableOutputIsRefusedBeforeTheWork) {
 }
 
 TEST_F(Cli, AFullDiskIsAWriteFailure) {
-  const std::string base = std::string(DEMOLD_EXE) + " analyze " + part(0) +
-                           " -d +z --mode fast";
+  const std::string base =
+      std::string(DEMOLD_EXE) + " analyze " + part(0) + " -d +z --mode fast";
   int status = std::system((base + " --json - >/dev/full 2>/dev/null").c_str());
   EXPECT_EQ(WEXITSTATUS(status), 10);
   status = std::system((base + " -q --json /dev/full 2>/dev/null").c_str());

@@ -511,14 +511,14 @@ TEST_F(Screen, MaxMemoryStopsAWorkerWithAnOutOfMemoryRow) {
   const fs::path one = dir_ / "one";
   fs::create_directories(one);
   fs::copy(root_ / "parts" / "plain_box.step", one / "plain_box.step");
-  ASSERT_EQ(run("screen " + one.string() + " -o " + (dir_ / "small.db").string() +
-                " --max-memory 150"),
+  ASSERT_EQ(run("screen " + one.string() + " -o " +
+                (dir_ / "small.db").string() + " --max-memory 150"),
             0);
   EXPECT_EQ(query(dir_ / "small.db", "SELECT status, error_code FROM part")[0],
             "error|8");
   // The same part under a roomy cap is analyzed: the cap is what stopped it.
-  ASSERT_EQ(run("screen " + one.string() + " -o " + (dir_ / "roomy.db").string() +
-                " --max-memory 4000"),
+  ASSERT_EQ(run("screen " + one.string() + " -o " +
+                (dir_ / "roomy.db").string() + " --max-memory 4000"),
             0);
   EXPECT_EQ(query(dir_ / "roomy.db", "SELECT status FROM part")[0], "ok");
 }
