@@ -57,7 +57,8 @@ std::vector<FileSolid> read_solids(const std::string& path,
           "fails the validity check after healing (" + healed.problem + ")";
       if (!params.allow_invalid) {
         info.solid_errors.push_back(
-            {index, ExitCode::kInvalidShape, prefix + message});
+            {index, ExitCode::kInvalidShape,
+             prefix + message + " (--allow-invalid analyzes it anyway)"});
         continue;
       }
       healed.warnings.push_back(message + "; analyzed anyway");

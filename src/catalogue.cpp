@@ -77,13 +77,16 @@ std::vector<CatalogueEntry> collect_catalogue(
                   "no such file or folder '" + input + "'");
     }
   }
+  // One entry per part and direction: a manifest that lists a part twice
+  // with two directions asks for two results.
   std::stable_sort(out.begin(), out.end(),
                    [](const CatalogueEntry& a, const CatalogueEntry& b) {
-                     return a.path < b.path;
+                     return a.path < b.path ||
+                            (a.path == b.path && a.direction < b.direction);
                    });
   out.erase(std::unique(out.begin(), out.end(),
                         [](const CatalogueEntry& a, const CatalogueEntry& b) {
-                          return a.path == b.path;
+                          return a.path == b.path && a.direction == b.direction;
                         }),
             out.end());
   return out;

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <vector>
 
 #include "demold/error.hpp"
 
@@ -30,7 +32,66 @@ std::string range_text(double lo, double hi, bool lo_open) {
   return "from " + number_text(lo) + " to " + number_text(hi);
 }
 
+// Edit distance between two words (insertions, deletions, substitutions).
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1,
+                         diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean 'X'?)" for the closest of `known`, when it is close.
+std::string closest(const std::string& word,
+                    const std::vector<std::string>& known) {
+  std::string best;
+  size_t best_distance = std::string::npos;
+  for (const std::string& k : known) {
+    const size_t d = edit_distance(word, k);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k;
+    }
+  }
+  const size_t allowed = std::max<size_t>(2, word.size() / 3);
+  return best_distance <= allowed ? " (did you mean '" + best + "'?)" : "";
+}
+
 }  // namespace
+
+std::string unknown_word(CLI::App& app, int argc, const char* const* argv) {
+  if (argc < 2 || argv[1][0] == '-') return "";
+  const std::string name = argv[1];
+  std::vector<std::string> commands;
+  CLI::App* command = nullptr;
+  for (CLI::App* sub : app.get_subcommands({})) {
+    commands.push_back(sub->get_name());
+    if (sub->get_name() == name) command = sub;
+  }
+  if (!command)
+    return "unknown command '" + name + "'" + closest(name, commands);
+  std::vector<std::string> options;
+  for (const CLI::Option* o : command->get_options())
+    for (const std::string& l : o->get_lnames()) options.push_back("--" + l);
+  for (int i = 2; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--") break;  // the rest are positionals
+    if (word.size() < 3 || word.compare(0, 2, "--") != 0) continue;
+    const std::string option = word.substr(0, word.find('='));
+    if (std::find(options.begin(), options.end(), option) == options.end())
+      return "unknown option '" + option + "' of '" + name + "'" +
+             closest(option, options);
+  }
+  return "";
+}
 
 CLI::Validator finite_number(double lo, double hi, bool lo_open) {
   const std::string range = range_text(lo, hi, lo_open);

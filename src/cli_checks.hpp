@@ -16,6 +16,13 @@ CLI::Validator finite_number(
     double lo, double hi = std::numeric_limits<double>::infinity(),
     bool lo_open = false);
 
+/// Names the first word of the command line that `app` does not know, an
+/// unknown subcommand or a long option its subcommand lacks, with the
+/// closest known one: "unknown option '--direciton' of 'analyze' (did you
+/// mean '--direction'?)". Empty when every word is known. CLI11 alone would
+/// first report a missing required option ("--direction is required").
+std::string unknown_word(CLI::App& app, int argc, const char* const* argv);
+
 /// Throws Error(kBadOption) unless `path` can be written: "-" (standard
 /// output) always can; otherwise its folder must exist and be writable, and
 /// the path must not be a folder, nor a file that cannot be written.

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -87,6 +88,31 @@ std::string scratch_folder(const std::string& option) {
 
 }  // namespace
 
+// One unit per count: files of the catalogue, runs (a file in one mode),
+// and warnings and hints on stderr.
+void print_screen_summary(std::ostream& out, const ScreenParams& p,
+                          const ScreenSummary& s) {
+  if (s.total == 0)
+    std::cerr << "demold: warning: no STEP, IGES or BREP file in the inputs "
+                 "(of this shard)"
+              << std::endl;
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.1f", s.wall_s);
+  out << "screened " << s.total << (s.total == 1 ? " file" : " files")
+      << " (shard " << p.shard.index << "/" << p.shard.count
+      << "; runs: " << s.ok << " ok, " << s.failed << " failed, " << s.skipped
+      << " already done";
+  if (s.taken > 0) out << ", " << s.taken << " taken by another screener";
+  if (s.interrupted) out << ", " << s.not_run << " not run (interrupted)";
+  out << ") in " << seconds << " s -> " << p.out << std::endl;
+  if (!p.export_format.empty() && !s.interrupted)
+    out << "exported the part table to " << p.out << "." << p.export_format
+        << std::endl;
+  if (s.skipped > 0 && s.ok + s.failed == 0 && !p.force)
+    std::cerr << "demold: hint: every run was already in " << p.out
+              << "; --force redoes them" << std::endl;
+}
+
 int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
   if (c.screen->parsed()) {
     ScreenParams& p = c.params;
@@ -99,14 +125,7 @@ int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
       check_output_path(p.out + "." + p.export_format, "export");
     p.progress_tty = isatty(STDERR_FILENO);
     const ScreenSummary s = screen_catalogue(p);
-    std::cout << "screened " << s.total << " parts (shard " << p.shard.index
-              << "/" << p.shard.count << "): " << s.ok << " ok, " << s.failed
-              << " failed, " << s.skipped << " already done";
-    if (s.taken > 0)
-      std::cout << ", " << s.taken << " taken by another screener";
-    if (s.interrupted)
-      std::cout << ", " << s.not_run << " not run (interrupted)";
-    std::cout << " in " << s.wall_s << " s -> " << p.out << std::endl;
+    print_screen_summary(std::cout, p, s);
     return s.interrupted ? 130 : 0;
   }
   if (c.merge->parsed()) {

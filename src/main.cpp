@@ -185,6 +185,8 @@ int main(int argc, char** argv) {
   demold::RenderCommand render_command;
   demold::add_render_command(app, render_command, params);
 
+  const std::string unknown = demold::unknown_word(app, argc, argv);
+  if (!unknown.empty()) return fail(ExitCode::kBadOption, unknown);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -298,6 +300,7 @@ int main(int argc, char** argv) {
           demold::analyze_file(part_path, d, params);
       demold::enter_stage(demold::Stage::kWrite);
       const bool json_to_stdout = json_path == "-";
+      if (!quiet) demold::print_report_warnings(std::cerr, report);
       if (!quiet && !json_to_stdout)
         demold::print_report_table(std::cout, report);
       if (!json_path.empty())

@@ -166,12 +166,17 @@ std::string report_json(const AnalysisReport& r, int indent) {
   return j.dump(indent);
 }
 
+void print_report_warnings(std::ostream& err, const AnalysisReport& r) {
+  for (const std::string& w : r.warnings)
+    err << "demold: warning: " << w << "\n";
+  err.flush();
+}
+
 void print_report_table(std::ostream& out, const AnalysisReport& r) {
   out << "demold: " << r.input << "  direction (" << r.direction.x << ", "
       << r.direction.y << ", " << r.direction.z << ")"
       << (r.auto_direction.used ? " (auto)" : "") << "  mode " << r.mode
       << "\n";
-  for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
   for (const SolidError& e : r.solid_errors)
     out << "solid " << e.solid_index << ": " << exit_code_name(e.code) << ": "
         << e.message << "\n";

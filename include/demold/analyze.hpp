@@ -97,6 +97,9 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
 
 /// The JSON report ("demold.report/1", README "JSON report").
 std::string report_json(const AnalysisReport& report, int indent = 2);
+/// The report's warnings, one "demold: warning: ..." line each (stderr: a
+/// table or JSON on stdout stays clean).
+void print_report_warnings(std::ostream& err, const AnalysisReport& report);
 /// The readable table and summary printed by `demold analyze`.
 void print_report_table(std::ostream& out, const AnalysisReport& report);
 

@@ -20,8 +20,9 @@ struct CatalogueEntry {
 /// .iges/.igs/.brep (any case); any other file is a manifest, one path a
 /// line (relative paths are relative to the manifest's folder), optionally
 /// followed by whitespace and a direction; '#' starts a comment. Sorted by
-/// path, duplicates removed. Throws Error(kUnreadableFile) for an input that
-/// does not exist.
+/// path, then direction; an entry given twice with the same direction is
+/// kept once, with two directions twice. Throws Error(kUnreadableFile) for an
+/// input that does not exist.
 std::vector<CatalogueEntry> collect_catalogue(
     const std::vector<std::string>& inputs);
 

@@ -131,6 +131,25 @@ TEST_F(Cli, EachKindOfBadInputHasItsExitCode) {
   EXPECT_EQ(run("analyze " + part(0) + " -d +z -q --max-memory 4000").code, 0);
 }
 
+TEST_F(Cli, TypoedOptionsAndCommandsAreNamedWithTheClosestMatch) {
+  const CliRun option = run("analyze " + part(0) + " --direciton +z");
+  EXPECT_EQ(option.code, 2);
+  EXPECT_NE(option.err.find("unknown option '--direciton' of 'analyze' (did "
+                            "you mean '--direction'?)"),
+            std::string::npos)
+      << option.err;
+  const CliRun command = run("anlyze " + part(0) + " -d +z");
+  EXPECT_EQ(command.code, 2);
+  EXPECT_NE(command.err.find("unknown command 'anlyze' (did you mean "
+                             "'analyze'?)"),
+            std::string::npos)
+      << command.err;
+  // A word far from every option gets no guess, and "--opt=value" is known.
+  EXPECT_EQ(run("analyze " + part(0) + " -d +z --zzzzzzzz").err.find("did you"),
+            std::string::npos);
+  EXPECT_EQ(run("analyze " + part(0) + " -d +z -q --mode=fast").code, 0);
+}
+
 TEST_F(Cli, NumbersMustBeFiniteAndInRange) {
   for (const std::string option :
        {"--band nan", "--band inf", "--band 50", "--band -1",

@@ -566,3 +566,47 @@ TEST_F(Screen, ScratchDatabaseIsPublishedAsSnapshots) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Screen, AManifestListingAPartTwiceGivesTwoResults) {
+  const fs::path manifest = dir_ / "list.txt";
+  {
+    std::ofstream m(manifest);
+    m << (root_ / "parts" / "plain_box.step").string() << " +z\n";
+    m << (root_ / "parts" / "plain_box.step").string() << " +x\n";
+    m << (root_ / "parts" / "plain_box.step").string() << " +z  # again\n";
+  }
+  const fs::path db = dir_ / "r.db";
+  std::string out;
+  ASSERT_EQ(run("screen " + manifest.string() + " -o " + db.string() +
+                    " --export csv",
+                &out),
+            0)
+      << out;
+  EXPECT_EQ(query(db, "SELECT direction FROM part ORDER BY direction"),
+            (std::vector<std::string>{"[0.0,0.0,1.0]", "[1.0,0.0,0.0]"}));
+  EXPECT_NE(out.find("screened 2 files"), std::string::npos) << out;
+  EXPECT_NE(out.find("exported the part table to " + db.string() + ".csv"),
+            std::string::npos)
+      << out;
+  // Again: nothing to do, and the hint says how to redo it.
+  ASSERT_EQ(run("screen " + manifest.string() + " -o " + db.string(), &out), 0);
+  EXPECT_NE(out.find("2 already done"), std::string::npos) << out;
+  EXPECT_NE(out.find("--force redoes them"), std::string::npos) << out;
+}
+
+TEST_F(Screen, AnEmptyFolderIsAWarning) {
+  const fs::path empty = dir_ / "empty";
+  fs::create_directories(empty);
+  std::string out;
+  ASSERT_EQ(
+      run("screen " + empty.string() + " -o " + (dir_ / "r.db").string(), &out),
+      0);
+  EXPECT_NE(out.find("demold: warning: no STEP, IGES or BREP file"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("screened 0 files"), std::string::npos) << out;
+}
+
+}  // namespace
