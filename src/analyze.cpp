@@ -96,11 +96,15 @@ void classify_solid(SolidReport& out, const RayScene& scene,
 
 void finish_solid(SolidReport& out, const RayScene& scene,
                   const AnalyzeParams& params) {
+  const auto start = std::chrono::steady_clock::now();
   out.summary = summarize(out.access, out.part.graph);
   enter_stage(Stage::kFeatures);
   if (params.recognize_features)
     out.features =
         recognize_features(out.part, out.access, scene, params.features);
+  StageTimings& t = out.timings;
+  t.features = ms_since(start);
+  t.total = t.bvh + t.rays + t.classify + t.exact + t.features;
 }
 
 }  // namespace
@@ -138,9 +142,11 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.timings.graph = loaded.timings.graph;
   if (params.auto_direction) {
     enter_stage(Stage::kClassify);
+    const auto ranking = std::chrono::steady_clock::now();
     report.auto_direction =
         choose_direction(loaded.solids, params.scene, params.access);
     report.direction = report.auto_direction.best;
+    report.timings.direction = ms_since(ranking);
   }
   // Three passes over the solids: the rays of all, then the exact checks of
   // all in one worker process, then the summaries and features. One worker
@@ -177,6 +183,7 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
     report.timings.rays += r.timings.rays;
     report.timings.classify += r.timings.classify;
     report.timings.exact += r.timings.exact;
+    report.timings.features += r.timings.features;
   }
   report.timings.total = ms_since(start);
   return report;

@@ -27,10 +27,12 @@ json timings_json(const StageTimings& t) {
           {"tessellate", t.tessellate},
           {"sample", t.sample},
           {"graph", t.graph},
+          {"direction", t.direction},
           {"bvh", t.bvh},
           {"rays", t.rays},
           {"classify", t.classify},
           {"exact", t.exact},
+          {"features", t.features},
           {"total", t.total}};
 }
 
@@ -231,8 +233,9 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
       << ", heal " << t.heal << ", tessellate " << t.tessellate << ", sample "
       << t.sample << ", graph " << t.graph << ", bvh " << t.bvh << ", rays "
       << t.rays << ", classify " << t.classify << ", exact " << t.exact
-      << ", total " << t.total << "\n"
-      << std::defaultfloat;
+      << ", features " << t.features;
+  if (r.auto_direction.used) out << ", direction " << t.direction;
+  out << ", total " << t.total << "\n" << std::defaultfloat;
 }
 
 }  // namespace demold

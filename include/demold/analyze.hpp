@@ -39,8 +39,15 @@ struct AnalyzeParams {
 
 /// Wall-clock milliseconds of each stage, summed over solids.
 struct StageTimings {
-  double read = 0, heal = 0, tessellate = 0, sample = 0, graph = 0, bvh = 0,
-         rays = 0, classify = 0, exact = 0, total = 0;
+  double read = 0, heal = 0, tessellate = 0, sample = 0, graph = 0;
+  double direction = 0;  ///< ranking the candidates of --direction auto
+  double bvh = 0, rays = 0, classify = 0, exact = 0;
+  /// The summary and feature recognition (release search and
+  /// verification included).
+  double features = 0;
+  /// A file: from the start of analyze_file to its end. A solid: the sum of
+  /// its own stages (bvh to features; reading is the file's).
+  double total = 0;
 };
 
 /// Counts and shares that summarise one solid.
