@@ -7,6 +7,7 @@ add_library(demold_datasets STATIC
   parts_features_paper.cpp
   parts_paper.cpp
   parts_undercuts.cpp
+  parts_local_depth.cpp
   dataset_io.cpp)
 target_include_directories(demold_datasets PUBLIC
   ${PROJECT_SOURCE_DIR}/include

@@ -19,6 +19,7 @@
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Vertex.hxx>
 #include <cmath>
+#include <iterator>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -53,6 +54,19 @@ constexpr Entry kParts[] = {
     {"free_rod", detail::free_rod},
     {"box_top_pocket_oblique", detail::box_top_pocket_oblique},
     {"t_slot_oblique", detail::t_slot_oblique},
+};
+
+constexpr Entry kLocalDepthParts[] = {
+    {"shallow_pocket_0p01_plate30", detail::shallow_pocket_0p01_plate30},
+    {"shallow_pocket_0p05_plate30", detail::shallow_pocket_0p05_plate30},
+    {"shallow_pocket_0p3_plate30", detail::shallow_pocket_0p3_plate30},
+    {"shallow_pocket_0p01_plate300", detail::shallow_pocket_0p01_plate300},
+    {"shallow_pocket_0p05_plate300", detail::shallow_pocket_0p05_plate300},
+    {"shallow_pocket_0p3_plate300", detail::shallow_pocket_0p3_plate300},
+    {"neck_under_collar_10", detail::neck_under_collar_10},
+    {"neck_under_collar_280", detail::neck_under_collar_280},
+    {"flat_cone_pocket_plate30", detail::flat_cone_pocket_plate30},
+    {"flat_cone_pocket_plate300", detail::flat_cone_pocket_plate300},
 };
 
 // sin(0.5 deg): the perpendicular band of the contract.
@@ -183,7 +197,7 @@ std::vector<std::string> check_labelled_part(const LabelledPart& part) {
 
   const double size = shape_size(part.shape);
   const double on_tol = 1e-6 * size;
-  const double margin = 1e-2 * size;
+  const double margin = part.probe_margin > 0 ? part.probe_margin : 1e-2 * size;
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(part.shape, TopAbs_FACE, faces);
   std::vector<int> hits(faces.Extent() + 1, 0);
@@ -238,8 +252,12 @@ std::vector<std::string> check_labelled_part(const LabelledPart& part) {
   return out;
 }
 
-LabelledPart build_labelled_part(const std::string& name) {
-  for (const Entry& e : kParts) {
+namespace {
+
+LabelledPart build_from(const Entry* begin, const Entry* end,
+                        const std::string& name) {
+  for (const Entry* it = begin; it != end; ++it) {
+    const Entry& e = *it;
     if (name != e.name) continue;
     LabelledPart part = e.build();
     if (part.name != name)
@@ -253,6 +271,23 @@ LabelledPart build_labelled_part(const std::string& name) {
     return part;
   }
   throw std::invalid_argument("no labelled part named " + name);
+}
+
+}  // namespace
+
+LabelledPart build_labelled_part(const std::string& name) {
+  return build_from(std::begin(kParts), std::end(kParts), name);
+}
+
+std::vector<std::string> local_depth_part_names() {
+  std::vector<std::string> names;
+  for (const Entry& e : kLocalDepthParts) names.emplace_back(e.name);
+  return names;
+}
+
+LabelledPart build_local_depth_part(const std::string& name) {
+  return build_from(std::begin(kLocalDepthParts), std::end(kLocalDepthParts),
+                    name);
 }
 
 std::vector<LabelledPart> build_labelled_parts() {

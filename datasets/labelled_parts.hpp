@@ -78,6 +78,10 @@ struct LabelledPart {
   TopoDS_Shape shape;               ///< a TopoDS_Solid
   Vec3 direction;                   ///< unit parting direction d
   std::vector<ExpectedFace> faces;  ///< exactly one per face of `shape`
+  /// How far a probe must stay from its face's edges and from every other
+  /// face, mm; 0: 1 % of the part's diagonal. The local-depth parts set it
+  /// below their features' depth (a wall 0.01 mm tall).
+  double probe_margin = 0;
 };
 
 /// Names of every part, in build order. Needs no OCCT call, so it is safe
@@ -92,10 +96,19 @@ LabelledPart build_labelled_part(const std::string& name);
 /// Builds every part, in the order of labelled_part_names().
 std::vector<LabelledPart> build_labelled_parts();
 
+/// The local-depth parts (parts_local_depth.cpp): features shallower than
+/// any share of the diagonal (0.01 mm pockets on 300 mm plates), each at
+/// two part sizes. A list of their own: the oracle of tests/datasets and
+/// the 20-200 mm size rule of labelled_part_names() do not apply to them.
+std::vector<std::string> local_depth_part_names();
+/// Builds one of them by name and checks it (as build_labelled_part).
+LabelledPart build_local_depth_part(const std::string& name);
+
 /// The checks every builder's output must pass, returned as messages (empty
 /// when the part is fine): one valid closed solid; every probe within
-/// 1e-6 * size of exactly one face, at least 1% of the size away from every
-/// other face and from the edges of its own face; the face's normal there
+/// 1e-6 * size of exactly one face, at least the probe margin (1% of the
+/// size unless the part sets probe_margin) away from every other face and
+/// from the edges of its own face; the face's normal there
 /// equal to `normal`; every face labelled exactly once; unique names; the
 /// labels consistent with the contract above.
 std::vector<std::string> check_labelled_part(const LabelledPart& part);

@@ -114,5 +114,16 @@ LabelledPart half_ledge_wall();
 LabelledPart box_through_side_hole();
 LabelledPart box_blind_side_hole();
 LabelledPart box_horizontal_cylinder();
+// parts_local_depth.cpp
+LabelledPart shallow_pocket_0p01_plate30();
+LabelledPart shallow_pocket_0p05_plate30();
+LabelledPart shallow_pocket_0p3_plate30();
+LabelledPart shallow_pocket_0p01_plate300();
+LabelledPart shallow_pocket_0p05_plate300();
+LabelledPart shallow_pocket_0p3_plate300();
+LabelledPart neck_under_collar_10();
+LabelledPart neck_under_collar_280();
+LabelledPart flat_cone_pocket_plate30();
+LabelledPart flat_cone_pocket_plate300();
 
 }  // namespace demold::datasets::detail

@@ -28,3 +28,13 @@ target_compile_definitions(test_hybrid PRIVATE
 add_dependencies(test_hybrid demold demold-datasets)
 target_compile_options(test_hybrid PRIVATE ${DEMOLD_WARNINGS})
 gtest_discover_tests(test_hybrid DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The local-depth parts (datasets/parts_local_depth.cpp) in fast, exact and
+# hybrid mode.
+add_executable(test_local_depth test_local_depth.cpp)
+target_include_directories(test_local_depth PRIVATE ${PROJECT_SOURCE_DIR}/tests/datasets
+                           ${PROJECT_SOURCE_DIR}/datasets)
+target_link_libraries(test_local_depth PRIVATE demold_core demold_datasets
+                      GTest::gtest_main)
+target_compile_options(test_local_depth PRIVATE ${DEMOLD_WARNINGS})
+gtest_discover_tests(test_local_depth DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,64 @@
+// The local-depth parts of datasets/ (parts_local_depth.cpp: 0.01-0.3 mm
+// pockets on 30 and 300 mm plates, a neck under a collar with flats 0.05
+// mm outside it, a nearly flat cone in a 0.3 mm pocket) get their labelled
+// classes in fast, exact and hybrid mode: a perpendicular face is probed
+// from closer than the depth of what stands next to it, at any part size
+// (docs/design/local-offsets.md).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
+
+#include "../datasets/expect_classes.hpp"
+#include "brep/prepare.hpp"
+#include "demold/analyze.hpp"
+#include "demold/exact.hpp"
+#include "labelled_parts.hpp"
+
+namespace demold {
+namespace {
+
+using Case = std::tuple<std::string, std::string>;  // part, mode
+
+class LocalDepth : public ::testing::TestWithParam<Case> {};
+
+TEST_P(LocalDepth, GivesTheExpectedClasses) {
+  const auto& [name, mode] = GetParam();
+  const datasets::LabelledPart part = datasets::build_local_depth_part(name);
+  const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
+  AnalyzeParams p;
+  p.recognize_features = false;
+  p.mode = mode;
+  // Budgets that no face of these small parts reaches: the classes, not
+  // the timeouts, are under test.
+  p.exact.face_timeout_s = 30;
+  p.exact.part_timeout_s = 120;
+  const SolidReport r = analyze_solid(data, part.direction, p);
+  ASSERT_EQ(r.access.faces.size(), part.faces.size());
+  for (const datasets::ExpectedFace& want : part.faces) {
+    const FaceId id = datasets::face_at_probe(part.shape, want.probe, 1e-4);
+    ASSERT_GT(id, 0) << want.name;
+    const FaceAccess& got = r.access.faces.at(static_cast<size_t>(id - 1));
+    SCOPED_TRACE(name + " " + mode + " face " + std::to_string(id) + " (" +
+                 want.name + "), source " + got.source);
+    if (mode == "exact") {
+      EXPECT_EQ(got.source, "exact");
+    }
+    // The exact path gives perpendicular faces no type (§3.3 defines none).
+    testing::expect_classes(want, got,
+                            got.orientation != Orientation::kPerpendicular);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Datasets, LocalDepth,
+    ::testing::Combine(::testing::ValuesIn(datasets::local_depth_part_names()),
+                       ::testing::Values(std::string("fast"),
+                                         std::string("exact"),
+                                         std::string("hybrid"))),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      return std::get<0>(info.param) + "_" + std::get<1>(info.param);
+    });
+
+}  // namespace
+}  // namespace demold
