@@ -6,6 +6,7 @@ add_library(demold_brep STATIC
   face_data.cpp
   face_graph.cpp
   exact_face.cpp
+  local_depth.cpp
   exact_lines.cpp
   exact_naive.cpp
   exact_perpendicular.cpp

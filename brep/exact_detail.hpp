@@ -170,6 +170,8 @@ class ExactContext {
   /// Whether face `id` has a concave edge whose material-side angle is at
   /// least `min_deg` (from the part's face graph; false without one).
   bool has_concave_edge_over(FaceId id, double min_deg) const;
+  /// The part given on construction (null without one).
+  const PartData* part() const { return part_; }
 
   /// The silhouette pieces of face `id` (cached).
   const std::vector<SilhouettePiece>& pieces(FaceId id);
@@ -371,12 +373,22 @@ int classify_directed_pieces(ExactContext& ctx, FaceId id,
 void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
                                   RegionAccess& region);
 
-/// The perpendicular face thickened outward by offset_relative x size
-/// (Boffset of §3.3). Throws ExactFailure.
-TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face);
+/// The thickness of the offset body of perpendicular face `id` (§3.3):
+/// offset_relative x size, but its mid-surface no farther out than
+/// kDepthShare x the face's local_depth (what stands next to it: a 0.05 mm
+/// pocket's floor is probed from 0.0125 mm on any part), and no nearer
+/// than twice the largest tolerance of the face's edges (inside that band
+/// the booleans cannot tell the body from the face). Pinned by
+/// tests/exact/test_local_depth.cpp.
+double perpendicular_thickness(ExactContext& ctx, FaceId id);
+/// The perpendicular face thickened outward by `thickness` (Boffset of
+/// §3.3). Throws ExactFailure.
+TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face,
+                         double thickness);
 /// The body's mid-surface: the face moved (planes) or offset (curved faces)
 /// outward by half that thickness; null when OCCT cannot offset it.
-TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face);
+TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face,
+                      double thickness);
 
 /// The benchmark baseline (exact_naive.cpp): prism of the whole face along
 /// its direction (both ways for perpendicular faces), Eq. 1 and Eq. 2

@@ -17,6 +17,7 @@
 #include <IntCurvesFace_Intersector.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <algorithm>
@@ -30,12 +31,14 @@
 #include "brep/prepare.hpp"
 #include "brep/stages.hpp"
 #include "demold/exact.hpp"
+#include "demold/local_depth.hpp"
 
 namespace demold {
 
 struct ExactLines::Impl {
   Impl(const PartData& part, const LineParams& params)
-      : solid(brep_shape(part)),
+      : part(part),
+        solid(brep_shape(part)),
         start(params.start_relative * part.size()),
         end(10 * part.size()),
         perpendicular_offset(params.perpendicular_offset_relative *
@@ -45,6 +48,7 @@ struct ExactLines::Impl {
     const size_t n = static_cast<size_t>(faces.Extent()) + 1;
     per_face.resize(n);
     reach.resize(n);
+    offsets.assign(n, -1.0);
     for (int i = 1; i <= faces.Extent(); ++i) {
       const TopoDS_Face& face = TopoDS::Face(faces(i));
       // The boxes of the exact geometry and of the triangulation, and a
@@ -176,7 +180,27 @@ struct ExactLines::Impl {
     gp_Pln plane;
   };
 
+  /// The start of a perpendicular face's lines off it: as the exact path's
+  /// mid-surface (perpendicular_thickness), perpendicular_offset but no
+  /// farther out than kDepthShare x the face's local depth, nor nearer than
+  /// twice its edges' tolerance. Computed on first need.
+  double offset_of(FaceId id) {
+    if (static_cast<size_t>(id) >= offsets.size()) return perpendicular_offset;
+    double& o = offsets[static_cast<size_t>(id)];
+    if (o < 0) {
+      double band = 0;
+      for (TopExp_Explorer ex(faces(id), TopAbs_EDGE); ex.More(); ex.Next())
+        band = std::max(band, BRep_Tool::Tolerance(TopoDS::Edge(ex.Current())));
+      o = std::min(perpendicular_offset,
+                   std::max(offset_within_depth(perpendicular_offset,
+                                                local_depth(part, id)),
+                            2 * band));
+    }
+    return o;
+  }
+
   static constexpr double kTolerance = 1e-7;
+  const PartData& part;
   const TopoDS_Shape& solid;
   double start, end, perpendicular_offset, max_projection;
   TopTools_IndexedMapOfShape faces;
@@ -186,7 +210,8 @@ struct ExactLines::Impl {
   // directions, in 17 s instead of 57 s, as planes the line cannot meet
   // are left out before OCCT classifies a point in their wires.
   std::vector<std::unique_ptr<IntCurvesFace_Intersector>> per_face;
-  std::vector<Reach> reach;  // per face id
+  std::vector<Reach> reach;     // per face id
+  std::vector<double> offsets;  // per face id, -1 until offset_of
 };
 
 ExactLines::ExactLines(const PartData& part, const LineParams& params) {
@@ -234,7 +259,7 @@ LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
     if (!s.exact_point && !both_ways && dot(normal, direction) <= 0)
       return LineVerdict::kUnsure;
     const Vec3 origin =
-        both_ways ? point + normal * impl_->perpendicular_offset : point;
+        both_ways ? point + normal * impl_->offset_of(s.face) : point;
     // As the exact path's offset body, a perpendicular face's lines ignore
     // the face itself.
     const FaceId skip = both_ways ? s.face : 0;

@@ -71,7 +71,8 @@ ExactFaceResult naive_face_access(ExactContext& ctx, FaceId id) {
     r.orientation = p.orientation;
     r.area = p.area;
     if (p.orientation == Orientation::kPerpendicular) {
-      const TopoDS_Shape body = offset_body(ctx, p.face);
+      const TopoDS_Shape body =
+          offset_body(ctx, p.face, ctx.params().offset_relative * ctx.size());
       TopTools_ListOfShape sweeps;
       for (TopExp_Explorer ex(body, TopAbs_FACE); ex.More(); ex.Next()) {
         const TopoDS_Face f = TopoDS::Face(ex.Current());

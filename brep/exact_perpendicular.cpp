@@ -14,20 +14,37 @@
 #include <BRepTools.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
+#include "demold/local_depth.hpp"
 #include "exact_detail.hpp"
 #include "stages.hpp"
 
 namespace demold {
 namespace brep_detail {
-TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
+double perpendicular_thickness(ExactContext& ctx, FaceId id) {
   const double t = ctx.params().offset_relative * ctx.size();
+  const double depth = ctx.part() ? local_depth(*ctx.part(), id)
+                                  : std::numeric_limits<double>::infinity();
+  double band = 0;
+  for (TopExp_Explorer ex(ctx.face(id), TopAbs_EDGE); ex.More(); ex.Next())
+    band = std::max(band, BRep_Tool::Tolerance(TopoDS::Edge(ex.Current())));
+  const double half = std::max(offset_within_depth(0.5 * t, depth), 2 * band);
+  if (trace_level() >= 1 && half < 0.5 * t)
+    std::fprintf(stderr, "  face %d: offset body %.3g mm (local depth %.3g)\n",
+                 id, 2 * half, depth);
+  return std::min(t, 2 * half);
+}
+
+TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face, double t) {
+  (void)ctx;
   Vec3 p, n;
   if (!inner_point(face, p, n)) throw ExactFailure{"no point inside face"};
   const BRepAdaptor_Surface s(face);
@@ -53,8 +70,8 @@ TopoDS_Shape offset_body(ExactContext& ctx, const TopoDS_Face& face) {
   throw ExactFailure{"offset body failed"};
 }
 
-TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face) {
-  const double t = ctx.params().offset_relative * ctx.size();
+TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face, double t) {
+  (void)ctx;
   Vec3 q, n;
   if (!inner_point(face, q, n)) return {};
   if (BRepAdaptor_Surface(face).GetType() == GeomAbs_Plane) {
@@ -94,9 +111,10 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   // along d, parallel to it): face-by-solid cuts instead of solid-by-solid
   // ones, several times cheaper. Where OCCT cannot offset a curved piece
   // (see mid_face), the body itself is cut, and volumes are compared.
-  TopoDS_Shape body = mid_face(ctx, p.face);
+  const double thickness = perpendicular_thickness(ctx, id);
+  TopoDS_Shape body = mid_face(ctx, p.face, thickness);
   const bool by_area = !body.IsNull();
-  if (!by_area) body = offset_body(ctx, p.face);
+  if (!by_area) body = offset_body(ctx, p.face, thickness);
   auto measure = [&](const TopoDS_Shape& s) {
     return by_area ? face_area_of(s) : volume_of(s);
   };
@@ -139,7 +157,6 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   // point OCCT classifies inside the solid is dropped. (Classifying every
   // free piece, on every face, took the exact path on IDC-Header_2x20 along
   // -z from all 762 faces in 10 s to 300.)
-  const double thickness = ctx.params().offset_relative * ctx.size();
   const bool acute_edge = ctx.has_concave_edge_over(id, 300);
   auto inside_part = [&](const TopoDS_Face& piece) {
     Vec3 x, n;
