@@ -7,6 +7,7 @@
 #include <set>
 
 #include "demold/accessibility.hpp"
+#include "demold/local_depth.hpp"
 #include "demold/rays.hpp"
 #include "inaccessible_type.hpp"
 #include "stopwatch.hpp"
@@ -85,10 +86,33 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   // the face's width (a small hole's probe points must stay in the hole),
   // and at least a deflection (the chordal band; facets along d run
   // parallel to the rays, and back-facing hits within the band are crossed).
-  auto curved_perp_offset = [&](const FaceData& face) {
-    return std::min(
+  // Where something stands beside the face, no farther out than kDepthShare
+  // x its local depth (a flat 0.05 mm outside a neck, the rim of a 0.3 mm
+  // pocket: tests/exact/test_local_depth.cpp), though then at least twice
+  // as far as the face's own facets stand outside its exact surface (on a
+  // concave face, a start nearer than its chords lies inside the meshed
+  // solid; on a convex one the chords lie inside and any start clears them).
+  std::vector<double> curved_offsets(part.faces.size(), -1.0);
+  auto curved_perp_offset = [&](uint32_t fi) {
+    double& o = curved_offsets[fi];
+    if (o >= 0) return o;
+    const FaceData& face = part.faces[fi];
+    o = std::min(
         perp_offset,
         std::max(deflection, 0.05 * std::sqrt(std::max(face.area, 0.0))));
+    const double depth = local_depth(part, face.id);
+    if (kDepthShare * depth < o) {
+      double chord = 0;
+      for (const FaceSample& s : face.samples) {
+        if (s.triangle >= part.mesh.triangle_count()) continue;
+        const Vec3& v0 = part.mesh.vertices[part.mesh.triangles[s.triangle][0]];
+        chord = std::max(
+            chord, dot(part.mesh.triangle_normal(s.triangle), v0 - s.point));
+      }
+      o = std::min(o, std::max({offset_within_depth(o, depth), 2 * chord,
+                                planar_offset}));
+    }
+    return o;
   };
   const Vec3 kJitterAxis = normalized(Vec3{0.5773, 0.2113, 0.7887});
   const double sin_band =
@@ -200,15 +224,26 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // the wall's (coplanar) facets and a blocker sharing the wall's edge
       // may not report its hit either. A tiny sideways shift, in a
       // direction aligned with no axis, keeps rays off such planes.
+      // The shift stays well inside the face: a twentieth of its width (2 x
+      // area / outer wire) and a quarter of a wire sample's inset, or a
+      // wall 0.01 mm tall on a 300 mm part is sampled above its rim
+      // (shallow_pocket_0p01_plate300, tests/exact/test_local_depth.cpp).
+      const FaceData& face_data = part.faces[fi];
+      double shift = jitter_length;
+      if (face_data.outer_wire_length > 0)
+        shift = std::min(shift, 0.1 * face_data.area /
+                                    face_data.outer_wire_length);
+      if (!s.interior() && s.inset > 0)
+        shift = std::min(shift, 0.25 * s.inset);
       Vec3 jitter = cross(s.normal, kJitterAxis);
       const double jl = norm(jitter);
-      jitter = jl > 1e-9 ? jitter * (jitter_length / jl) : Vec3{0, 0, 0};
+      jitter = jl > 1e-9 ? jitter * (shift / jl) : Vec3{0, 0, 0};
       if (o == Orientation::kPerpendicular) {
         // Off a plane, a short offset suffices too: rays along d clear its
         // exact facets once they start as far out as the plane leans over
         // its height (within the band); the long offset, near an acute
         // concave corner, lands inside the neighbouring wall.
-        double o_n = curved_perp_offset(part.faces[fi]);
+        double o_n = curved_perp_offset(fi);
         if (part.faces[fi].surface == SurfaceType::kPlane) {
           const BBox& b = part.faces[fi].bbox;
           const double height = std::abs(dot(b.hi - b.lo, d));
@@ -842,7 +877,8 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       // hole's wall), those points can lie off the face's own columns.
       if (reg.orientation == Orientation::kPerpendicular &&
           face.surface != SurfaceType::kPlane &&
-          curved_perp_offset(face) > 0.1 * std::sqrt(std::max(face.area, 0.0)))
+          curved_perp_offset(static_cast<uint32_t>(face.id - 1)) >
+              0.1 * std::sqrt(std::max(face.area, 0.0)))
         add_reason(fa, "small_face");
       // A curved face within the band but not ruled along d (its normal
       // swings across half the band or more: a wall of 5 m radius on
