@@ -24,6 +24,7 @@ add_library(demold_core STATIC
   screen.cpp
   screen_tools.cpp
   split_regions.cpp
+  sweep_overrule.cpp
   visual.cpp
   html_report.cpp
   sqlite_db.cpp)

@@ -531,10 +531,20 @@ SentFaces select_faces(const PartData& part, AccessResult& access,
   return sent;
 }
 
-// After the checks: each result onto its face.
-void merge_results(const SentFaces& sent,
+// Lines a face may cast before the sweeps change its class: 0.2-0.5 ms
+// each, on the few faces where the sweeps and the rays disagree.
+constexpr int kOverruleMaxLines = 24;
+
+// After the checks: each result onto its face. In hybrid, a result that
+// would open a face the rays found closed, or close one they found open,
+// stands only if exact lines from the face's samples do not all side with
+// the rays (sweeps_overruled).
+void merge_results(const PartData& part, const Vec3& direction,
+                   const std::string& mode, const ExactParams& params,
+                   const SentFaces& sent,
                    const std::vector<ExactFaceResult>& results,
                    ExactStats& stats) {
+  std::unique_ptr<ExactLines> lines;
   for (size_t i = 0; i < sent.faces.size(); ++i) {
     FaceAccess& f = *sent.faces[i];
     const ExactFaceResult& r = results[i];
@@ -546,6 +556,22 @@ void merge_results(const SentFaces& sent,
       ++stats.failed;
       add_reason(f, "exact_failed");
     } else {
+      const SweepChange change = mode == "hybrid" && part.solid
+                                     ? sweep_change(f, r)
+                                     : SweepChange::kNone;
+      if (change != SweepChange::kNone) {
+        if (!lines) {
+          LineParams lp;
+          lp.perpendicular_offset_relative = 0.5 * params.offset_relative;
+          lines = std::make_unique<ExactLines>(part, lp);
+        }
+        if (sweeps_overruled(part, *lines, f, change, direction,
+                             kOverruleMaxLines, &stats.lines_cast)) {
+          ++stats.overruled;
+          add_reason(f, "sweep_overruled");
+          continue;
+        }
+      }
       ++stats.replaced;
       merge_exact(r, f);
       if (r.type_timed_out) add_reason(f, "exact_type_timeout");
@@ -582,7 +608,8 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
   for (size_t s = 0; s < solids.size(); ++s) {
     if (task_of[s] == solids.size()) continue;
     const auto start = std::chrono::steady_clock::now();
-    merge_results(sent[s], results[task_of[s]], stats[s]);
+    merge_results(*solids[s].part, solids[s].access->direction, mode, params,
+                  sent[s], results[task_of[s]], stats[s]);
     stats[s].killed = run[task_of[s]].killed;
     stats[s].crashed = run[task_of[s]].crashed;
     stats[s].ms += task_ms[task_of[s]] + ms_since(start);

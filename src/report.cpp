@@ -146,6 +146,7 @@ std::string report_json(const AnalysisReport& r, int indent) {
                    {"witnesses_confirmed", s.exact.witnesses_confirmed},
                    {"lines_blocked", s.exact.lines_blocked},
                    {"lines_free_alone", s.exact.lines_free_alone},
+                   {"overruled", s.exact.overruled},
                    {"lines_cast", s.exact.lines_cast},
                    {"lines_ms", s.exact.lines_ms}};
     json faces = json::array();

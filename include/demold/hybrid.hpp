@@ -32,6 +32,11 @@ struct ExactStats {
   /// Free lines on fully inaccessible faces outvoted by the blocked lines
   /// around them (free_around): samples, not faces.
   int lines_free_alone = 0;
+  /// Hybrid: faces whose class the sweeps would have changed against the
+  /// rays, kept as the rays had them because exact lines from their own
+  /// samples agreed with the rays (sweeps_overruled; reason
+  /// "sweep_overruled"). Their lines count in lines_cast.
+  int overruled = 0;
   int lines_cast = 0;   ///< lines cast (a face's stop at the first
                         ///< that disagrees with its ray)
   double lines_ms = 0;  ///< wall time of the lines (within `ms`)
@@ -196,5 +201,30 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
 
 /// Copies one exact result onto a face (the policy of apply_exact).
 void merge_exact(const ExactFaceResult& exact, FaceAccess& face);
+
+/// How the sweeps would change a face's class against the rays: open it
+/// (the rays fully inaccessible, the sweeps fully accessible or partial
+/// with less than kSweepSliver free), close it (the rays fully accessible,
+/// the sweeps fully inaccessible or partial with less than kSweepSliver
+/// blocked), or neither.
+enum class SweepChange { kNone, kOpens, kCloses };
+inline constexpr double kSweepSliver = 0.05;
+SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact);
+
+/// Lines that must agree with the rays before they overrule the sweeps.
+inline constexpr int kOverruleLines = 3;
+
+/// Hybrid, before a change of class by the sweeps (src/sweep_overrule.cpp):
+/// exact lines from up to about `max_lines` of the face's interior samples,
+/// spread over it (along the side of d each faces, both ways from a
+/// perpendicular one; none within 3 degrees of perpendicular but inside
+/// the band). True, the sweeps overruled and the rays' class kept, when no
+/// line agrees with the sweeps (a free line where they open the face, a
+/// blocked one where they close it) and at least kOverruleLines agree with
+/// the rays. Lines cast are added to `cast` (optional). Pinned by
+/// tests/exact/test_sweep_overrule.cpp.
+bool sweeps_overruled(const PartData& part, ExactLines& lines,
+                      const FaceAccess& rays, SweepChange change,
+                      const Vec3& direction, int max_lines, int* cast);
 
 }  // namespace demold

@@ -30,8 +30,8 @@ target_compile_options(test_hybrid PRIVATE ${DEMOLD_WARNINGS})
 gtest_discover_tests(test_hybrid DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The local-depth parts (datasets/parts_local_depth.cpp) in fast, exact and
-# hybrid mode.
-add_executable(test_local_depth test_local_depth.cpp)
+# hybrid mode, and hybrid's overrule of the sweeps by lines.
+add_executable(test_local_depth test_local_depth.cpp test_sweep_overrule.cpp)
 target_include_directories(test_local_depth PRIVATE ${PROJECT_SOURCE_DIR}/tests/datasets
                            ${PROJECT_SOURCE_DIR}/datasets)
 target_link_libraries(test_local_depth PRIVATE demold_core demold_datasets

@@ -6,6 +6,7 @@
 // (docs/design/local-offsets.md).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <tuple>
 
@@ -13,10 +14,41 @@
 #include "brep/prepare.hpp"
 #include "demold/analyze.hpp"
 #include "demold/exact.hpp"
+#include "demold/local_depth.hpp"
 #include "labelled_parts.hpp"
 
 namespace demold {
 namespace {
+
+// local_depth of the named face of a local-depth part.
+double depth_of(const std::string& part_name, const std::string& face_name) {
+  const datasets::LabelledPart part =
+      datasets::build_local_depth_part(part_name);
+  const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
+  for (const datasets::ExpectedFace& f : part.faces)
+    if (f.name == face_name)
+      return local_depth(data,
+                         datasets::face_at_probe(part.shape, f.probe, 1e-4));
+  ADD_FAILURE() << "no face " << face_name;
+  return 0;
+}
+
+// The depth of a pocket for its floor and side walls (what rises beside
+// them), the overhang of the flats for the neck, the pocket's rim for the
+// cone; nothing rises beside the plate's top or the collar's flats.
+TEST(LocalDepthOf, PocketFloorNeckAndCone) {
+  EXPECT_NEAR(depth_of("shallow_pocket_0p05_plate300", "pocket_floor"), 0.05,
+              1e-6);
+  EXPECT_NEAR(depth_of("shallow_pocket_0p01_plate30", "pocket_floor"), 0.01,
+              1e-6);
+  EXPECT_TRUE(
+      std::isinf(depth_of("shallow_pocket_0p05_plate300", "plate_top")));
+  // Heights on curved faces are measured from their meshes: within the
+  // chords' error.
+  EXPECT_NEAR(depth_of("neck_under_collar_280", "neck"), 0.05, 0.05);
+  EXPECT_NEAR(depth_of("flat_cone_pocket_plate300", "cone_floor"), 0.3, 0.05);
+  EXPECT_TRUE(std::isinf(depth_of("neck_under_collar_10", "collar_top")));
+}
 
 using Case = std::tuple<std::string, std::string>;  // part, mode
 
