@@ -20,6 +20,15 @@ if(TARGET demold_core AND EXISTS
   target_compile_options(test_labelled_classes PRIVATE ${DEMOLD_WARNINGS})
   gtest_discover_tests(test_labelled_classes DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)
+  # Metamorphic tests: rotation, scale, translation keep every class.
+  add_executable(test_metamorphic test_metamorphic.cpp)
+  target_include_directories(test_metamorphic SYSTEM PRIVATE
+                             ${OpenCASCADE_INCLUDE_DIR})
+  target_link_libraries(test_metamorphic PRIVATE demold_core demold_datasets
+                        GTest::gtest_main)
+  target_compile_options(test_metamorphic PRIVATE ${DEMOLD_WARNINGS})
+  gtest_discover_tests(test_metamorphic DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
   # Mold feature recognition on the feature parts (parts_features.cpp).
   add_executable(test_labelled_features test_labelled_features.cpp)
   target_link_libraries(test_labelled_features PRIVATE demold_core
