@@ -33,13 +33,37 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-/// Signed distance of `x` from the face's mesh: the distance to its nearest
-/// point, positive when `x` lies on the outward side of that triangle.
-double height_above(const PartData& part, const FaceData& face, const Vec3& x) {
-  double best = std::numeric_limits<double>::infinity();
-  double sign = 1;
+/// A face's triangles as bounding spheres, to skip the far ones.
+struct FaceTriangles {
+  std::vector<uint32_t> ids;
+  std::vector<Vec3> centre;
+  std::vector<double> radius;
+};
+
+FaceTriangles triangles_of(const PartData& part, const FaceData& face) {
+  FaceTriangles out;
   for (uint32_t t : face.triangles) {
     if (t >= part.mesh.triangle_count()) continue;
+    const auto& tr = part.mesh.triangles[t];
+    const Vec3 c = part.mesh.triangle_centroid(t);
+    double r = 0;
+    for (uint32_t v : tr) r = std::max(r, norm(part.mesh.vertices[v] - c));
+    out.ids.push_back(t);
+    out.centre.push_back(c);
+    out.radius.push_back(r);
+  }
+  return out;
+}
+
+/// Signed distance of `x` from the face's mesh: the distance to its nearest
+/// point, positive when `x` lies on the outward side of that triangle.
+double height_above(const PartData& part, const FaceTriangles& tris,
+                    const Vec3& x) {
+  double best = std::numeric_limits<double>::infinity();
+  double sign = 1;
+  for (size_t k = 0; k < tris.ids.size(); ++k) {
+    if (norm(x - tris.centre[k]) - tris.radius[k] >= best) continue;
+    const uint32_t t = tris.ids[k];
     const auto& tr = part.mesh.triangles[t];
     const Vec3 q = closest_on_triangle(x, part.mesh.vertices[tr[0]],
                                        part.mesh.vertices[tr[1]],
@@ -51,6 +75,14 @@ double height_above(const PartData& part, const FaceData& face, const Vec3& x) {
     }
   }
   return sign * best;
+}
+
+/// Distance from `x` to the box `b` (0 inside).
+double box_distance(const BBox& b, const Vec3& x) {
+  const double dx = std::max({b.lo.x - x.x, 0.0, x.x - b.hi.x});
+  const double dy = std::max({b.lo.y - x.y, 0.0, x.y - b.hi.y});
+  const double dz = std::max({b.lo.z - x.z, 0.0, x.z - b.hi.z});
+  return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 }  // namespace
@@ -73,6 +105,11 @@ double local_depth(const PartData& part, FaceId id) {
   const double level = 1e-7 * part.scale();
   double depth = none;
   std::set<uint32_t> seen;
+  const FaceTriangles tris = triangles_of(part, face);
+  // The box of the face's mesh: heights are measured from the mesh.
+  BBox box;
+  for (uint32_t t : tris.ids)
+    for (uint32_t v : part.mesh.triangles[t]) box.add(part.mesh.vertices[v]);
   for (FaceId next : g.neighbours(id)) {
     if (next == id || static_cast<size_t>(next) >= g.incident.size()) continue;
     for (uint32_t e : g.incident[next]) {
@@ -90,7 +127,10 @@ double local_depth(const PartData& part, FaceId id) {
           const Vec3 x = pl.size() == 1 ? pl[0]
                                         : pl[k] + (pl[k + 1] - pl[k]) *
                                                       (double(s) / split);
-          const double h = height_above(part, face, x);
+          // No point farther from the face than the depth so far can lower
+          // it.
+          if (box_distance(box, x) >= depth) continue;
+          const double h = height_above(part, tris, x);
           if (h > level) depth = std::min(depth, h);
         }
       }

@@ -15,10 +15,11 @@ SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact) {
        (exact.access == Access::kPartiallyAccessible &&
         exact.accessible_fraction < kSweepSliver)))
     return SweepChange::kOpens;
+  // A thin blocked strip is what the sweeps see and samples miss (the
+  // shadow of a beam 0.01 mm wide, tests/exact/test_hybrid.cpp): only a
+  // face they close entirely is checked.
   if (rays.access == Access::kFullyAccessible &&
-      (exact.access == Access::kFullyInaccessible ||
-       (exact.access == Access::kPartiallyAccessible &&
-        exact.accessible_fraction > 1 - kSweepSliver)))
+      exact.access == Access::kFullyInaccessible)
     return SweepChange::kCloses;
   return SweepChange::kNone;
 }

@@ -205,8 +205,9 @@ void merge_exact(const ExactFaceResult& exact, FaceAccess& face);
 /// How the sweeps would change a face's class against the rays: open it
 /// (the rays fully inaccessible, the sweeps fully accessible or partial
 /// with less than kSweepSliver free), close it (the rays fully accessible,
-/// the sweeps fully inaccessible or partial with less than kSweepSliver
-/// blocked), or neither.
+/// the sweeps fully inaccessible; not partial with a sliver blocked: a
+/// shadow thinner than the sampling is what the sweeps are for), or
+/// neither.
 enum class SweepChange { kNone, kOpens, kCloses };
 inline constexpr double kSweepSliver = 0.05;
 SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact);

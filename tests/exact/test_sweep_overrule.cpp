@@ -55,7 +55,7 @@ TEST(SweepChange, OpensClosesOrNeither) {
   EXPECT_EQ(sweep_change(open, sweeps_say(Access::kFullyInaccessible, 0)),
             SweepChange::kCloses);
   EXPECT_EQ(sweep_change(open, sweeps_say(Access::kPartiallyAccessible, 0.97)),
-            SweepChange::kCloses);
+            SweepChange::kNone);
   EXPECT_EQ(sweep_change(open, sweeps_say(Access::kFullyAccessible, 1)),
             SweepChange::kNone);
 }
