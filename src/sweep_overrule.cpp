@@ -10,14 +10,14 @@
 namespace demold {
 
 SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact) {
+  // Only a change to the other extreme is checked. A thin strip, free or
+  // blocked, is what the sweeps see and spread samples miss: the shadow of
+  // a beam 0.01 mm wide (tests/exact/test_hybrid.cpp), and on a real tray
+  // a 2 % free strip along a wall that 1009 hand-cast lines confirm (20
+  // free), which 24 lines missed. Such a face stays partial, and side core.
   if (rays.access == Access::kFullyInaccessible &&
-      (exact.access == Access::kFullyAccessible ||
-       (exact.access == Access::kPartiallyAccessible &&
-        exact.accessible_fraction < kSweepSliver)))
+      exact.access == Access::kFullyAccessible)
     return SweepChange::kOpens;
-  // A thin blocked strip is what the sweeps see and samples miss (the
-  // shadow of a beam 0.01 mm wide, tests/exact/test_hybrid.cpp): only a
-  // face they close entirely is checked.
   if (rays.access == Access::kFullyAccessible &&
       exact.access == Access::kFullyInaccessible)
     return SweepChange::kCloses;

@@ -203,13 +203,12 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
 void merge_exact(const ExactFaceResult& exact, FaceAccess& face);
 
 /// How the sweeps would change a face's class against the rays: open it
-/// (the rays fully inaccessible, the sweeps fully accessible or partial
-/// with less than kSweepSliver free), close it (the rays fully accessible,
-/// the sweeps fully inaccessible; not partial with a sliver blocked: a
-/// shadow thinner than the sampling is what the sweeps are for), or
-/// neither.
+/// (the rays fully inaccessible, the sweeps fully accessible), close it
+/// (the rays fully accessible, the sweeps fully inaccessible), or neither.
+/// A partial result is never checked, not even with a sliver of 5 % on
+/// one side: a strip thinner than the sampling is what the sweeps are for
+/// (docs/design/local-offsets.md).
 enum class SweepChange { kNone, kOpens, kCloses };
-inline constexpr double kSweepSliver = 0.05;
 SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact);
 
 /// Lines that must agree with the rays before they overrule the sweeps.

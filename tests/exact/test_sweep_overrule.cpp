@@ -49,7 +49,7 @@ TEST(SweepChange, OpensClosesOrNeither) {
             SweepChange::kOpens);
   EXPECT_EQ(
       sweep_change(closed, sweeps_say(Access::kPartiallyAccessible, 0.03)),
-      SweepChange::kOpens);
+      SweepChange::kNone);
   EXPECT_EQ(sweep_change(closed, sweeps_say(Access::kPartiallyAccessible, 0.3)),
             SweepChange::kNone);
   EXPECT_EQ(sweep_change(open, sweeps_say(Access::kFullyInaccessible, 0)),
