@@ -231,10 +231,9 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
       const FaceData& face_data = part.faces[fi];
       double shift = jitter_length;
       if (face_data.outer_wire_length > 0)
-        shift = std::min(shift, 0.1 * face_data.area /
-                                    face_data.outer_wire_length);
-      if (!s.interior() && s.inset > 0)
-        shift = std::min(shift, 0.25 * s.inset);
+        shift =
+            std::min(shift, 0.1 * face_data.area / face_data.outer_wire_length);
+      if (!s.interior() && s.inset > 0) shift = std::min(shift, 0.25 * s.inset);
       Vec3 jitter = cross(s.normal, kJitterAxis);
       const double jl = norm(jitter);
       jitter = jl > 1e-9 ? jitter * (shift / jl) : Vec3{0, 0, 0};
