@@ -26,6 +26,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+# Debian's libopenmesh-dev: the OpenMeshCore target (mesh inputs, issue 36).
+find_package(OpenMesh REQUIRED CONFIG)
 
 set(DEMOLD_WARNINGS -Wall -Wextra -Wpedantic)
 
@@ -36,6 +38,7 @@ set(DEMOLD_OCCT_LIBS TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo
 
 add_subdirectory(brep)
 add_subdirectory(rays)
+add_subdirectory(mesh)
 add_subdirectory(src)
 add_subdirectory(datasets)
 

@@ -15,7 +15,7 @@ target_include_directories(demold_datasets PUBLIC
 target_include_directories(demold_datasets SYSTEM PUBLIC
   ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(demold_datasets
-  PUBLIC ${DEMOLD_OCCT_LIBS}
+  PUBLIC ${DEMOLD_OCCT_LIBS} TKSTL
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(demold_datasets PRIVATE ${DEMOLD_WARNINGS})
 

@@ -1,12 +1,21 @@
 #include "dataset_io.hpp"
 
+#include <BRepBuilderAPI_Copy.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Tool.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
+#include <Poly_Triangulation.hxx>
 #include <STEPControl_Writer.hxx>
+#include <StlAPI_Writer.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
 #include <charconv>
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -31,6 +40,28 @@ void write_step(const TopoDS_Shape& shape, const std::string& path) {
     throw std::runtime_error("STEP transfer failed for " + path);
   if (writer.Write(path.c_str()) != IFSelect_RetDone)
     throw std::runtime_error("cannot write " + path);
+}
+
+size_t write_stl(const TopoDS_Shape& shape, const std::string& path,
+                 double relative_deflection, double angular_deg, bool ascii) {
+  // A copy, so that the caller's shape keeps its own triangulation.
+  const TopoDS_Shape copy = BRepBuilderAPI_Copy(shape).Shape();
+  BRepTools::Clean(copy);
+  BRepMesh_IncrementalMesh mesher(copy, relative_deflection * shape_size(copy),
+                                  false, angular_deg * M_PI / 180.0, true);
+  if (!mesher.IsDone()) throw std::runtime_error("cannot mesh " + path);
+  size_t triangles = 0;
+  for (TopExp_Explorer it(copy, TopAbs_FACE); it.More(); it.Next()) {
+    TopLoc_Location location;
+    const Handle(Poly_Triangulation) t =
+        BRep_Tool::Triangulation(TopoDS::Face(it.Current()), location);
+    if (!t.IsNull()) triangles += t->NbTriangles();
+  }
+  StlAPI_Writer writer;
+  writer.ASCIIMode() = ascii;
+  if (!writer.Write(copy, path.c_str()))
+    throw std::runtime_error("cannot write " + path);
+  return triangles;
 }
 
 namespace {

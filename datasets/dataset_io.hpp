@@ -17,6 +17,14 @@ void silence_occt_messages();
 /// Throws std::runtime_error when OCCT cannot transfer or write it.
 void write_step(const TopoDS_Shape& shape, const std::string& path);
 
+/// Tessellates `shape` (BRepMesh, linear deflection `relative_deflection`
+/// of its diagonal, angular deflection `angular_deg`) and writes it as a
+/// binary (or ASCII) STL with OCCT's StlAPI: the mesh inputs' tests and
+/// benchmark. Returns the triangle count. Throws std::runtime_error.
+size_t write_stl(const TopoDS_Shape& shape, const std::string& path,
+                 double relative_deflection, double angular_deg = 20.0,
+                 bool ascii = false);
+
 /// The NAME.expected.json document (pretty-printed, keys in a fixed order):
 ///   {"name", "description", "direction": [x, y, z], "faces": [{"name",
 ///    "probe": [x, y, z], "normal": [x, y, z], "orientation", "access",

@@ -15,6 +15,7 @@ add_library(demold_core STATIC
   exact_worker.cpp
   hybrid.cpp
   inaccessible_type.cpp
+  mesh_export.cpp
   names.cpp
   parse_direction.cpp
   release_direction.cpp
@@ -29,7 +30,7 @@ add_library(demold_core STATIC
   sqlite_db.cpp)
 target_include_directories(demold_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(demold_core PUBLIC demold_brep demold_rays
+target_link_libraries(demold_core PUBLIC demold_brep demold_rays demold_mesh
                                   PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb
                                   SQLite::SQLite3)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})

@@ -123,7 +123,13 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.params = params;
   check_mode(params.mode);
   report.mode = params.mode;
-  LoadResult loaded = load_part(path, params.load);
+  const bool mesh = is_mesh_path(path);
+  if (mesh && params.mode != "fast")
+    throw Error(ExitCode::kBadOption,
+                "--mode " + params.mode + " needs a B-rep (STEP, IGES, BREP): '" +
+                    path + "' is a mesh, which only --mode fast analyzes");
+  LoadResult loaded = mesh ? load_mesh(path, params.load, params.mesh)
+                           : load_part(path, params.load);
   report.format = loaded.format;
   report.solid_errors = std::move(loaded.solid_errors);
   report.warnings = std::move(loaded.warnings);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "demold/error.hpp"
+#include "demold/mesh.hpp"
 #include "demold/screen.hpp"
 
 namespace demold {
@@ -20,7 +21,7 @@ bool is_part_file(const fs::path& p) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   return ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" ||
-         ext == ".brep";
+         ext == ".brep" || is_mesh_path(p.string());
 }
 
 uint64_t fnv1a(const char* data, size_t n,

@@ -17,6 +17,10 @@ void add_render_outputs(CLI::App* cmd, RenderOutputs& o, bool render_command) {
   cmd->add_option("--views", o.views,
                   "views side by side: iso, iso-, +d, -d (comma separated)")
       ->capture_default_str();
+  cmd->add_option("--mesh-out", o.mesh_out,
+                  "write the tessellation (a mesh input: its patches) as .ply "
+                  "or .om with face properties face_id, element, access, "
+                  "orientation, feature_id");
   cmd->add_option("--size", o.size, "image size WxH in pixels")
       ->capture_default_str();
 }
@@ -32,6 +36,7 @@ void write_render_outputs(const AnalysisReport& report,
       throw Error(ExitCode::kBadOption, "cannot write PNG to '" + o.png + "'");
   }
   if (!o.gltf.empty()) write_glb(report, o.gltf);
+  if (!o.mesh_out.empty()) write_mesh_out(report, o.mesh_out);
 }
 
 void add_render_command(CLI::App& app, RenderCommand& c,
@@ -39,7 +44,11 @@ void add_render_command(CLI::App& app, RenderCommand& c,
   c.cmd = app.add_subcommand(
       "render",
       "picture of the part coloured by mold element (CPU, no display)");
-  c.cmd->add_option("part", c.part, "STEP, IGES or BREP file")->required();
+  c.cmd
+      ->add_option("part", c.part,
+                   "STEP, IGES or BREP file, or a mesh (STL, OBJ, PLY, OFF: "
+                   "fast mode)")
+      ->required();
   c.cmd
       ->add_option("-d,--direction", c.direction,
                    "parting direction: x,y,z or +x, -y, z ...")
@@ -55,6 +64,15 @@ void add_render_command(CLI::App& app, RenderCommand& c,
       ->check(CLI::PositiveNumber);
   c.cmd->add_flag("--allow-invalid", params.load.allow_invalid,
                   "analyze solids that fail the validity check");
+  add_patch_angle_option(c.cmd, params);
+}
+
+void add_patch_angle_option(CLI::App* cmd, AnalyzeParams& params) {
+  cmd->add_option("--patch-angle", params.mesh.patch_angle_deg,
+                  "mesh inputs: neighbouring triangles within this dihedral "
+                  "angle (degrees) lie in one face")
+      ->check(CLI::Range(0.0, 90.0))
+      ->capture_default_str();
 }
 
 int run_render_command(const RenderCommand& c, const AnalyzeParams& params) {
@@ -64,7 +82,9 @@ int run_render_command(const RenderCommand& c, const AnalyzeParams& params) {
   opts.views = parse_views(c.out.views);
   parse_size(c.out.size, opts.width, opts.height);
   const Vec3 d = parse_direction(c.direction);
-  const AnalysisReport report = analyze_file(c.part, d, params);
+  AnalyzeParams run = params;
+  if (is_mesh_path(c.part)) run.mode = "fast";  // the only mode for a mesh
+  const AnalysisReport report = analyze_file(c.part, d, run);
   write_render_outputs(report, c.out);
   if (report.solids.empty())
     throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");

@@ -159,6 +159,10 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   report.input = path;
   report.direction = normalized(direction);
   params.recognize_features = false;
+  if (is_mesh_path(path))
+    throw Error(ExitCode::kBadOption,
+                "compare needs a B-rep (STEP, IGES, BREP): '" + path +
+                    "' is a mesh, which has no exact path to compare with");
   LoadResult loaded = load_part(path, params.load);
   if (loaded.solids.empty())
     throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");

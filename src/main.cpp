@@ -81,7 +81,11 @@ int main(int argc, char** argv) {
   bool quiet = false, no_heal = false;
   CLI::App* analyze =
       app.add_subcommand("analyze", "classify every face of a part along ±d");
-  analyze->add_option("part", part_path, "STEP, IGES or BREP file")->required();
+  analyze
+      ->add_option("part", part_path,
+                   "STEP, IGES or BREP file, or a mesh: STL, OBJ, PLY or OFF "
+                   "(fast mode only)")
+      ->required();
   analyze
       ->add_option("-d,--direction", direction_text,
                    "parting direction: x,y,z or +x, -y, z ..., or auto (the "
@@ -144,12 +148,16 @@ int main(int argc, char** argv) {
         "doubtful samples exact lines would confirm");
   };
   params.mode = "hybrid";  // the command line's default (issue 3)
-  analyze
-      ->add_option("--mode", params.mode,
-                   "fast (rays), exact (OCCT sweeps and booleans on every "
-                   "face) or hybrid (exact on the faces rays mark ambiguous)")
-      ->check(CLI::IsMember({"fast", "exact", "hybrid"}))
-      ->capture_default_str();
+  CLI::Option* mode_option =
+      analyze
+          ->add_option("--mode", params.mode,
+                       "fast (rays), exact (OCCT sweeps and booleans on every "
+                       "face) or hybrid (exact on the faces rays mark "
+                       "ambiguous); a mesh has no B-rep: fast, its default, "
+                       "is its only mode")
+          ->check(CLI::IsMember({"fast", "exact", "hybrid"}))
+          ->capture_default_str();
+  demold::add_patch_angle_option(analyze, params);
   add_exact_options(analyze);
 
   std::string compare_path, compare_direction, compare_json;
@@ -157,7 +165,9 @@ int main(int argc, char** argv) {
   demold::NaiveBaseline compare_naive;
   CLI::App* compare = app.add_subcommand(
       "compare", "fast, hybrid and exact on every face, and where they differ");
-  compare->add_option("part", compare_path, "STEP, IGES or BREP file")
+  compare
+      ->add_option("part", compare_path,
+                   "STEP, IGES or BREP file (not a mesh: it has no exact path)")
       ->required();
   compare
       ->add_option("-d,--direction", compare_direction,
@@ -223,6 +233,9 @@ int main(int argc, char** argv) {
     return fail(ExitCode::kBadOption, e.what());
   }
   params.load.heal = !no_heal;
+  // A mesh has fast mode only: without --mode it is what the user expects.
+  if (*analyze && mode_option->count() == 0 && demold::is_mesh_path(part_path))
+    params.mode = "fast";
   params.recognize_features = !no_features;
   demold::cap_address_space(max_memory_mb);
   // After the cap, which sizes the reservation; before any part is read.

@@ -149,7 +149,21 @@ std::string report_json(const AnalysisReport& r, int indent) {
                    {"lines_cast", s.exact.lines_cast},
                    {"lines_ms", s.exact.lines_ms}};
     json faces = json::array();
-    for (const FaceAccess& f : s.access.faces) faces.push_back(face_json(f));
+    for (const FaceAccess& f : s.access.faces) {
+      json jf = face_json(f);
+      // A mesh patch's fitted surface (mesh inputs only).
+      if (f.id >= 1 && f.id <= static_cast<FaceId>(s.part.faces.size()) &&
+          s.part.face(f.id).fitted) {
+        const SurfaceFit& fit = s.part.face(f.id).fit;
+        auto v = [](const Vec3& p) { return json::array({p.x, p.y, p.z}); };
+        jf["fit"] = {{"origin", v(fit.origin)},
+                     {"axis", v(fit.axis)},
+                     {"radius", fit.radius},
+                     {"half_angle_deg", fit.half_angle_deg},
+                     {"max_residual", fit.max_residual}};
+      }
+      faces.push_back(jf);
+    }
     add_features_json(js, faces, s.features);
     js["faces"] = faces;
     js["timings_ms"] = timings_json(s.timings);

@@ -10,6 +10,7 @@
 #include "demold/brep.hpp"
 #include "demold/features.hpp"
 #include "demold/hybrid.hpp"
+#include "demold/mesh.hpp"
 #include "demold/rays.hpp"
 
 namespace demold {
@@ -21,12 +22,15 @@ Vec3 parse_direction(const std::string& text);
 
 struct AnalyzeParams {
   LoadParams load;
+  /// How a mesh input (.stl, .obj, .ply, .off) becomes faces.
+  MeshParams mesh;
   SceneParams scene;
   AccessParams access;
   /// "fast" (rays only), "exact" (the exact path on every face) or "hybrid"
   /// (the exact path on the faces the rays mark ambiguous). The library
   /// defaults to fast (tests, benchmarks and batch screening rely on its
-  /// speed); the `demold analyze` command line defaults to hybrid.
+  /// speed); the `demold analyze` command line defaults to hybrid (fast for
+  /// a mesh). A mesh has no B-rep for the exact path: fast only.
   std::string mode = "fast";
   ExactParams exact;
   /// Ignore the direction given to analyze_file and choose one
@@ -86,8 +90,10 @@ struct AnalysisReport {
 
 SolidSummary summarize(const AccessResult& access, const FaceGraph& graph);
 
-/// Reads `path` and classifies every face of every solid along `direction`
-/// (unit). Throws demold::Error for bad input.
+/// Reads `path` (a B-rep file through load_part, a mesh through load_mesh)
+/// and classifies every face of every solid along `direction` (unit).
+/// Throws demold::Error for bad input; Error(kBadOption) for a mesh in a
+/// mode other than fast.
 AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
                             const AnalyzeParams& params = {});
 

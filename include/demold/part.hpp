@@ -33,7 +33,10 @@ enum class SurfaceType {
   kRevolution,
   kExtrusion,
   kOffset,
-  kOther
+  kOther,
+  /// A patch of a mesh input that fits no analytic surface (mesh inputs
+  /// only: their patches are otherwise plane, cylinder, cone or sphere).
+  kMesh
 };
 /// "plane", "cylinder", ... as written in reports.
 inline const char* surface_type_name(SurfaceType t) {
@@ -58,6 +61,8 @@ inline const char* surface_type_name(SurfaceType t) {
       return "extrusion";
     case SurfaceType::kOffset:
       return "offset";
+    case SurfaceType::kMesh:
+      return "mesh";
     case SurfaceType::kOther:
       break;
   }
@@ -109,10 +114,28 @@ struct FaceSample {
   bool interior() const { return !on_outer_wire && !strip_twin; }
 };
 
+/// The analytic surface fitted to a patch of a mesh input (mesh/): what a
+/// B-rep face knows from its geometry, a mesh patch learns by fitting.
+struct SurfaceFit {
+  /// Plane: a point on it; sphere: the centre; cylinder: a point on the
+  /// axis; cone: the apex.
+  Vec3 origin;
+  /// Plane: the unit outward normal; cylinder and cone: the unit axis (a
+  /// cone's points away from its apex); sphere: zero.
+  Vec3 axis;
+  double radius = 0;          ///< cylinder, sphere, mm (cone, plane: 0)
+  double half_angle_deg = 0;  ///< cone: between the axis and the surface
+  double max_residual = 0;    ///< largest vertex distance to the fit, mm
+};
+
 /// What the brep layer knows about one face.
 struct FaceData {
   FaceId id = 0;
   SurfaceType surface = SurfaceType::kOther;
+  /// Mesh inputs: whether `fit` holds the fitted surface (plane, cylinder,
+  /// cone or sphere); B-rep faces leave it false.
+  bool fitted = false;
+  SurfaceFit fit;
   double area = 0;  ///< exact area, mm^2
   BBox bbox;
   std::vector<uint32_t> triangles;     ///< indices into TaggedMesh::triangles

@@ -17,7 +17,7 @@ struct CatalogueEntry {
 };
 
 /// Collects the inputs: folders are searched recursively for .step/.stp/
-/// .iges/.igs/.brep (any case); any other file is a manifest, one path a
+/// .iges/.igs/.brep and meshes .stl/.obj/.ply/.off (any case); any other file is a manifest, one path a
 /// line (relative paths are relative to the manifest's folder), optionally
 /// followed by whitespace and a direction; '#' starts a comment. Sorted by
 /// path, duplicates removed. Throws Error(kUnreadableFile) for an input that

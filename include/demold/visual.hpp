@@ -61,6 +61,15 @@ std::vector<uint8_t> report_glb(const AnalysisReport& report);
 /// Writes report_glb to `path`; throws Error(kBadOption) when it cannot.
 void write_glb(const AnalysisReport& report, const std::string& path);
 
+/// Writes every solid's tagged mesh (--mesh-out, .ply or .om through
+/// OpenMesh) with integer face properties per triangle: face_id, solid,
+/// element and shown_as (Element: 0 cavity, 1 core, 2 core_cavity,
+/// 3 side_core, 4 additional, 5 unknown), access (Access: 0 fully
+/// accessible, 1 fully inaccessible, 2 partially accessible, 3 unknown),
+/// orientation (Orientation: 0 positive, 1 negative, 2 perpendicular,
+/// 3 dual, 4 unknown) and feature_id (0: none). Throws Error(kBadOption).
+void write_mesh_out(const AnalysisReport& report, const std::string& path);
+
 /// The HTML report of a results database: DIR/index.html (sortable,
 /// filterable part table with thumbnails), DIR/part-<id>.html (render,
 /// face and feature tables) and DIR/img/<id>.png from the database's
