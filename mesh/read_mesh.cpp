@@ -298,7 +298,11 @@ TriMesh build_from_soup(const Soup& soup, RepairReport& report) {
     auto f = mesh.add_face(vh[t[0]], vh[t[1]], vh[t[2]]);
     if (f.is_valid()) continue;
     TriMesh::VertexHandle copy[3];
-    for (int k = 0; k < 3; ++k) copy[k] = mesh.add_vertex(mesh.point(vh[t[k]]));
+    for (int k = 0; k < 3; ++k) {
+      // A copy: add_vertex may move the points point() refers to.
+      const TriMesh::Point p = mesh.point(vh[t[k]]);
+      copy[k] = mesh.add_vertex(p);
+    }
     f = mesh.add_face(copy[0], copy[1], copy[2]);
     if (f.is_valid()) mesh.status(f).set_fixed_nonmanifold(true);
   }

@@ -32,8 +32,11 @@ void write_tagged_mesh(const std::string& path, const TaggedMesh& tagged,
                            mesh.vertex_handle(t[2]));
     if (f.is_valid()) continue;
     Mesh::VertexHandle copy[3];
-    for (int k = 0; k < 3; ++k)
-      copy[k] = mesh.add_vertex(mesh.point(mesh.vertex_handle(t[k])));
+    for (int k = 0; k < 3; ++k) {
+      // A copy: add_vertex may move the points point() refers to.
+      const Mesh::Point p = mesh.point(mesh.vertex_handle(t[k]));
+      copy[k] = mesh.add_vertex(p);
+    }
     f = mesh.add_face(copy[0], copy[1], copy[2]);
     if (!f.is_valid())
       throw Error(ExitCode::kInternal, "--mesh-out: cannot add a triangle");
