@@ -7,7 +7,8 @@ add_library(demold_datasets STATIC
   parts_features_paper.cpp
   parts_paper.cpp
   parts_undercuts.cpp
-  dataset_io.cpp)
+  dataset_io.cpp
+  sphere_pockets.cpp)
 target_include_directories(demold_datasets PUBLIC
   ${PROJECT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/datasets)

@@ -7,7 +7,9 @@
 // deflection REL of the part's diagonal (binary STL, OCCT's StlAPI).
 // demold-datasets --stl-part NAME OUT.stl TRIANGLES: one labelled or feature
 // part as an STL of at least TRIANGLES triangles (the deflection halved until
-// it has them; the mesh benchmark).
+// it has them).
+// demold-datasets --sphere-pockets OUT.stl TRIANGLES: the mesh benchmark's
+// sphere with pockets (sphere_pockets.hpp).
 
 #include <exception>
 #include <filesystem>
@@ -18,6 +20,7 @@
 
 #include "dataset_io.hpp"
 #include "feature_parts.hpp"
+#include "sphere_pockets.hpp"
 #include "labelled_parts.hpp"
 
 namespace fs = std::filesystem;
@@ -51,12 +54,20 @@ int stl_part(const std::string& name, const std::string& out, long wanted) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--sphere-pockets") {
+    const size_t n =
+        ds::write_sphere_with_pockets(argv[2], std::atol(argv[3]));
+    std::cerr << "demold-datasets: sphere with pockets: " << n
+              << " triangles -> " << argv[2] << '\n';
+    return 0;
+  }
   const bool stl_one = argc == 5 && std::string(argv[1]) == "--stl-part";
   const bool with_stl = argc == 4 && std::string(argv[2]) == "--stl";
   if (!(argc == 2 || with_stl || stl_one) ||
       std::string(argv[1]) == "--help") {
     std::cerr << "usage: demold-datasets OUTDIR [--stl REL_DEFLECTION]\n"
-                 "       demold-datasets --stl-part NAME OUT.stl TRIANGLES\n";
+                 "       demold-datasets --stl-part NAME OUT.stl TRIANGLES\n"
+                 "       demold-datasets --sphere-pockets OUT.stl TRIANGLES\n";
     return 2;
   }
   try {

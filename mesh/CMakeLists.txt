@@ -13,5 +13,6 @@ target_include_directories(demold_mesh
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(demold_mesh PUBLIC OpenMeshCore PRIVATE Eigen3::Eigen)
-target_compile_options(demold_mesh PRIVATE ${DEMOLD_WARNINGS})
+# OpenMesh's PropertyT<Vec3d>::push_back trips -Wmaybe-uninitialized.
+target_compile_options(demold_mesh PRIVATE ${DEMOLD_WARNINGS} -Wno-maybe-uninitialized)
 target_compile_features(demold_mesh PUBLIC cxx_std_17)

@@ -69,13 +69,13 @@ LoadResult load_mesh(const std::string& path, const LoadParams& load,
   using namespace mesh_detail;
   LoadResult result;
   const auto read_start = std::chrono::steady_clock::now();
-  TriMesh read = read_with_openmesh(path, result.format);
+  TriMesh mesh;
+  read_with_openmesh(path, result.format, mesh);
   result.timings.read = ms_since(read_start);
 
   const auto repair_start = std::chrono::steady_clock::now();
   RepairReport report;
-  TriMesh mesh =
-      repair_mesh(std::move(read), result.format != "stl", report);
+  repair_mesh(mesh, result.format != "stl", report);
   result.timings.heal = ms_since(repair_start);
   const std::string where = "'" + path + "': ";
   if (mesh.n_faces() == 0)

@@ -47,10 +47,12 @@ struct RepairReport {
   double volume = 0;               ///< signed, after orientation, mm^3
 };
 
-/// Reads `path` with OpenMesh's IO (format by extension, any case);
+/// Reads `path` into `mesh` with OpenMesh's IO (format by extension, any
+/// case; a binary STL through a faster reader of its own, read_mesh.cpp);
 /// `format` gets "stl", "obj", "ply" or "off". Throws
 /// Error(kUnreadableFile).
-TriMesh read_with_openmesh(const std::string& path, std::string& format);
+void read_with_openmesh(const std::string& path, std::string& format,
+                        TriMesh& mesh);
 
 /// The safe repairs (read_mesh.cpp): exact duplicate vertices merged (when
 /// `merge_vertices`; OpenMesh's STL reader merges them itself), degenerate
@@ -58,8 +60,8 @@ TriMesh read_with_openmesh(const std::string& path, std::string& format);
 /// manifold edges, closed outer shells turned outward. A triangle OpenMesh
 /// cannot attach (a non-manifold edge or vertex) sits on its own copies of
 /// its corners, flagged fixed_nonmanifold. Fills `report` (holes, area,
-/// volume).
-TriMesh repair_mesh(TriMesh read, bool merge_vertices, RepairReport& report);
+/// volume). In place: OpenMesh's meshes copy, they do not move.
+void repair_mesh(TriMesh& mesh, bool merge_vertices, RepairReport& report);
 
 /// The smooth patches: region growing over edges whose dihedral angle is at
 /// most `max_angle_deg`. Returns the 1-based patch of every face (by face

@@ -210,6 +210,7 @@ PartData build_part(const TriMesh& trimesh, const std::vector<int32_t>& patch,
 
   // Each patch on its own copies of its vertices (TaggedMesh's contract).
   TaggedMesh& mesh = part.mesh;
+  mesh.vertices.reserve(trimesh.n_vertices() + trimesh.n_vertices() / 8);
   mesh.triangles.reserve(trimesh.n_faces());
   mesh.triangle_face.reserve(trimesh.n_faces());
   std::vector<uint32_t> tagged_of(trimesh.n_faces(), 0);
@@ -225,6 +226,8 @@ PartData build_part(const TriMesh& trimesh, const std::vector<int32_t>& patch,
     face.surface = fit.type;
     face.fitted = fit.type != SurfaceType::kMesh;
     face.fit = fit.fit;
+    face.triangles.reserve(faces_of[p].size());
+    face.triangle_normals.reserve(faces_of[p].size());
     for (int fi : faces_of[p]) {
       std::array<uint32_t, 3> tri{};
       int k = 0;

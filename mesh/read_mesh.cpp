@@ -8,6 +8,8 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
+#include <cstdlib>
+#include <cstring>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -38,9 +40,89 @@ bool binary_stl(const std::string& path) {
   return !ec && size == 84 + 50ull * count;
 }
 
+/// Adds a triangle; one OpenMesh refuses (its edge or vertex would become
+/// non-manifold) goes on copies of its corners, flagged fixed_nonmanifold,
+/// as OpenMesh's importer does.
+void add_triangle(TriMesh& mesh, TriMesh::VertexHandle a,
+                  TriMesh::VertexHandle b, TriMesh::VertexHandle c) {
+  if (mesh.add_face(a, b, c).is_valid()) return;
+  TriMesh::VertexHandle copy[3];
+  const TriMesh::VertexHandle corner[3] = {a, b, c};
+  for (int k = 0; k < 3; ++k) {
+    // A copy: add_vertex may move the points point() refers to.
+    const TriMesh::Point p = mesh.point(corner[k]);
+    copy[k] = mesh.add_vertex(p);
+  }
+  const auto f = mesh.add_face(copy[0], copy[1], copy[2]);
+  if (f.is_valid()) mesh.status(f).set_fixed_nonmanifold(true);
+}
+
+/// Binary STL without OpenMesh's reader, which spends most of its time in
+/// an ordered map merging the corners (scripts/bench-mesh.sh): the corners
+/// are merged by their exact coordinates in a hash table, as OpenMesh's
+/// reader merges equal points, and the triangles go to the half-edge mesh
+/// in file order. Degenerate triangles (a repeated corner) are skipped, as
+/// OpenMesh's importer skips them.
+bool read_binary_stl(const std::string& path, TriMesh& mesh) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec || size < 84) return false;
+  std::vector<char> bytes(size);
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) return false;
+  uint32_t n = 0;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  if (bytes.size() != 84 + 50ull * n) return false;
+  size_t slots = 1;
+  while (slots < 4ull * n) slots <<= 1;
+  std::vector<uint32_t> table(slots, UINT32_MAX);
+  std::vector<std::array<uint32_t, 3>> keys;
+  keys.reserve(n / 2 + 8);
+  std::vector<uint32_t> corners(3ull * n);
+  for (uint32_t t = 0; t < n; ++t) {
+    const char* rec = bytes.data() + 84 + 50ull * t + 12;
+    for (int k = 0; k < 3; ++k) {
+      float xyz[3];
+      std::memcpy(xyz, rec + 12 * k, 12);
+      std::array<uint32_t, 3> key;
+      for (int i = 0; i < 3; ++i) {
+        if (xyz[i] == 0.0f) xyz[i] = 0.0f;  // -0 and +0 are one point
+        std::memcpy(&key[i], &xyz[i], 4);
+      }
+      uint64_t h = key[0] * 0x9E3779B97F4A7C15ull;
+      h = (h ^ key[1]) * 0xC2B2AE3D27D4EB4Full;
+      h = (h ^ key[2]) * 0x165667B19E3779F9ull;
+      size_t slot = (h >> 20) & (slots - 1);
+      while (table[slot] != UINT32_MAX && keys[table[slot]] != key)
+        slot = (slot + 1) & (slots - 1);
+      if (table[slot] == UINT32_MAX) {
+        table[slot] = static_cast<uint32_t>(keys.size());
+        keys.push_back(key);
+      }
+      corners[3ull * t + k] = table[slot];
+    }
+  }
+  table = {};
+  mesh.reserve(keys.size(), 3ull * n / 2, n);
+  std::vector<TriMesh::VertexHandle> vh(keys.size());
+  for (size_t i = 0; i < keys.size(); ++i) {
+    float xyz[3];
+    std::memcpy(xyz, keys[i].data(), 12);
+    vh[i] = mesh.add_vertex({xyz[0], xyz[1], xyz[2]});
+  }
+  for (uint32_t t = 0; t < n; ++t) {
+    const uint32_t a = corners[3ull * t], b = corners[3ull * t + 1],
+                   c = corners[3ull * t + 2];
+    if (a == b || b == c || a == c) continue;
+    add_triangle(mesh, vh[a], vh[b], vh[c]);
+  }
+  return true;
+}
+
 }  // namespace
 
-TriMesh read_with_openmesh(const std::string& path, std::string& format) {
+void read_with_openmesh(const std::string& path, std::string& format,
+                        TriMesh& mesh) {
   static std::once_flag silenced;
   std::call_once(silenced, [] {
     omerr().disable();
@@ -53,10 +135,12 @@ TriMesh read_with_openmesh(const std::string& path, std::string& format) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw Error(ExitCode::kUnreadableFile, "cannot read '" + path + "'");
-  TriMesh mesh;
+  mesh.clear();
   OpenMesh::IO::Options options;
   bool ok = false;
-  if (std::filesystem::path(path).extension().string() == ext) {
+  if (format == "stl" && binary_stl(path) && !std::getenv("DEMOLD_OPENMESH_STL")) {
+    ok = read_binary_stl(path, mesh);
+  } else if (std::filesystem::path(path).extension().string() == ext) {
     ok = OpenMesh::IO::read_mesh(mesh, path, options);
   } else {
     // OpenMesh picks its reader by the file name's extension as written:
@@ -69,7 +153,6 @@ TriMesh read_with_openmesh(const std::string& path, std::string& format) {
   if (!ok)
     throw Error(ExitCode::kUnreadableFile,
                 "cannot parse '" + path + "' as " + format);
-  return mesh;
 }
 
 namespace {
@@ -285,8 +368,8 @@ Soup soup_of(const TriMesh& mesh) {
 /// The half-edge mesh of a soup; a triangle OpenMesh refuses (its edge or
 /// vertex would become non-manifold) is added on copies of its corners and
 /// flagged fixed_nonmanifold.
-TriMesh build_from_soup(const Soup& soup, RepairReport& report) {
-  TriMesh mesh;
+void build_from_soup(const Soup& soup, TriMesh& mesh) {
+  mesh.clear();
   mesh.reserve(soup.points.size(), 3 * soup.triangles.size() / 2,
                soup.triangles.size());
   std::vector<TriMesh::VertexHandle> vh(soup.points.size());
@@ -294,27 +377,15 @@ TriMesh build_from_soup(const Soup& soup, RepairReport& report) {
     const Vec3& p = soup.points[i];
     vh[i] = mesh.add_vertex({p.x, p.y, p.z});
   }
-  for (const auto& t : soup.triangles) {
-    auto f = mesh.add_face(vh[t[0]], vh[t[1]], vh[t[2]]);
-    if (f.is_valid()) continue;
-    TriMesh::VertexHandle copy[3];
-    for (int k = 0; k < 3; ++k) {
-      // A copy: add_vertex may move the points point() refers to.
-      const TriMesh::Point p = mesh.point(vh[t[k]]);
-      copy[k] = mesh.add_vertex(p);
-    }
-    f = mesh.add_face(copy[0], copy[1], copy[2]);
-    if (f.is_valid()) mesh.status(f).set_fixed_nonmanifold(true);
-  }
-  (void)report;
-  return mesh;
+  for (const auto& t : soup.triangles)
+    add_triangle(mesh, vh[t[0]], vh[t[1]], vh[t[2]]);
 }
 
 /// Whether every outer shell of `mesh` already bounds a positive volume.
 bool outward(const TriMesh& mesh) {
-  const Soup soup = soup_of(mesh);
+  const size_t m = mesh.n_faces();
   Components comps;
-  comps.of.assign(soup.triangles.size(), UINT32_MAX);
+  comps.of.assign(m, UINT32_MAX);
   std::vector<uint32_t> stack;
   for (auto seed : mesh.faces()) {
     if (comps.of[seed.idx()] != UINT32_MAX) continue;
@@ -325,14 +396,32 @@ bool outward(const TriMesh& mesh) {
     while (!stack.empty()) {
       const auto f = mesh.face_handle(stack.back());
       stack.pop_back();
-      for (auto g : mesh.ff_range(f))
-        if (comps.of[g.idx()] == UINT32_MAX) {
+      for (auto h : mesh.fh_range(f)) {
+        const auto g = mesh.opposite_face_handle(h);
+        if (g.is_valid() && comps.of[g.idx()] == UINT32_MAX) {
           comps.of[g.idx()] = c;
           stack.push_back(static_cast<uint32_t>(g.idx()));
         }
+      }
     }
   }
-  measure_components(soup, comps);
+  // Boxes, then volumes about each box's centre.
+  auto corners = [&](TriMesh::FaceHandle f, Vec3 c[3]) {
+    auto h = mesh.halfedge_handle(f);
+    for (int k = 0; k < 3; ++k, h = mesh.next_halfedge_handle(h))
+      c[k] = to_vec3(mesh.point(mesh.from_vertex_handle(h)));
+  };
+  Vec3 c[3];
+  for (auto f : mesh.faces()) {
+    corners(f, c);
+    for (const Vec3& p : c) comps.box[comps.of[f.idx()]].add(p);
+  }
+  comps.volume.assign(comps.box.size(), 0.0);
+  for (auto f : mesh.faces()) {
+    corners(f, c);
+    const uint32_t k = comps.of[f.idx()];
+    comps.volume[k] += signed_volume(c[0], c[1], c[2], center_of(comps.box[k]));
+  }
   const std::vector<char> inner = inner_components(comps);
   for (size_t c = 0; c < comps.box.size(); ++c)
     if (!inner[c] && comps.volume[c] < 0) return false;
@@ -391,26 +480,24 @@ size_t count_exact_duplicates(const TriMesh& mesh) {
 
 }  // namespace
 
-TriMesh repair_mesh(TriMesh read, bool merge_vertices, RepairReport& report) {
+void repair_mesh(TriMesh& mesh, bool merge_vertices, RepairReport& report) {
   size_t detached = 0;
-  for (auto f : read.faces()) detached += read.status(f).fixed_nonmanifold();
-  const bool duplicates = merge_vertices && count_exact_duplicates(read) > 0;
-  if (detached == 0 && !duplicates && outward(read)) {
-    measure(read, report);
-    return read;
+  for (auto f : mesh.faces()) detached += mesh.status(f).fixed_nonmanifold();
+  const bool duplicates = merge_vertices && count_exact_duplicates(mesh) > 0;
+  if (detached == 0 && !duplicates && outward(mesh)) {
+    measure(mesh, report);
+    return;
   }
   // OpenMesh's importer adds a triangle it cannot attach on copies of its
   // corners: merging exact duplicates puts it back in the soup.
-  Soup soup = soup_of(read);
-  read.clear();
+  Soup soup = soup_of(mesh);
   report.merged_vertices = merge_exact_duplicates(soup);
   if (detached > 0 && report.merged_vertices >= 3 * detached)
     report.merged_vertices -= 3 * detached;
   drop_bad_triangles(soup, report);
   orient_soup(soup, report);
-  TriMesh mesh = build_from_soup(soup, report);
+  build_from_soup(soup, mesh);
   measure(mesh, report);
-  return mesh;
 }
 
 }  // namespace demold::mesh_detail

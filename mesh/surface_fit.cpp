@@ -35,6 +35,10 @@ struct PatchGeometry {
 PatchGeometry gather(const TriMesh& mesh, const std::vector<int>& faces) {
   PatchGeometry g;
   std::vector<int> vertices;
+  vertices.reserve(3 * faces.size());
+  g.areas.reserve(faces.size());
+  g.normals.reserve(faces.size());
+  g.centroids.reserve(faces.size());
   BBox box;
   for (int fi : faces) {
     const auto f = mesh.face_handle(fi);
@@ -54,6 +58,7 @@ PatchGeometry gather(const TriMesh& mesh, const std::vector<int>& faces) {
   std::sort(vertices.begin(), vertices.end());
   vertices.erase(std::unique(vertices.begin(), vertices.end()),
                  vertices.end());
+  g.points.reserve(vertices.size());
   for (int v : vertices) {
     g.points.push_back(to_vec3(mesh.point(mesh.vertex_handle(v))));
     box.add(g.points.back());
