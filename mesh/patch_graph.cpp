@@ -63,11 +63,18 @@ void build_patch_graph(const TriMesh& mesh, const std::vector<int32_t>& patch,
   // Corners: where three or more patches meet, a hole's rim, or a vertex
   // with other than two border edges.
   const size_t nv = mesh.n_vertices();
-  std::vector<char> corner(nv, 0);
+  std::vector<char> corner(nv, 0), on_border(nv, 0);
+  // Only the vertices of border edges can be corners.
+  for (auto e : mesh.edges())
+    if (border(e)) {
+      const auto h = mesh.halfedge_handle(e, 0);
+      on_border[mesh.from_vertex_handle(h).idx()] = 1;
+      on_border[mesh.to_vertex_handle(h).idx()] = 1;
+    }
   for (auto v : mesh.vertices()) {
+    if (!on_border[v.idx()]) continue;
     int borders = 0;
     for (auto e : mesh.ve_range(v)) borders += border(e);
-    if (borders == 0) continue;
     int32_t seen[3] = {0, 0, 0};
     int distinct = 0;
     for (auto f : mesh.vf_range(v)) {

@@ -13,6 +13,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <numeric>
 
@@ -67,12 +68,14 @@ bool read_binary_stl(const std::string& path, TriMesh& mesh) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   if (ec || size < 84) return false;
-  std::vector<char> bytes(size);
+  // Not value-initialised: zeroing 50 MB first costs as much as reading it.
+  const std::unique_ptr<char[]> buffer(new char[size]);
+  const char* bytes = buffer.get();
   std::ifstream in(path, std::ios::binary);
-  if (!in.read(bytes.data(), static_cast<std::streamsize>(size))) return false;
+  if (!in.read(buffer.get(), static_cast<std::streamsize>(size))) return false;
   uint32_t n = 0;
-  std::memcpy(&n, bytes.data() + 80, 4);
-  if (bytes.size() != 84 + 50ull * n) return false;
+  std::memcpy(&n, bytes + 80, 4);
+  if (size != 84 + 50ull * n) return false;
   size_t slots = 1;
   while (slots < 4ull * n) slots <<= 1;
   std::vector<uint32_t> table(slots, UINT32_MAX);
@@ -80,7 +83,7 @@ bool read_binary_stl(const std::string& path, TriMesh& mesh) {
   keys.reserve(n / 2 + 8);
   std::vector<uint32_t> corners(3ull * n);
   for (uint32_t t = 0; t < n; ++t) {
-    const char* rec = bytes.data() + 84 + 50ull * t + 12;
+    const char* rec = bytes + 84 + 50ull * t + 12;
     for (int k = 0; k < 3; ++k) {
       float xyz[3];
       std::memcpy(xyz, rec + 12 * k, 12);

@@ -55,9 +55,20 @@ PatchGeometry gather(const TriMesh& mesh, const std::vector<int>& faces) {
     g.normals.push_back(normalized(c));
     g.centroids.push_back((p[0] + p[1] + p[2]) / 3.0);
   }
-  std::sort(vertices.begin(), vertices.end());
-  vertices.erase(std::unique(vertices.begin(), vertices.end()),
-                 vertices.end());
+  // Each vertex once, in first-seen order (a stamp, not a sort: a patch
+  // can hold most of a million triangles).
+  // Cleared after use, so that a mesh of many small patches costs no
+  // pass over all its vertices per patch.
+  static thread_local std::vector<char> seen;
+  if (seen.size() < mesh.n_vertices()) seen.assign(mesh.n_vertices(), 0);
+  size_t kept = 0;
+  for (int v : vertices)
+    if (!seen[v]) {
+      seen[v] = 1;
+      vertices[kept++] = v;
+    }
+  vertices.resize(kept);
+  for (int v : vertices) seen[v] = 0;
   g.points.reserve(vertices.size());
   for (int v : vertices) {
     g.points.push_back(to_vec3(mesh.point(mesh.vertex_handle(v))));
