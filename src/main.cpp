@@ -302,6 +302,11 @@ int main(int argc, char** argv) {
           std::chrono::duration<double>(std::atof(delay)));
     const demold::AnalysisReport report =
         demold::analyze_file(part_path, d, params);
+    // A mesh's repairs and defects (flipped normals, holes, non-manifold
+    // edges) also go to stderr: the table may be off and the JSON unread.
+    if (demold::is_mesh_path(part_path))
+      for (const std::string& w : report.warnings)
+        std::cerr << "demold: warning: " << w << std::endl;
     const bool json_to_stdout = json_path == "-";
     if (!quiet && !json_to_stdout)
       demold::print_report_table(std::cout, report);

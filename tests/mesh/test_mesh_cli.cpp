@@ -125,6 +125,36 @@ TEST_F(MeshCli, OpenMeshExitsWithNoSolid) {
   EXPECT_NE(r.err.find("bounds no volume"), std::string::npos) << r.err;
 }
 
+TEST_F(MeshCli, RepairWarningsGoToStderrAndTheReport) {
+  const fs::path flipped = dir_ / "flipped.obj";
+  {
+    // A cube whose first facet is wound the wrong way.
+    std::ofstream out(flipped);
+    for (int i = 0; i < 8; ++i)
+      out << "v " << (i & 1) * 10 << " " << ((i >> 1) & 1) * 10 << " "
+          << ((i >> 2) & 1) * 10 << "\n";
+    const int q[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                         {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+    bool first = true;
+    for (const auto& f : q) {
+      if (first)
+        out << "f " << f[0] + 1 << " " << f[2] + 1 << " " << f[1] + 1 << "\n";
+      else
+        out << "f " << f[0] + 1 << " " << f[1] + 1 << " " << f[2] + 1 << "\n";
+      first = false;
+      out << "f " << f[0] + 1 << " " << f[2] + 1 << " " << f[3] + 1 << "\n";
+    }
+  }
+  const CliRun r = run("analyze " + flipped.string() + " -d +z --json -");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("demold: warning: solid 1: flipped normals"),
+            std::string::npos)
+      << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_EQ(j["solids"][0]["faces"].size(), 6u);
+}
+
 TEST_F(MeshCli, ExactHybridAndCompareOnAMeshAreBadOptions) {
   const std::string part = stl("t_slot");
   for (const std::string mode : {"hybrid", "exact"}) {
