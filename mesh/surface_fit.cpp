@@ -25,12 +25,29 @@ namespace {
 Eigen::Vector3d E(const Vec3& v) { return {v.x, v.y, v.z}; }
 Vec3 V(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+/// Most facets and vertices a fit is estimated from: a patch of a
+/// million triangles is fitted from an even stride of them, and its
+/// residual is checked on every vertex only once the stride fits.
+constexpr size_t kMaxEstimate = 8192;
+
 struct PatchGeometry {
   std::vector<Vec3> points;  ///< its vertices, each once
-  std::vector<Vec3> centroids, normals;
+  std::vector<Vec3> sample;  ///< an even stride of `points` (estimation)
+  std::vector<Vec3> centroids, normals;  ///< of a stride of the facets
   std::vector<double> areas;
   double diagonal = 0;
 };
+
+/// The largest distance `distance(p)` over the sample, and when that is
+/// within `tol`, over every vertex.
+template <class F>
+double worst_residual(const PatchGeometry& g, double tol, F distance) {
+  double worst = 0;
+  for (const Vec3& p : g.sample) worst = std::max(worst, distance(p));
+  if (!(worst <= tol)) return worst;
+  for (const Vec3& p : g.points) worst = std::max(worst, distance(p));
+  return worst;
+}
 
 PatchGeometry gather(const TriMesh& mesh, const std::vector<int>& faces) {
   PatchGeometry g;
@@ -40,14 +57,16 @@ PatchGeometry gather(const TriMesh& mesh, const std::vector<int>& faces) {
   g.normals.reserve(faces.size());
   g.centroids.reserve(faces.size());
   BBox box;
-  for (int fi : faces) {
-    const auto f = mesh.face_handle(fi);
+  const size_t stride = std::max<size_t>(1, faces.size() / kMaxEstimate);
+  for (size_t i = 0; i < faces.size(); ++i) {
+    const auto f = mesh.face_handle(faces[i]);
     Vec3 p[3];
     int k = 0;
     for (auto v : mesh.fv_range(f)) {
       if (k < 3) p[k++] = to_vec3(mesh.point(v));
       vertices.push_back(v.idx());
     }
+    if (i % stride) continue;
     const Vec3 c = cross(p[1] - p[0], p[2] - p[0]);
     const double area = 0.5 * norm(c);
     if (!(area > 0)) continue;
@@ -75,6 +94,8 @@ PatchGeometry gather(const TriMesh& mesh, const std::vector<int>& faces) {
     box.add(g.points.back());
   }
   g.diagonal = box.diagonal();
+  const size_t every = std::max<size_t>(1, g.points.size() / kMaxEstimate);
+  for (size_t i = 0; i < g.points.size(); i += every) g.sample.push_back(g.points[i]);
   return g;
 }
 
@@ -91,15 +112,15 @@ bool fit_plane(const PatchGeometry& g, double tol, PatchFit& out) {
   Vec3 mean_normal, o;
   for (size_t i = 0; i < g.normals.size(); ++i)
     mean_normal += g.areas[i] * g.normals[i];
-  for (const Vec3& p : g.points) o += p;
-  o = o / static_cast<double>(g.points.size());
+  for (const Vec3& p : g.sample) o += p;
+  o = o / static_cast<double>(g.sample.size());
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  for (const Vec3& p : g.points) C += E(p - o) * E(p - o).transpose();
+  for (const Vec3& p : g.sample) C += E(p - o) * E(p - o).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
   Vec3 n = V(es.eigenvectors().col(0));
   if (dot(n, mean_normal) < 0) n = -n;
-  double worst = 0;
-  for (const Vec3& p : g.points) worst = std::max(worst, std::abs(dot(p - o, n)));
+  const double worst = worst_residual(
+      g, tol, [&](const Vec3& p) { return std::abs(dot(p - o, n)); });
   if (!(worst <= tol)) return false;
   out.type = SurfaceType::kPlane;
   out.fit.origin = o;
@@ -122,10 +143,10 @@ bool fit_sphere(const PatchGeometry& g, double tol, PatchFit& out) {
   if (!(es.eigenvalues()(0) > 1e-4 * es.eigenvalues()(2))) return false;
   const Vec3 c = V(M.ldlt().solve(rhs));
   double r = 0;
-  for (const Vec3& p : g.points) r += norm(p - c);
-  r /= static_cast<double>(g.points.size());
-  double worst = 0;
-  for (const Vec3& p : g.points) worst = std::max(worst, std::abs(norm(p - c) - r));
+  for (const Vec3& p : g.sample) r += norm(p - c);
+  r /= static_cast<double>(g.sample.size());
+  const double worst = worst_residual(
+      g, tol, [&](const Vec3& p) { return std::abs(norm(p - c) - r); });
   if (!(worst <= tol) || !(r > 0)) return false;
   out.type = SurfaceType::kSphere;
   out.fit.origin = c;
@@ -174,11 +195,11 @@ bool fit_cylinder(const PatchGeometry& g, double tol, double part_size,
   Vec3 c0;
   if (!axis_point(g, a, c0)) return false;
   double r = 0;
-  for (const Vec3& p : g.points) r += distance_to_axis(p, c0, a);
-  r /= static_cast<double>(g.points.size());
-  double worst = 0;
-  for (const Vec3& p : g.points)
-    worst = std::max(worst, std::abs(distance_to_axis(p, c0, a) - r));
+  for (const Vec3& p : g.sample) r += distance_to_axis(p, c0, a);
+  r /= static_cast<double>(g.sample.size());
+  const double worst = worst_residual(g, tol, [&](const Vec3& p) {
+    return std::abs(distance_to_axis(p, c0, a) - r);
+  });
   if (!(worst <= tol) || !(r > 0) || r > 100 * part_size) return false;
   out.type = SurfaceType::kCylinder;
   out.fit.origin = c0;
@@ -210,8 +231,8 @@ bool fit_cone(const PatchGeometry& g, double tol, PatchFit& out) {
   if (!axis_point(g, a, c0)) return false;
   // rho = r0 + k h by least squares over the vertices.
   double sh = 0, sr = 0, shh = 0, shr = 0;
-  const double n = static_cast<double>(g.points.size());
-  for (const Vec3& p : g.points) {
+  const double n = static_cast<double>(g.sample.size());
+  for (const Vec3& p : g.sample) {
     const double h = dot(p - c0, a), rho = distance_to_axis(p, c0, a);
     sh += h;
     sr += rho;
@@ -223,11 +244,10 @@ bool fit_cone(const PatchGeometry& g, double tol, PatchFit& out) {
   double k = (n * shr - sh * sr) / det;
   const double r0 = (sr - k * sh) / n;
   if (std::abs(k) < std::tan(0.5 * M_PI / 180.0)) return false;  // cylinder
-  double worst = 0;
-  for (const Vec3& p : g.points) {
+  const double worst = worst_residual(g, tol, [&](const Vec3& p) {
     const double h = dot(p - c0, a), rho = distance_to_axis(p, c0, a);
-    worst = std::max(worst, std::abs(rho - (r0 + k * h)) / std::sqrt(1 + k * k));
-  }
+    return std::abs(rho - (r0 + k * h)) / std::sqrt(1 + k * k);
+  });
   if (!(worst <= tol)) return false;
   Vec3 apex = c0 + a * (-r0 / k);
   if (k < 0) {
