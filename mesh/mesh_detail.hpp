@@ -17,9 +17,8 @@ namespace demold::mesh_detail {
 struct MeshTraits : OpenMesh::DefaultTraits {
   using Point = OpenMesh::Vec3d;
   using Normal = OpenMesh::Vec3d;
-  VertexAttributes(OpenMesh::Attributes::Status);
+  // Faces only: fixed_nonmanifold marks a detached triangle.
   FaceAttributes(OpenMesh::Attributes::Status);
-  EdgeAttributes(OpenMesh::Attributes::Status);
 };
 /// The half-edge mesh of a part, in double precision.
 using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
