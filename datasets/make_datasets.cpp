@@ -11,17 +11,17 @@
 // demold-datasets --sphere-pockets OUT.stl TRIANGLES: the mesh benchmark's
 // sphere with pockets (sphere_pockets.hpp).
 
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 
 #include "dataset_io.hpp"
 #include "feature_parts.hpp"
-#include "sphere_pockets.hpp"
 #include "labelled_parts.hpp"
+#include "sphere_pockets.hpp"
 
 namespace fs = std::filesystem;
 namespace ds = demold::datasets;
@@ -46,8 +46,8 @@ int stl_part(const std::string& name, const std::string& out, long wanted) {
       return 0;
     }
   }
-  std::cerr << "demold-datasets: error: " << name << " never reached "
-            << wanted << " triangles\n";
+  std::cerr << "demold-datasets: error: " << name << " never reached " << wanted
+            << " triangles\n";
   return 1;
 }
 
@@ -55,16 +55,14 @@ int stl_part(const std::string& name, const std::string& out, long wanted) {
 
 int main(int argc, char** argv) {
   if (argc == 4 && std::string(argv[1]) == "--sphere-pockets") {
-    const size_t n =
-        ds::write_sphere_with_pockets(argv[2], std::atol(argv[3]));
+    const size_t n = ds::write_sphere_with_pockets(argv[2], std::atol(argv[3]));
     std::cerr << "demold-datasets: sphere with pockets: " << n
               << " triangles -> " << argv[2] << '\n';
     return 0;
   }
   const bool stl_one = argc == 5 && std::string(argv[1]) == "--stl-part";
   const bool with_stl = argc == 4 && std::string(argv[2]) == "--stl";
-  if (!(argc == 2 || with_stl || stl_one) ||
-      std::string(argv[1]) == "--help") {
+  if (!(argc == 2 || with_stl || stl_one) || std::string(argv[1]) == "--help") {
     std::cerr << "usage: demold-datasets OUTDIR [--stl REL_DEFLECTION]\n"
                  "       demold-datasets --stl-part NAME OUT.stl TRIANGLES\n"
                  "       demold-datasets --sphere-pockets OUT.stl TRIANGLES\n";

@@ -15,17 +15,17 @@ namespace {
 struct Window {
   double theta0, theta1, phi0, phi1;
 };
-constexpr Window kPockets[] = {
-    {0.35, 0.75, 0.2, 0.9},   {0.35, 0.75, 3.3, 4.0},
-    {1.35, 1.75, 0.0, 0.5},   {1.35, 1.75, 1.6, 2.1},
-    {1.35, 1.75, 3.2, 3.7},   {1.35, 1.75, 4.8, 5.3}};
+constexpr Window kPockets[] = {{0.35, 0.75, 0.2, 0.9}, {0.35, 0.75, 3.3, 4.0},
+                               {1.35, 1.75, 0.0, 0.5}, {1.35, 1.75, 1.6, 2.1},
+                               {1.35, 1.75, 3.2, 3.7}, {1.35, 1.75, 4.8, 5.3}};
 
 }  // namespace
 
 size_t write_sphere_with_pockets(const std::string& path, long triangles,
                                  double radius, double depth) {
   // A UV sphere of rings x 2 rings segments has about 4 rings^2 triangles.
-  const int rings = std::max(8, static_cast<int>(std::ceil(std::sqrt(triangles / 4.0))));
+  const int rings =
+      std::max(8, static_cast<int>(std::ceil(std::sqrt(triangles / 4.0))));
   const int segments = 2 * rings;
   std::vector<float> p;  // vertex positions, ring by ring, poles last
   auto r_at = [&](double t, double f) {
@@ -38,9 +38,9 @@ size_t write_sphere_with_pockets(const std::string& path, long triangles,
     for (int j = 0; j < segments; ++j) {
       const double t = M_PI * i / rings, f = 2 * M_PI * j / segments;
       const double r = r_at(t, f);
-      p.insert(p.end(), {float(r * std::sin(t) * std::cos(f)),
-                         float(r * std::sin(t) * std::sin(f)),
-                         float(r * std::cos(t))});
+      p.insert(p.end(),
+               {float(r * std::sin(t) * std::cos(f)),
+                float(r * std::sin(t) * std::sin(f)), float(r * std::cos(t))});
     }
   const uint32_t north = static_cast<uint32_t>(p.size() / 3);
   p.insert(p.end(), {0.f, 0.f, float(radius)});

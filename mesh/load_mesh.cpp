@@ -83,10 +83,12 @@ LoadResult load_mesh(const std::string& path, const LoadParams& load,
   BBox box;
   for (auto v : mesh.vertices()) box.add(to_vec3(mesh.point(v)));
   const double size = box.diagonal();
-  if (report.area > 0 && report.hole_area > params.max_hole_area_share * report.area)
+  if (report.area > 0 &&
+      report.hole_area > params.max_hole_area_share * report.area)
     throw Error(ExitCode::kNoSolid,
-                where + "the mesh is open (" + std::to_string(report.hole_loops) +
-                    " boundary loops, " + percent(report.hole_area / report.area) +
+                where + "the mesh is open (" +
+                    std::to_string(report.hole_loops) + " boundary loops, " +
+                    percent(report.hole_area / report.area) +
                     " of its area missing): it bounds no volume");
   if (!(std::abs(report.volume) > 1e-9 * size * size * size))
     throw Error(ExitCode::kNoSolid, where + "the mesh bounds no volume");
@@ -101,7 +103,8 @@ LoadResult load_mesh(const std::string& path, const LoadParams& load,
   PartData part = build_part(mesh, patch, patch_count, load, params);
   result.timings.sample = ms_since(part_start);
   part.warnings = warnings;
-  for (const std::string& w : warnings) result.warnings.push_back("solid 1: " + w);
+  for (const std::string& w : warnings)
+    result.warnings.push_back("solid 1: " + w);
   result.solids.push_back(std::move(part));
   return result;
 }

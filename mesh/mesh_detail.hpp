@@ -33,17 +33,17 @@ struct Soup {
 
 /// What reading and repair found, for the warnings.
 struct RepairReport {
-  size_t merged_vertices = 0;      ///< exact duplicates merged
-  size_t dropped_degenerate = 0;   ///< triangles with a repeated corner
-  size_t dropped_duplicate = 0;    ///< the same three corners again
-  size_t flipped_triangles = 0;    ///< wound against their neighbours
-  size_t inverted_components = 0;  ///< closed shells turned outward
-  size_t nonmanifold_edges = 0;    ///< edges of more than two triangles
+  size_t merged_vertices = 0;        ///< exact duplicates merged
+  size_t dropped_degenerate = 0;     ///< triangles with a repeated corner
+  size_t dropped_duplicate = 0;      ///< the same three corners again
+  size_t flipped_triangles = 0;      ///< wound against their neighbours
+  size_t inverted_components = 0;    ///< closed shells turned outward
+  size_t nonmanifold_edges = 0;      ///< edges of more than two triangles
   size_t nonmanifold_triangles = 0;  ///< detached by the half-edge mesh
-  size_t hole_loops = 0;           ///< boundary loops
-  double hole_area = 0;            ///< area that would close the loops, mm^2
-  double area = 0;                 ///< of all triangles, mm^2
-  double volume = 0;               ///< signed, after orientation, mm^3
+  size_t hole_loops = 0;             ///< boundary loops
+  double hole_area = 0;              ///< area that would close the loops, mm^2
+  double area = 0;                   ///< of all triangles, mm^2
+  double volume = 0;                 ///< signed, after orientation, mm^3
 };
 
 /// Reads `path` into `mesh` with OpenMesh's IO (format by extension, any

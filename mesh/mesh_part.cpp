@@ -157,7 +157,8 @@ void add_wire_samples(const TriMesh& trimesh, const TaggedMesh& mesh,
   double total = 0;
   for (const Segment& s : segments) total += s.length;
   face.outer_wire_length = total;
-  const int count = std::max(params.min_wire_samples, params.wire_samples_per_face);
+  const int count =
+      std::max(params.min_wire_samples, params.wire_samples_per_face);
   if (segments.empty() || !(total > 0)) return;
   const double inset = params.wire_inset_relative * size;
   const double strip_inset = params.strip_inset_relative * size;
@@ -174,9 +175,9 @@ void add_wire_samples(const TriMesh& trimesh, const TaggedMesh& mesh,
     if (!(to_third > 0)) continue;
     const Vec3 facet = mesh.triangle_normal(s.triangle);
     auto at = [&](double depth) {
-      FaceSample sample = sample_at(
-          fit, on_wire + (depth / to_third) * (s.c - on_wire), facet,
-          s.triangle);
+      FaceSample sample =
+          sample_at(fit, on_wire + (depth / to_third) * (s.c - on_wire), facet,
+                    s.triangle);
       sample.inset = depth;
       return sample;
     };
@@ -252,15 +253,16 @@ PartData build_part(const TriMesh& trimesh, const std::vector<int32_t>& patch,
       face.triangle_normals.push_back(n);
       if (face.fitted && fit.type != SurfaceType::kPlane) {
         curved = true;
-        sagitta = std::max(sagitta, norm(fit_project(fit, centroid) - centroid));
+        sagitta =
+            std::max(sagitta, norm(fit_project(fit, centroid) - centroid));
       }
     }
   }
   // The deflection is the chordal error of the curved patches; a mesh of
   // planes has none, and takes the nominal deflection a B-rep part of its
   // size would have.
-  part.deflection = curved ? std::max(sagitta, 1e-6 * size)
-                           : load.relative_deflection * size;
+  part.deflection =
+      curved ? std::max(sagitta, 1e-6 * size) : load.relative_deflection * size;
 
   double total_area = 0;
   for (const FaceData& f : part.faces) total_area += f.area;

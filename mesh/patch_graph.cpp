@@ -24,8 +24,8 @@ Vec3 facet_normal(const TriMesh& mesh, TriMesh::FaceHandle f) {
   auto h = mesh.halfedge_handle(f);
   const Vec3 a = to_vec3(mesh.point(mesh.from_vertex_handle(h)));
   const Vec3 b = to_vec3(mesh.point(mesh.to_vertex_handle(h)));
-  const Vec3 c = to_vec3(
-      mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
+  const Vec3 c =
+      to_vec3(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
   return normalized(cross(b - a, c - a));
 }
 
@@ -136,8 +136,10 @@ void build_patch_graph(const TriMesh& mesh, const std::vector<int32_t>& patch,
     for (size_t k = 0; k < keep; ++k) {
       const auto v = points[keep == 1 ? 0 : k * (n - 1) / (keep - 1)];
       arc.polyline.push_back(to_vec3(mesh.point(v)));
-      arc.normals_a.push_back(patch_normal_at(mesh, patch, fits, arc.face_a, v));
-      arc.normals_b.push_back(patch_normal_at(mesh, patch, fits, arc.face_b, v));
+      arc.normals_a.push_back(
+          patch_normal_at(mesh, patch, fits, arc.face_a, v));
+      arc.normals_b.push_back(
+          patch_normal_at(mesh, patch, fits, arc.face_b, v));
     }
     double convex = 0, concave = 0, angle_sum = 0, length_sum = 0;
     for (auto c : chain) {

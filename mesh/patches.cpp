@@ -43,8 +43,7 @@ std::vector<int32_t> grow_patches(const TriMesh& mesh, double max_angle_deg,
         for (auto h : mesh.fh_range(mesh.face_handle(f))) {
           const auto g = mesh.opposite_face_handle(h);
           if (!g.is_valid() || patch[g.idx()]) continue;
-          if (!degenerate(g.idx()) &&
-              dot(normal[f], normal[g.idx()]) < cos_max)
+          if (!degenerate(g.idx()) && dot(normal[f], normal[g.idx()]) < cos_max)
             continue;
           patch[g.idx()] = id;
           stack.push_back(g.idx());

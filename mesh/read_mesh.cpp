@@ -8,9 +8,9 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -141,7 +141,8 @@ void read_with_openmesh(const std::string& path, std::string& format,
   mesh.clear();
   OpenMesh::IO::Options options;
   bool ok = false;
-  if (format == "stl" && binary_stl(path) && !std::getenv("DEMOLD_OPENMESH_STL")) {
+  if (format == "stl" && binary_stl(path) &&
+      !std::getenv("DEMOLD_OPENMESH_STL")) {
     ok = read_binary_stl(path, mesh);
   } else if (std::filesystem::path(path).extension().string() == ext) {
     ok = OpenMesh::IO::read_mesh(mesh, path, options);
@@ -225,7 +226,9 @@ void drop_bad_triangles(Soup& soup, RepairReport& report) {
   }
 }
 
-Vec3 center_of(const BBox& b) { return b.empty() ? Vec3{} : (b.lo + b.hi) * 0.5; }
+Vec3 center_of(const BBox& b) {
+  return b.empty() ? Vec3{} : (b.lo + b.hi) * 0.5;
+}
 
 double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c,
                      const Vec3& o) {
@@ -289,9 +292,10 @@ void orient_soup(Soup& soup, RepairReport& report) {
   uses.reserve(3 * m);
   for (uint32_t t = 0; t < m; ++t)
     for (int k = 0; k < 3; ++k) {
-      const uint32_t a = soup.triangles[t][k], b = soup.triangles[t][(k + 1) % 3];
-      uses.push_back({(uint64_t(std::min(a, b)) << 32) | std::max(a, b), t,
-                      a < b});
+      const uint32_t a = soup.triangles[t][k],
+                     b = soup.triangles[t][(k + 1) % 3];
+      uses.push_back(
+          {(uint64_t(std::min(a, b)) << 32) | std::max(a, b), t, a < b});
     }
   std::sort(uses.begin(), uses.end());
   // Neighbours across manifold edges: (triangle, same winding direction on
@@ -350,7 +354,8 @@ void orient_soup(Soup& soup, RepairReport& report) {
       ++report.inverted_components;
     }
   for (uint32_t t = 0; t < m; ++t)
-    if (invert[comps.of[t]]) std::swap(soup.triangles[t][1], soup.triangles[t][2]);
+    if (invert[comps.of[t]])
+      std::swap(soup.triangles[t][1], soup.triangles[t][2]);
 }
 
 Soup soup_of(const TriMesh& mesh) {

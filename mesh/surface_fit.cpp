@@ -1,8 +1,8 @@
 // The analytic surface of a patch, where the fit is clear: plane, cylinder,
-// cone or sphere, tried in that order (the simpler first), each accepted when no vertex of the
-// patch lies farther from it than the tolerance (MeshParams). A CAD
-// tessellation's vertices lie on the exact surface, so the right type fits
-// to the rounding of the file; a scan or a free-form patch fits none and
+// cone or sphere, tried in that order (the simpler first), each accepted when
+// no vertex of the patch lies farther from it than the tolerance (MeshParams).
+// A CAD tessellation's vertices lie on the exact surface, so the right type
+// fits to the rounding of the file; a scan or a free-form patch fits none and
 // stays "mesh".
 //
 // Plane: least squares (the smallest principal axis of the vertices).
@@ -95,7 +95,8 @@ PatchGeometry gather(const TriMesh& mesh, const std::vector<int>& faces) {
   }
   g.diagonal = box.diagonal();
   const size_t every = std::max<size_t>(1, g.points.size() / kMaxEstimate);
-  for (size_t i = 0; i < g.points.size(); i += every) g.sample.push_back(g.points[i]);
+  for (size_t i = 0; i < g.points.size(); i += every)
+    g.sample.push_back(g.points[i]);
   return g;
 }
 
@@ -134,8 +135,8 @@ bool fit_sphere(const PatchGeometry& g, double tol, PatchFit& out) {
   Eigen::Matrix3d M = Eigen::Matrix3d::Zero();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < g.normals.size(); ++i) {
-    const Eigen::Matrix3d P =
-        Eigen::Matrix3d::Identity() - E(g.normals[i]) * E(g.normals[i]).transpose();
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() -
+                              E(g.normals[i]) * E(g.normals[i]).transpose();
     M += g.areas[i] * P;
     rhs += g.areas[i] * P * E(g.centroids[i]);
   }
@@ -223,7 +224,8 @@ bool fit_cone(const PatchGeometry& g, double tol, PatchFit& out) {
   mean = mean / total;
   Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
   for (size_t i = 0; i < g.normals.size(); ++i)
-    C += g.areas[i] * E(g.normals[i] - mean) * E(g.normals[i] - mean).transpose();
+    C += g.areas[i] * E(g.normals[i] - mean) *
+         E(g.normals[i] - mean).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
   if (!(es.eigenvalues()(1) > 1e-6 * total)) return false;  // normals on a line
   Vec3 a = normalized(V(es.eigenvectors().col(0)));

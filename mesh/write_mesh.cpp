@@ -18,12 +18,14 @@ void write_tagged_mesh(const std::string& path, const TaggedMesh& tagged,
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
   if (ext != ".ply" && ext != ".om")
-    throw Error(ExitCode::kBadOption,
-                "--mesh-out '" + path + "': the tagged mesh is written as .ply or .om");
+    throw Error(
+        ExitCode::kBadOption,
+        "--mesh-out '" + path + "': the tagged mesh is written as .ply or .om");
   using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
   Mesh mesh;
   for (const Vec3& p : tagged.vertices)
-    mesh.add_vertex(Mesh::Point(static_cast<float>(p.x), static_cast<float>(p.y),
+    mesh.add_vertex(Mesh::Point(static_cast<float>(p.x),
+                                static_cast<float>(p.y),
                                 static_cast<float>(p.z)));
   // Triangles OpenMesh refuses (faces share no vertices, so only a
   // degenerate one) go on copies of their corners, keeping the order.
@@ -61,7 +63,8 @@ void write_tagged_mesh(const std::string& path, const TaggedMesh& tagged,
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Custom;
   options += OpenMesh::IO::Options::Binary;
   if (!OpenMesh::IO::write_mesh(mesh, path, options))
-    throw Error(ExitCode::kBadOption, "--mesh-out: cannot write '" + path + "'");
+    throw Error(ExitCode::kBadOption,
+                "--mesh-out: cannot write '" + path + "'");
 }
 
 }  // namespace demold

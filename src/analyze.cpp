@@ -126,8 +126,9 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   const bool mesh = is_mesh_path(path);
   if (mesh && params.mode != "fast")
     throw Error(ExitCode::kBadOption,
-                "--mode " + params.mode + " needs a B-rep (STEP, IGES, BREP): '" +
-                    path + "' is a mesh, which only --mode fast analyzes");
+                "--mode " + params.mode +
+                    " needs a B-rep (STEP, IGES, BREP): '" + path +
+                    "' is a mesh, which only --mode fast analyzes");
   LoadResult loaded = mesh ? load_mesh(path, params.load, params.mesh)
                            : load_part(path, params.load);
   report.format = loaded.format;

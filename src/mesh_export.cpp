@@ -9,9 +9,8 @@ void write_mesh_out(const AnalysisReport& report, const std::string& path) {
   TaggedMesh all;
   TriangleProperties props;
   std::vector<int>&solid = props["solid"], &element = props["element"],
-                   &shown = props["shown_as"], &access = props["access"],
-                   &orientation = props["orientation"],
-                   &feature = props["feature_id"];
+  &shown = props["shown_as"], &access = props["access"],
+  &orientation = props["orientation"], &feature = props["feature_id"];
   for (const SolidReport& s : report.solids) {
     const TaggedMesh& m = s.part.mesh;
     const uint32_t base = static_cast<uint32_t>(all.vertices.size());
@@ -23,11 +22,12 @@ void write_mesh_out(const AnalysisReport& report, const std::string& path) {
       const FaceId f = m.triangle_face[t];
       all.triangle_face.push_back(f);
       solid.push_back(s.part.solid_index);
-      const bool known = f >= 1 && f <= static_cast<FaceId>(s.access.faces.size());
+      const bool known =
+          f >= 1 && f <= static_cast<FaceId>(s.access.faces.size());
       const FaceAccess* fa = known ? &s.access.faces[f - 1] : nullptr;
       element.push_back(static_cast<int>(fa ? fa->element : Element::kUnknown));
-      shown.push_back(static_cast<int>(
-          fa ? display_element(s, f) : Element::kUnknown));
+      shown.push_back(
+          static_cast<int>(fa ? display_element(s, f) : Element::kUnknown));
       access.push_back(static_cast<int>(fa ? fa->access : Access::kUnknown));
       orientation.push_back(
           static_cast<int>(fa ? fa->orientation : Orientation::kUnknown));

@@ -63,7 +63,8 @@ std::vector<std::string> query(const fs::path& db, const std::string& sql) {
       std::string row;
       for (int c = 0; c < sqlite3_column_count(st); ++c) {
         const unsigned char* t = sqlite3_column_text(st, c);
-        row += (c ? "|" : "") + std::string(t ? reinterpret_cast<const char*>(t) : "");
+        row += (c ? "|" : "") +
+               std::string(t ? reinterpret_cast<const char*>(t) : "");
       }
       rows.push_back(row);
     }
@@ -171,7 +172,8 @@ TEST_F(MeshCli, ExactHybridAndCompareOnAMeshAreBadOptions) {
   const auto j = nlohmann::json::parse(f.out);
   EXPECT_EQ(j["mode"], "fast");
   EXPECT_EQ(j["format"], "stl");
-  EXPECT_NE(run("analyze --help").out.find("fast, its default"), std::string::npos);
+  EXPECT_NE(run("analyze --help").out.find("fast, its default"),
+            std::string::npos);
 }
 
 TEST_F(MeshCli, MeshOutWritesTheClassesAsFaceProperties) {
@@ -180,9 +182,13 @@ TEST_F(MeshCli, MeshOutWritesTheClassesAsFaceProperties) {
   const std::string d = " -d " + directions_.at("t_slot") + " -q";
   ASSERT_EQ(run("analyze " + part + d + " --mesh-out " + om.string()).code, 0);
   ASSERT_EQ(run("analyze " + part + d + " --mesh-out " + ply.string() +
-                " --json " + (dir_ / "t.json").string()).code, 0);
-  EXPECT_EQ(run("analyze " + part + d + " --mesh-out " +
-                (dir_ / "t.obj").string()).code, 2);
+                " --json " + (dir_ / "t.json").string())
+                .code,
+            0);
+  EXPECT_EQ(
+      run("analyze " + part + d + " --mesh-out " + (dir_ / "t.obj").string())
+          .code,
+      2);
   const std::string header = slurp(ply).substr(0, 2000);
   for (const char* p : {"face_id", "element", "access", "feature_id"})
     EXPECT_NE(header.find(p), std::string::npos) << p;
@@ -213,7 +219,7 @@ TEST_F(MeshCli, MeshOutWritesTheClassesAsFaceProperties) {
 TEST_F(MeshCli, RenderTakesAMesh) {
   const fs::path png = dir_ / "r.png";
   const CliRun r = run("render " + stl("box_top_pocket") + " -d +z -o " +
-                    png.string() + " --size 320x120");
+                       png.string() + " --size 320x120");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_GT(fs::file_size(png), 1000u);
 }
@@ -233,14 +239,15 @@ TEST_F(MeshCli, MeshOnlyCatalogueScreensLikeItsStepTwin) {
   sm.close();
   const fs::path mdb = dir_ / "meshes.db", sdb = dir_ / "steps.db";
   CliRun r = run("screen " + (meshes / "catalogue.txt").string() + " -o " +
-              mdb.string() + " -j 2");
+                 mdb.string() + " -j 2");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   r = run("screen " + (steps / "catalogue.txt").string() + " -o " +
           sdb.string() + " -j 2");
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const std::string sql =
       "SELECT replace(replace(path, rtrim(path, replace(path, '/', '')), ''), "
-      "'.stl', '.step'), status, side_cores, undercut_faces FROM part ORDER BY 1";
+      "'.stl', '.step'), status, side_cores, undercut_faces FROM part ORDER BY "
+      "1";
   const auto mesh_rows = query(mdb, sql), step_rows = query(sdb, sql);
   ASSERT_EQ(mesh_rows.size(), directions_.size());
   EXPECT_EQ(mesh_rows, step_rows);

@@ -32,8 +32,8 @@ double angle_deg(const Vec3& a, const Vec3& b) {
 
 /// The part written as STL and read back as a mesh.
 PartData mesh_of(const TopoDS_Shape& shape, const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("demold_mesh_parts_" + std::to_string(getpid()));
+  const fs::path dir = fs::temp_directory_path() /
+                       ("demold_mesh_parts_" + std::to_string(getpid()));
   fs::create_directories(dir);
   const std::string path = (dir / (name + ".stl")).string();
   datasets::write_stl(shape, path, kStlDeflection, 10.0);
@@ -64,8 +64,8 @@ TEST_P(MeshLabelledParts, PatchesGetTheClassesOfTheFacesTheyCover) {
   const datasets::LabelledPart part = datasets::build_labelled_part(GetParam());
   const PartData brep = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
   const SolidReport want = analyze_solid(brep, part.direction);
-  const SolidReport got = analyze_solid(mesh_of(part.shape, part.name),
-                                        part.direction);
+  const SolidReport got =
+      analyze_solid(mesh_of(part.shape, part.name), part.direction);
   // B-rep face id -> its label.
   std::map<FaceId, const datasets::ExpectedFace*> label;
   for (const datasets::ExpectedFace& f : part.faces)
@@ -87,13 +87,15 @@ TEST_P(MeshLabelledParts, PatchesGetTheClassesOfTheFacesTheyCover) {
     if (!hit.hit() || !label.count(hit.face)) continue;
     const datasets::ExpectedFace& e = *label[hit.face];
     const FaceAccess& fa = got.access.faces.at(m.triangle_face[t] - 1);
-    const bool same = access_name(fa.access) == e.access &&
-                      (e.element.empty() || element_name(fa.element) == e.element);
+    const bool same =
+        access_name(fa.access) == e.access &&
+        (e.element.empty() || element_name(fa.element) == e.element);
     if (same)
       agree += area;
     else
       disagreeing[e.name + " as patch " + std::to_string(fa.id) + " " +
-                  access_name(fa.access) + "/" + element_name(fa.element)] += area;
+                  access_name(fa.access) + "/" + element_name(fa.element)] +=
+          area;
   }
   std::string why;
   for (const auto& [what, area] : disagreeing)

@@ -171,7 +171,7 @@ void expect_outward(const PartData& part) {
 TEST(MeshRead, EveryFormatGivesTheCubesSixPlanes) {
   const fs::path d = temp_dir();
   const Soup c = cube(10);
-  std::vector<fs::path> files = {d / "c.stl", d / "c.obj", d / "c.ply",
+  std::vector<fs::path> files = {d / "c.stl", d / "c.obj",  d / "c.ply",
                                  d / "c.off", d / "ca.stl", d / "ca.ply"};
   for (size_t i = 0; i < files.size(); ++i) write(c, files[i], i < 4);
   write(c, d / "upper.STL");
@@ -270,7 +270,8 @@ TEST(MeshRead, RepairsWindingAndInsideOutShells) {
   std::swap(c.triangles[3][1], c.triangles[3][2]);  // one facet flipped
   write_ascii_stl(c, d / "flipped.stl");
   const LoadResult r = load_mesh((d / "flipped.stl").string());
-  EXPECT_TRUE(has_warning(r, "flipped normals: 1 triangles")) << r.warnings.size();
+  EXPECT_TRUE(has_warning(r, "flipped normals: 1 triangles"))
+      << r.warnings.size();
   EXPECT_EQ(r.solids.at(0).faces.size(), 6u);
   expect_outward(r.solids.at(0));
 
@@ -301,7 +302,8 @@ TEST(MeshRead, OpenMeshBoundsNoVolumeButASmallHoleIsAWarning) {
     FAIL() << "an open box loaded";
   } catch (const Error& e) {
     EXPECT_EQ(e.code(), ExitCode::kNoSolid);
-    EXPECT_NE(std::string(e.what()).find("bounds no volume"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("bounds no volume"),
+              std::string::npos);
   }
   Soup s = sphere(10, 40, 80);
   s.triangles.erase(s.triangles.begin() + 500);
