@@ -7,7 +7,9 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <map>
 
 #include "brep/prepare.hpp"
@@ -101,6 +103,10 @@ TEST_P(MeshLabelledParts, PatchesGetTheClassesOfTheFacesTheyCover) {
   for (const auto& [what, area] : disagreeing)
     why += "\n  " + what + ": " + std::to_string(area) + " mm2";
   ASSERT_GT(total, 0);
+  if (std::getenv("DEMOLD_TEST_VERBOSE"))
+    std::cout << GetParam() << ": " << m.triangle_count() << " triangles, "
+              << got.part.faces.size() << " patches, " << 100 * agree / total
+              << " % of " << total << " mm2 agree" << why << "\n";
   EXPECT_GE(agree / total, 0.99) << "of " << total << " mm2:" << why;
   // The side cores and release directions of the B-rep original.
   EXPECT_EQ(got.features.side_cores, want.features.side_cores);
