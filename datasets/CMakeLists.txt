@@ -8,7 +8,8 @@ add_library(demold_datasets STATIC
   parts_paper.cpp
   parts_undercuts.cpp
   parts_local_depth.cpp
-  dataset_io.cpp)
+  dataset_io.cpp
+  sphere_pockets.cpp)
 target_include_directories(demold_datasets PUBLIC
   ${PROJECT_SOURCE_DIR}/include
   ${PROJECT_SOURCE_DIR}/datasets)
@@ -16,7 +17,7 @@ target_include_directories(demold_datasets PUBLIC
 target_include_directories(demold_datasets SYSTEM PUBLIC
   ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(demold_datasets
-  PUBLIC ${DEMOLD_OCCT_LIBS}
+  PUBLIC ${DEMOLD_OCCT_LIBS} TKSTL
   PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(demold_datasets PRIVATE ${DEMOLD_WARNINGS})
 

@@ -21,6 +21,10 @@ void add_render_outputs(CLI::App* cmd, RenderOutputs& o, bool render_command) {
   cmd->add_option("--views", o.views,
                   "views side by side: iso, iso-, +d, -d (comma separated)")
       ->capture_default_str();
+  cmd->add_option("--mesh-out", o.mesh_out,
+                  "write the tessellation (a mesh input: its patches) as .ply "
+                  "or .om with face properties face_id, element, access, "
+                  "orientation, feature_id");
   cmd->add_option("--size", o.size, "image size WxH in pixels")
       ->capture_default_str();
 }
@@ -33,6 +37,7 @@ void check_render_outputs(const RenderOutputs& o, bool render_command) {
   }
   check_output_path(o.png, "PNG picture");
   check_output_path(o.gltf, "glTF model");
+  check_output_path(o.mesh_out, "tagged mesh");
 }
 
 void write_render_outputs(const AnalysisReport& report,
@@ -47,6 +52,7 @@ void write_render_outputs(const AnalysisReport& report,
                   "cannot write PNG to '" + o.png + "'");
   }
   if (!o.gltf.empty()) write_glb(report, o.gltf);
+  if (!o.mesh_out.empty()) write_mesh_out(report, o.mesh_out);
 }
 
 void add_render_command(CLI::App& app, RenderCommand& c,
@@ -54,7 +60,11 @@ void add_render_command(CLI::App& app, RenderCommand& c,
   c.cmd = app.add_subcommand(
       "render",
       "picture of the part coloured by mold element (CPU, no display)");
-  c.cmd->add_option("part", c.part, "STEP, IGES or BREP file")->required();
+  c.cmd
+      ->add_option("part", c.part,
+                   "STEP, IGES or BREP file, or a mesh (STL, OBJ, PLY, OFF: "
+                   "fast mode)")
+      ->required();
   c.cmd
       ->add_option("-d,--direction", c.direction,
                    "parting direction: x,y,z or +x, -y, z ...")
@@ -70,12 +80,23 @@ void add_render_command(CLI::App& app, RenderCommand& c,
       ->check(finite_number(0, std::numeric_limits<double>::infinity(), true));
   c.cmd->add_flag("--allow-invalid", params.load.allow_invalid,
                   "analyze solids that fail the validity check");
+  add_patch_angle_option(c.cmd, params);
+}
+
+void add_patch_angle_option(CLI::App* cmd, AnalyzeParams& params) {
+  cmd->add_option("--patch-angle", params.mesh.patch_angle_deg,
+                  "mesh inputs: neighbouring triangles within this dihedral "
+                  "angle (degrees) lie in one face")
+      ->check(finite_number(0, 90))
+      ->capture_default_str();
 }
 
 int run_render_command(const RenderCommand& c, const AnalyzeParams& params) {
   if (!c.cmd || !c.cmd->parsed()) return -1;
   const Vec3 d = parse_direction(c.direction);
-  const AnalysisReport report = analyze_file(c.part, d, params);
+  AnalyzeParams run = params;
+  if (is_mesh_path(c.part)) run.mode = "fast";  // the only mode for a mesh
+  const AnalysisReport report = analyze_file(c.part, d, run);
   enter_stage(Stage::kWrite);
   write_render_outputs(report, c.out);
   if (report.solids.empty())

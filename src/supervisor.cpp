@@ -103,6 +103,8 @@ std::string reader_name(const std::string& path) {
   if (ext == "step" || ext == "stp") return "STEP reader";
   if (ext == "iges" || ext == "igs") return "IGES reader";
   if (ext == "brep") return "BREP reader";
+  if (ext == "stl" || ext == "obj" || ext == "ply" || ext == "off")
+    return "mesh reader";
   return "file reader";
 }
 

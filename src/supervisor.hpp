@@ -40,7 +40,7 @@ int run_supervised(const SupervisorParams& params,
                    const std::function<int()>& body);
 
 /// The reader's name for a path's extension: "STEP reader", "IGES reader",
-/// "BREP reader", else "file reader".
+/// "BREP reader", "mesh reader" (STL, OBJ, PLY, OFF), else "file reader".
 std::string reader_name(const std::string& path);
 
 }  // namespace demold
