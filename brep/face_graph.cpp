@@ -14,6 +14,7 @@
 // part.
 #include <BRepAdaptor_Curve.hxx>
 #include <BRep_Tool.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
 #include <Geom2d_Curve.hxx>
 #include <ShapeAnalysis_Surface.hxx>
 #include <Standard_Failure.hxx>
@@ -219,6 +220,12 @@ FaceGraph build_face_graph(const SolidTopology& topology,
                             params.tangent_angle_deg, arc);
     } catch (const Standard_Failure&) {
       classified = false;
+    }
+    arc.tolerance = BRep_Tool::Tolerance(edge);
+    try {
+      arc.length = GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(edge));
+    } catch (const Standard_Failure&) {
+      arc.length = 0;
     }
     try {
       sample_edge(edge, use_a, use_b, topology, surfaces, arc);

@@ -162,6 +162,12 @@ struct GraphEdge {
   /// Unit outward normals of face_a and face_b at each polyline point
   /// (parallel to `polyline`; zero where the surface has no normal).
   std::vector<Vec3> normals_a, normals_b;
+  /// Exact length of the edge's curve, mm (0 when it could not be
+  /// evaluated: use the polyline's).
+  double length = 0;
+  /// The edge's tolerance in the file (BRep_Tool::Tolerance), mm: how far
+  /// its faces may stand off its curve.
+  double tolerance = 0;
 };
 
 /// Attributed face adjacency graph (Analysis Situs style): nodes are faces,
