@@ -39,6 +39,20 @@ const char* feature_type_name(FeatureType t) {
   return "additional";
 }
 
+const char* side_action_name(SideAction a) {
+  switch (a) {
+    case SideAction::kSlider:
+      return "slider";
+    case SideAction::kLifter:
+      return "lifter";
+    case SideAction::kBumpOff:
+      return "bump_off";
+    case SideAction::kNone:
+      break;
+  }
+  return "none";
+}
+
 bool Feature::side_core() const {
   switch (type) {
     case FeatureType::kTypeIIntersection:
@@ -117,7 +131,15 @@ FeatureResult recognize_features(const PartData& part,
   result.face_feature = owner;
   for (size_t i = 0; i < n; ++i)
     if (ctx.split[i]) result.split_faces.push_back(static_cast<FaceId>(i + 1));
-  for (const Feature& f : out) result.side_cores += f.side_core();
+  assign_side_actions(ctx, out);
+  for (const Feature& f : out) {
+    if (!f.side_core()) continue;
+    ++result.side_cores;
+    result.sliders += f.side_action == SideAction::kSlider;
+    result.lifters += f.side_action == SideAction::kLifter;
+    result.bump_offs += f.side_action == SideAction::kBumpOff;
+    result.no_action += f.side_action == SideAction::kNone;
+  }
   result.ms = ms_since(start);
   return result;
 }

@@ -80,6 +80,11 @@ void measure(const Context& ctx, const FaceSet& faces,
              const std::vector<std::vector<uint32_t>>& loops, const Vec3& r,
              Feature& f);
 
+// ---- side_actions.cpp ----
+/// Sets side_action, action_pull and action_stroke of every side-core
+/// feature of `out` (docs/design/side-actions.md).
+void assign_side_actions(const Context& ctx, std::vector<Feature>& out);
+
 // ---- features_protrusions.cpp ----
 struct Protrusion {
   FaceSet faces;

@@ -33,6 +33,16 @@ enum class FeatureType {
 /// "simple_protrusion", "blind_depression", ... as written in reports.
 const char* feature_type_name(FeatureType t);
 
+/// How a side-core feature is released (docs/design/side-actions.md).
+enum class SideAction {
+  kNone,     ///< no straight release and no lifter: the undercut stays
+  kSlider,   ///< a verified straight release out of the part
+  kLifter,   ///< core side: a short pull across d while the part ejects
+  kBumpOff,  ///< a stroke of at most FeatureParams::bump_off_mm: stripped
+};
+/// "none", "slider", "lifter", "bump_off" as written in reports.
+const char* side_action_name(SideAction a);
+
 struct FeatureParams {
   /// Band of perpendicular faces along a release direction r (|n.r| <=
   /// sin(band) is perpendicular: rays from an offset point). Degrees.
@@ -63,6 +73,13 @@ struct FeatureParams {
   /// Split partial-outer-boundary-accessible faces into their accessible
   /// and inaccessible samples (beyond the paper, Fig. 15c). Default true.
   bool split_poba_faces = true;
+  /// `--bump-off`: an undercut whose side core would travel at most this
+  /// far (mm, absolute: what the part's material strips off) is bump_off.
+  /// Default 0.05.
+  double bump_off_mm = 0.05;
+  /// A lifter's or bump-off's bounded check runs this much past its stroke:
+  /// the larger of this share of the stroke and 2 deflections. Default 0.1.
+  double stroke_clearance_share = 0.1;
 };
 
 struct Feature {
@@ -98,6 +115,12 @@ struct Feature {
   std::string child_kind;
   /// Faces split by the POBA step (beyond the paper) within this feature.
   std::vector<FaceId> split_faces;
+  /// Side-core features: how the undercut is released, the unit pull of
+  /// that action (the slider's release direction, the lifter's travel
+  /// across d, the bump-off's) and its travel, mm (0 for none).
+  SideAction side_action = SideAction::kNone;
+  Vec3 action_pull;
+  double action_stroke = 0;
   /// True for the undercuts that need a side core (every type but the
   /// groups and Type-I shut-offs).
   bool side_core() const;
@@ -112,6 +135,8 @@ struct FeatureResult {
   /// inaccessible samples, with the inaccessible share of each.
   std::vector<FaceId> split_faces;
   int side_cores = 0;  ///< features with side_core()
+  /// Side-core features by side action.
+  int sliders = 0, lifters = 0, bump_offs = 0, no_action = 0;
   double ms = 0;
 };
 
