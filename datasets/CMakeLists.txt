@@ -5,6 +5,7 @@ add_library(demold_datasets STATIC
   parts_basic.cpp
   parts_features.cpp
   parts_features_paper.cpp
+  parts_mold.cpp
   parts_paper.cpp
   parts_undercuts.cpp
   dataset_io.cpp)

@@ -6,6 +6,7 @@ add_library(demold_core STATIC
   classify_accessibility.cpp
   compare.cpp
   convex_hull_faces.cpp
+  draft.cpp
   edge_loops.cpp
   features.cpp
   features_depressions.cpp
@@ -17,12 +18,14 @@ add_library(demold_core STATIC
   inaccessible_type.cpp
   names.cpp
   parse_direction.cpp
+  parting_line.cpp
   release_direction.cpp
   report.cpp
   report_features.cpp
   results_db.cpp
   screen.cpp
   screen_tools.cpp
+  side_actions.cpp
   split_regions.cpp
   visual.cpp
   html_report.cpp

@@ -79,6 +79,11 @@ SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
   return s;
 }
 
+int side_core_count(const SolidReport& solid) {
+  return solid.features.features.empty() ? solid.summary.side_core_groups
+                                         : solid.features.side_cores;
+}
+
 namespace {
 
 // The stages of one solid, split where analyze_file runs all solids' rays
@@ -95,6 +100,8 @@ void classify_solid(SolidReport& out, const RayScene& scene,
 void finish_solid(SolidReport& out, const RayScene& scene,
                   const AnalyzeParams& params) {
   out.summary = summarize(out.access, out.part.graph);
+  out.draft = compute_draft(out.part, out.access, params.draft);
+  out.parting_line = find_parting_line(out.part, out.access, params.parting);
   if (params.recognize_features)
     out.features =
         recognize_features(out.part, out.access, scene, params.features);

@@ -105,6 +105,18 @@ int main(int argc, char** argv) {
                    "half-width of the perpendicular band, degrees")
       ->check(CLI::Range(0.0, 45.0))
       ->capture_default_str();
+  analyze
+      ->add_option("--min-draft", params.draft.min_draft_deg,
+                   "least draft a face needs against the half that forms it, "
+                   "degrees (below it: requires_draft)")
+      ->check(CLI::Range(0.0, 89.0))
+      ->capture_default_str();
+  analyze
+      ->add_option("--bump-off", params.features.bump_off_mm,
+                   "an undercut whose side core travels at most this far, mm, "
+                   "is stripped off (side action bump_off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   analyze->add_flag("--allow-invalid", params.load.allow_invalid,
                     "analyze solids that fail the validity check");
   analyze->add_flag("--no-heal", no_heal, "skip ShapeFix healing");

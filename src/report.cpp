@@ -78,6 +78,47 @@ json face_json(const FaceAccess& f) {
   return j;
 }
 
+json draft_json(const DraftResult& dr, FaceId id) {
+  if (id < 1 || static_cast<size_t>(id) > dr.faces.size() ||
+      dr.faces[id - 1].cls == DraftClass::kUnknown)
+    return nullptr;
+  const FaceDraft& fd = dr.faces[id - 1];
+  return {{"min_deg", round_to(fd.min_deg, 1e-6)},
+          {"max_deg", round_to(fd.max_deg, 1e-6)},
+          {"class", draft_class_name(fd.cls)}};
+}
+
+/// The table's draft column: class and range, "-" without samples.
+std::string draft_cell(const DraftResult& dr, FaceId id) {
+  if (id < 1 || static_cast<size_t>(id) > dr.faces.size() ||
+      dr.faces[id - 1].cls == DraftClass::kUnknown)
+    return "-";
+  const FaceDraft& fd = dr.faces[id - 1];
+  std::ostringstream o;
+  o << draft_class_name(fd.cls) << std::fixed << std::setprecision(1) << " "
+    << fd.min_deg << ".." << fd.max_deg;
+  return o.str();
+}
+
+json parting_json(const PartingLine& pl) {
+  json loops = json::array();
+  for (const PartingLoop& l : pl.loops) {
+    json plane = nullptr;
+    if (l.planar)
+      plane = {{"normal", vec(l.plane_normal)},
+               {"offset", round_to(l.plane_offset, 1e-6)}};
+    loops.push_back({{"edges", l.edges},
+                     {"silhouette_faces", l.silhouette_faces},
+                     {"length", round_to(l.length, 1e-6)},
+                     {"closed", l.closed},
+                     {"planar", l.planar},
+                     {"plane", plane}});
+  }
+  return {{"loops", loops},
+          {"closed_loops", pl.closed_loops},
+          {"planar_loops", pl.planar_loops}};
+}
+
 json summary_json(const SolidSummary& s) {
   return {{"faces", s.faces},
           {"orientation",
@@ -124,7 +165,8 @@ std::string report_json(const AnalysisReport& r, int indent) {
   j["parameters"] = {
       {"relative_deflection", r.params.load.relative_deflection},
       {"samples_per_solid", r.params.load.samples_per_solid},
-      {"perpendicular_band_deg", r.params.access.perpendicular_band_deg}};
+      {"perpendicular_band_deg", r.params.access.perpendicular_band_deg},
+      {"min_draft_deg", r.params.draft.min_draft_deg}};
   j["warnings"] = r.warnings;
   json solids = json::array();
   for (const SolidReport& s : r.solids) {
@@ -136,6 +178,7 @@ std::string report_json(const AnalysisReport& r, int indent) {
     js["rays"] = s.access.ray_count;
     js["warnings"] = s.part.warnings;
     js["summary"] = summary_json(s.summary);
+    js["summary"]["side_cores"] = side_core_count(s);
     js["exact"] = {{"sent", s.exact.sent},
                    {"replaced", s.exact.replaced},
                    {"timed_out", s.exact.timed_out},
@@ -149,8 +192,12 @@ std::string report_json(const AnalysisReport& r, int indent) {
                    {"lines_cast", s.exact.lines_cast},
                    {"lines_ms", s.exact.lines_ms}};
     json faces = json::array();
-    for (const FaceAccess& f : s.access.faces) faces.push_back(face_json(f));
+    for (const FaceAccess& f : s.access.faces) {
+      faces.push_back(face_json(f));
+      faces.back()["draft"] = draft_json(s.draft, f.id);
+    }
     add_features_json(js, faces, s.features);
+    js["parting_line"] = parting_json(s.parting_line);
     js["faces"] = faces;
     js["timings_ms"] = timings_json(s.timings);
     solids.push_back(js);
@@ -183,7 +230,8 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << std::right << std::setw(12) << "area mm2"
         << "  " << std::left << std::setw(14) << "orientation" << std::setw(36)
         << "access" << std::right << std::setw(7) << "free"
-        << "  " << std::left << std::setw(12) << "element"
+        << "  " << std::left << std::setw(12) << "element" << std::setw(28)
+        << "draft deg"
         << "ambiguous\n";
     for (const FaceAccess& f : s.access.faces) {
       std::string access = access_name(f.access);
@@ -204,7 +252,8 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
           << area.str() << "  " << std::left << std::setw(14)
           << orientation_name(f.orientation) << std::setw(36) << access
           << std::right << std::setw(7) << frac.str() << "  " << std::left
-          << std::setw(12) << element_name(f.element) << why << "\n";
+          << std::setw(12) << element_name(f.element) << std::setw(28)
+          << draft_cell(s.draft, f.id) << why << "\n";
     }
     const SolidSummary& m = s.summary;
     out << "summary: " << m.faces << " faces | positive " << m.positive
@@ -212,14 +261,31 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << ", dual " << m.dual << " | fully accessible " << m.fully_accessible
         << ", partially " << m.partially_accessible << ", fully inaccessible "
         << m.fully_inaccessible << " | cavity " << m.cavity << ", core "
-        << m.core << ", core/cavity " << m.core_cavity << ", side core "
-        << m.side_core << " (" << m.side_core_groups << " groups) | ambiguous "
-        << m.ambiguous << "\n";
+        << m.core << ", core/cavity " << m.core_cavity << ", side-core faces "
+        << m.side_core << " | side cores " << side_core_count(s)
+        << " | ambiguous " << m.ambiguous << "\n";
     out << std::fixed << std::setprecision(1) << "side-core area share "
         << 100.0 * m.side_core_area_share << "%, undercut area share "
         << 100.0 * m.undercut_area_share << "%\n"
         << std::defaultfloat;
     print_features_table(out, s.features);
+    const PartingLine& pl = s.parting_line;
+    out << "parting line: " << pl.loops.size() << " loop(s), "
+        << pl.closed_loops << " closed, " << pl.planar_loops << " planar\n";
+    for (size_t k = 0; k < pl.loops.size(); ++k) {
+      const PartingLoop& l = pl.loops[k];
+      out << "  loop " << k + 1 << ": " << l.edges.size() << " edge(s)";
+      if (!l.silhouette_faces.empty())
+        out << ", silhouettes of " << l.silhouette_faces.size() << " face(s)";
+      out << std::fixed << std::setprecision(2) << ", " << l.length << " mm, "
+          << (l.closed ? "closed" : "open") << ", "
+          << (l.planar ? "planar" : "not planar");
+      if (l.planar)
+        out << std::setprecision(3) << " (n (" << l.plane_normal.x << ", "
+            << l.plane_normal.y << ", " << l.plane_normal.z << "), offset "
+            << l.plane_offset << ")";
+      out << std::defaultfloat << "\n";
+    }
   }
   const StageTimings& t = r.timings;
   out << std::fixed << std::setprecision(1) << "\ntimings ms: read " << t.read

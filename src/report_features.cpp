@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace demold {
 namespace {
@@ -39,10 +40,21 @@ void add_features_json(json& solid, json& faces, const FeatureResult& fr) {
         {"stroke", round_to(f.stroke, 1e-6)},
         {"projected_area", round_to(f.projected_area, 1e-6)},
         {"depth", round_to(f.depth, 1e-6)},
+        {"side_action",
+         f.side_core() ? json(side_action_name(f.side_action)) : json(nullptr)},
+        {"side_action_pull", f.side_core() && f.side_action != SideAction::kNone
+                                 ? vec(f.action_pull)
+                                 : json(nullptr)},
+        {"side_action_stroke", round_to(f.action_stroke, 1e-6)},
     });
   }
   solid["features"] = list;
   solid["feature_summary"] = {{"side_cores", fr.side_cores},
+                              {"side_actions",
+                               {{"slider", fr.sliders},
+                                {"lifter", fr.lifters},
+                                {"bump_off", fr.bump_offs},
+                                {"none", fr.no_action}}},
                               {"convex_hull_faces", fr.convex_hull_faces},
                               {"split_faces", fr.split_faces},
                               {"ms", fr.ms}};
@@ -56,27 +68,66 @@ void add_features_json(json& solid, json& faces, const FeatureResult& fr) {
   }
 }
 
+namespace {
+
+std::string direction_text(const Vec3& v) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(3) << "(" << v.x << ", " << v.y << ", "
+    << v.z << ")";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<std::string> feature_pulls(const Feature& f) {
+  std::vector<std::string> out;
+  if (f.type == FeatureType::kUnboundedTypeII && !f.loop_directions.empty()) {
+    // Each loop's side core pulls its share of the faces (samples_covered).
+    for (const Vec3& d : f.loop_directions)
+      out.push_back(direction_text(d) + " verified (its share)");
+    return out;
+  }
+  if (f.has_release && f.verified) {
+    out.push_back(direction_text(f.release_direction) + " verified");
+    return out;
+  }
+  // The best unverified straight pull: the release the search kept, else
+  // the first loop's Appendix B direction.
+  if (f.has_release)
+    out.push_back(direction_text(f.release_direction) + " not verified");
+  else if (!f.loop_directions.empty())
+    out.push_back(direction_text(f.loop_directions.front()) + " not verified");
+  if (f.side_action == SideAction::kLifter ||
+      f.side_action == SideAction::kBumpOff)
+    out.push_back(direction_text(f.action_pull) + " " +
+                  side_action_name(f.side_action) + " (over its stroke)");
+  return out;
+}
+
 void print_features_table(std::ostream& out, const FeatureResult& fr) {
   if (fr.features.empty()) return;
   out << "features: " << fr.features.size() << ", side cores " << fr.side_cores
-      << "\n";
+      << " (slider " << fr.sliders << ", lifter " << fr.lifters << ", bump_off "
+      << fr.bump_offs << ", none " << fr.no_action << ")\n";
   for (const Feature& f : fr.features) {
     if (!f.side_core()) continue;
     out << "  side core #" << f.id << " " << feature_type_name(f.type)
         << ", faces";
     for (FaceId x : f.faces) out << " " << x;
     if (f.parent) out << ", in #" << f.parent;
-    if (f.has_release) {
-      out << std::fixed << std::setprecision(3) << ", pulls ("
-          << f.release_direction.x << ", " << f.release_direction.y << ", "
-          << f.release_direction.z << ")" << std::setprecision(2) << ", stroke "
-          << f.stroke << " mm, area " << f.projected_area << " mm2"
-          << (f.verified ? "" : " (not verified)") << std::defaultfloat;
-    } else if (f.no_straight_release) {
-      out << ", no straight release";
-    }
+    out << ": " << side_action_name(f.side_action);
+    if (f.side_action != SideAction::kNone)
+      out << std::fixed << std::setprecision(3) << ", stroke "
+          << f.action_stroke << " mm" << std::defaultfloat;
+    if (f.has_release && f.projected_area > 0)
+      out << std::fixed << std::setprecision(2) << ", area " << f.projected_area
+          << " mm2" << std::defaultfloat;
+    if (f.no_straight_release) out << ", no straight release";
     for (int t : f.intersects) out << ", shuts off at #" << t;
     out << "\n";
+    const std::vector<std::string> pulls = feature_pulls(f);
+    if (pulls.empty()) out << "      pulls: none found\n";
+    for (const std::string& p : pulls) out << "      pulls " << p << "\n";
   }
 }
 

@@ -26,27 +26,61 @@ double num(const nlohmann::json& j, const char* key) {
   return j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
 }
 
-// Connected groups of side-core faces when the report has no features:
-// the report lists faces only, so count side-core faces instead (the
-// features table, when present, says how many side cores).
+// The solid's one side-core count (side_core_count in analyze.hpp: the
+// report's summary.side_cores); older reports without it: their features
+// with side_core, else their groups of side-core faces.
 int64_t side_core_count(const nlohmann::json& solid) {
+  const auto& s = solid["summary"];
+  if (s.contains("side_cores") && s["side_cores"].is_number())
+    return s["side_cores"].get<int64_t>();
   if (solid.contains("features") && solid["features"].is_array()) {
     int64_t n = 0;
-    for (const auto& f : solid["features"]) {
-      const std::string type = str(f, "type");
-      if (type != "core" && type != "cavity" && type != "core_cavity" &&
-          type != "additional" && type != "type_i_intersection")
-        ++n;
-    }
+    for (const auto& f : solid["features"]) n += f.value("side_core", false);
     return n;
   }
-  const auto& s = solid["summary"];
   return s.contains("side_core_groups") && s["side_core_groups"].is_number()
              ? s["side_core_groups"].get<int64_t>()
              : -1;
 }
 
+bool has_column(SqliteDb& db, const std::string& schema,
+                const std::string& table, const std::string& column) {
+  SqliteStatement st(db.handle(),
+                     "PRAGMA " + schema + ".table_info(" + table + ")");
+  while (st.step())
+    if (st.column_text(1) == column) return true;
+  return false;
+}
+
+// Columns added after schema version 1's first release: databases made
+// before them get them (null in their old rows).
+struct AddedColumn {
+  const char* table;
+  const char* column;
+  const char* type;
+};
+constexpr AddedColumn kAddedColumns[] = {
+    {"part", "side_actions", "TEXT"},
+    {"part", "parting_loops", "INTEGER"},
+    {"face", "draft_min_deg", "REAL"},
+    {"face", "draft_max_deg", "REAL"},
+    {"face", "draft_class", "TEXT"},
+    {"feature", "side_action", "TEXT"},
+    {"feature", "side_action_stroke", "REAL"},
+};
+
 }  // namespace
+
+std::string select_columns(SqliteDb& db, const std::string& schema,
+                           const std::string& table,
+                           const std::vector<std::string>& columns) {
+  std::string out;
+  for (const std::string& c : columns) {
+    if (!out.empty()) out += ", ";
+    out += has_column(db, schema, table, c) ? c : "NULL";
+  }
+  return out;
+}
 
 void create_results_schema(SqliteDb& db) {
   db.exec("PRAGMA journal_mode=WAL");
@@ -82,6 +116,10 @@ CREATE TABLE IF NOT EXISTS feature (
   stroke REAL, projected_area REAL,
   PRIMARY KEY (part_id, feature_id));
 )sql");
+  for (const AddedColumn& a : kAddedColumns)
+    if (!has_column(db, "main", a.table, a.column))
+      db.exec(std::string("ALTER TABLE ") + a.table + " ADD COLUMN " +
+              a.column + " " + a.type);
 }
 
 int64_t begin_run(SqliteDb& db, const nlohmann::json& options,
@@ -143,8 +181,9 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
       "solid_index, status, error_code, error, direction, mode, faces, "
       "undercut_faces, undercut_area_share, side_core_area_share, side_cores, "
       "release_directions, ambiguous_faces, read_ms, heal_ms, tessellate_ms, "
-      "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at) VALUES (?, ?, ?, "
-      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at, side_actions, "
+      "parting_loops) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   auto common = [&](int64_t solid_index, const std::string& status) {
     part.reset();
     part.bind(1, run_id).bind(2, o.path).bind(3, o.hash).bind(4, o.options_key);
@@ -193,14 +232,25 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
         .bind(20, num(t, "tessellate"))
         .bind(21, num(t, "rays"))
         .bind(22, num(t, "total"));
+    if (solid.contains("feature_summary") &&
+        solid["feature_summary"].contains("side_actions"))
+      part.bind(26, solid["feature_summary"]["side_actions"].dump());
+    else
+      part.bind_null(26);
+    if (solid.contains("parting_line") &&
+        solid["parting_line"].contains("loops"))
+      part.bind(27,
+                static_cast<int64_t>(solid["parting_line"]["loops"].size()));
+    else
+      part.bind_null(27);
     part.step();
     const int64_t part_id = db.last_insert_id();
     SqliteStatement face(
         db.handle(),
         "INSERT INTO face (part_id, face_id, surface, area, orientation, "
         "access, inaccessible_type, boundary, accessible_fraction, element, "
-        "source, ambiguous, feature) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-        "?, ?)");
+        "source, ambiguous, feature, draft_min_deg, draft_max_deg, "
+        "draft_class) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     auto text_or_null = [&](int i, const nlohmann::json& v) {
       if (v.is_string())
         face.bind(i, v.get<std::string>());
@@ -227,14 +277,23 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
         face.bind(13, f["feature"].get<int64_t>());
       else
         face.bind_null(13);
+      const nlohmann::json draft =
+          f.contains("draft") ? f["draft"] : nlohmann::json();
+      if (draft.is_object()) {
+        face.bind(14, num(draft, "min_deg"))
+            .bind(15, num(draft, "max_deg"))
+            .bind(16, str(draft, "class"));
+      } else {
+        face.bind_null(14).bind_null(15).bind_null(16);
+      }
       face.step();
     }
     if (solid.contains("features")) {
       SqliteStatement feat(
           db.handle(),
           "INSERT INTO feature (part_id, feature_id, type, faces, "
-          "release_direction, verified, stroke, projected_area) VALUES (?, "
-          "?, ?, ?, ?, ?, ?, ?)");
+          "release_direction, verified, stroke, projected_area, side_action, "
+          "side_action_stroke) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
       for (const auto& f : solid["features"]) {
         feat.reset();
         feat.bind(1, part_id)
@@ -245,6 +304,11 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
             .bind(6, static_cast<int64_t>(f.value("verified", false)))
             .bind(7, num(f, "stroke"))
             .bind(8, num(f, "projected_area"));
+        if (f.contains("side_action") && f["side_action"].is_string())
+          feat.bind(9, f["side_action"].get<std::string>())
+              .bind(10, num(f, "side_action_stroke"));
+        else
+          feat.bind_null(9).bind_null(10);
         feat.step();
       }
     }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sqlite_db.hpp"
 
@@ -11,6 +12,12 @@ namespace demold {
 
 /// Creates the tables if needed (schema version 1), WAL journal.
 void create_results_schema(SqliteDb& db);
+
+/// `columns` of `schema`.`table` as a SELECT list, NULL for those it lacks
+/// (a database made before they were added).
+std::string select_columns(SqliteDb& db, const std::string& schema,
+                           const std::string& table,
+                           const std::vector<std::string>& columns);
 
 /// Starts a run row; returns its id.
 int64_t begin_run(SqliteDb& db, const nlohmann::json& options,

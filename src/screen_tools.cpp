@@ -22,7 +22,24 @@ const char* kPartColumns =
     "error_code, error, direction, mode, faces, undercut_faces, "
     "undercut_area_share, side_core_area_share, side_cores, "
     "release_directions, ambiguous_faces, read_ms, heal_ms, tessellate_ms, "
-    "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at";
+    "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at, side_actions, "
+    "parting_loops";
+constexpr int kPartColumnCount = 27;
+
+// The part columns of an attached database, NULL for those it lacks.
+std::string src_part_columns(SqliteDb& db) {
+  std::vector<std::string> cols;
+  std::string all = kPartColumns, c;
+  for (char ch : all + ",") {
+    if (ch == ',') {
+      cols.push_back(c);
+      c.clear();
+    } else if (ch != ' ') {
+      c += ch;
+    }
+  }
+  return select_columns(db, "src", "part", cols);
+}
 
 }  // namespace
 
@@ -61,27 +78,37 @@ int merge_databases(const std::string& out,
       }
     }
     SqliteStatement parts(db.handle(),
-                          std::string("SELECT id, ") + kPartColumns +
+                          std::string("SELECT id, ") + src_part_columns(db) +
                               " FROM src.part p WHERE NOT EXISTS (SELECT 1 "
                               "FROM main.part m WHERE m.path = p.path AND "
                               "m.content_hash = p.content_hash AND "
                               "m.options_key = p.options_key AND "
                               "m.solid_index IS p.solid_index)");
     std::string placeholders = "?";
-    for (int c = 1; c < 25; ++c) placeholders += ", ?";
+    for (int c = 1; c < kPartColumnCount; ++c) placeholders += ", ?";
     SqliteStatement ins(db.handle(), std::string("INSERT INTO part (") +
                                          kPartColumns + ") VALUES (" +
                                          placeholders + ")");
     SqliteStatement faces(
         db.handle(),
-        "INSERT INTO face SELECT ?, face_id, surface, area, orientation, "
+        "INSERT INTO face (part_id, face_id, surface, area, orientation, "
         "access, inaccessible_type, boundary, accessible_fraction, element, "
-        "source, ambiguous, feature FROM src.face WHERE part_id = ?");
+        "source, ambiguous, feature, draft_min_deg, draft_max_deg, "
+        "draft_class) SELECT ?, face_id, surface, area, orientation, "
+        "access, inaccessible_type, boundary, accessible_fraction, element, "
+        "source, ambiguous, feature, " +
+            select_columns(db, "src", "face",
+                           {"draft_min_deg", "draft_max_deg", "draft_class"}) +
+            " FROM src.face WHERE part_id = ?");
     SqliteStatement feats(
         db.handle(),
-        "INSERT INTO feature SELECT ?, feature_id, type, faces, "
-        "release_direction, verified, stroke, projected_area FROM "
-        "src.feature WHERE part_id = ?");
+        "INSERT INTO feature (part_id, feature_id, type, faces, "
+        "release_direction, verified, stroke, projected_area, side_action, "
+        "side_action_stroke) SELECT ?, feature_id, type, faces, "
+        "release_direction, verified, stroke, projected_area, " +
+            select_columns(db, "src", "feature",
+                           {"side_action", "side_action_stroke"}) +
+            " FROM src.feature WHERE part_id = ?");
     // Shards screened without --thumbnails have no image table.
     bool images = false;
     {
@@ -97,7 +124,7 @@ int merge_databases(const std::string& out,
           "INSERT INTO image SELECT ?, png FROM src.image WHERE part_id = ?");
     while (parts.step()) {
       ins.reset();
-      for (int c = 1; c <= 25; ++c) {
+      for (int c = 1; c <= kPartColumnCount; ++c) {
         if (c == 1 && !parts.column_is_null(c))
           ins.bind(c, run_ids[parts.column_int(c)]);
         else
@@ -154,6 +181,7 @@ void export_parts(const std::string& db_path, const std::string& format,
     throw Error(ExitCode::kBadOption,
                 "--export must be csv or jsonl, not '" + format + "'");
   SqliteDb db(db_path);
+  create_results_schema(db);  // a database from before the added columns
   SqliteStatement st(db.handle(), std::string("SELECT id, ") + kPartColumns +
                                       " FROM part ORDER BY path, solid_index");
   std::ofstream out(out_path);

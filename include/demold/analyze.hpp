@@ -8,8 +8,10 @@
 #include "demold/accessibility.hpp"
 #include "demold/auto_direction.hpp"
 #include "demold/brep.hpp"
+#include "demold/draft.hpp"
 #include "demold/features.hpp"
 #include "demold/hybrid.hpp"
+#include "demold/parting_line.hpp"
 #include "demold/rays.hpp"
 
 namespace demold {
@@ -35,6 +37,10 @@ struct AnalyzeParams {
   /// Mold feature recognition after the classification (features.hpp).
   bool recognize_features = true;
   FeatureParams features;
+  /// Draft per face (`--min-draft`, draft.hpp).
+  DraftParams draft;
+  /// The parting line (parting_line.hpp).
+  PartingParams parting;
 };
 
 /// Wall-clock milliseconds of each stage, summed over solids.
@@ -67,9 +73,16 @@ struct SolidReport {
   SolidSummary summary;
   /// Mold features (empty when AnalyzeParams::recognize_features is off).
   FeatureResult features;
-  StageTimings timings;  ///< this solid's bvh, rays, classify, exact
-  ExactStats exact;      ///< what the exact path did (hybrid, exact modes)
+  DraftResult draft;         ///< the draft of every face (draft.hpp)
+  PartingLine parting_line;  ///< parting_line.hpp
+  StageTimings timings;      ///< this solid's bvh, rays, classify, exact
+  ExactStats exact;          ///< what the exact path did (hybrid, exact modes)
 };
+
+/// The one count of side cores a solid needs, printed and stored
+/// everywhere: its side-core features when features were recognized, else
+/// its connected groups of side-core faces (SolidSummary::side_core_groups).
+int side_core_count(const SolidReport& solid);
 
 struct AnalysisReport {
   std::string input;

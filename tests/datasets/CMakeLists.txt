@@ -27,4 +27,11 @@ if(TARGET demold_core AND EXISTS
   target_compile_options(test_labelled_features PRIVATE ${DEMOLD_WARNINGS})
   gtest_discover_tests(test_labelled_features DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)
+  # Draft, side actions and parting lines on the mold parts (parts_mold.cpp).
+  add_executable(test_mold_parts test_mold_parts.cpp)
+  target_link_libraries(test_mold_parts PRIVATE demold_core demold_datasets
+                        GTest::gtest_main)
+  target_compile_options(test_mold_parts PRIVATE ${DEMOLD_WARNINGS})
+  gtest_discover_tests(test_mold_parts DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
 endif()

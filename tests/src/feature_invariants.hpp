@@ -83,7 +83,31 @@ inline int check_feature_invariants(const PartData& part,
       EXPECT_NEAR(norm(f.release_direction), 1.0, 1e-9);
     }
     EXPECT_FALSE(f.has_release && f.no_straight_release);
+    // Side actions (docs/design/side-actions.md): only side cores have one;
+    // a slider rests on a verified release (or an unbounded Type-II's
+    // covering loops), a bump-off's stroke is within the default 0.05 mm.
+    if (!f.side_core()) {
+      EXPECT_EQ(f.side_action, SideAction::kNone) << "feature " << f.id;
+    }
+    if (f.side_action == SideAction::kSlider) {
+      EXPECT_TRUE(f.verified || f.type == FeatureType::kUnboundedTypeII)
+          << "feature " << f.id;
+    }
+    if (f.side_action == SideAction::kBumpOff) {
+      EXPECT_LE(f.action_stroke, FeatureParams{}.bump_off_mm + 1e-12);
+    }
+    if (f.side_action != SideAction::kNone) {
+      EXPECT_NEAR(norm(f.action_pull), 1.0, 1e-9) << "feature " << f.id;
+    }
   }
+  int actions[4] = {0, 0, 0, 0};
+  for (const Feature& f : fr.features)
+    if (f.side_core()) ++actions[static_cast<int>(f.side_action)];
+  EXPECT_EQ(actions[0] + actions[1] + actions[2] + actions[3], fr.side_cores);
+  EXPECT_EQ(actions[static_cast<int>(SideAction::kSlider)], fr.sliders);
+  EXPECT_EQ(actions[static_cast<int>(SideAction::kLifter)], fr.lifters);
+  EXPECT_EQ(actions[static_cast<int>(SideAction::kBumpOff)], fr.bump_offs);
+  EXPECT_EQ(actions[static_cast<int>(SideAction::kNone)], fr.no_action);
   for (size_t i = 0; i < n; ++i) {
     // Type-I features list core/cavity faces that also lie in their group
     // only once: each face is in exactly one feature.
