@@ -49,6 +49,9 @@ struct MoldPart {
   ExpectedPartingLine parting;
   /// Expected side-core count (features with side_core()), -1: any.
   int side_cores = -1;
+  /// Unless zero: the axis `--direction auto` must choose (either sign,
+  /// within 1 degree).
+  Vec3 auto_axis;
 };
 
 /// Names of every mold part, in build order (no OCCT call).

@@ -211,6 +211,29 @@ MoldPart internal_groove() {
   return p;
 }
 
+// An 80 x 60 x 30 box with three blind pockets 10 deep from its top (12 x
+// 12 at x 10, 34, 58; y 24) and a blind hole r 5, 20 deep, from its x = 80
+// wall (y 30, z 15). Along z the core and cavity form the pockets, and the
+// hole needs one slider (cost 1). Along x the three pockets each need a
+// slider (cost 3), along y the pockets and the hole (4). The pockets move
+// the principal axes of inertia off the box's; along any direction tilted
+// off z the pockets' walls lean over and become undercuts. A designer
+// picks z.
+MoldPart auto_pockets_holes() {
+  MoldPart p;
+  p.name = "mold_auto_pockets_holes";
+  p.description = "box with top pockets and a side hole: auto picks z";
+  TopoDS_Shape s = box({0, 0, 0}, {80, 60, 30});
+  for (double x : {10.0, 34.0, 58.0})
+    s = cut(s, box({x, 24, 20}, {x + 12, 36, 31}));
+  p.shape = cut(s, cylinder({60, 30, 15}, kX, kZ, 5, 21));
+  p.direction = kZ;
+  p.actions = {{{60, 30, 15}, "slider", kX}};
+  p.side_cores = 1;
+  p.auto_axis = kZ;
+  return p;
+}
+
 struct Entry {
   const char* name;
   MoldPart (*build)();
@@ -226,6 +249,7 @@ constexpr Entry kParts[] = {
     {"mold_bump_off_box", bump_off_box},
     {"mold_bump_off_plate", bump_off_plate},
     {"mold_internal_groove", internal_groove},
+    {"mold_auto_pockets_holes", auto_pockets_holes},
 };
 
 }  // namespace

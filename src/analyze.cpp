@@ -141,7 +141,8 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.timings.graph = loaded.timings.graph;
   if (params.auto_direction) {
     report.auto_direction =
-        choose_direction(loaded.solids, params.scene, params.access);
+        choose_direction(loaded.solids, params.scene, params.access,
+                         params.features);
     report.direction = report.auto_direction.best;
   }
   // Three passes over the solids: the rays of all, then the exact checks of

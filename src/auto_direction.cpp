@@ -74,7 +74,18 @@ Vec3 revolution_axis(const PartData& part, const FaceData& face) {
   return column(eig.eigenvectors(), 0);
 }
 
+double off_axis_deg(const Vec3& d) {
+  const double lead =
+      std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) / norm(d);
+  return std::acos(std::clamp(lead, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
 }  // namespace
+
+int mold_cost(int sliders, int lifters, int bump_offs, int no_action) {
+  (void)bump_offs;  // stripped off: no moving core
+  return sliders + 2 * lifters + 4 * no_action;
+}
 
 std::vector<DirectionCandidate> candidate_directions(const PartData& part) {
   std::vector<DirectionCandidate> out;
@@ -112,7 +123,8 @@ std::vector<DirectionCandidate> candidate_directions(const PartData& part) {
 
 AutoDirection choose_direction(const std::vector<PartData>& solids,
                                const SceneParams& scene_params,
-                               const AccessParams& access) {
+                               const AccessParams& access,
+                               const FeatureParams& features) {
   AutoDirection out;
   out.used = true;
   std::vector<DirectionCandidate> candidates;
@@ -127,24 +139,39 @@ AutoDirection choose_direction(const std::vector<PartData>& solids,
   }
   for (DirectionCandidate& c : candidates) {
     double blocked = 0;
+    c.planar_parting = true;
     for (size_t s = 0; s < solids.size(); ++s) {
       const AccessResult r =
           classify_accessibility(solids[s], *scenes[s], c.direction, access);
       const SolidSummary m = summarize(r, solids[s].graph);
       c.side_core_groups += m.side_core_groups;
       blocked += m.undercut_area_share * m.area;
+      const FeatureResult fr =
+          recognize_features(solids[s], r, *scenes[s], features);
+      c.sliders += fr.sliders;
+      c.lifters += fr.lifters;
+      c.bump_offs += fr.bump_offs;
+      c.no_action += fr.no_action;
+      const PartingLine pl = find_parting_line(solids[s], r);
+      c.planar_parting &= !pl.loops.empty() &&
+                          pl.planar_loops == static_cast<int>(pl.loops.size());
     }
     c.undercut_area_share = area > 0 ? blocked / area : 0;
+    c.cost = mold_cost(c.sliders, c.lifters, c.bump_offs, c.no_action);
+    c.off_axis_deg = off_axis_deg(c.direction);
   }
   std::stable_sort(
       candidates.begin(), candidates.end(),
       [](const DirectionCandidate& a, const DirectionCandidate& b) {
-        if (a.side_core_groups != b.side_core_groups)
-          return a.side_core_groups < b.side_core_groups;
-        // Shares within 1e-4 tie (sampling noise): the order of
-        // the candidates, simplest source first, decides.
-        return std::llround(a.undercut_area_share * 1e4) <
-               std::llround(b.undercut_area_share * 1e4);
+        if (a.cost != b.cost) return a.cost < b.cost;
+        // Shares within 1e-3 tie (sampling noise, a sliver of a face).
+        const long ua = std::llround(a.undercut_area_share * 1e3),
+                   ub = std::llround(b.undercut_area_share * 1e3);
+        if (ua != ub) return ua < ub;
+        const long xa = std::lround(a.off_axis_deg),
+                   xb = std::lround(b.off_axis_deg);
+        if (xa != xb) return xa < xb;
+        return a.planar_parting && !b.planar_parting;
       });
   out.ranked = std::move(candidates);
   out.best = out.ranked.empty() ? Vec3{0, 0, 1} : out.ranked.front().direction;

@@ -157,6 +157,14 @@ std::string report_json(const AnalysisReport& r, int indent) {
       ranked.push_back({{"direction", vec(c.direction)},
                         {"source", c.source},
                         {"side_core_groups", c.side_core_groups},
+                        {"cost", c.cost},
+                        {"side_actions",
+                         {{"slider", c.sliders},
+                          {"lifter", c.lifters},
+                          {"bump_off", c.bump_offs},
+                          {"none", c.no_action}}},
+                        {"off_axis_deg", round_to(c.off_axis_deg, 1e-6)},
+                        {"planar_parting", c.planar_parting},
                         {"undercut_area_share", c.undercut_area_share}});
     j["direction_auto"] = {{"chosen", vec(r.auto_direction.best)},
                            {"candidates", ranked}};
@@ -218,6 +226,24 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
       << r.direction.y << ", " << r.direction.z << ")"
       << (r.auto_direction.used ? " (auto)" : "") << "  mode " << r.mode
       << "\n";
+  if (r.auto_direction.used) {
+    // The ranking's top candidates with their scores.
+    out << "direction auto: cost in sliders (bump_off 0, slider 1, lifter 2, "
+           "none 4), then undercut area, axes, planar parting line\n";
+    const auto& ranked = r.auto_direction.ranked;
+    for (size_t k = 0; k < ranked.size() && k < 5; ++k) {
+      const DirectionCandidate& c = ranked[k];
+      out << std::fixed << std::setprecision(3) << "  " << k + 1 << ". ("
+          << c.direction.x << ", " << c.direction.y << ", " << c.direction.z
+          << ") " << c.source << ": cost " << c.cost << " (slider " << c.sliders
+          << ", lifter " << c.lifters << ", bump_off " << c.bump_offs
+          << ", none " << c.no_action << "), undercut " << std::setprecision(1)
+          << 100.0 * c.undercut_area_share << "%, off axis " << c.off_axis_deg
+          << " deg, parting " << (c.planar_parting ? "planar" : "not planar")
+          << "\n"
+          << std::defaultfloat;
+    }
+  }
   for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
   for (const SolidError& e : r.solid_errors)
     out << "solid " << e.solid_index << ": " << exit_code_name(e.code) << ": "

@@ -93,6 +93,15 @@ TEST_P(MoldParts, DraftSideActionsAndPartingLine) {
     EXPECT_GT(std::abs(dot(pl.loops[0].plane_normal, part.direction)), 0.999)
         << "a plane across d";
   }
+  if (norm(part.auto_axis) > 0.5) {
+    const AutoDirection a = choose_direction({data}, SceneParams{},
+                                             AccessParams{}, FeatureParams{});
+    const double c = std::abs(dot(a.best, part.auto_axis));
+    EXPECT_GT(c, std::cos(M_PI / 180)) << "auto chose (" << a.best.x << ", "
+                                       << a.best.y << ", " << a.best.z << ")";
+    for (size_t k = 1; k < a.ranked.size(); ++k)
+      EXPECT_GE(a.ranked[k].cost, a.ranked[k - 1].cost);
+  }
   if (part.side_cores >= 0) {
     EXPECT_EQ(r.features.side_cores, part.side_cores);
     EXPECT_EQ(side_core_count(r), part.side_cores);

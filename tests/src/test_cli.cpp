@@ -212,11 +212,11 @@ TEST_F(Cli, AutoDirectionPicksTheIntendedDirection) {
         << name << " " << j["direction"];
     EXPECT_EQ(j["direction_auto"]["candidates"][0]["side_core_groups"], 0)
         << name;
-    // The ranking is by side cores, then undercut area.
+    // The ranking is by the side actions' cost, then undercut area.
     const auto& cands = j["direction_auto"]["candidates"];
+    EXPECT_EQ(cands[0]["cost"], 0) << name;
     for (size_t k = 1; k < cands.size(); ++k)
-      EXPECT_GE(cands[k]["side_core_groups"].get<int>(),
-                cands[k - 1]["side_core_groups"].get<int>());
+      EXPECT_GE(cands[k]["cost"].get<int>(), cands[k - 1]["cost"].get<int>());
   }
   // A blind side hole molds without side cores only along its own axis,
   // which is not the part's labelled +z.
