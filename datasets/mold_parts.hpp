@@ -32,11 +32,12 @@ struct ExpectedSideAction {
 };
 
 /// The parting line: how many loops, how many of them planar, and their
-/// total length (mm, relative tolerance 1e-3; 0: not checked).
+/// total length (mm, within length_tolerance of it; 0: not checked).
 struct ExpectedPartingLine {
   int loops = -1;  ///< -1: not checked
   int planar = -1;
   double length = 0;
+  double length_tolerance = 1e-3;  ///< relative
 };
 
 struct MoldPart {

@@ -1,7 +1,9 @@
 // Labelled parts for issue 35 (mold_parts.hpp): draft classes, side actions
 // and parting lines. d = +z throughout. Every expectation is derived in the
 // comment above its builder from the geometry alone.
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <cmath>
+#include <gp_Pnt.hxx>
 #include <stdexcept>
 
 #include "mold_parts.hpp"
@@ -137,6 +139,38 @@ MoldPart stepped_parting() {
   return p;
 }
 
+// A rod r 10 along x (x 0..60, axis on z = 0) standing free. Its
+// cylinder is dual: the upper half faces the cavity, the lower half the
+// core, both free. Its ends lie along d, free both ways, and go with the
+// cavity (the rule of parting_sides), so the parting line runs along both
+// silhouette lines (z = 0, y = +-10) and down the lower halves of the end
+// circles: one closed loop of 2 x 60 + 2 pi 10 = 182.83 mm, not planar (a
+// designer would cut across the ends: docs/design/parting-line.md).
+MoldPart horizontal_rod() {
+  MoldPart p;
+  p.name = "mold_horizontal_rod";
+  p.description = "free horizontal rod: silhouettes joined to the end rims";
+  p.shape = cylinder({0, 0, 0}, kX, kZ, 10, 60);
+  p.direction = kZ;
+  p.parting = {1, 0, 120 + 20 * M_PI};
+  p.side_cores = 0;
+  return p;
+}
+
+// A free sphere r 20: one dual face split at its equator, the only parting
+// line: one closed planar loop of 2 pi 20 = 125.66 mm across d. Traced over
+// the mesh, its chords run inside the circle (0.5 % shorter at most).
+MoldPart free_sphere() {
+  MoldPart p;
+  p.name = "mold_free_sphere";
+  p.description = "free sphere: its silhouette is one planar loop";
+  p.shape = BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 20).Solid();
+  p.direction = kZ;
+  p.parting = {1, 1, 40 * M_PI, 5e-3};
+  p.side_cores = 0;
+  return p;
+}
+
 // A 60 x 40 x 40 box with a blind hole r 8, 20 deep, along -x from the
 // x = 60 wall at (y 20, z 20): an external undercut that a slider pulls
 // out along +x (stroke 20 mm).
@@ -244,6 +278,8 @@ constexpr Entry kParts[] = {
     {"mold_dovetail_slot", dovetail_slot},
     {"mold_horizontal_boss", horizontal_boss},
     {"mold_stepped_parting", stepped_parting},
+    {"mold_horizontal_rod", horizontal_rod},
+    {"mold_free_sphere", free_sphere},
     {"mold_side_hole", side_hole},
     {"mold_lifter_rib", lifter_rib},
     {"mold_bump_off_box", bump_off_box},

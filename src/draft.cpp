@@ -132,7 +132,10 @@ DraftResult compute_draft(const PartData& part, const AccessResult& access,
     // The half of the region each triangle lies in (a dual face's regions
     // may differ: a boss's free top half is the cavity's).
     std::vector<int> by_triangle;
-    if (fa.regions.size() > 1) {
+    // A face both halves form (split at its silhouette) is drafted sample
+    // by sample against the half it faces: the regions' triangles straddle
+    // the silhouette by their centroids.
+    if (fa.regions.size() > 1 && fa.element != Element::kCoreCavity) {
       uint32_t hi = 0;
       for (uint32_t t : face.triangles) hi = std::max(hi, t);
       by_triangle.assign(hi + 1, half[i]);

@@ -1,7 +1,7 @@
 // find_parting_line: the pieces where a face the core forms meets one the
 // cavity forms (B-rep edges, whole or cut where a dual neighbour's n.d
 // changes sign), the silhouettes of dual faces split between the halves
-// (traced on the mesh), joined end to end into loops (docs/design/
+// (marched over the mesh), joined end to end into loops (docs/design/
 // parting-line.md). Pinned by the plain box (one planar loop) and the
 // stepped bottom (one loop, not planar) of datasets/parts_mold.cpp.
 #include "demold/parting_line.hpp"
@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 namespace demold {
 namespace {
@@ -24,6 +25,9 @@ struct Piece {
   /// cuts interpolated along an edge's polyline).
   bool approximate = false;
   double tolerance = 0;
+  /// How far each end (front, back) may lie from the curve it meets: the
+  /// polyline segment a cut falls in (its chord stands off the arc), else 0.
+  double slack[2] = {0, 0};
 };
 
 double polyline_length(const std::vector<Vec3>& p) {
@@ -67,6 +71,9 @@ void edge_pieces(const GraphEdge& e, const FaceSide& sa, const FaceSide& sb,
   };
   Piece cur;
   bool open = false, whole = true;
+  auto segment = [&](size_t k) {
+    return norm(e.polyline[k + 1] - e.polyline[k]);
+  };
   auto close = [&]() {
     if (open && cur.points.size() >= 2) {
       cur.edge = e.id;
@@ -84,12 +91,14 @@ void edge_pieces(const GraphEdge& e, const FaceSide& sa, const FaceSide& sb,
         open = true;
         if (k > 0) {
           cur.points.push_back(cut(k - 1));
+          cur.slack[0] = segment(k - 1);
           whole = false;
         }
       }
       cur.points.push_back(e.polyline[k]);
     } else if (open) {
       cur.points.push_back(cut(k - 1));
+      cur.slack[1] = segment(k - 1);
       whole = false;
       close();
     }
@@ -97,62 +106,65 @@ void edge_pieces(const GraphEdge& e, const FaceSide& sa, const FaceSide& sb,
   close();
 }
 
-/// The silhouette of a split face on its mesh: the mesh edges between
-/// triangles facing +d and -d (by the exact normals at their centroids),
-/// each moved to where n.d, interpolated between the two centroids,
-/// crosses zero; chained through shared vertices.
+/// The silhouette of a split face on its mesh, by marching triangles: n.d
+/// at each mesh vertex is the mean of the exact n.d at the centroids of its
+/// triangles in the face; each triangle whose vertices take both signs holds
+/// a segment between the zeros of n.d, interpolated along two of its edges.
+/// Segments chain through the mesh edges they share.
 void silhouette_pieces(const PartData& part, const FaceData& face,
                        const Vec3& d, std::vector<Piece>& out) {
   const TaggedMesh& mesh = part.mesh;
   const size_t nt = face.triangles.size();
-  std::vector<double> f(nt);
-  for (size_t k = 0; k < nt; ++k) f[k] = dot(exact_normal_at(mesh, face, k), d);
-  std::map<std::pair<uint32_t, uint32_t>, std::vector<size_t>> by_edge;
+  std::map<uint32_t, std::pair<double, int>> at_vertex;  // sum, count
+  for (size_t k = 0; k < nt; ++k) {
+    const double f = dot(exact_normal_at(mesh, face, k), d);
+    for (uint32_t v : mesh.triangles[face.triangles[k]]) {
+      at_vertex[v].first += f;
+      ++at_vertex[v].second;
+    }
+  }
+  auto fv = [&](uint32_t v) {
+    const auto& [sum, count] = at_vertex[v];
+    return sum / count;
+  };
+  using Key = std::pair<uint32_t, uint32_t>;
+  auto key = [](uint32_t a, uint32_t b) {
+    return Key{std::min(a, b), std::max(a, b)};
+  };
+  std::map<Key, Vec3> zero;  // where n.d crosses zero on a mesh edge
+  std::map<Key, std::vector<Key>> next;
   for (size_t k = 0; k < nt; ++k) {
     const auto& tr = mesh.triangles[face.triangles[k]];
+    std::vector<Key> crossing;
     for (int i = 0; i < 3; ++i) {
       const uint32_t a = tr[i], b = tr[(i + 1) % 3];
-      by_edge[{std::min(a, b), std::max(a, b)}].push_back(k);
+      const double fa = fv(a), fb = fv(b);
+      if ((fa >= 0) == (fb >= 0)) continue;
+      const Key e = key(a, b);
+      if (!zero.count(e)) {
+        const double t = fa / (fa - fb);
+        zero[e] = mesh.vertices[a] + (mesh.vertices[b] - mesh.vertices[a]) * t;
+      }
+      crossing.push_back(e);
     }
+    if (crossing.size() != 2) continue;
+    next[crossing[0]].push_back(crossing[1]);
+    next[crossing[1]].push_back(crossing[0]);
   }
-  std::map<uint32_t, Vec3> shift_sum;
-  std::map<uint32_t, int> shift_count;
-  std::map<uint32_t, std::vector<uint32_t>> next;  // silhouette adjacency
-  for (const auto& [key, ks] : by_edge) {
-    if (ks.size() != 2 || (f[ks[0]] >= 0) == (f[ks[1]] >= 0)) continue;
-    const Vec3 c1 = mesh.triangle_centroid(face.triangles[ks[0]]);
-    const Vec3 c2 = mesh.triangle_centroid(face.triangles[ks[1]]);
-    const double t = f[ks[0]] / (f[ks[0]] - f[ks[1]]);
-    const Vec3 c = c1 + (c2 - c1) * t;
-    const Vec3 A = mesh.vertices[key.first], B = mesh.vertices[key.second];
-    const Vec3 ab = B - A;
-    const double l2 = dot(ab, ab);
-    const double s = l2 > 0 ? std::clamp(dot(c - A, ab) / l2, 0.0, 1.0) : 0;
-    const Vec3 delta = c - (A + ab * s);
-    for (uint32_t v : {key.first, key.second}) {
-      shift_sum[v] += delta;
-      ++shift_count[v];
-    }
-    next[key.first].push_back(key.second);
-    next[key.second].push_back(key.first);
-  }
-  auto at = [&](uint32_t v) {
-    return mesh.vertices[v] + shift_sum[v] / double(shift_count[v]);
-  };
-  std::map<std::pair<uint32_t, uint32_t>, bool> used;
-  auto walk = [&](uint32_t start) {
+  std::map<std::pair<Key, Key>, bool> used;
+  auto walk = [&](const Key& start) {
     Piece p;
     p.face = face.id;
     p.approximate = true;
-    p.points.push_back(at(start));
-    uint32_t v = start;
+    p.points.push_back(zero[start]);
+    Key v = start;
     for (;;) {
       bool moved = false;
-      for (uint32_t w : next[v]) {
-        const auto key = std::make_pair(std::min(v, w), std::max(v, w));
-        if (used[key]) continue;
-        used[key] = true;
-        p.points.push_back(at(w));
+      for (const Key& w : next[v]) {
+        const auto link = std::make_pair(std::min(v, w), std::max(v, w));
+        if (used[link]) continue;
+        used[link] = true;
+        p.points.push_back(zero[w]);
         v = w;
         moved = true;
         break;
@@ -164,9 +176,9 @@ void silhouette_pieces(const PartData& part, const FaceData& face,
       out.push_back(std::move(p));
     }
   };
-  for (const auto& [v, ws] : next)  // chains first, from their ends
-    if (ws.size() == 1) walk(v);
-  for (const auto& [v, ws] : next) walk(v);  // then closed curves
+  for (const auto& [e, ws] : next)  // chains first, from their ends
+    if (ws.size() == 1) walk(e);
+  for (const auto& [e, ws] : next) walk(e);  // then closed curves
 }
 
 /// Plane through `pts` (least squares): whether every point lies within
@@ -266,6 +278,34 @@ PartingLine find_parting_line(const PartData& part, const AccessResult& access,
       if (norm(ends[order[a]] - ends[order[b]]) <= join)
         parent[find_root(parent, int(order[a]))] =
             find_root(parent, int(order[b]));
+  // Then ends left alone (a node of one end) pair with the nearest other
+  // such end within the slack of a cut: a chord of an edge's polyline
+  // stands off the arc where a silhouette meets it.
+  {
+    std::map<int, std::vector<size_t>> members;
+    for (size_t i = 0; i < 2 * m; ++i)
+      members[find_root(parent, int(i))].push_back(i);
+    std::vector<size_t> alone;
+    for (const auto& [root, es] : members)
+      if (es.size() == 1) alone.push_back(es[0]);
+    std::vector<std::tuple<double, size_t, size_t>> pairs;
+    for (size_t a = 0; a < alone.size(); ++a)
+      for (size_t b = a + 1; b < alone.size(); ++b) {
+        const size_t ea = alone[a], eb = alone[b];
+        if (ea / 2 == eb / 2) continue;
+        const double dist = norm(ends[ea] - ends[eb]);
+        const double slack = std::max(
+            {join, pieces[ea / 2].slack[ea % 2], pieces[eb / 2].slack[eb % 2]});
+        if (dist <= slack) pairs.emplace_back(dist, ea, eb);
+      }
+    std::sort(pairs.begin(), pairs.end());
+    std::vector<char> paired(2 * m, 0);
+    for (const auto& [dist, ea, eb] : pairs) {
+      if (paired[ea] || paired[eb]) continue;
+      paired[ea] = paired[eb] = 1;
+      parent[find_root(parent, int(ea))] = find_root(parent, int(eb));
+    }
+  }
   std::vector<int> node(2 * m);
   for (size_t i = 0; i < 2 * m; ++i) node[i] = find_root(parent, int(i));
   std::map<int, std::vector<size_t>> at_node;  // node -> piece ends

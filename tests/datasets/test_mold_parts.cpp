@@ -32,8 +32,13 @@ std::string describe(const SolidReport& r) {
     o << "  parting loop: edges";
     for (EdgeId e : l.edges) o << " " << e;
     o << " silhouettes " << l.silhouette_faces.size() << " length " << l.length
-      << (l.closed ? " closed" : " open") << (l.planar ? " planar" : "")
-      << "\n";
+      << (l.closed ? " closed" : " open") << (l.planar ? " planar" : "");
+    double lo = 1e300, hi = -1e300;  // extent along the loop's plane normal
+    for (const Vec3& p : l.points) {
+      lo = std::min(lo, dot(p, l.plane_normal));
+      hi = std::max(hi, dot(p, l.plane_normal));
+    }
+    o << " thickness " << hi - lo << "\n";
   }
   for (const Feature& f : r.features.features) {
     if (!f.side_core()) continue;
@@ -87,7 +92,8 @@ TEST_P(MoldParts, DraftSideActionsAndPartingLine) {
   if (part.parting.length > 0) {
     double total = 0;
     for (const PartingLoop& l : pl.loops) total += l.length;
-    EXPECT_NEAR(total, part.parting.length, 1e-3 * part.parting.length);
+    EXPECT_NEAR(total, part.parting.length,
+                part.parting.length_tolerance * part.parting.length);
   }
   if (part.parting.planar > 0 && !pl.loops.empty() && pl.loops[0].planar) {
     EXPECT_GT(std::abs(dot(pl.loops[0].plane_normal, part.direction)), 0.999)
