@@ -14,8 +14,10 @@ void add_render_outputs(CLI::App* cmd, RenderOutputs& o, bool render_command) {
   cmd->add_option("--gltf", o.gltf,
                   "write the tessellation with per-face classes as binary "
                   "glTF (.glb)");
-  cmd->add_option("--views", o.views,
-                  "views side by side: iso, iso-, +d, -d (comma separated)")
+  cmd->add_option(
+         "--views", o.views,
+         "views side by side: iso, iso-, +d, -d (comma separated); draft "
+         "colours them by draft class")
       ->capture_default_str();
   cmd->add_option("--size", o.size, "image size WxH in pixels")
       ->capture_default_str();

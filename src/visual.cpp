@@ -174,11 +174,12 @@ std::vector<std::string> parse_views(const std::string& text) {
   std::stringstream in(text);
   std::string v;
   while (std::getline(in, v, ',')) {
-    if (v == "d" || v == "+d" || v == "-d" || v == "iso" || v == "iso-")
+    if (v == "d" || v == "+d" || v == "-d" || v == "iso" || v == "iso-" ||
+        v == "draft")
       views.push_back(v == "d" ? "+d" : v);
     else
       throw Error(ExitCode::kBadOption,
-                  "unknown view '" + v + "' (iso, iso-, +d, -d)");
+                  "unknown view '" + v + "' (iso, iso-, +d, -d, draft)");
   }
   if (views.empty()) throw Error(ExitCode::kBadOption, "no views given");
   return views;
@@ -220,7 +221,30 @@ Vec3 feature_anchor(const SolidReport& s, const Feature& f) {
 
 }  // namespace
 
-Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
+Rgb draft_colour(DraftClass c) {
+  switch (c) {
+    case DraftClass::kDraftOk:
+      return {70, 165, 80};
+    case DraftClass::kRequiresDraft:
+      return {240, 190, 40};
+    case DraftClass::kNegative:
+      return {215, 45, 50};
+    case DraftClass::kStraddle:
+      return {160, 70, 200};
+    case DraftClass::kUnknown:
+      break;
+  }
+  return {160, 160, 160};
+}
+
+Image render_report(const AnalysisReport& report, const PictureOptions& given) {
+  // "draft" among the views colours every view by the faces' draft class.
+  PictureOptions opts = given;
+  const bool by_draft =
+      std::count(opts.views.begin(), opts.views.end(), "draft") > 0;
+  opts.views.erase(std::remove(opts.views.begin(), opts.views.end(), "draft"),
+                   opts.views.end());
+  if (opts.views.empty()) opts.views = PictureOptions{}.views;
   const Vec3 d = normalized(report.direction);
   Combined all;
   BBox box;
@@ -252,7 +276,15 @@ Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
     const double deflection = s.part.deflection_or_default();
     probe_offset =
         std::max(probe_offset, std::max(3.0 * deflection, 1e-3 * size));
-    const std::vector<Rgb> colours = triangle_colours(s, d, blocked);
+    if (by_draft) {
+      std::fill(blocked.begin(), blocked.end(), 0);
+      std::fill(probe.begin(), probe.end(), 0);
+    }
+    std::vector<Rgb> colours = triangle_colours(s, d, blocked);
+    if (by_draft)
+      for (const FaceDraft& fd : s.draft.faces)
+        for (uint32_t t : s.part.face(fd.id).triangles)
+          colours[t] = draft_colour(fd.cls);
     const uint32_t base = static_cast<uint32_t>(all.mesh.vertices.size());
     for (const Vec3& p : s.part.mesh.vertices) {
       all.mesh.vertices.push_back(p);
@@ -308,10 +340,20 @@ Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
       {Element::kCavity, "cavity"},          {Element::kCore, "core"},
       {Element::kCoreCavity, "core/cavity"}, {Element::kSideCore, "side core"},
       {Element::kAdditional, "additional"},  {Element::kUnknown, "unknown"}};
-  for (const auto& [e, name] : legend)
-    if (present.count(e) || e != Element::kUnknown)
-      in.legend.push_back({element_colour(e), name, false});
-  if (any_blocked)
+  if (by_draft) {
+    char min_draft[64];
+    std::snprintf(min_draft, sizeof min_draft, "draft_ok (>= %.3g deg)",
+                  report.params.draft.min_draft_deg);
+    in.legend.push_back({draft_colour(DraftClass::kDraftOk), min_draft, false});
+    for (DraftClass c : {DraftClass::kRequiresDraft, DraftClass::kNegative,
+                         DraftClass::kStraddle})
+      in.legend.push_back({draft_colour(c), draft_class_name(c), false});
+  } else {
+    for (const auto& [e, name] : legend)
+      if (present.count(e) || e != Element::kUnknown)
+        in.legend.push_back({element_colour(e), name, false});
+  }
+  if (any_blocked && !by_draft)
     in.legend.push_back(
         {blocked_colour(), "blocked part of a partial face", true});
   in.legend.push_back({{20, 20, 20}, "d: parting direction", false});

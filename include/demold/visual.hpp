@@ -42,7 +42,11 @@ struct PictureOptions {
   int width = 1440, height = 540;
 };
 
-/// Parses "iso,+d,-d" and "WxH" (throws Error(kBadOption)).
+/// The colour of each draft class in pictures (`--views draft`).
+Rgb draft_colour(DraftClass c);
+
+/// Parses "iso,+d,-d" (and "draft": colour the views by draft class) and
+/// "WxH" (throws Error(kBadOption)).
 std::vector<std::string> parse_views(const std::string& text);
 void parse_size(const std::string& text, int& width, int& height);
 

@@ -80,6 +80,14 @@ TEST_F(VisualCli, RenderWritesADeterministicPng) {
   EXPECT_EQ(demold("render " + part("box_blind_side_hole") + " -d +z --out " +
                    a + " --views iso,top"),
             2);
+  // Coloured by draft class instead of element: the same size, other pixels.
+  const std::string c = (dir_ / "c.png").string();
+  ASSERT_EQ(demold("render " + part("box_blind_side_hole") + " -d +z --out " +
+                   c + " --size 600x240 --views draft,iso,+d,-d"),
+            0);
+  const std::string draft_bytes = slurp(c);
+  EXPECT_EQ(png_size(draft_bytes), std::make_pair(600, 240));
+  EXPECT_NE(draft_bytes, bytes);
   EXPECT_EQ(demold("render " + part("box_blind_side_hole") + " -d +z --out " +
                    a + " --size 12"),
             2);
