@@ -12,6 +12,7 @@
 
 #include "demold/error.hpp"
 #include "demold/visual.hpp"
+#include "results_db.hpp"
 #include "results_images.hpp"
 
 namespace demold {
@@ -277,18 +278,22 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
       SqliteStatement fs_(db.handle(),
                           "SELECT face_id, surface, area, orientation, access, "
                           "inaccessible_type, boundary, accessible_fraction, "
-                          "element, source, ambiguous, feature FROM face WHERE "
-                          "part_id = ? ORDER BY face_id");
+                          "element, source, ambiguous, feature, " +
+                              select_columns(db, "main", "face",
+                                             {"draft_class", "draft_min_deg",
+                                              "draft_max_deg"}) +
+                              " FROM face WHERE part_id = ? ORDER BY face_id");
       fs_.bind(1, id);
       out << "<h2>Faces</h2>\n<table id=\"faces\"><thead><tr>";
-      for (const char* h : {"face", "surface", "area mm²", "orientation",
-                            "access", "type", "boundary", "accessible",
-                            "element", "source", "ambiguous", "feature"})
+      for (const char* h :
+           {"face", "surface", "area mm²", "orientation", "access", "type",
+            "boundary", "accessible", "element", "source", "ambiguous",
+            "feature", "draft", "draft min °", "draft max °"})
         out << "<th>" << h << "</th>";
       out << "</tr></thead><tbody>\n";
       while (fs_.step()) {
         out << "<tr>";
-        for (int c = 0; c < 12; ++c)
+        for (int c = 0; c < 15; ++c)
           out << "<td"
               << (fs_.column_type(c) == SQLITE_TEXT ? "" : " class=\"num\"")
               << ">" << cell(fs_, c, c == 2 ? 2 : 3) << "</td>";
@@ -297,19 +302,24 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
       out << "</tbody></table>\n";
     }
     {
-      SqliteStatement ft(db.handle(),
-                         "SELECT feature_id, type, faces, release_direction, "
-                         "verified, stroke, projected_area FROM feature WHERE "
-                         "part_id = ? ORDER BY feature_id");
+      SqliteStatement ft(
+          db.handle(),
+          "SELECT feature_id, type, faces, release_direction, "
+          "verified, stroke, projected_area, " +
+              select_columns(db, "main", "feature",
+                             {"side_action", "side_action_stroke"}) +
+              " FROM feature WHERE part_id = ? ORDER BY "
+              "feature_id");
       ft.bind(1, id);
       out << "<h2>Features</h2>\n<table id=\"features\"><thead><tr>";
       for (const char* h : {"feature", "type", "faces", "release direction",
-                            "verified", "stroke mm", "projected area mm²"})
+                            "verified", "stroke mm", "projected area mm²",
+                            "side action", "action stroke mm"})
         out << "<th>" << h << "</th>";
       out << "</tr></thead><tbody>\n";
       while (ft.step()) {
         out << "<tr>";
-        for (int c = 0; c < 7; ++c)
+        for (int c = 0; c < 9; ++c)
           out << "<td"
               << (ft.column_type(c) == SQLITE_TEXT ? "" : " class=\"num\"")
               << ">" << cell(ft, c, 2) << "</td>";

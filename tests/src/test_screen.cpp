@@ -234,6 +234,20 @@ TEST_F(Screen, ShardsMergeToTheUnshardedRun) {
   EXPECT_EQ(query(dir_ / "merged.db", "SELECT COUNT(*) FROM run")[0], "3");
   EXPECT_EQ(query(dir_ / "merged.db", "SELECT COUNT(*) FROM face")[0],
             query(dir_ / "all.db", "SELECT COUNT(*) FROM face")[0]);
+  // Draft classes, side actions and parting loops survive the merge.
+  const std::string added =
+      "SELECT (SELECT COUNT(*) FROM face WHERE draft_class IS NOT NULL), "
+      "(SELECT COUNT(*) FROM feature WHERE side_action IS NOT NULL), "
+      "(SELECT SUM(parting_loops) FROM part)";
+  const auto added_all = query(dir_ / "all.db", added);
+  EXPECT_EQ(query(dir_ / "merged.db", added), added_all);
+  ASSERT_EQ(added_all.size(), 1u);
+  const std::string faces =
+      query(dir_ / "all.db", "SELECT COUNT(*) FROM face")[0];
+  EXPECT_EQ(added_all[0].substr(0, added_all[0].find('|')), faces)
+      << "every face has a draft class: " << added_all[0];
+  EXPECT_EQ(added_all[0].find("|0|"), std::string::npos)
+      << "some feature has a side action: " << added_all[0];
   // Merging again adds nothing.
   std::string out;
   ASSERT_EQ(run("merge " + (dir_ / "merged.db").string() + merge_args, &out),
