@@ -117,13 +117,23 @@ TEST_F(VisualCli, AnalyzeWritesPngAndGltfInOneGo) {
   std::map<int, std::string> element;
   for (const auto& f : report["solids"][0]["faces"])
     element[f["id"]] = f["element"];
-  int nodes = 0;
-  for (const auto& n : doc["nodes"])
-    if (n.contains("mesh")) {
-      ++nodes;
-      EXPECT_EQ(n["extras"]["element"], element.at(n["extras"]["face_id"]));
+  int nodes = 0, loops = 0;
+  for (const auto& n : doc["nodes"]) {
+    if (!n.contains("mesh")) continue;
+    if (n["extras"].contains("parting_loop")) {
+      // The parting line's loops, drawn as lines.
+      ++loops;
+      const int m = n["mesh"];
+      EXPECT_EQ(doc["meshes"][m]["primitives"][0]["mode"], 1);
+      continue;
     }
+    ++nodes;
+    EXPECT_EQ(n["extras"]["element"], element.at(n["extras"]["face_id"]));
+  }
   EXPECT_EQ(nodes, static_cast<int>(element.size()));
+  EXPECT_EQ(loops, static_cast<int>(
+                       report["solids"][0]["parting_line"]["loops"].size()));
+  EXPECT_GT(loops, 0);
   EXPECT_EQ(demold("analyze " + part("t_slot") +
                    " -d +z -q --png /nonexistent/x.png"),
             2);
