@@ -446,6 +446,58 @@ nlohmann::json material(const char* name, Rgb c) {
             {"roughnessFactor", 0.7}}}};
 }
 
+/// One node per loop of the solid's parting line: a mesh of LINES.
+void add_parting_nodes(GlbBuilder& b, const SolidReport& s, int material,
+                       nlohmann::json& meshes, nlohmann::json& nodes,
+                       nlohmann::json& children) {
+  const PartData& part = s.part;
+  // The parting line's loops as lines (docs/design/parting-line.md).
+  for (size_t k = 0; k < s.parting_line.loops.size(); ++k) {
+    const PartingLoop& loop = s.parting_line.loops[k];
+    if (loop.points.size() < 2) continue;
+    std::vector<float> pos;
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const Vec3& p : loop.points)
+      for (int c = 0; c < 3; ++c) {
+        pos.push_back(static_cast<float>(p[c]));
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+      }
+    std::vector<uint32_t> idx;
+    const uint32_t n = static_cast<uint32_t>(loop.points.size());
+    for (uint32_t i = 0; i + 1 < n; ++i) idx.insert(idx.end(), {i, i + 1});
+    if (loop.closed) idx.insert(idx.end(), {n - 1, 0});
+    const int pa =
+        b.accessor({{"bufferView", b.view(pos.data(), pos.size() * 4, 34962)},
+                    {"componentType", 5126},
+                    {"count", n},
+                    {"type", "VEC3"},
+                    {"min", {lo.x, lo.y, lo.z}},
+                    {"max", {hi.x, hi.y, hi.z}}});
+    const int ia =
+        b.accessor({{"bufferView", b.view(idx.data(), idx.size() * 4, 34963)},
+                    {"componentType", 5125},
+                    {"count", idx.size()},
+                    {"type", "SCALAR"}});
+    meshes.push_back({{"name", "parting loop " + std::to_string(k + 1)},
+                      {"primitives",
+                       {{{"attributes", {{"POSITION", pa}}},
+                         {"indices", ia},
+                         {"mode", 1},  // LINES
+                         {"material", material}}}}});
+    children.push_back(nodes.size());
+    nodes.push_back({{"name", "solid " + std::to_string(part.solid_index) +
+                                  " parting loop " + std::to_string(k + 1)},
+                     {"mesh", meshes.size() - 1},
+                     {"extras",
+                      {{"solid", part.solid_index},
+                       {"parting_loop", k + 1},
+                       {"length", loop.length},
+                       {"closed", loop.closed},
+                       {"planar", loop.planar}}}});
+  }
+}
+
 }  // namespace
 
 std::vector<uint8_t> report_glb(const AnalysisReport& report) {
@@ -585,51 +637,7 @@ std::vector<uint8_t> report_glb(const AnalysisReport& report) {
                        {"mesh", meshes.size() - 1},
                        {"extras", extras}});
     }
-    // The parting line's loops as lines (docs/design/parting-line.md).
-    for (size_t k = 0; k < s.parting_line.loops.size(); ++k) {
-      const PartingLoop& loop = s.parting_line.loops[k];
-      if (loop.points.size() < 2) continue;
-      std::vector<float> pos;
-      Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-      for (const Vec3& p : loop.points)
-        for (int c = 0; c < 3; ++c) {
-          pos.push_back(static_cast<float>(p[c]));
-          lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-          hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-        }
-      std::vector<uint32_t> idx;
-      const uint32_t n = static_cast<uint32_t>(loop.points.size());
-      for (uint32_t i = 0; i + 1 < n; ++i) idx.insert(idx.end(), {i, i + 1});
-      if (loop.closed) idx.insert(idx.end(), {n - 1, 0});
-      const int pa =
-          b.accessor({{"bufferView", b.view(pos.data(), pos.size() * 4, 34962)},
-                      {"componentType", 5126},
-                      {"count", n},
-                      {"type", "VEC3"},
-                      {"min", {lo.x, lo.y, lo.z}},
-                      {"max", {hi.x, hi.y, hi.z}}});
-      const int ia =
-          b.accessor({{"bufferView", b.view(idx.data(), idx.size() * 4, 34963)},
-                      {"componentType", 5125},
-                      {"count", idx.size()},
-                      {"type", "SCALAR"}});
-      meshes.push_back({{"name", "parting loop " + std::to_string(k + 1)},
-                        {"primitives",
-                         {{{"attributes", {{"POSITION", pa}}},
-                           {"indices", ia},
-                           {"mode", 1},  // LINES
-                           {"material", kPartingMaterial}}}}});
-      children.push_back(nodes.size());
-      nodes.push_back({{"name", "solid " + std::to_string(part.solid_index) +
-                                    " parting loop " + std::to_string(k + 1)},
-                       {"mesh", meshes.size() - 1},
-                       {"extras",
-                        {{"solid", part.solid_index},
-                         {"parting_loop", k + 1},
-                         {"length", loop.length},
-                         {"closed", loop.closed},
-                         {"planar", loop.planar}}}});
-    }
+    add_parting_nodes(b, s, kPartingMaterial, meshes, nodes, children);
   }
   nodes[0] = {{"name", "part"},
               {"scale", {0.001, 0.001, 0.001}},
