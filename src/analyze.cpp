@@ -80,6 +80,11 @@ SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
   return s;
 }
 
+int side_core_count(const SolidReport& solid) {
+  return solid.features.features.empty() ? solid.summary.side_core_groups
+                                         : solid.features.side_cores;
+}
+
 namespace {
 
 // The stages of one solid, split where analyze_file runs all solids' rays
@@ -99,6 +104,8 @@ void finish_solid(SolidReport& out, const RayScene& scene,
   const auto start = std::chrono::steady_clock::now();
   out.summary = summarize(out.access, out.part.graph);
   enter_stage(Stage::kFeatures);
+  out.draft = compute_draft(out.part, out.access, params.draft);
+  out.parting_line = find_parting_line(out.part, out.access, params.parting);
   if (params.recognize_features)
     out.features =
         recognize_features(out.part, out.access, scene, params.features);
@@ -151,7 +158,8 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
     enter_stage(Stage::kClassify);
     const auto ranking = std::chrono::steady_clock::now();
     report.auto_direction =
-        choose_direction(loaded.solids, params.scene, params.access);
+        choose_direction(loaded.solids, params.scene, params.access,
+                         params.features);
     report.direction = report.auto_direction.best;
     report.timings.direction = ms_since(ranking);
   }

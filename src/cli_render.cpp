@@ -18,8 +18,10 @@ void add_render_outputs(CLI::App* cmd, RenderOutputs& o, bool render_command) {
   cmd->add_option("--gltf", o.gltf,
                   "write the tessellation with per-face classes as binary "
                   "glTF (.glb)");
-  cmd->add_option("--views", o.views,
-                  "views side by side: iso, iso-, +d, -d (comma separated)")
+  cmd->add_option(
+         "--views", o.views,
+         "views side by side: iso, iso-, +d, -d (comma separated); draft "
+         "colours them by draft class")
       ->capture_default_str();
   cmd->add_option("--mesh-out", o.mesh_out,
                   "write the tessellation (a mesh input: its patches) as .ply "

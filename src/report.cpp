@@ -80,6 +80,47 @@ json face_json(const FaceAccess& f) {
   return j;
 }
 
+json draft_json(const DraftResult& dr, FaceId id) {
+  if (id < 1 || static_cast<size_t>(id) > dr.faces.size() ||
+      dr.faces[id - 1].cls == DraftClass::kUnknown)
+    return nullptr;
+  const FaceDraft& fd = dr.faces[id - 1];
+  return {{"min_deg", round_to(fd.min_deg, 1e-6)},
+          {"max_deg", round_to(fd.max_deg, 1e-6)},
+          {"class", draft_class_name(fd.cls)}};
+}
+
+/// The table's draft column: class and range, "-" without samples.
+std::string draft_cell(const DraftResult& dr, FaceId id) {
+  if (id < 1 || static_cast<size_t>(id) > dr.faces.size() ||
+      dr.faces[id - 1].cls == DraftClass::kUnknown)
+    return "-";
+  const FaceDraft& fd = dr.faces[id - 1];
+  std::ostringstream o;
+  o << draft_class_name(fd.cls) << std::fixed << std::setprecision(1) << " "
+    << fd.min_deg << ".." << fd.max_deg;
+  return o.str();
+}
+
+json parting_json(const PartingLine& pl) {
+  json loops = json::array();
+  for (const PartingLoop& l : pl.loops) {
+    json plane = nullptr;
+    if (l.planar)
+      plane = {{"normal", vec(l.plane_normal)},
+               {"offset", round_to(l.plane_offset, 1e-6)}};
+    loops.push_back({{"edges", l.edges},
+                     {"silhouette_faces", l.silhouette_faces},
+                     {"length", round_to(l.length, 1e-6)},
+                     {"closed", l.closed},
+                     {"planar", l.planar},
+                     {"plane", plane}});
+  }
+  return {{"loops", loops},
+          {"closed_loops", pl.closed_loops},
+          {"planar_loops", pl.planar_loops}};
+}
+
 json summary_json(const SolidSummary& s) {
   return {{"faces", s.faces},
           {"orientation",
@@ -118,6 +159,14 @@ std::string report_json(const AnalysisReport& r, int indent) {
       ranked.push_back({{"direction", vec(c.direction)},
                         {"source", c.source},
                         {"side_core_groups", c.side_core_groups},
+                        {"cost", c.cost},
+                        {"side_actions",
+                         {{"slider", c.sliders},
+                          {"lifter", c.lifters},
+                          {"bump_off", c.bump_offs},
+                          {"none", c.no_action}}},
+                        {"off_axis_deg", round_to(c.off_axis_deg, 1e-6)},
+                        {"planar_parting", c.planar_parting},
                         {"undercut_area_share", c.undercut_area_share}});
     j["direction_auto"] = {{"chosen", vec(r.auto_direction.best)},
                            {"candidates", ranked}};
@@ -126,7 +175,8 @@ std::string report_json(const AnalysisReport& r, int indent) {
   j["parameters"] = {
       {"relative_deflection", r.params.load.relative_deflection},
       {"samples_per_solid", r.params.load.samples_per_solid},
-      {"perpendicular_band_deg", r.params.access.perpendicular_band_deg}};
+      {"perpendicular_band_deg", r.params.access.perpendicular_band_deg},
+      {"min_draft_deg", r.params.draft.min_draft_deg}};
   j["warnings"] = r.warnings;
   json solids = json::array();
   for (const SolidReport& s : r.solids) {
@@ -138,6 +188,7 @@ std::string report_json(const AnalysisReport& r, int indent) {
     js["rays"] = s.access.ray_count;
     js["warnings"] = s.part.warnings;
     js["summary"] = summary_json(s.summary);
+    js["summary"]["side_cores"] = side_core_count(s);
     js["exact"] = {{"sent", s.exact.sent},
                    {"replaced", s.exact.replaced},
                    {"timed_out", s.exact.timed_out},
@@ -165,9 +216,11 @@ std::string report_json(const AnalysisReport& r, int indent) {
                      {"half_angle_deg", fit.half_angle_deg},
                      {"max_residual", fit.max_residual}};
       }
+      jf["draft"] = draft_json(s.draft, f.id);
       faces.push_back(jf);
     }
     add_features_json(js, faces, s.features);
+    js["parting_line"] = parting_json(s.parting_line);
     js["faces"] = faces;
     js["timings_ms"] = timings_json(s.timings);
     solids.push_back(js);
@@ -194,6 +247,24 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
       << r.direction.y << ", " << r.direction.z << ")"
       << (r.auto_direction.used ? " (auto)" : "") << "  mode " << r.mode
       << "\n";
+  if (r.auto_direction.used) {
+    // The ranking's top candidates with their scores.
+    out << "direction auto: cost in sliders (bump_off 0, slider 1, lifter 2, "
+           "none 4), then undercut area, axes, planar parting line\n";
+    const auto& ranked = r.auto_direction.ranked;
+    for (size_t k = 0; k < ranked.size() && k < 5; ++k) {
+      const DirectionCandidate& c = ranked[k];
+      out << std::fixed << std::setprecision(3) << "  " << k + 1 << ". ("
+          << c.direction.x << ", " << c.direction.y << ", " << c.direction.z
+          << ") " << c.source << ": cost " << c.cost << " (slider " << c.sliders
+          << ", lifter " << c.lifters << ", bump_off " << c.bump_offs
+          << ", none " << c.no_action << "), undercut " << std::setprecision(1)
+          << 100.0 * c.undercut_area_share << "%, off axis " << c.off_axis_deg
+          << " deg, parting " << (c.planar_parting ? "planar" : "not planar")
+          << "\n"
+          << std::defaultfloat;
+    }
+  }
   for (const SolidError& e : r.solid_errors)
     out << "solid " << e.solid_index << ": " << exit_code_name(e.code) << ": "
         << e.message << "\n";
@@ -205,7 +276,8 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << std::right << std::setw(12) << "area mm2"
         << "  " << std::left << std::setw(14) << "orientation" << std::setw(36)
         << "access" << std::right << std::setw(7) << "free"
-        << "  " << std::left << std::setw(12) << "element"
+        << "  " << std::left << std::setw(12) << "element" << std::setw(28)
+        << "draft deg"
         << "ambiguous\n";
     for (const FaceAccess& f : s.access.faces) {
       std::string access = access_name(f.access);
@@ -226,7 +298,8 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
           << area.str() << "  " << std::left << std::setw(14)
           << orientation_name(f.orientation) << std::setw(36) << access
           << std::right << std::setw(7) << frac.str() << "  " << std::left
-          << std::setw(12) << element_name(f.element) << why << "\n";
+          << std::setw(12) << element_name(f.element) << std::setw(28)
+          << draft_cell(s.draft, f.id) << why << "\n";
     }
     const SolidSummary& m = s.summary;
     out << "summary: " << m.faces << " faces | positive " << m.positive
@@ -234,14 +307,31 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
         << ", dual " << m.dual << " | fully accessible " << m.fully_accessible
         << ", partially " << m.partially_accessible << ", fully inaccessible "
         << m.fully_inaccessible << " | cavity " << m.cavity << ", core "
-        << m.core << ", core/cavity " << m.core_cavity << ", side core "
-        << m.side_core << " (" << m.side_core_groups << " groups) | ambiguous "
-        << m.ambiguous << "\n";
+        << m.core << ", core/cavity " << m.core_cavity << ", side-core faces "
+        << m.side_core << " | side cores " << side_core_count(s)
+        << " | ambiguous " << m.ambiguous << "\n";
     out << std::fixed << std::setprecision(1) << "side-core area share "
         << 100.0 * m.side_core_area_share << "%, undercut area share "
         << 100.0 * m.undercut_area_share << "%\n"
         << std::defaultfloat;
     print_features_table(out, s.features);
+    const PartingLine& pl = s.parting_line;
+    out << "parting line: " << pl.loops.size() << " loop(s), "
+        << pl.closed_loops << " closed, " << pl.planar_loops << " planar\n";
+    for (size_t k = 0; k < pl.loops.size(); ++k) {
+      const PartingLoop& l = pl.loops[k];
+      out << "  loop " << k + 1 << ": " << l.edges.size() << " edge(s)";
+      if (!l.silhouette_faces.empty())
+        out << ", silhouettes of " << l.silhouette_faces.size() << " face(s)";
+      out << std::fixed << std::setprecision(2) << ", " << l.length << " mm, "
+          << (l.closed ? "closed" : "open") << ", "
+          << (l.planar ? "planar" : "not planar");
+      if (l.planar)
+        out << std::setprecision(3) << " (n (" << l.plane_normal.x << ", "
+            << l.plane_normal.y << ", " << l.plane_normal.z << "), offset "
+            << l.plane_offset << ")";
+      out << std::defaultfloat << "\n";
+    }
   }
   const StageTimings& t = r.timings;
   out << std::fixed << std::setprecision(1) << "\ntimings ms: read " << t.read

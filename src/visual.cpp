@@ -174,11 +174,12 @@ std::vector<std::string> parse_views(const std::string& text) {
   std::stringstream in(text);
   std::string v;
   while (std::getline(in, v, ',')) {
-    if (v == "d" || v == "+d" || v == "-d" || v == "iso" || v == "iso-")
+    if (v == "d" || v == "+d" || v == "-d" || v == "iso" || v == "iso-" ||
+        v == "draft")
       views.push_back(v == "d" ? "+d" : v);
     else
       throw Error(ExitCode::kBadOption,
-                  "unknown view '" + v + "' (iso, iso-, +d, -d)");
+                  "unknown view '" + v + "' (iso, iso-, +d, -d, draft)");
   }
   if (views.empty()) throw Error(ExitCode::kBadOption, "no views given");
   return views;
@@ -220,7 +221,30 @@ Vec3 feature_anchor(const SolidReport& s, const Feature& f) {
 
 }  // namespace
 
-Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
+Rgb draft_colour(DraftClass c) {
+  switch (c) {
+    case DraftClass::kDraftOk:
+      return {70, 165, 80};
+    case DraftClass::kRequiresDraft:
+      return {240, 190, 40};
+    case DraftClass::kNegative:
+      return {215, 45, 50};
+    case DraftClass::kStraddle:
+      return {160, 70, 200};
+    case DraftClass::kUnknown:
+      break;
+  }
+  return {160, 160, 160};
+}
+
+Image render_report(const AnalysisReport& report, const PictureOptions& given) {
+  // "draft" among the views colours every view by the faces' draft class.
+  PictureOptions opts = given;
+  const bool by_draft =
+      std::count(opts.views.begin(), opts.views.end(), "draft") > 0;
+  opts.views.erase(std::remove(opts.views.begin(), opts.views.end(), "draft"),
+                   opts.views.end());
+  if (opts.views.empty()) opts.views = PictureOptions{}.views;
   const Vec3 d = normalized(report.direction);
   Combined all;
   BBox box;
@@ -252,7 +276,15 @@ Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
     const double deflection = s.part.deflection_or_default();
     probe_offset =
         std::max(probe_offset, std::max(3.0 * deflection, 1e-3 * size));
-    const std::vector<Rgb> colours = triangle_colours(s, d, blocked);
+    if (by_draft) {
+      std::fill(blocked.begin(), blocked.end(), 0);
+      std::fill(probe.begin(), probe.end(), 0);
+    }
+    std::vector<Rgb> colours = triangle_colours(s, d, blocked);
+    if (by_draft)
+      for (const FaceDraft& fd : s.draft.faces)
+        for (uint32_t t : s.part.face(fd.id).triangles)
+          colours[t] = draft_colour(fd.cls);
     const uint32_t base = static_cast<uint32_t>(all.mesh.vertices.size());
     for (const Vec3& p : s.part.mesh.vertices) {
       all.mesh.vertices.push_back(p);
@@ -308,10 +340,20 @@ Image render_report(const AnalysisReport& report, const PictureOptions& opts) {
       {Element::kCavity, "cavity"},          {Element::kCore, "core"},
       {Element::kCoreCavity, "core/cavity"}, {Element::kSideCore, "side core"},
       {Element::kAdditional, "additional"},  {Element::kUnknown, "unknown"}};
-  for (const auto& [e, name] : legend)
-    if (present.count(e) || e != Element::kUnknown)
-      in.legend.push_back({element_colour(e), name, false});
-  if (any_blocked)
+  if (by_draft) {
+    char min_draft[64];
+    std::snprintf(min_draft, sizeof min_draft, "draft_ok (>= %.3g deg)",
+                  report.params.draft.min_draft_deg);
+    in.legend.push_back({draft_colour(DraftClass::kDraftOk), min_draft, false});
+    for (DraftClass c : {DraftClass::kRequiresDraft, DraftClass::kNegative,
+                         DraftClass::kStraddle})
+      in.legend.push_back({draft_colour(c), draft_class_name(c), false});
+  } else {
+    for (const auto& [e, name] : legend)
+      if (present.count(e) || e != Element::kUnknown)
+        in.legend.push_back({element_colour(e), name, false});
+  }
+  if (any_blocked && !by_draft)
     in.legend.push_back(
         {blocked_colour(), "blocked part of a partial face", true});
   in.legend.push_back({{20, 20, 20}, "d: parting direction", false});
@@ -404,6 +446,58 @@ nlohmann::json material(const char* name, Rgb c) {
             {"roughnessFactor", 0.7}}}};
 }
 
+/// One node per loop of the solid's parting line: a mesh of LINES.
+void add_parting_nodes(GlbBuilder& b, const SolidReport& s, int material,
+                       nlohmann::json& meshes, nlohmann::json& nodes,
+                       nlohmann::json& children) {
+  const PartData& part = s.part;
+  // The parting line's loops as lines (docs/design/parting-line.md).
+  for (size_t k = 0; k < s.parting_line.loops.size(); ++k) {
+    const PartingLoop& loop = s.parting_line.loops[k];
+    if (loop.points.size() < 2) continue;
+    std::vector<float> pos;
+    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
+    for (const Vec3& p : loop.points)
+      for (int c = 0; c < 3; ++c) {
+        pos.push_back(static_cast<float>(p[c]));
+        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+      }
+    std::vector<uint32_t> idx;
+    const uint32_t n = static_cast<uint32_t>(loop.points.size());
+    for (uint32_t i = 0; i + 1 < n; ++i) idx.insert(idx.end(), {i, i + 1});
+    if (loop.closed) idx.insert(idx.end(), {n - 1, 0});
+    const int pa =
+        b.accessor({{"bufferView", b.view(pos.data(), pos.size() * 4, 34962)},
+                    {"componentType", 5126},
+                    {"count", n},
+                    {"type", "VEC3"},
+                    {"min", {lo.x, lo.y, lo.z}},
+                    {"max", {hi.x, hi.y, hi.z}}});
+    const int ia =
+        b.accessor({{"bufferView", b.view(idx.data(), idx.size() * 4, 34963)},
+                    {"componentType", 5125},
+                    {"count", idx.size()},
+                    {"type", "SCALAR"}});
+    meshes.push_back({{"name", "parting loop " + std::to_string(k + 1)},
+                      {"primitives",
+                       {{{"attributes", {{"POSITION", pa}}},
+                         {"indices", ia},
+                         {"mode", 1},  // LINES
+                         {"material", material}}}}});
+    children.push_back(nodes.size());
+    nodes.push_back({{"name", "solid " + std::to_string(part.solid_index) +
+                                  " parting loop " + std::to_string(k + 1)},
+                     {"mesh", meshes.size() - 1},
+                     {"extras",
+                      {{"solid", part.solid_index},
+                       {"parting_loop", k + 1},
+                       {"length", loop.length},
+                       {"closed", loop.closed},
+                       {"planar", loop.planar}}}});
+  }
+}
+
 }  // namespace
 
 std::vector<uint8_t> report_glb(const AnalysisReport& report) {
@@ -421,6 +515,8 @@ std::vector<uint8_t> report_glb(const AnalysisReport& report) {
   materials[5]["name"] = "unknown";
   materials.push_back(material("blocked", blocked_colour()));
   const int kBlockedMaterial = 6;
+  materials.push_back(material("parting_line", {20, 20, 20}));
+  const int kPartingMaterial = 7;
   doc["materials"] = materials;
   auto material_of = [&](Element e) {
     for (int i = 0; i < 6; ++i)
@@ -541,6 +637,7 @@ std::vector<uint8_t> report_glb(const AnalysisReport& report) {
                        {"mesh", meshes.size() - 1},
                        {"extras", extras}});
     }
+    add_parting_nodes(b, s, kPartingMaterial, meshes, nodes, children);
   }
   nodes[0] = {{"name", "part"},
               {"scale", {0.001, 0.001, 0.001}},

@@ -8,9 +8,11 @@
 #include "demold/accessibility.hpp"
 #include "demold/auto_direction.hpp"
 #include "demold/brep.hpp"
+#include "demold/draft.hpp"
 #include "demold/features.hpp"
 #include "demold/hybrid.hpp"
 #include "demold/mesh.hpp"
+#include "demold/parting_line.hpp"
 #include "demold/rays.hpp"
 
 namespace demold {
@@ -39,6 +41,10 @@ struct AnalyzeParams {
   /// Mold feature recognition after the classification (features.hpp).
   bool recognize_features = true;
   FeatureParams features;
+  /// Draft per face (`--min-draft`, draft.hpp).
+  DraftParams draft;
+  /// The parting line (parting_line.hpp).
+  PartingParams parting;
 };
 
 /// Wall-clock milliseconds of each stage, summed over solids.
@@ -46,8 +52,8 @@ struct StageTimings {
   double read = 0, heal = 0, tessellate = 0, sample = 0, graph = 0;
   double direction = 0;  ///< ranking the candidates of --direction auto
   double bvh = 0, rays = 0, classify = 0, exact = 0;
-  /// The summary and feature recognition (release search and
-  /// verification included).
+  /// The summary, draft, parting line and feature recognition (release
+  /// search and verification included).
   double features = 0;
   /// A file: from the start of analyze_file to its end. A solid: the sum of
   /// its own stages (bvh to features; reading is the file's).
@@ -78,9 +84,16 @@ struct SolidReport {
   SolidSummary summary;
   /// Mold features (empty when AnalyzeParams::recognize_features is off).
   FeatureResult features;
-  StageTimings timings;  ///< this solid's bvh, rays, classify, exact
-  ExactStats exact;      ///< what the exact path did (hybrid, exact modes)
+  DraftResult draft;         ///< the draft of every face (draft.hpp)
+  PartingLine parting_line;  ///< parting_line.hpp
+  StageTimings timings;      ///< this solid's bvh, rays, classify, exact
+  ExactStats exact;          ///< what the exact path did (hybrid, exact modes)
 };
+
+/// The one count of side cores a solid needs, printed and stored
+/// everywhere: its side-core features when features were recognized, else
+/// its connected groups of side-core faces (SolidSummary::side_core_groups).
+int side_core_count(const SolidReport& solid);
 
 struct AnalysisReport {
   std::string input;
