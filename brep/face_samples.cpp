@@ -30,27 +30,11 @@
 #include <vector>
 
 #include "brep/stages.hpp"
+#include "demold/sampling.hpp"
 
 namespace demold {
 namespace brep_detail {
 namespace {
-
-/// R2 sequence constants: 1/g and 1/g^2 for the plastic number g.
-constexpr double kPlastic = 1.32471795724474602596;
-constexpr double kR2a = 1.0 / kPlastic;
-constexpr double kR2b = 1.0 / (kPlastic * kPlastic);
-
-double fraction(double x) { return x - std::floor(x); }
-
-/// Number of interior samples of a face of `area` when the solid's faces
-/// total `total_area`.
-int interior_count(double area, double total_area, const LoadParams& params) {
-  const double share = total_area > 0 ? area / total_area : 0.0;
-  const long wanted = std::lround(params.samples_per_solid * share);
-  const long lo = std::max(0, params.min_samples_per_face);
-  const long hi = std::max<long>(lo, params.max_samples_per_face);
-  return static_cast<int>(std::clamp(wanted, lo, hi));
-}
 
 /// A point of a face given in UV and, as a fallback, on the mesh.
 struct MeshPoint {
@@ -98,9 +82,7 @@ void add_interior_samples(const FaceData& data, const FaceMesh& face_mesh,
     const uint32_t t = data.triangles[j];
     const auto& corners = mesh.triangles[t];
 
-    const double r = std::sqrt(fraction(0.5 + kR2a * k));
-    const double s = fraction(0.5 + kR2b * k);
-    const double bary[3] = {1 - r, r * (1 - s), r * s};
+    const std::array<double, 3> bary = r2_barycentric(k);
     MeshPoint at{0, 0, {}};
     for (int c = 0; c < 3; ++c) {
       const gp_Pnt2d& uv = face_mesh.uv[corners[c] - face_mesh.first_vertex];
@@ -298,7 +280,7 @@ void compute_face_samples(const SolidTopology& topology,
     const FaceMesh& face_mesh = meshes[id - 1];
     if (face_mesh.triangulation.IsNull()) continue;  // warned when meshing
     const OutwardSurface& surface = *surfaces[id - 1];
-    const int count = interior_count(data.area, total_area, params);
+    const int count = interior_sample_count(data.area, total_area, params);
     data.samples.reserve(count + wire_count);
     add_interior_samples(data, face_mesh, surface, part.mesh, count,
                          data.samples);

@@ -11,23 +11,11 @@
 #include <cmath>
 #include <map>
 
+#include "demold/sampling.hpp"
 #include "mesh/mesh_detail.hpp"
 
 namespace demold::mesh_detail {
 namespace {
-
-constexpr double kPlastic = 1.32471795724474602596;
-constexpr double kR2a = 1.0 / kPlastic;
-constexpr double kR2b = 1.0 / (kPlastic * kPlastic);
-double fraction(double x) { return x - std::floor(x); }
-
-int interior_count(double area, double total_area, const LoadParams& params) {
-  const double share = total_area > 0 ? area / total_area : 0.0;
-  const long wanted = std::lround(params.samples_per_solid * share);
-  const long lo = std::max(0, params.min_samples_per_face);
-  const long hi = std::max<long>(lo, params.max_samples_per_face);
-  return static_cast<int>(std::clamp(wanted, lo, hi));
-}
 
 /// A sample at `p` on a triangle whose facet normal is `facet`.
 FaceSample sample_at(const PatchFit& fit, const Vec3& p, const Vec3& facet,
@@ -67,11 +55,9 @@ void add_interior_samples(const TaggedMesh& mesh, const FaceData& face,
     while (j + 1 < n && cumulative[j] < target) ++j;
     const uint32_t t = face.triangles[j];
     const auto& c = mesh.triangles[t];
-    const double r = std::sqrt(fraction(0.5 + kR2a * k));
-    const double s = fraction(0.5 + kR2b * k);
-    const Vec3 p = (1 - r) * mesh.vertices[c[0]] +
-                   r * (1 - s) * mesh.vertices[c[1]] +
-                   r * s * mesh.vertices[c[2]];
+    const std::array<double, 3> w = r2_barycentric(k);
+    const Vec3 p = w[0] * mesh.vertices[c[0]] + w[1] * mesh.vertices[c[1]] +
+                   w[2] * mesh.vertices[c[2]];
     FaceSample sample = sample_at(fit, p, mesh.triangle_normal(t), t);
     sample.weight = face.area / count;
     out.push_back(sample);
@@ -269,7 +255,7 @@ PartData build_part(const TriMesh& trimesh, const std::vector<int32_t>& patch,
   for (int32_t p = 1; p <= patch_count; ++p) {
     FaceData& face = part.faces[p - 1];
     add_interior_samples(mesh, face, fits[p - 1],
-                         interior_count(face.area, total_area, load),
+                         interior_sample_count(face.area, total_area, load),
                          face.samples);
     add_wire_samples(trimesh, mesh, patch, tagged_of, faces_of[p], fits[p - 1],
                      load, size, face);
