@@ -17,6 +17,8 @@ add_library(demold_brep STATIC
   projected_faces.cpp
   prepare_solid.cpp
   read_shape.cpp
+  reference_lines.cpp
+  reference_samples.cpp
   silhouette_contours.cpp
   silhouette_split.cpp
   solid_topology.cpp

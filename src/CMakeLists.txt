@@ -17,6 +17,7 @@ add_library(demold_core STATIC
   inaccessible_type.cpp
   names.cpp
   parse_direction.cpp
+  reference_report.cpp
   release_direction.cpp
   report.cpp
   report_features.cpp
@@ -34,7 +35,7 @@ target_link_libraries(demold_core PUBLIC demold_brep demold_rays
                                   SQLite::SQLite3)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 
-add_executable(demold main.cpp cli_render.cpp cli_screen.cpp)
+add_executable(demold main.cpp cli_reference.cpp cli_render.cpp cli_screen.cpp)
 target_link_libraries(demold PRIVATE demold_core CLI11::CLI11)
 target_compile_options(demold PRIVATE ${DEMOLD_WARNINGS})
 install(TARGETS demold RUNTIME DESTINATION bin)

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "address_space.hpp"
+#include "cli_reference.hpp"
 #include "cli_render.hpp"
 #include "cli_screen.hpp"
 #include "demold/analyze.hpp"
@@ -210,6 +211,8 @@ int main(int argc, char** argv) {
   demold::add_render_outputs(analyze, analyze_outputs, false);
   demold::RenderCommand render_command;
   demold::add_render_command(app, render_command, params);
+  demold::ReferenceCommand reference_command;
+  demold::add_reference_command(app, reference_command);
 
   try {
     app.parse(argc, argv);
@@ -242,6 +245,19 @@ int main(int argc, char** argv) {
     return fail(ExitCode::kOutOfMemory, "out of memory");
   } catch (const std::exception& e) {
     return fail(ExitCode::kInternal, e.what());
+  }
+
+  if (*reference_command.cmd) {
+    try {
+      Watchdog watchdog(reference_command.timeout_s);
+      return demold::run_reference_command(reference_command);
+    } catch (const Error& e) {
+      return fail(e.code(), e.what());
+    } catch (const std::bad_alloc&) {
+      return fail(ExitCode::kOutOfMemory, "out of memory");
+    } catch (const std::exception& e) {
+      return fail(ExitCode::kInternal, e.what());
+    }
   }
 
   if (*compare) {

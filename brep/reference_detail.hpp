@@ -1,0 +1,79 @@
+// Private to the reference (brep/reference_*.cpp) and its tests: the points
+// it samples on a face and the lines it casts. Written on OCCT alone; nothing
+// here is shared with the rays or the exact path.
+#pragma once
+
+#include <BRepTopAdaptor_FClass2d.hxx>
+#include <Bnd_Box.hxx>
+#include <IntCurvesFace_Intersector.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Face.hxx>
+#include <TopoDS_Shape.hxx>
+#include <gp_Dir.hxx>
+#include <gp_Pnt.hxx>
+#include <memory>
+#include <vector>
+
+#include "demold/reference.hpp"
+
+namespace demold::reference_detail {
+
+/// A point of a face with its outward unit normal and the area it stands
+/// for (|Du x Dv| times its UV cell).
+struct SamplePoint {
+  gp_Pnt point;
+  gp_Dir normal;
+  double weight = 0;
+};
+
+struct FaceSamples {
+  std::vector<SamplePoint> points;
+  double size = 0;          ///< diagonal of the face's bounding box, mm
+  double tolerance = 0;     ///< largest edge/vertex tolerance around it
+  double margin = 0;        ///< every point is this far from the edges
+  double start_offset = 0;  ///< lines start this far out along the normal
+};
+
+/// Largest tolerance of the edges and vertices of `face` and of the faces
+/// sharing an edge with it. `edge_faces` maps every edge of the solid to its
+/// faces (TopExp::MapShapesAndAncestors).
+double local_tolerance(
+    const TopoDS_Face& face,
+    const TopTools_IndexedDataMapOfShapeListOfShape& edge_faces);
+
+/// Dense jittered-grid points in the face's UV box, proportioned to its 3D
+/// extents, kept when the face's classifier puts them IN and they are at
+/// least the margin from every edge of the face (ReferenceParams). The grid
+/// is refined while fewer than a quarter of the aim survive. Deterministic:
+/// the jitter is seeded by `seed`.
+FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
+                        double tolerance, const ReferenceParams& params);
+
+/// Distance from `p` to the nearest edge of `face`, by polylines whose chord
+/// error is under `chord` mm (tests use it to check sample_face).
+double distance_to_edges(const TopoDS_Face& face, const gp_Pnt& p,
+                         double chord);
+
+/// Exact line/B-rep intersection against every face of a solid, with a box
+/// per face to skip the faces a line misses.
+class SolidLines {
+ public:
+  /// @param solid the solid whose faces block lines
+  /// @param tolerance handed to IntCurvesFace_Intersector
+  SolidLines(const TopoDS_Shape& solid, double tolerance);
+  /// Whether the half-line from `start` along unit `dir` meets any face of
+  /// the solid farther than `ignore` from `start`.
+  bool blocked(const gp_Pnt& start, const gp_Dir& dir, double ignore);
+  long lines() const { return lines_; }
+
+ private:
+  TopTools_IndexedMapOfShape faces_;
+  std::vector<Bnd_Box> boxes_;
+  std::vector<std::unique_ptr<IntCurvesFace_Intersector>> intersectors_;
+  double tolerance_;
+  double reach_;  ///< longer than any chord of the solid
+  long lines_ = 0;
+};
+
+}  // namespace demold::reference_detail

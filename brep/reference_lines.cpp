@@ -1,0 +1,277 @@
+// The reference's lines (docs/design/reference.md): from every sample point
+// of a face, offset a little along its outward normal, an exact OCCT line
+// along +d (n.d > sin band), -d (n.d < -sin band) or both ways (in between:
+// blocked only when both are); a face's accessible fraction is the
+// area-weighted share of its free points and its class is by counts.
+// Releases are checked the same way along +r. Tests: tests/reference/.
+#include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
+#include <BRep_Tool.hxx>
+#include <GProp_GProps.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopoDS.hxx>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+
+#include "brep/prepare.hpp"
+#include "brep/reference_detail.hpp"
+
+namespace demold {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
+namespace reference_detail {
+namespace {
+
+// Whether the segment start + t dir, t in [t0, t1], meets `box`.
+bool segment_meets_box(const gp_Pnt& start, const gp_Dir& dir, double t0,
+                       double t1, const Bnd_Box& box) {
+  if (box.IsVoid()) return false;
+  double lo[3], hi[3];
+  box.Get(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
+  const double o[3] = {start.X(), start.Y(), start.Z()};
+  const double v[3] = {dir.X(), dir.Y(), dir.Z()};
+  for (int a = 0; a < 3; ++a) {
+    if (std::abs(v[a]) < 1e-300) {
+      if (o[a] < lo[a] || o[a] > hi[a]) return false;
+      continue;
+    }
+    double ta = (lo[a] - o[a]) / v[a], tb = (hi[a] - o[a]) / v[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
+    : tolerance_(tolerance) {
+  TopExp::MapShapes(solid, TopAbs_FACE, faces_);
+  Bnd_Box all;
+  boxes_.resize(faces_.Extent());
+  intersectors_.resize(faces_.Extent());
+  for (int i = 1; i <= faces_.Extent(); ++i) {
+    BRepBndLib::Add(faces_(i), boxes_[i - 1], false);
+    // Room for the intersector's own tolerance classification.
+    boxes_[i - 1].Enlarge(std::max(tolerance, 1e-7) +
+                          BRep_Tool::Tolerance(TopoDS::Face(faces_(i))));
+    all.Add(boxes_[i - 1]);
+  }
+  reach_ = all.IsVoid() ? 1.0 : 2.0 * std::sqrt(all.SquareExtent()) + 1.0;
+}
+
+bool SolidLines::blocked(const gp_Pnt& start, const gp_Dir& dir,
+                         double ignore) {
+  ++lines_;
+  const gp_Lin line(start, dir);
+  for (size_t i = 0; i < boxes_.size(); ++i) {
+    if (!segment_meets_box(start, dir, ignore, reach_, boxes_[i])) continue;
+    if (!intersectors_[i])
+      intersectors_[i] = std::make_unique<IntCurvesFace_Intersector>(
+          TopoDS::Face(faces_(static_cast<int>(i) + 1)), tolerance_);
+    IntCurvesFace_Intersector& x = *intersectors_[i];
+    try {
+      x.Perform(line, ignore, reach_);
+    } catch (const Standard_Failure&) {
+      continue;
+    }
+    if (!x.IsDone()) continue;
+    for (int k = 1; k <= x.NbPnt(); ++k) {
+      const TopAbs_State state = x.State(k);
+      if ((state == TopAbs_IN || state == TopAbs_ON) &&
+          x.WParameter(k) >= ignore)
+        return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace reference_detail
+
+namespace {
+
+using reference_detail::FaceSamples;
+using reference_detail::SamplePoint;
+using reference_detail::SolidLines;
+
+gp_Dir to_dir(const Vec3& v) { return gp_Dir(v.x, v.y, v.z); }
+
+// Lazily sampled faces of one solid.
+class SolidSampler {
+ public:
+  SolidSampler(const TopoDS_Shape& solid, const ReferenceParams& params)
+      : params_(params) {
+    TopExp::MapShapes(solid, TopAbs_FACE, faces_);
+    TopExp::MapShapesAndAncestors(solid, TopAbs_EDGE, TopAbs_FACE, edge_faces_);
+    cache_.resize(faces_.Extent());
+  }
+  int face_count() const { return faces_.Extent(); }
+  const TopoDS_Face& face(FaceId id) const { return TopoDS::Face(faces_(id)); }
+  const FaceSamples& samples(FaceId id) {
+    std::optional<FaceSamples>& slot = cache_[id - 1];
+    if (!slot) {
+      const TopoDS_Face& f = face(id);
+      slot = reference_detail::sample_face(
+          f, static_cast<unsigned>(id),
+          reference_detail::local_tolerance(f, edge_faces_), params_);
+    }
+    return *slot;
+  }
+
+ private:
+  const ReferenceParams& params_;
+  TopTools_IndexedMapOfShape faces_;
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces_;
+  std::vector<std::optional<FaceSamples>> cache_;
+};
+
+Access access_by_counts(int samples, int blocked) {
+  if (samples == 0) return Access::kUnknown;
+  if (blocked == 0) return Access::kFullyAccessible;
+  if (blocked == samples) return Access::kFullyInaccessible;
+  return Access::kPartiallyAccessible;
+}
+
+ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
+                         const gp_Dir& d, const ReferenceParams& params) {
+  ReferenceFace out;
+  out.id = id;
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(sampler.face(id), props);
+  out.area = props.Mass();
+  const FaceSamples& fs = sampler.samples(id);
+  out.margin = fs.margin;
+  out.start_offset = fs.start_offset;
+  const double sin_band = std::sin(params.perpendicular_band_deg * kPi / 180);
+  double total = 0, free = 0;
+  for (const SamplePoint& p : fs.points) {
+    const double c = p.normal.Dot(d);
+    const gp_Pnt start = p.point.Translated(gp_Vec(p.normal) * fs.start_offset);
+    bool blocked;
+    if (c > sin_band) {
+      ++out.positive;
+      blocked = lines.blocked(start, d, fs.start_offset);
+    } else if (c < -sin_band) {
+      ++out.negative;
+      blocked = lines.blocked(start, d.Reversed(), fs.start_offset);
+    } else {
+      ++out.perpendicular;
+      blocked = lines.blocked(start, d, fs.start_offset) &&
+                lines.blocked(start, d.Reversed(), fs.start_offset);
+    }
+    ++out.samples;
+    total += p.weight;
+    if (blocked)
+      ++out.blocked;
+    else
+      free += p.weight;
+  }
+  out.accessible_fraction = total > 0 ? free / total : 0;
+  out.access = access_by_counts(out.samples, out.blocked);
+  return out;
+}
+
+// A release along +r: each point of each face cast along +r (a face facing
+// away from r is then blocked by itself, as a side core cannot form it).
+void check_release(SolidSampler& sampler, SolidLines& lines,
+                   ReleaseCheck& check, const ReferenceParams& params) {
+  const Vec3 r = check.query.direction;
+  if (norm(r) < 1e-12) {
+    check.problem = "zero release direction";
+    return;
+  }
+  const gp_Dir dir = to_dir(normalized(r));
+  check.free = true;
+  for (FaceId id : check.query.faces) {
+    if (id < 1 || id > sampler.face_count()) {
+      check.problem = "face " + std::to_string(id) + " not in the solid";
+      check.free = false;
+      return;
+    }
+    const FaceSamples& fs = sampler.samples(id);
+    int blocked = 0;
+    double total = 0, free = 0;
+    for (const SamplePoint& p : fs.points) {
+      const gp_Pnt start =
+          p.point.Translated(gp_Vec(p.normal) * fs.start_offset);
+      total += p.weight;
+      if (lines.blocked(start, dir, fs.start_offset))
+        ++blocked;
+      else
+        free += p.weight;
+    }
+    const double share = total > 0 ? free / total : 0;
+    check.samples.push_back(static_cast<int>(fs.points.size()));
+    check.blocked.push_back(blocked);
+    check.free_fraction.push_back(share);
+    if (fs.points.empty() || share < params.release_free_share)
+      check.free = false;
+  }
+}
+
+}  // namespace
+
+ReferenceResult reference_file(const std::string& path, const Vec3& d,
+                               const std::vector<ReleaseQuery>& releases,
+                               const ReferenceParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto ms_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(
+               std::chrono::steady_clock::now() - t)
+        .count();
+  };
+  if (norm(d) < 1e-12)
+    throw Error(ExitCode::kInvalidDirection, "zero direction");
+  ReferenceResult result;
+  result.input = path;
+  result.direction = normalized(d);
+  result.params = params;
+  LoadParams load;
+  LoadResult info;
+  const std::vector<FileSolid> solids = read_solids(path, load, info);
+  result.warnings = info.warnings;
+  for (const SolidError& e : info.solid_errors)
+    result.warnings.push_back(e.message);
+  const gp_Dir dir = to_dir(result.direction);
+  std::map<int, std::vector<const ReleaseQuery*>> by_solid;
+  for (const ReleaseQuery& q : releases) by_solid[q.solid_index].push_back(&q);
+  for (const FileSolid& solid : solids) {
+    const auto ts = std::chrono::steady_clock::now();
+    ReferenceSolid rs;
+    rs.solid_index = solid.solid_index;
+    SolidSampler sampler(solid.shape, params);
+    SolidLines lines(solid.shape, params.intersection_tolerance);
+    for (FaceId id = 1; id <= sampler.face_count(); ++id)
+      rs.faces.push_back(judge_face(sampler, lines, id, dir, params));
+    for (const ReleaseQuery* q : by_solid[solid.solid_index]) {
+      ReleaseCheck check;
+      check.query = *q;
+      check_release(sampler, lines, check, params);
+      result.releases.push_back(std::move(check));
+    }
+    by_solid.erase(solid.solid_index);
+    rs.lines = lines.lines();
+    rs.ms = ms_since(ts);
+    result.solids.push_back(std::move(rs));
+  }
+  for (const auto& [index, queries] : by_solid) {
+    for (const ReleaseQuery* q : queries) {
+      ReleaseCheck check;
+      check.query = *q;
+      check.problem = "solid " + std::to_string(index) + " not analyzed";
+      result.releases.push_back(std::move(check));
+    }
+  }
+  result.ms = ms_since(t0);
+  return result;
+}
+
+}  // namespace demold

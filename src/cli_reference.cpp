@@ -1,0 +1,76 @@
+#include "cli_reference.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "demold/analyze.hpp"
+#include "demold/error.hpp"
+
+namespace demold {
+
+void add_reference_command(CLI::App& app, ReferenceCommand& c) {
+  c.cmd = app.add_subcommand(
+      "reference",
+      "judge every face by exact lines from dense points of its B-rep (the "
+      "independent reference the modes are scored against)");
+  c.cmd->add_option("part", c.part, "STEP, IGES or BREP file")->required();
+  c.cmd
+      ->add_option("-d,--direction", c.direction,
+                   "parting direction: x,y,z or +x, -y, z ...")
+      ->required();
+  c.cmd->add_option("--json", c.json,
+                    "write the reference as JSON to FILE ('-' for stdout)");
+  c.cmd
+      ->add_option("--samples-per-face", c.params.samples_per_face,
+                   "points aimed at per face")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c.cmd
+      ->add_option("--band", c.params.perpendicular_band_deg,
+                   "half-width of the perpendicular band, degrees")
+      ->check(CLI::Range(0.0, 45.0))
+      ->capture_default_str();
+  c.cmd->add_option("--releases", c.releases,
+                    "analysis report(s) (JSON) whose verified releases are "
+                    "checked by lines along them");
+  c.cmd
+      ->add_option("--timeout", c.timeout_s,
+                   "give up after this many seconds (exit code 7)")
+      ->check(CLI::NonNegativeNumber);
+  c.cmd->add_flag("-q,--quiet", c.quiet, "print no table");
+}
+
+int run_reference_command(const ReferenceCommand& c) {
+  const Vec3 d = parse_direction(c.direction);
+  std::vector<ReleaseQuery> queries;
+  for (const std::string& path : c.releases) {
+    std::ifstream in(path);
+    if (!in)
+      throw Error(ExitCode::kBadOption, "cannot read report '" + path + "'");
+    std::stringstream text;
+    text << in.rdbuf();
+    for (ReleaseQuery& q : verified_releases(text.str()))
+      queries.push_back(std::move(q));
+  }
+  const ReferenceResult result = reference_file(c.part, d, queries, c.params);
+  const bool json_to_stdout = c.json == "-";
+  if (!c.quiet && !json_to_stdout) print_reference_table(std::cout, result);
+  if (!c.json.empty()) {
+    const std::string text = reference_json(result);
+    if (json_to_stdout) {
+      std::cout << text << std::endl;
+    } else {
+      std::ofstream out(c.json);
+      out << text << "\n";
+      if (!out)
+        throw Error(ExitCode::kBadOption,
+                    "cannot write JSON to '" + c.json + "'");
+    }
+  }
+  if (result.solids.empty())
+    throw Error(ExitCode::kInvalidShape, "no solid could be judged");
+  return 0;
+}
+
+}  // namespace demold
