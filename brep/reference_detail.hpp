@@ -29,14 +29,15 @@ struct SamplePoint {
 
 struct FaceSamples {
   std::vector<SamplePoint> points;
-  double size = 0;          ///< diagonal of the face's bounding box, mm
+  double area = 0;          ///< exact, mm^2
+  double size = 0;          ///< square root of the area, mm
   double tolerance = 0;     ///< largest edge/vertex tolerance around it
   double margin = 0;        ///< every point is this far from the edges
   double start_offset = 0;  ///< lines start this far out along the normal
 };
 
-/// Largest tolerance of the edges and vertices of `face` and of the faces
-/// sharing an edge with it. `edge_faces` maps every edge of the solid to its
+/// Largest tolerance of the edges of `face` and of the faces sharing an
+/// edge with it. `edge_faces` maps every edge of the solid to its
 /// faces (TopExp::MapShapesAndAncestors).
 double local_tolerance(
     const TopoDS_Face& face,
@@ -44,7 +45,8 @@ double local_tolerance(
 
 /// Dense jittered-grid points in the face's UV box, proportioned to its 3D
 /// extents, kept when the face's classifier puts them IN and they are at
-/// least the margin from every edge of the face (ReferenceParams). The grid
+/// least the margin from every edge of the face (ReferenceParams) and
+/// margin_tolerances times its tolerance from each vertex. The grid
 /// is refined while fewer than a quarter of the aim survive. Deterministic:
 /// the jitter is seeded by `seed`.
 FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
@@ -70,7 +72,11 @@ class SolidLines {
  private:
   TopTools_IndexedMapOfShape faces_;
   std::vector<Bnd_Box> boxes_;
+  // Per face, built on first use: the intersector on the untrimmed
+  // surface and the face's own classifier of its hits (OCCT's restricted
+  // intersector builds a new classifier for every line).
   std::vector<std::unique_ptr<IntCurvesFace_Intersector>> intersectors_;
+  std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> classifiers_;
   double tolerance_;
   double reach_;  ///< longer than any chord of the solid
   long lines_ = 0;

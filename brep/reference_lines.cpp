@@ -5,11 +5,10 @@
 // area-weighted share of its free points and its class is by counts.
 // Releases are checked the same way along +r. Tests: tests/reference/.
 #include <BRepBndLib.hxx>
-#include <BRepGProp.hxx>
 #include <BRep_Tool.hxx>
-#include <GProp_GProps.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <algorithm>
 #include <chrono>
@@ -58,6 +57,7 @@ SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
   Bnd_Box all;
   boxes_.resize(faces_.Extent());
   intersectors_.resize(faces_.Extent());
+  classifiers_.resize(faces_.Extent());
   for (int i = 1; i <= faces_.Extent(); ++i) {
     BRepBndLib::Add(faces_(i), boxes_[i - 1], false);
     // Room for the intersector's own tolerance classification.
@@ -74,9 +74,19 @@ bool SolidLines::blocked(const gp_Pnt& start, const gp_Dir& dir,
   const gp_Lin line(start, dir);
   for (size_t i = 0; i < boxes_.size(); ++i) {
     if (!segment_meets_box(start, dir, ignore, reach_, boxes_[i])) continue;
-    if (!intersectors_[i])
+    const TopoDS_Face& face = TopoDS::Face(faces_(static_cast<int>(i) + 1));
+    if (!intersectors_[i]) {
       intersectors_[i] = std::make_unique<IntCurvesFace_Intersector>(
-          TopoDS::Face(faces_(static_cast<int>(i) + 1)), tolerance_);
+          face, tolerance_, false, false);
+      // A hit is on the face within the tolerance of its edges, as OCCT's
+      // own restricted intersector takes it.
+      double edge_tolerance = tolerance_;
+      for (TopExp_Explorer e(face, TopAbs_EDGE); e.More(); e.Next())
+        edge_tolerance = std::max(
+            edge_tolerance, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
+      classifiers_[i] =
+          std::make_unique<BRepTopAdaptor_FClass2d>(face, edge_tolerance);
+    }
     IntCurvesFace_Intersector& x = *intersectors_[i];
     try {
       x.Perform(line, ignore, reach_);
@@ -85,10 +95,10 @@ bool SolidLines::blocked(const gp_Pnt& start, const gp_Dir& dir,
     }
     if (!x.IsDone()) continue;
     for (int k = 1; k <= x.NbPnt(); ++k) {
-      const TopAbs_State state = x.State(k);
-      if ((state == TopAbs_IN || state == TopAbs_ON) &&
-          x.WParameter(k) >= ignore)
-        return true;
+      if (x.WParameter(k) < ignore) continue;
+      const TopAbs_State state =
+          classifiers_[i]->Perform(gp_Pnt2d(x.UParameter(k), x.VParameter(k)));
+      if (state == TopAbs_IN || state == TopAbs_ON) return true;
     }
   }
   return false;
@@ -144,10 +154,8 @@ ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
                          const gp_Dir& d, const ReferenceParams& params) {
   ReferenceFace out;
   out.id = id;
-  GProp_GProps props;
-  BRepGProp::SurfaceProperties(sampler.face(id), props);
-  out.area = props.Mass();
   const FaceSamples& fs = sampler.samples(id);
+  out.area = fs.area;
   out.margin = fs.margin;
   out.start_offset = fs.start_offset;
   const double sin_band = std::sin(params.perpendicular_band_deg * kPi / 180);

@@ -6,11 +6,11 @@
 // test_reference_samples.cpp.
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
-#include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
-#include <Bnd_Box.hxx>
 #include <GCPnts_TangentialDeflection.hxx>
+#include <GProp_GProps.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -31,7 +31,9 @@ namespace {
 // Polylines of the edges of a face, for the distance of a point to them.
 struct EdgePolylines {
   std::vector<std::vector<gp_Pnt>> lines;
-  Bnd_Box box;
+  /// The face's vertices with their tolerances: a point also keeps
+  /// margin_tolerances x its tolerance from each.
+  std::vector<std::pair<gp_Pnt, double>> vertices;
 };
 
 EdgePolylines edge_polylines(const TopoDS_Face& face, double chord) {
@@ -59,8 +61,13 @@ EdgePolylines edge_polylines(const TopoDS_Face& face, double chord) {
         if (!b.IsNull()) line.push_back(BRep_Tool::Pnt(b));
       }
     }
-    for (const gp_Pnt& p : line) out.box.Add(p);
     if (!line.empty()) out.lines.push_back(std::move(line));
+  }
+  TopTools_IndexedMapOfShape vertices;
+  TopExp::MapShapes(face, TopAbs_VERTEX, vertices);
+  for (int i = 1; i <= vertices.Extent(); ++i) {
+    const TopoDS_Vertex& v = TopoDS::Vertex(vertices(i));
+    out.vertices.push_back({BRep_Tool::Pnt(v), BRep_Tool::Tolerance(v)});
   }
   return out;
 }
@@ -129,7 +136,8 @@ std::vector<SamplePoint> grid_pass(const TopoDS_Face& face,
                                    const BRepTopAdaptor_FClass2d& inside,
                                    const EdgePolylines& edges, bool flip,
                                    const double uv[4], int nu, int nv,
-                                   double margin, unsigned seed) {
+                                   double margin, double vertex_factor,
+                                   unsigned seed) {
   (void)face;
   std::vector<SamplePoint> out;
   const double cu = (uv[1] - uv[0]) / nu, cv = (uv[3] - uv[2]) / nv;
@@ -144,6 +152,10 @@ std::vector<SamplePoint> grid_pass(const TopoDS_Face& face,
       if (!outward_normal(s, flip, u, v, sp.point, sp.normal, jacobian))
         continue;
       if (distance_to(edges, sp.point) < margin) continue;
+      bool near_vertex = false;
+      for (const auto& [vp, vtol] : edges.vertices)
+        near_vertex |= sp.point.Distance(vp) < vertex_factor * vtol;
+      if (near_vertex) continue;
       sp.weight = jacobian * cu * cv;
       out.push_back(sp);
     }
@@ -164,14 +176,10 @@ double local_tolerance(
     for (const TopoDS_Shape& f : edge_faces(index)) around.Add(f);
   }
   double tolerance = BRep_Tool::Tolerance(face);
-  for (int i = 1; i <= around.Extent(); ++i) {
+  for (int i = 1; i <= around.Extent(); ++i)
     for (TopExp_Explorer e(around(i), TopAbs_EDGE); e.More(); e.Next())
       tolerance =
           std::max(tolerance, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
-    for (TopExp_Explorer e(around(i), TopAbs_VERTEX); e.More(); e.Next())
-      tolerance = std::max(tolerance,
-                           BRep_Tool::Tolerance(TopoDS::Vertex(e.Current())));
-  }
   return tolerance;
 }
 
@@ -184,10 +192,13 @@ FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
                         double tolerance, const ReferenceParams& params) {
   FaceSamples out;
   out.tolerance = tolerance;
-  Bnd_Box box;
-  BRepBndLib::Add(face, box, false);
-  if (box.IsVoid()) return out;
-  out.size = std::sqrt(box.SquareExtent());
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(face, props);
+  out.area = props.Mass();
+  if (!(out.area > 0)) return out;
+  // The square root of the area, not the box: a strip 0.04 mm wide and
+  // 20 mm long is narrow, and its margin must be too.
+  out.size = std::sqrt(out.area);
   double margin = std::max(params.margin_tolerances * tolerance,
                            params.margin_relative * out.size);
   out.start_offset = std::min(std::max(params.start_tolerances * tolerance,
@@ -217,8 +228,8 @@ FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
     for (int attempt = 0; attempt < 2 && out.points.empty(); ++attempt) {
       int gu = nu, gv = nv;
       for (int r = 0; r <= params.max_refinements; ++r) {
-        out.points =
-            grid_pass(face, s, inside, edges, flip, uv, gu, gv, margin, seed);
+        out.points = grid_pass(face, s, inside, edges, flip, uv, gu, gv, margin,
+                               params.margin_tolerances, seed);
         if (4 * static_cast<int>(out.points.size()) >= aim) break;
         gu *= 2;
         gv *= 2;

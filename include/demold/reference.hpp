@@ -28,9 +28,11 @@ struct ReferenceParams {
   /// (AccessParams::perpendicular_band_deg).
   double perpendicular_band_deg = 0.5;
   /// A point is kept only this far (3D, mm) from every edge of its face:
-  /// max(margin_tolerances x the largest tolerance of the edges and
-  /// vertices of the face and its neighbours, margin_relative x the face's
-  /// own size (its bounding-box diagonal)). Defaults 4 and 1e-3.
+  /// max(margin_tolerances x the largest tolerance of the edges of the face
+  /// and its neighbours, margin_relative x the face's own size (the square
+  /// root of its area)), and margin_tolerances x a vertex's tolerance from
+  /// each vertex. A face too narrow for any point gets a second try with
+  /// the tolerance term alone. Defaults 4 and 1e-3.
   double margin_tolerances = 4.0;
   double margin_relative = 1e-3;
   /// Each line starts off the face along its outward normal by
