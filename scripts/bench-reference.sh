@@ -50,7 +50,7 @@ for dir in "${dirs[@]}"; do
     awk -F'\t' 'NR > 1 && $7 ~ /valid=1/ && $7 !~ /solids=0/ { print $1 }' \
       "$dir/MANIFEST.tsv" > "$tmp/parts"
   else
-    (cd "$dir" && find . -type f \( -iname '*.step' -o -iname '*.stp' -o \
+    (cd "$dir" && find -L . -type f \( -iname '*.step' -o -iname '*.stp' -o \
       -iname '*.iges' -o -iname '*.igs' -o -iname '*.brep' \) |
       sed 's|^\./||' | sort) > "$tmp/parts"
   fi
