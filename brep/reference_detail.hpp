@@ -66,10 +66,20 @@ class SolidLines {
   SolidLines(const TopoDS_Shape& solid, double tolerance);
   /// Whether the half-line from `start` along unit `dir` meets any face of
   /// the solid farther than `ignore` from `start`.
-  bool blocked(const gp_Pnt& start, const gp_Dir& dir, double ignore);
+  bool blocked(const gp_Pnt& start, const gp_Dir& dir, double ignore) {
+    return cast(start, dir, ignore, false, nullptr, nullptr);
+  }
+  /// The same, and the nearest such hit: its face id (1-based) and its
+  /// distance from `start` (for tracing lines by hand).
+  bool nearest_hit(const gp_Pnt& start, const gp_Dir& dir, double ignore,
+                   int& face, double& distance) {
+    return cast(start, dir, ignore, true, &face, &distance);
+  }
   long lines() const { return lines_; }
 
  private:
+  bool cast(const gp_Pnt& start, const gp_Dir& dir, double ignore, bool nearest,
+            int* face, double* distance);
   TopTools_IndexedMapOfShape faces_;
   std::vector<Bnd_Box> boxes_;
   // Per face, built on first use: the intersector on the untrimmed

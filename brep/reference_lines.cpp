@@ -68,9 +68,11 @@ SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
   reach_ = all.IsVoid() ? 1.0 : 2.0 * std::sqrt(all.SquareExtent()) + 1.0;
 }
 
-bool SolidLines::blocked(const gp_Pnt& start, const gp_Dir& dir,
-                         double ignore) {
+bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
+                      bool nearest, int* face_hit, double* distance) {
   ++lines_;
+  bool hit = false;
+  double best = reach_;
   const gp_Lin line(start, dir);
   for (size_t i = 0; i < boxes_.size(); ++i) {
     if (!segment_meets_box(start, dir, ignore, reach_, boxes_[i])) continue;
@@ -98,10 +100,17 @@ bool SolidLines::blocked(const gp_Pnt& start, const gp_Dir& dir,
       if (x.WParameter(k) < ignore) continue;
       const TopAbs_State state =
           classifiers_[i]->Perform(gp_Pnt2d(x.UParameter(k), x.VParameter(k)));
-      if (state == TopAbs_IN || state == TopAbs_ON) return true;
+      if (state != TopAbs_IN && state != TopAbs_ON) continue;
+      if (!nearest) return true;
+      if (!hit || x.WParameter(k) < best) {
+        best = x.WParameter(k);
+        *face_hit = static_cast<int>(i) + 1;
+        *distance = best;
+      }
+      hit = true;
     }
   }
-  return false;
+  return hit;
 }
 
 }  // namespace reference_detail
@@ -150,8 +159,27 @@ Access access_by_counts(int samples, int blocked) {
   return Access::kPartiallyAccessible;
 }
 
+Vec3 to_vec3(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// One line, traced into `trace` when it is not null.
+bool cast(SolidLines& lines, const SamplePoint& p, const gp_Pnt& start,
+          const gp_Dir& dir, double offset, std::vector<TracedLine>* trace) {
+  if (!trace) return lines.blocked(start, dir, offset);
+  TracedLine t;
+  t.point = to_vec3(p.point.XYZ());
+  t.normal = to_vec3(p.normal.XYZ());
+  t.direction = to_vec3(dir.XYZ());
+  t.offset = offset;
+  int face = 0;
+  t.blocked = lines.nearest_hit(start, dir, offset, face, t.hit_distance);
+  t.hit_face = t.blocked ? face : 0;
+  trace->push_back(t);
+  return t.blocked;
+}
+
 ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
-                         const gp_Dir& d, const ReferenceParams& params) {
+                         const gp_Dir& d, const ReferenceParams& params,
+                         std::vector<TracedLine>* trace) {
   ReferenceFace out;
   out.id = id;
   const FaceSamples& fs = sampler.samples(id);
@@ -159,21 +187,22 @@ ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
   out.margin = fs.margin;
   out.start_offset = fs.start_offset;
   const double sin_band = std::sin(params.perpendicular_band_deg * kPi / 180);
+  const double o = fs.start_offset;
   double total = 0, free = 0;
   for (const SamplePoint& p : fs.points) {
     const double c = p.normal.Dot(d);
-    const gp_Pnt start = p.point.Translated(gp_Vec(p.normal) * fs.start_offset);
+    const gp_Pnt start = p.point.Translated(gp_Vec(p.normal) * o);
     bool blocked;
     if (c > sin_band) {
       ++out.positive;
-      blocked = lines.blocked(start, d, fs.start_offset);
+      blocked = cast(lines, p, start, d, o, trace);
     } else if (c < -sin_band) {
       ++out.negative;
-      blocked = lines.blocked(start, d.Reversed(), fs.start_offset);
+      blocked = cast(lines, p, start, d.Reversed(), o, trace);
     } else {
       ++out.perpendicular;
-      blocked = lines.blocked(start, d, fs.start_offset) &&
-                lines.blocked(start, d.Reversed(), fs.start_offset);
+      blocked = cast(lines, p, start, d, o, trace) &&
+                cast(lines, p, start, d.Reversed(), o, trace);
     }
     ++out.samples;
     total += p.weight;
@@ -258,7 +287,11 @@ ReferenceResult reference_file(const std::string& path, const Vec3& d,
     SolidSampler sampler(solid.shape, params);
     SolidLines lines(solid.shape, params.intersection_tolerance);
     for (FaceId id = 1; id <= sampler.face_count(); ++id)
-      rs.faces.push_back(judge_face(sampler, lines, id, dir, params));
+      rs.faces.push_back(judge_face(
+          sampler, lines, id, dir, params,
+          params.trace_face == id && params.trace_solid == solid.solid_index
+              ? &result.trace
+              : nullptr));
     for (const ReleaseQuery* q : by_solid[solid.solid_index]) {
       ReleaseCheck check;
       check.query = *q;

@@ -38,11 +38,28 @@ void add_reference_command(CLI::App& app, ReferenceCommand& c) {
       ->add_option("--timeout", c.timeout_s,
                    "give up after this many seconds (exit code 7)")
       ->check(CLI::NonNegativeNumber);
+  c.cmd->add_option("--trace", c.trace,
+                    "print every line of one face (FACE or SOLID:FACE): its "
+                    "point, normal, direction and nearest hit");
   c.cmd->add_flag("-q,--quiet", c.quiet, "print no table");
 }
 
 int run_reference_command(const ReferenceCommand& c) {
   const Vec3 d = parse_direction(c.direction);
+  ReferenceParams params = c.params;
+  if (!c.trace.empty()) {
+    const size_t colon = c.trace.find(':');
+    try {
+      params.trace_solid =
+          colon == std::string::npos ? 1 : std::stoi(c.trace.substr(0, colon));
+      params.trace_face = std::stoi(
+          colon == std::string::npos ? c.trace : c.trace.substr(colon + 1));
+    } catch (const std::exception&) {
+      throw Error(
+          ExitCode::kBadOption,
+          "--trace: expected FACE or SOLID:FACE, got '" + c.trace + "'");
+    }
+  }
   std::vector<ReleaseQuery> queries;
   for (const std::string& path : c.releases) {
     std::ifstream in(path);
@@ -53,7 +70,7 @@ int run_reference_command(const ReferenceCommand& c) {
     for (ReleaseQuery& q : verified_releases(text.str()))
       queries.push_back(std::move(q));
   }
-  const ReferenceResult result = reference_file(c.part, d, queries, c.params);
+  const ReferenceResult result = reference_file(c.part, d, queries, params);
   const bool json_to_stdout = c.json == "-";
   if (!c.quiet && !json_to_stdout) print_reference_table(std::cout, result);
   if (!c.json.empty()) {

@@ -16,6 +16,7 @@ struct ReferenceCommand {
   /// Analysis reports whose verified releases are checked too.
   std::vector<std::string> releases;
   ReferenceParams params;
+  std::string trace;  ///< "FACE" or "SOLID:FACE"
   double timeout_s = 0;
   bool quiet = false;
 };

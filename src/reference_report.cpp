@@ -83,6 +83,19 @@ std::string reference_json(const ReferenceResult& r, int indent) {
   json releases = json::array();
   for (const ReleaseCheck& c : r.releases) releases.push_back(release_json(c));
   j["releases"] = releases;
+  if (!r.trace.empty()) {
+    json trace = json::array();
+    for (const TracedLine& t : r.trace)
+      trace.push_back(
+          {{"point", vec(t.point)},
+           {"normal", vec(t.normal)},
+           {"direction", vec(t.direction)},
+           {"offset", t.offset},
+           {"blocked", t.blocked},
+           {"hit_face", t.hit_face ? json(t.hit_face) : json(nullptr)},
+           {"hit_distance", t.hit_distance}});
+    j["trace"] = trace;
+  }
   j["ms"] = r.ms;
   return j.dump(indent);
 }
@@ -121,6 +134,24 @@ void print_reference_table(std::ostream& out, const ReferenceResult& r) {
           << (std::to_string(f.blocked) + "/" + std::to_string(f.samples))
           << "\n";
     }
+  }
+  if (!r.trace.empty()) {
+    out << "\ntrace of face " << r.params.trace_solid << ":"
+        << r.params.trace_face
+        << " (point, normal, direction: hit face at mm)\n";
+    for (const TracedLine& t : r.trace) {
+      out << std::setprecision(6) << "  (" << t.point.x << ", " << t.point.y
+          << ", " << t.point.z << ") n (" << std::setprecision(3) << t.normal.x
+          << ", " << t.normal.y << ", " << t.normal.z << ") along ("
+          << t.direction.x << ", " << t.direction.y << ", " << t.direction.z
+          << "): ";
+      if (t.blocked)
+        out << "face " << t.hit_face << " at " << std::setprecision(6)
+            << t.hit_distance << "\n";
+      else
+        out << "free\n";
+    }
+    out << std::defaultfloat;
   }
   if (r.releases.empty()) return;
   int free = 0;

@@ -51,6 +51,20 @@ struct ReferenceParams {
   /// release r (cast along +r only, as the side core slides). Degrees.
   /// Default 1 (FeatureParams::release_band_deg).
   double release_band_deg = 1.0;
+  /// Trace every line of this face (id, of solid trace_solid) into
+  /// ReferenceResult::trace, to check a disagreement by hand. 0: none.
+  FaceId trace_face = 0;
+  int trace_solid = 1;
+};
+
+/// One traced line: from a point of the face (start = point + offset x
+/// normal) along `direction`; the nearest hit beyond the offset, if any.
+struct TracedLine {
+  Vec3 point, normal, direction;
+  double offset = 0;
+  bool blocked = false;
+  FaceId hit_face = 0;      ///< 0 when free
+  double hit_distance = 0;  ///< from the start, mm
 };
 
 /// A release to check: a feature of a solid, its faces and its direction.
@@ -102,6 +116,7 @@ struct ReferenceResult {
   ReferenceParams params;
   std::vector<ReferenceSolid> solids;
   std::vector<ReleaseCheck> releases;
+  std::vector<TracedLine> trace;      ///< ReferenceParams::trace_face's lines
   std::vector<std::string> warnings;  ///< loading and rejected solids
   double ms = 0;
 };
