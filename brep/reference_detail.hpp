@@ -81,7 +81,9 @@ class SolidLines {
   bool cast(const gp_Pnt& start, const gp_Dir& dir, double ignore, bool nearest,
             int* face, double* distance);
   TopTools_IndexedMapOfShape faces_;
-  std::vector<Bnd_Box> boxes_;
+  std::vector<Bnd_Box> boxes_;  ///< enlarged by the edges' tolerance
+  std::vector<double> edge_tolerances_;
+  std::vector<int> order_;  ///< face indices, analytic surfaces first
   // Per face, built on first use: the intersector on the untrimmed
   // surface and the face's own classifier of its hits (OCCT's restricted
   // intersector builds a new classifier for every line).

@@ -4,6 +4,7 @@
 // blocked only when both are); a face's accessible fraction is the
 // area-weighted share of its free points and its class is by counts.
 // Releases are checked the same way along +r. Tests: tests/reference/.
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRep_Tool.hxx>
 #include <Standard_Failure.hxx>
@@ -27,9 +28,10 @@ constexpr double kPi = 3.14159265358979323846;
 namespace reference_detail {
 namespace {
 
-// Whether the segment start + t dir, t in [t0, t1], meets `box`.
-bool segment_meets_box(const gp_Pnt& start, const gp_Dir& dir, double t0,
-                       double t1, const Bnd_Box& box) {
+// Whether the segment start + t dir, t in [t0, t1], meets `box`; t0 and t1
+// are clipped to the part inside it.
+bool segment_meets_box(const gp_Pnt& start, const gp_Dir& dir, double& t0,
+                       double& t1, const Bnd_Box& box) {
   if (box.IsVoid()) return false;
   double lo[3], hi[3];
   box.Get(lo[0], lo[1], lo[2], hi[0], hi[1], hi[2]);
@@ -58,13 +60,33 @@ SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
   boxes_.resize(faces_.Extent());
   intersectors_.resize(faces_.Extent());
   classifiers_.resize(faces_.Extent());
+  edge_tolerances_.resize(faces_.Extent());
+  std::vector<FaceId> freeform;
   for (int i = 1; i <= faces_.Extent(); ++i) {
-    BRepBndLib::Add(faces_(i), boxes_[i - 1], false);
-    // Room for the intersector's own tolerance classification.
-    boxes_[i - 1].Enlarge(std::max(tolerance, 1e-7) +
-                          BRep_Tool::Tolerance(TopoDS::Face(faces_(i))));
+    const TopoDS_Face& face = TopoDS::Face(faces_(i));
+    double edge_tolerance = std::max(tolerance, BRep_Tool::Tolerance(face));
+    for (TopExp_Explorer e(face, TopAbs_EDGE); e.More(); e.Next())
+      edge_tolerance = std::max(
+          edge_tolerance, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
+    edge_tolerances_[i - 1] = edge_tolerance;
+    const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face).GetType();
+    const bool analytic = type == GeomAbs_Plane || type == GeomAbs_Cylinder ||
+                          type == GeomAbs_Cone || type == GeomAbs_Sphere ||
+                          type == GeomAbs_Torus;
+    // Free-form faces get the tight box of their exact surface: each line
+    // they are spared saves a costly polyhedral intersection.
+    if (analytic)
+      BRepBndLib::Add(face, boxes_[i - 1], false);
+    else
+      BRepBndLib::AddOptimal(face, boxes_[i - 1], false, false);
+    // Room for the classification of hits within the edges' tolerance.
+    boxes_[i - 1].Enlarge(edge_tolerance + 1e-7);
     all.Add(boxes_[i - 1]);
+    // Analytic faces first: most blocked lines stop there, before the
+    // costly intersections with free-form surfaces.
+    (analytic ? order_ : freeform).push_back(i - 1);
   }
+  order_.insert(order_.end(), freeform.begin(), freeform.end());
   reach_ = all.IsVoid() ? 1.0 : 2.0 * std::sqrt(all.SquareExtent()) + 1.0;
 }
 
@@ -74,24 +96,23 @@ bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
   bool hit = false;
   double best = reach_;
   const gp_Lin line(start, dir);
-  for (size_t i = 0; i < boxes_.size(); ++i) {
-    if (!segment_meets_box(start, dir, ignore, reach_, boxes_[i])) continue;
-    const TopoDS_Face& face = TopoDS::Face(faces_(static_cast<int>(i) + 1));
+  for (const int i : order_) {
+    double t0 = ignore, t1 = reach_;
+    if (!segment_meets_box(start, dir, t0, t1, boxes_[i])) continue;
+    const TopoDS_Face& face = TopoDS::Face(faces_(i + 1));
     if (!intersectors_[i]) {
       intersectors_[i] = std::make_unique<IntCurvesFace_Intersector>(
-          face, tolerance_, false, false);
+          face, tolerance_, true, false);
       // A hit is on the face within the tolerance of its edges, as OCCT's
-      // own restricted intersector takes it.
-      double edge_tolerance = tolerance_;
-      for (TopExp_Explorer e(face, TopAbs_EDGE); e.More(); e.Next())
-        edge_tolerance = std::max(
-            edge_tolerance, BRep_Tool::Tolerance(TopoDS::Edge(e.Current())));
+      // own intersector takes it with UseBToler.
       classifiers_[i] =
-          std::make_unique<BRepTopAdaptor_FClass2d>(face, edge_tolerance);
+          std::make_unique<BRepTopAdaptor_FClass2d>(face, edge_tolerances_[i]);
     }
     IntCurvesFace_Intersector& x = *intersectors_[i];
     try {
-      x.Perform(line, ignore, reach_);
+      // Only the part of the line inside the face's box: far fewer
+      // candidates for the free-form surfaces' polyhedral search.
+      x.Perform(line, t0, t1);
     } catch (const Standard_Failure&) {
       continue;
     }
@@ -104,7 +125,7 @@ bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
       if (!nearest) return true;
       if (!hit || x.WParameter(k) < best) {
         best = x.WParameter(k);
-        *face_hit = static_cast<int>(i) + 1;
+        *face_hit = i + 1;
         *distance = best;
       }
       hit = true;

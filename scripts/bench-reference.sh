@@ -7,7 +7,8 @@
 #   undercut faces, verified releases the reference finds free)
 # Writes docs/benchmarks/reference-<corpus>.tsv (one row per part, direction
 # and mode, the null answer "all accessible" included) and
-# docs/benchmarks/reference-summary.tsv (per mode over all rows).
+# docs/benchmarks/reference-summary.tsv (per mode over all rows); with
+# other DIRECTIONS than the six, both names end in them (-+z.tsv).
 #
 # Usage: scripts/bench-reference.sh [DIR ...]
 #   (default ../shared/datasets/real ../shared/datasets/real2)
@@ -43,7 +44,10 @@ for dir in "${dirs[@]}"; do
     continue
   fi
   corpus="$(basename "$dir")"
+  # Six directions: reference-<corpus>.tsv; fewer: named after them.
   table="$out/$tag-$corpus.tsv"
+  [ "$directions" = "+x -x +y -y +z -z" ] ||
+    table="$out/$tag-$corpus-$(echo $directions | tr -d ' ').tsv"
   tables+=("$table")
   echo "$header" > "$table"
   if [ -f "$dir/MANIFEST.tsv" ]; then
@@ -91,4 +95,7 @@ for dir in "${dirs[@]}"; do
   done < "$tmp/parts"
 done
 [ ${#tables[@]} -gt 0 ] || exit 0
-python3 "$score" summary "${tables[@]}" | tee "$out/$tag-summary.tsv"
+summary="$out/$tag-summary.tsv"
+[ "$directions" = "+x -x +y -y +z -z" ] ||
+  summary="$out/$tag-summary-$(echo $directions | tr -d ' ').tsv"
+python3 "$score" summary "${tables[@]}" | tee "$summary"
