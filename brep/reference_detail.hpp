@@ -49,8 +49,10 @@ double local_tolerance(
 /// margin_tolerances times its tolerance from each vertex. The grid
 /// is refined while fewer than a quarter of the aim survive. Deterministic:
 /// the jitter is seeded by `seed`.
+/// `aim`: the points wanted (samples_per_face when 0).
 FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
-                        double tolerance, const ReferenceParams& params);
+                        double tolerance, const ReferenceParams& params,
+                        int aim = 0);
 
 /// Distance from `p` to the nearest edge of `face`, by polylines whose chord
 /// error is under `chord` mm (tests use it to check sample_face).

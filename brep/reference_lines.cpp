@@ -6,7 +6,9 @@
 // Releases are checked the same way along +r. Tests: tests/reference/.
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
 #include <BRep_Tool.hxx>
+#include <GProp_GProps.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -152,6 +154,12 @@ class SolidSampler {
     TopExp::MapShapes(solid, TopAbs_FACE, faces_);
     TopExp::MapShapesAndAncestors(solid, TopAbs_EDGE, TopAbs_FACE, edge_faces_);
     cache_.resize(faces_.Extent());
+    for (int i = 1; i <= faces_.Extent(); ++i) {
+      GProp_GProps props;
+      BRepGProp::SurfaceProperties(faces_(i), props);
+      areas_.push_back(std::max(0.0, props.Mass()));
+      total_area_ += areas_.back();
+    }
   }
   int face_count() const { return faces_.Extent(); }
   const TopoDS_Face& face(FaceId id) const { return TopoDS::Face(faces_(id)); }
@@ -159,9 +167,15 @@ class SolidSampler {
     std::optional<FaceSamples>& slot = cache_[id - 1];
     if (!slot) {
       const TopoDS_Face& f = face(id);
+      const double share = total_area_ > 0 ? areas_[id - 1] / total_area_ : 0.0;
+      const int aim = std::min(
+          std::max(
+              params_.samples_per_face,
+              static_cast<int>(std::lround(share * params_.samples_per_solid))),
+          std::max(params_.samples_per_face, params_.max_samples_per_face));
       slot = reference_detail::sample_face(
           f, static_cast<unsigned>(id),
-          reference_detail::local_tolerance(f, edge_faces_), params_);
+          reference_detail::local_tolerance(f, edge_faces_), params_, aim);
     }
     return *slot;
   }
@@ -171,6 +185,8 @@ class SolidSampler {
   TopTools_IndexedMapOfShape faces_;
   TopTools_IndexedDataMapOfShapeListOfShape edge_faces_;
   std::vector<std::optional<FaceSamples>> cache_;
+  std::vector<double> areas_;
+  double total_area_ = 0;
 };
 
 Access access_by_counts(int samples, int blocked) {

@@ -189,7 +189,9 @@ double distance_to_edges(const TopoDS_Face& face, const gp_Pnt& p,
 }
 
 FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
-                        double tolerance, const ReferenceParams& params) {
+                        double tolerance, const ReferenceParams& params,
+                        int wanted) {
+  if (wanted <= 0) wanted = params.samples_per_face;
   FaceSamples out;
   out.tolerance = tolerance;
   GProp_GProps props;
@@ -219,7 +221,7 @@ FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
         std::max(iso_length(s, uv[0], uv[1], uv[2], uv[3], true), 1e-12);
     const double lv =
         std::max(iso_length(s, uv[0], uv[1], uv[2], uv[3], false), 1e-12);
-    const int aim = std::max(1, params.samples_per_face);
+    const int aim = std::max(1, wanted);
     const double cell = std::sqrt(lu * lv / aim);
     int nu = std::clamp(static_cast<int>(std::ceil(lu / cell)), 1, 4 * aim);
     int nv = std::clamp(static_cast<int>(std::ceil(lv / cell)), 1, 4 * aim);
@@ -246,7 +248,7 @@ FaceSamples sample_face(const TopoDS_Face& face, unsigned seed,
   }
   // Thin the kept points back to the aim, evenly, when a refined grid
   // overshot it (the weights then stand for the dropped neighbours).
-  const size_t aim = static_cast<size_t>(std::max(1, params.samples_per_face));
+  const size_t aim = static_cast<size_t>(std::max(1, wanted));
   if (out.points.size() > 2 * aim) {
     std::vector<SamplePoint> kept;
     const size_t n = out.points.size();

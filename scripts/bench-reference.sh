@@ -14,7 +14,8 @@
 #   (default ../shared/datasets/real ../shared/datasets/real2)
 #   DIRECTIONS="+x -x +y -y +z -z"   RUN_TIMEOUT=180 (s, any one run)
 #   EXACT_TIMEOUT=5 (s per face)      EXACT_PART_TIMEOUT=60 (s per solid)
-#   REF_SAMPLES=64 (points per face)  MODES="fast hybrid exact"
+#   REF_SAMPLES=32 (fewest points per face)  MODES="fast hybrid exact"
+#   REF_SOLID_SAMPLES=10000 (points per solid, spread by area)
 #   OUT=docs/benchmarks (where the tables go)  TAG=reference (file prefix)
 # A run that fails or times out writes an "error" row. Skips cleanly (exit
 # 0) when no folder exists. Long: run it with nice -n 10 in the background.
@@ -26,7 +27,8 @@ directions="${DIRECTIONS:-+x -x +y -y +z -z}"
 run_timeout="${RUN_TIMEOUT:-180}"
 face_timeout="${EXACT_TIMEOUT:-5}"
 part_timeout="${EXACT_PART_TIMEOUT:-60}"
-samples="${REF_SAMPLES:-64}"
+samples="${REF_SAMPLES:-32}"
+solid_samples="${REF_SOLID_SAMPLES:-10000}"
 modes="${MODES:-fast hybrid exact}"
 out="${OUT:-$root/docs/benchmarks}"
 tag="${TAG:-reference}"
@@ -79,7 +81,7 @@ for dir in "${dirs[@]}"; do
       rel=()
       for r in "${reports[@]}"; do rel+=(--releases "$r"); done
       timeout -k 5 "$run_timeout" "$exe" reference "$dir/$name" -d "$d" -q \
-        --samples-per-face "$samples" --json "$tmp/ref.json" \
+        --samples-per-face "$samples" --samples-per-solid "$solid_samples" --json "$tmp/ref.json" \
         --timeout "$run_timeout" "${rel[@]}" 2>"$tmp/err"
       code=$?
       if [ $code -ne 0 ]; then

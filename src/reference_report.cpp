@@ -63,6 +63,8 @@ std::string reference_json(const ReferenceResult& r, int indent) {
   j["input"] = r.input;
   j["direction"] = vec(r.direction);
   j["parameters"] = {{"samples_per_face", p.samples_per_face},
+                     {"samples_per_solid", p.samples_per_solid},
+                     {"max_samples_per_face", p.max_samples_per_face},
                      {"perpendicular_band_deg", p.perpendicular_band_deg},
                      {"margin_tolerances", p.margin_tolerances},
                      {"margin_relative", p.margin_relative},

@@ -17,9 +17,14 @@ namespace demold {
 
 /// How the reference samples a face and casts its lines.
 struct ReferenceParams {
-  /// Points per face aimed at (kept points; a face whose boundary margin
-  /// leaves less room gets fewer). Default 64.
-  int samples_per_face = 64;
+  /// Points aimed at on a face (kept points; a face whose boundary margin
+  /// leaves less room gets fewer): the larger of samples_per_face and the
+  /// face's share of samples_per_solid by area, at most
+  /// max_samples_per_face. Defaults 32, 10000 and 2000: a blocked strip of
+  /// 2 % of a large face is still seen.
+  int samples_per_face = 32;
+  int samples_per_solid = 10000;
+  int max_samples_per_face = 2000;
   /// Grid refinements tried when a face keeps under a quarter of its aim
   /// (trimmed faces filling little of their UV box). Default 4.
   int max_refinements = 4;
