@@ -114,6 +114,24 @@ TEST(ReferenceLines, OverhangCoversItsShareOfTheFaceBelow) {
   }
 }
 
+// A blocked strip 0.3 mm wide along a 15 x 10 mm face (2 % of it): the
+// points spread by area over the solid see it, 32 a face alone would not
+// be sure to.
+TEST(ReferenceLines, ThinCoveredStripOfALargeFaceIsSeen) {
+  const TopoDS_Shape part = overhang_block(5.3);
+  ScratchDir dir;
+  const std::string path = dir.file("part.brep");
+  write_brep(part, path);
+  const TopoDS_Shape solid = read_back(path);
+  const std::vector<FaceId> base = planar_faces(solid, {0, 0, 1}, 5);
+  ASSERT_EQ(base.size(), 1u);
+  const ReferenceResult r = reference_file(path, {0, 0, 1}, {});
+  const ReferenceFace& f = r.solids.at(0).faces[base[0] - 1];
+  EXPECT_EQ(f.access, Access::kPartiallyAccessible);
+  EXPECT_NEAR(f.accessible_fraction, 14.7 / 15, 0.01);
+  EXPECT_GE(f.samples, 400);
+}
+
 // Edge tolerances of 0.02 mm (real files reach 0.012): lines from the
 // perpendicular walls of a box must start clear of them, or the top and
 // bottom faces' tolerance bands would block every wall point.
