@@ -22,8 +22,13 @@ void add_reference_command(CLI::App& app, ReferenceCommand& c) {
   c.cmd->add_option("--json", c.json,
                     "write the reference as JSON to FILE ('-' for stdout)");
   c.cmd
+      ->add_option("--samples-per-solid", c.params.samples_per_solid,
+                   "points spread over each solid by area")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  c.cmd
       ->add_option("--samples-per-face", c.params.samples_per_face,
-                   "points aimed at per face")
+                   "fewest points aimed at on any face")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   c.cmd

@@ -56,11 +56,12 @@ TEST(ReferenceCli, JsonHasTheReportsFaceFieldsAndChecksReleases) {
     std::ofstream(report) << j.dump();
   }
   const std::string json = dir.file("ref.json");
-  ASSERT_EQ(
-      run("reference " + part + " -d +x -q --samples-per-face 32 --json " +
-              json + " --releases " + report,
-          dir.file("out")),
-      0)
+  ASSERT_EQ(run("reference " + part +
+                    " -d +x -q --samples-per-face 32 --samples-per-solid 2000 "
+                    "--json " +
+                    json + " --releases " + report,
+                dir.file("out")),
+            0)
       << slurp(dir.file("out"));
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   EXPECT_EQ(j["schema"], "demold.reference/1");
