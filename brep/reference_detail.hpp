@@ -3,6 +3,7 @@
 // here is shared with the rays or the exact path.
 #pragma once
 
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepTopAdaptor_FClass2d.hxx>
 #include <Bnd_Box.hxx>
 #include <IntCurvesFace_Intersector.hxx>
@@ -66,8 +67,9 @@ class SolidLines {
   /// @param solid the solid whose faces block lines
   /// @param tolerance handed to IntCurvesFace_Intersector
   SolidLines(const TopoDS_Shape& solid, double tolerance);
-  /// Whether the half-line from `start` along unit `dir` meets any face of
-  /// the solid farther than `ignore` from `start`.
+  /// Whether the half-line from `start` along unit `dir` enters the solid
+  /// (meets a face whose outward normal faces it) farther than `ignore`
+  /// from `start`.
   bool blocked(const gp_Pnt& start, const gp_Dir& dir, double ignore) {
     return cast(start, dir, ignore, false, nullptr, nullptr);
   }
@@ -91,6 +93,9 @@ class SolidLines {
   // intersector builds a new classifier for every line).
   std::vector<std::unique_ptr<IntCurvesFace_Intersector>> intersectors_;
   std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> classifiers_;
+  std::vector<std::unique_ptr<BRepAdaptor_Surface>> surfaces_;
+  std::vector<char> flips_;  ///< outward normal is -(Du x Dv)
+  bool enters(int i, double u, double v, const gp_Dir& dir) const;
   double tolerance_;
   double reach_;  ///< longer than any chord of the solid
   long lines_ = 0;

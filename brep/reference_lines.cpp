@@ -62,6 +62,8 @@ SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
   boxes_.resize(faces_.Extent());
   intersectors_.resize(faces_.Extent());
   classifiers_.resize(faces_.Extent());
+  surfaces_.resize(faces_.Extent());
+  flips_.resize(faces_.Extent());
   edge_tolerances_.resize(faces_.Extent());
   std::vector<FaceId> freeform;
   for (int i = 1; i <= faces_.Extent(); ++i) {
@@ -92,6 +94,26 @@ SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
   reach_ = all.IsVoid() ? 1.0 : 2.0 * std::sqrt(all.SquareExtent()) + 1.0;
 }
 
+// A line from the air is blocked where it enters the material: at a hit
+// whose outward normal faces the line. A first hit where it would leave
+// the material is the untrimmed surface of a neighbour that meets the
+// line's own face at a grazing convex edge, inside that edge's tolerance
+// (test ReferenceLines.GrazingConvexEdgeDoesNotBlock); tangent touches do
+// not block either.
+bool SolidLines::enters(int i, double u, double v, const gp_Dir& dir) const {
+  gp_Pnt p;
+  gp_Vec du, dv;
+  try {
+    surfaces_[i]->D1(u, v, p, du, dv);
+  } catch (const Standard_Failure&) {
+    return true;
+  }
+  gp_Vec n = du.Crossed(dv);
+  if (n.Magnitude() <= 1e-300) return true;  // a pole: keep the hit
+  if (flips_[i]) n.Reverse();
+  return n.Normalized().Dot(gp_Vec(dir)) < -1e-9;
+}
+
 bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
                       bool nearest, int* face_hit, double* distance) {
   ++lines_;
@@ -109,6 +131,9 @@ bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
       // own intersector takes it with UseBToler.
       classifiers_[i] =
           std::make_unique<BRepTopAdaptor_FClass2d>(face, edge_tolerances_[i]);
+      surfaces_[i] = std::make_unique<BRepAdaptor_Surface>(face);
+      flips_[i] = (face.Orientation() == TopAbs_REVERSED) !=
+                  face.Location().Transformation().IsNegative();
     }
     IntCurvesFace_Intersector& x = *intersectors_[i];
     try {
@@ -124,6 +149,7 @@ bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
       const TopAbs_State state =
           classifiers_[i]->Perform(gp_Pnt2d(x.UParameter(k), x.VParameter(k)));
       if (state != TopAbs_IN && state != TopAbs_ON) continue;
+      if (!enters(i, x.UParameter(k), x.VParameter(k), dir)) continue;
       if (!nearest) return true;
       if (!hit || x.WParameter(k) < best) {
         best = x.WParameter(k);
@@ -253,8 +279,9 @@ ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
   return out;
 }
 
-// A release along +r: each point of each face cast along +r (a face facing
-// away from r is then blocked by itself, as a side core cannot form it).
+// A release along +r: each point of each face cast along +r; a point facing
+// away from r (n.r < -sin(release band)) is blocked, as a side core pulled
+// along r cannot form it.
 void check_release(SolidSampler& sampler, SolidLines& lines,
                    ReleaseCheck& check, const ReferenceParams& params) {
   const Vec3 r = check.query.direction;
@@ -263,6 +290,7 @@ void check_release(SolidSampler& sampler, SolidLines& lines,
     return;
   }
   const gp_Dir dir = to_dir(normalized(r));
+  const double sin_band = std::sin(params.release_band_deg * kPi / 180);
   check.free = true;
   for (FaceId id : check.query.faces) {
     if (id < 1 || id > sampler.face_count()) {
@@ -277,7 +305,10 @@ void check_release(SolidSampler& sampler, SolidLines& lines,
       const gp_Pnt start =
           p.point.Translated(gp_Vec(p.normal) * fs.start_offset);
       total += p.weight;
-      if (lines.blocked(start, dir, fs.start_offset))
+      // Facing away from r: blocked by its own material, no line needed
+      // (a line would enter the face at the start offset itself).
+      if (p.normal.Dot(dir) < -sin_band ||
+          lines.blocked(start, dir, fs.start_offset))
         ++blocked;
       else
         free += p.weight;

@@ -6,6 +6,7 @@
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 
+#include "brep/reference_detail.hpp"
 #include "reference_shapes.hpp"
 
 namespace demold::test {
@@ -195,6 +196,29 @@ TEST(ReferenceLines, SideHoleReleasesOnlyOutOfItsOpening) {
   EXPECT_EQ(r.solids[0].faces[wall - 1].access, Access::kFullyInaccessible);
   EXPECT_GT(r.solids[0].faces[wall - 1].positive, 0);
   EXPECT_GT(r.solids[0].faces[wall - 1].negative, 0);
+}
+
+// The rule behind the reference's lines: blocked where a line enters the
+// material, not where it leaves it. A line that starts inside the box
+// (as a line starting in a grazing neighbour's tolerance band is, for that
+// neighbour's untrimmed surface) leaves through the top: free; the same
+// line from below the box enters it: blocked.
+TEST(ReferenceLines, GrazingConvexEdgeDoesNotBlock) {
+  const TopoDS_Shape box = pocket_plate(10, 10, 3, 7, 3, 7, 4);
+  reference_detail::SolidLines lines(box, 1e-7);
+  EXPECT_FALSE(lines.blocked(gp_Pnt(1, 1, 5), gp_Dir(0, 0, 1), 1e-6));
+  EXPECT_TRUE(lines.blocked(gp_Pnt(1, 1, -1), gp_Dir(0, 0, 1), 1e-6));
+  // From the pocket's floor up: free; from under the floor (inside the
+  // plate) up: it leaves into the pocket, then nothing: free.
+  EXPECT_FALSE(lines.blocked(gp_Pnt(5, 5, 6.5), gp_Dir(0, 0, 1), 1e-6));
+  EXPECT_FALSE(lines.blocked(gp_Pnt(5, 5, 5), gp_Dir(0, 0, 1), 1e-6));
+  // Across the pocket along +x from its wall: enters the far wall.
+  EXPECT_TRUE(lines.blocked(gp_Pnt(3.01, 5, 8), gp_Dir(1, 0, 0), 1e-6));
+  int face = 0;
+  double distance = 0;
+  ASSERT_TRUE(lines.nearest_hit(gp_Pnt(3.01, 5, 8), gp_Dir(1, 0, 0), 1e-6, face,
+                                distance));
+  EXPECT_NEAR(distance, 3.99, 1e-6);
 }
 
 TEST(ReferenceLines, ReleaseOnAMissingFaceIsReportedNotFree) {
