@@ -77,12 +77,9 @@ SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
     const bool analytic = type == GeomAbs_Plane || type == GeomAbs_Cylinder ||
                           type == GeomAbs_Cone || type == GeomAbs_Sphere ||
                           type == GeomAbs_Torus;
-    // Free-form faces get the tight box of their exact surface: each line
-    // they are spared saves a costly polyhedral intersection.
-    if (analytic)
-      BRepBndLib::Add(face, boxes_[i - 1], false);
-    else
-      BRepBndLib::AddOptimal(face, boxes_[i - 1], false, false);
+    // The tight box of the exact surface for every face: BRepBndLib::Add
+    // can give a flat box for a torus ring face, and a line would skip it.
+    BRepBndLib::AddOptimal(face, boxes_[i - 1], false, false);
     // Room for the classification of hits within the edges' tolerance.
     boxes_[i - 1].Enlarge(edge_tolerance + 1e-7);
     all.Add(boxes_[i - 1]);
