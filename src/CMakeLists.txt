@@ -20,6 +20,7 @@ add_library(demold_core STATIC
   names.cpp
   parse_direction.cpp
   parting_line.cpp
+  reference_report.cpp
   release_direction.cpp
   report.cpp
   report_features.cpp
@@ -39,7 +40,8 @@ target_link_libraries(demold_core PUBLIC demold_brep demold_rays demold_mesh
                                   SQLite::SQLite3)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 
-add_executable(demold main.cpp cli_checks.cpp cli_render.cpp cli_screen.cpp
+add_executable(demold main.cpp cli_checks.cpp cli_reference.cpp cli_render.cpp
+                      cli_screen.cpp
                       supervisor.cpp)
 target_link_libraries(demold PRIVATE demold_core CLI11::CLI11)
 target_compile_options(demold PRIVATE ${DEMOLD_WARNINGS})

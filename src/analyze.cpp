@@ -157,9 +157,8 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   if (params.auto_direction) {
     enter_stage(Stage::kClassify);
     const auto ranking = std::chrono::steady_clock::now();
-    report.auto_direction =
-        choose_direction(loaded.solids, params.scene, params.access,
-                         params.features);
+    report.auto_direction = choose_direction(loaded.solids, params.scene,
+                                             params.access, params.features);
     report.direction = report.auto_direction.best;
     report.timings.direction = ms_since(ranking);
   }

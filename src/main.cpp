@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cli_checks.hpp"
+#include "cli_reference.hpp"
 #include "cli_render.hpp"
 #include "cli_screen.hpp"
 #include "demold/analyze.hpp"
@@ -206,6 +207,8 @@ int main(int argc, char** argv) {
   demold::add_render_outputs(analyze, analyze_outputs, false);
   demold::RenderCommand render_command;
   demold::add_render_command(app, render_command, params);
+  demold::ReferenceCommand reference_command;
+  demold::add_reference_command(app, reference_command);
 
   const std::string unknown = demold::unknown_word(app, argc, argv);
   if (!unknown.empty()) return fail(ExitCode::kBadOption, unknown);
@@ -260,6 +263,21 @@ int main(int argc, char** argv) {
   supervision.timeout_s = timeout_s;
   supervision.max_memory_mb = max_memory_mb;
   supervision.in_process = std::getenv("DEMOLD_UNSUPERVISED") != nullptr;
+
+  if (*reference_command.cmd) {
+    const int checked = guarded([&] {
+      demold::check_output_path(reference_command.json, "JSON reference");
+      return 0;
+    });
+    if (checked != 0) return checked;
+    supervision.input = reference_command.part;
+    supervision.reader = demold::reader_name(reference_command.part);
+    supervision.timeout_s = reference_command.timeout_s;
+    return demold::run_supervised(supervision, [&] {
+      return guarded(
+          [&] { return demold::run_reference_command(reference_command); });
+    });
+  }
 
   if (render_command.cmd->parsed()) {
     const int checked = guarded([&] {
