@@ -81,7 +81,10 @@ void print_agreement(std::ostream& out, const char* name,
   out << "  false undercuts (exact fully accessible, " << name
       << " not): " << a.false_undercuts << " faces, " << a.false_undercut_area
       << " mm2\n";
-  out << "  confusion (rows " << name << ", columns exact): FA FI PA ?\n";
+  out << "  confusion (rows " << name
+      << ", columns exact; FA fully "
+         "accessible, FI fully inaccessible, PA partially, ? unknown): FA FI "
+         "PA ?\n";
   const char* rows[4] = {"FA", "FI", "PA", "? "};
   for (int m = 0; m < 4; ++m) {
     out << "    " << rows[m];

@@ -1,4 +1,5 @@
-// The JSON report (schema "demold.report/1") and the readable table.
+// The JSON report (schema "demold.report/2") and the readable table.
+#include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <ostream>
@@ -12,7 +13,11 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
+// Directions and points rounded to 1e-9: no -1.35e-14 noise in a report.
+json vec(const Vec3& v) {
+  const auto r = [](double x) { return std::round(x * 1e9) / 1e9 + 0.0; };
+  return json::array({r(v.x), r(v.y), r(v.z)});
+}
 
 // Rounds for readability without losing what a tolerance compares.
 double round_to(double v, double unit) { return std::round(v / unit) * unit; }
@@ -149,7 +154,7 @@ json summary_json(const SolidSummary& s) {
 
 std::string report_json(const AnalysisReport& r, int indent) {
   json j;
-  j["schema"] = "demold.report/1";
+  j["schema"] = "demold.report/2";
   j["input"] = r.input;
   j["format"] = r.format;
   j["direction"] = vec(r.direction);
@@ -301,6 +306,12 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
           << std::setw(12) << element_name(f.element) << std::setw(28)
           << draft_cell(s.draft, f.id) << why << "\n";
     }
+    out << "legend: free = accessible share of the face's area; t1/t2 = "
+           "inaccessible type (sweep cut off / shadowed); OBI = outer boundary "
+           "inaccessible, POBA = partial outer boundary accessible; draft deg "
+           "= "
+           "class, least..greatest signed draft; ambiguous = why rays alone "
+           "may be wrong (README)\n";
     const SolidSummary& m = s.summary;
     out << "summary: " << m.faces << " faces | positive " << m.positive
         << ", negative " << m.negative << ", perpendicular " << m.perpendicular

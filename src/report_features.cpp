@@ -10,8 +10,18 @@ namespace {
 
 using nlohmann::json;
 
-json vec(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
-double round_to(double v, double unit) { return std::round(v / unit) * unit; }
+double round_to(double v, double unit) {
+  return std::round(v / unit) * unit + 0.0;  // + 0.0: no -0
+}
+// Directions rounded to 1e-9: no -1.35e-14 noise in a report.
+json vec(const Vec3& v) {
+  return json::array(
+      {round_to(v.x, 1e-9), round_to(v.y, 1e-9), round_to(v.z, 1e-9)});
+}
+// A length or area that applies only to a feature with a release.
+json with_release(const Feature& f, double v) {
+  return f.has_release ? json(round_to(v, 1e-6)) : json(nullptr);
+}
 
 }  // namespace
 
@@ -37,15 +47,18 @@ void add_features_json(json& solid, json& faces, const FeatureResult& fr) {
         {"child_kind",
          f.child_kind.empty() ? json(nullptr) : json(f.child_kind)},
         {"split_faces", f.split_faces},
-        {"stroke", round_to(f.stroke, 1e-6)},
-        {"projected_area", round_to(f.projected_area, 1e-6)},
-        {"depth", round_to(f.depth, 1e-6)},
+        {"stroke", with_release(f, f.stroke)},
+        {"projected_area", with_release(f, f.projected_area)},
+        {"depth", with_release(f, f.depth)},
         {"side_action",
          f.side_core() ? json(side_action_name(f.side_action)) : json(nullptr)},
         {"side_action_pull", f.side_core() && f.side_action != SideAction::kNone
                                  ? vec(f.action_pull)
                                  : json(nullptr)},
-        {"side_action_stroke", round_to(f.action_stroke, 1e-6)},
+        {"side_action_stroke",
+         f.side_core() && f.side_action != SideAction::kNone
+             ? json(round_to(f.action_stroke, 1e-6))
+             : json(nullptr)},
     });
   }
   solid["features"] = list;

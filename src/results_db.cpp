@@ -375,14 +375,21 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
             .bind(3, str(f, "type"))
             .bind(4, f.value("faces", nlohmann::json::array()).dump())
             .bind(5, f.value("release_direction", nlohmann::json()).dump())
-            .bind(6, static_cast<int64_t>(f.value("verified", false)))
-            .bind(7, num(f, "stroke"))
-            .bind(8, num(f, "projected_area"));
+            .bind(6, static_cast<int64_t>(f.value("verified", false)));
+        // Null in the report (no release, no action): NULL in the table.
+        const auto number_or_null = [&](int column, const char* key) {
+          if (f.contains(key) && f[key].is_number())
+            feat.bind(column, f[key].get<double>());
+          else
+            feat.bind_null(column);
+        };
+        number_or_null(7, "stroke");
+        number_or_null(8, "projected_area");
+        number_or_null(10, "side_action_stroke");
         if (f.contains("side_action") && f["side_action"].is_string())
-          feat.bind(9, f["side_action"].get<std::string>())
-              .bind(10, num(f, "side_action_stroke"));
+          feat.bind(9, f["side_action"].get<std::string>());
         else
-          feat.bind_null(9).bind_null(10);
+          feat.bind_null(9);
         feat.step();
       }
     }

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -89,7 +90,7 @@ TEST_F(Cli, AnalyzesEveryBundledPartWithCleanJsonOnStdout) {
     // Nothing but the JSON document on stdout (OCCT's messenger silenced).
     nlohmann::json j;
     ASSERT_NO_THROW(j = nlohmann::json::parse(r.out)) << r.out.substr(0, 300);
-    EXPECT_EQ(j["schema"], "demold.report/1");
+    EXPECT_EQ(j["schema"], "demold.report/2");
     ASSERT_EQ(j["solids"].size(), 1u) << parts_[i].first;
     for (const auto& f : j["solids"][0]["faces"]) {
       EXPECT_FALSE(f["access"].is_null())
@@ -97,6 +98,27 @@ TEST_F(Cli, AnalyzesEveryBundledPartWithCleanJsonOnStdout) {
       EXPECT_TRUE(f["element"].is_string());
     }
   }
+}
+
+TEST_F(Cli, JsonHasNullWhereAValueDoesNotApplyAndNoNoiseInDirections) {
+  int without_release = 0;
+  for (size_t i = 0; i < parts_.size(); ++i) {
+    const CliRun r = run("analyze " + part(i) + " -d " + parts_[i].second +
+                         " --mode fast --json -");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    for (const auto& f : j["solids"][0]["features"]) {
+      const bool released = !f["release_direction"].is_null();
+      for (const char* key : {"stroke", "projected_area", "depth"})
+        EXPECT_EQ(f[key].is_null(), !released) << parts_[i].first << " " << key;
+      without_release += !released;
+      if (!released) continue;
+      for (const auto& c : f["release_direction"])
+        EXPECT_TRUE(c.get<double>() == 0.0 || std::abs(c.get<double>()) >= 1e-9)
+            << parts_[i].first << ": " << f["release_direction"];
+    }
+  }
+  EXPECT_GT(without_release, 0);  // the null case was seen
 }
 
 TEST_F(Cli, WritesTheTableAndAJsonFile) {

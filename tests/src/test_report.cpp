@@ -26,7 +26,7 @@ AnalysisReport slot_report() {
 TEST(ReportJson, HasTheDocumentedSchema) {
   const AnalysisReport r = slot_report();
   const nlohmann::json j = nlohmann::json::parse(report_json(r));
-  EXPECT_EQ(j["schema"], "demold.report/1");
+  EXPECT_EQ(j["schema"], "demold.report/2");
   EXPECT_EQ(j["mode"], "fast");
   EXPECT_EQ(j["direction"], nlohmann::json::array({0.0, 0.0, 1.0}));
   ASSERT_EQ(j["solids"].size(), 1u);
