@@ -89,6 +89,9 @@ std::string select_columns(SqliteDb& db, const std::string& schema,
 void create_results_schema(SqliteDb& db) {
   db.exec("PRAGMA journal_mode=WAL");
   db.exec("PRAGMA synchronous=NORMAL");
+  // One transaction under the write lock: concurrent screeners of a new
+  // database create its tables and add missing columns one after another.
+  SqliteTransaction tx(db);
   db.exec(R"sql(
 CREATE TABLE IF NOT EXISTS run (
   id INTEGER PRIMARY KEY,
@@ -128,6 +131,7 @@ CREATE TABLE IF NOT EXISTS feature (
     if (!has_column(db, "main", a.table, a.column))
       db.exec(std::string("ALTER TABLE ") + a.table + " ADD COLUMN " +
               a.column + " " + a.type);
+  tx.commit();
 }
 
 int64_t begin_run(SqliteDb& db, const nlohmann::json& options,

@@ -87,7 +87,17 @@ SqliteDb::~SqliteDb() { sqlite3_close(db_); }
 
 void SqliteDb::exec(const std::string& sql) {
   char* err = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+  int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err);
+  // Some locks (a journal-mode change, a read upgraded to a write) return
+  // BUSY without the busy handler: retry as the handler would, 30 s at most.
+  for (int attempt = 0;
+       (rc == SQLITE_BUSY || rc == SQLITE_LOCKED) && attempt < 600; ++attempt) {
+    sqlite3_free(err);
+    err = nullptr;
+    sqlite3_sleep(50);
+    rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err);
+  }
+  if (rc != SQLITE_OK) {
     const std::string msg = err ? err : "sqlite error";
     sqlite3_free(err);
     throw Error(ExitCode::kUnreadableFile, "database: " + msg);
