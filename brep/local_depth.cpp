@@ -33,24 +33,42 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b,
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-/// A face's triangles as bounding spheres, to skip the far ones.
+/// A face's triangles as bounding spheres, to skip the far ones, sorted
+/// by their centres' x: a search scans outward from the query's x and stops
+/// where |dx| less the largest radius exceeds the nearest distance found,
+/// which no farther triangle can beat (a large mesh patch has 10^6).
 struct FaceTriangles {
   std::vector<uint32_t> ids;
   std::vector<Vec3> centre;
   std::vector<double> radius;
+  std::vector<size_t> rank;  ///< place in the face's own triangle order
+  double max_radius = 0;
 };
 
 FaceTriangles triangles_of(const PartData& part, const FaceData& face) {
+  std::vector<uint32_t> ids;
+  for (uint32_t t : face.triangles)
+    if (t < part.mesh.triangle_count()) ids.push_back(t);
+  std::vector<Vec3> centres(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k)
+    centres[k] = part.mesh.triangle_centroid(ids[k]);
+  std::vector<size_t> order(ids.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) {
+    return centres[a].x < centres[b].x;
+  });
   FaceTriangles out;
-  for (uint32_t t : face.triangles) {
-    if (t >= part.mesh.triangle_count()) continue;
-    const auto& tr = part.mesh.triangles[t];
-    const Vec3 c = part.mesh.triangle_centroid(t);
+  for (size_t k : order) {
+    const uint32_t t = ids[k];
+    const Vec3& c = centres[k];
     double r = 0;
-    for (uint32_t v : tr) r = std::max(r, norm(part.mesh.vertices[v] - c));
+    for (uint32_t v : part.mesh.triangles[t])
+      r = std::max(r, norm(part.mesh.vertices[v] - c));
     out.ids.push_back(t);
     out.centre.push_back(c);
     out.radius.push_back(r);
+    out.rank.push_back(k);
+    out.max_radius = std::max(out.max_radius, r);
   }
   return out;
 }
@@ -61,16 +79,34 @@ double height_above(const PartData& part, const FaceTriangles& tris,
                     const Vec3& x) {
   double best = std::numeric_limits<double>::infinity();
   double sign = 1;
-  for (size_t k = 0; k < tris.ids.size(); ++k) {
-    if (norm(x - tris.centre[k]) - tris.radius[k] >= best) continue;
+  size_t best_rank = std::numeric_limits<size_t>::max();
+  const size_t n = tris.ids.size();
+  // Outward from x's place in the order: below it (lo) and above it (hi).
+  size_t hi = static_cast<size_t>(
+      std::lower_bound(tris.centre.begin(), tris.centre.end(), x,
+                       [](const Vec3& c, const Vec3& p) { return c.x < p.x; }) -
+      tris.centre.begin());
+  size_t lo = hi;  // the next below is lo - 1
+  while (lo > 0 || hi < n) {
+    const double gap_lo = lo > 0 ? x.x - tris.centre[lo - 1].x
+                                 : std::numeric_limits<double>::infinity();
+    const double gap_hi = hi < n ? tris.centre[hi].x - x.x
+                                 : std::numeric_limits<double>::infinity();
+    const bool take_lo = gap_lo <= gap_hi;
+    // Strict: a triangle as near as the best is still looked at, so that
+    // ties go to the first in the face's order, whatever the scan's order.
+    if (std::min(gap_lo, gap_hi) - tris.max_radius > best) break;
+    const size_t k = take_lo ? --lo : hi++;
+    if (norm(x - tris.centre[k]) - tris.radius[k] > best) continue;
     const uint32_t t = tris.ids[k];
     const auto& tr = part.mesh.triangles[t];
     const Vec3 q = closest_on_triangle(x, part.mesh.vertices[tr[0]],
                                        part.mesh.vertices[tr[1]],
                                        part.mesh.vertices[tr[2]]);
     const double d = norm(x - q);
-    if (d < best) {
+    if (d < best || (d == best && tris.rank[k] < best_rank)) {
       best = d;
+      best_rank = tris.rank[k];
       sign = dot(x - q, part.mesh.triangle_normal(t)) >= 0 ? 1.0 : -1.0;
     }
   }
