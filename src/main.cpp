@@ -263,97 +263,87 @@ int main(int argc, char** argv) {
   supervision.timeout_s = timeout_s;
   supervision.max_memory_mb = max_memory_mb;
   supervision.in_process = std::getenv("DEMOLD_UNSUPERVISED") != nullptr;
+  // Checks the outputs here, before any work, then runs `body` supervised.
+  const auto supervised = [&](const std::string& input,
+                              const std::function<void()>& check_outputs,
+                              const std::function<int()>& body) {
+    const int checked = guarded([&] {
+      check_outputs();
+      return 0;
+    });
+    if (checked != 0) return checked;
+    supervision.input = input;
+    supervision.reader = demold::reader_name(input);
+    return demold::run_supervised(supervision, [&] { return guarded(body); });
+  };
 
   if (*reference_command.cmd) {
-    const int checked = guarded([&] {
-      demold::check_output_path(reference_command.json, "JSON reference");
-      return 0;
-    });
-    if (checked != 0) return checked;
-    supervision.input = reference_command.part;
-    supervision.reader = demold::reader_name(reference_command.part);
     supervision.timeout_s = reference_command.timeout_s;
-    return demold::run_supervised(supervision, [&] {
-      return guarded(
-          [&] { return demold::run_reference_command(reference_command); });
-    });
+    return supervised(
+        reference_command.part,
+        [&] {
+          demold::check_output_path(reference_command.json, "JSON reference");
+        },
+        [&] { return demold::run_reference_command(reference_command); });
   }
 
-  if (render_command.cmd->parsed()) {
-    const int checked = guarded([&] {
-      demold::check_render_outputs(render_command.out, true);
-      return 0;
-    });
-    if (checked != 0) return checked;
-    supervision.input = render_command.part;
-    supervision.reader = demold::reader_name(render_command.part);
-    return demold::run_supervised(supervision, [&] {
-      return guarded(
-          [&] { return demold::run_render_command(render_command, params); });
-    });
-  }
+  if (render_command.cmd->parsed())
+    return supervised(
+        render_command.part,
+        [&] { demold::check_render_outputs(render_command.out, true); },
+        [&] { return demold::run_render_command(render_command, params); });
 
   if (*compare) {
-    const int checked = guarded([&] {
-      demold::check_output_path(compare_json, "JSON comparison");
-      return 0;
-    });
-    if (checked != 0) return checked;
-    supervision.input = compare_path;
-    supervision.reader = demold::reader_name(compare_path);
-    return demold::run_supervised(supervision, [&] {
-      return guarded([&] {
-        const demold::Vec3 d = demold::parse_direction(compare_direction);
-        const demold::CompareReport report = demold::compare_file(
-            compare_path, d, params, compare_naive, hybrid_budgets);
-        demold::enter_stage(demold::Stage::kWrite);
-        const bool json_to_stdout = compare_json == "-";
-        if (!compare_quiet && !json_to_stdout)
-          demold::print_compare(std::cout, report);
-        if (!compare_json.empty())
-          demold::write_text_output(compare_json, demold::compare_json(report),
-                                    "JSON comparison");
-        demold::check_stdout();
-        return 0;
-      });
-    });
+    return supervised(
+        compare_path,
+        [&] { demold::check_output_path(compare_json, "JSON comparison"); },
+        [&] {
+          const demold::Vec3 d = demold::parse_direction(compare_direction);
+          const demold::CompareReport report = demold::compare_file(
+              compare_path, d, params, compare_naive, hybrid_budgets);
+          demold::enter_stage(demold::Stage::kWrite);
+          const bool json_to_stdout = compare_json == "-";
+          if (!compare_quiet && !json_to_stdout)
+            demold::print_compare(std::cout, report);
+          if (!compare_json.empty())
+            demold::write_text_output(
+                compare_json, demold::compare_json(report), "JSON comparison");
+          demold::check_stdout();
+          return 0;
+        });
   }
 
-  const int checked = guarded([&] {
-    demold::check_output_path(json_path, "JSON report");
-    demold::check_render_outputs(analyze_outputs, false);
-    return 0;
-  });
-  if (checked != 0) return checked;
-  supervision.input = part_path;
-  supervision.reader = demold::reader_name(part_path);
-  return demold::run_supervised(supervision, [&] {
-    return guarded([&] {
-      // "auto": analyze_file ranks candidate directions after loading.
-      params.auto_direction = direction_text == "auto";
-      const demold::Vec3 d = params.auto_direction
-                                 ? demold::Vec3{0, 0, 1}
-                                 : demold::parse_direction(direction_text);
-      // Testing aid: the screening tests need workers that are still busy
-      // when they kill them or the screener.
-      if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
-        std::this_thread::sleep_for(
-            std::chrono::duration<double>(std::atof(delay)));
-      const demold::AnalysisReport report =
-          demold::analyze_file(part_path, d, params);
-      demold::enter_stage(demold::Stage::kWrite);
-      const bool json_to_stdout = json_path == "-";
-      demold::print_report_warnings(std::cerr, report);
-      if (!quiet && !json_to_stdout)
-        demold::print_report_table(std::cout, report);
-      if (!json_path.empty())
-        demold::write_text_output(json_path, demold::report_json(report),
-                                  "JSON report");
-      demold::write_render_outputs(report, analyze_outputs);
-      demold::check_stdout();
-      if (report.solids.empty())
-        return fail(ExitCode::kInvalidShape, "no solid could be analyzed");
-      return 0;
-    });
-  });
+  return supervised(
+      part_path,
+      [&] {
+        demold::check_output_path(json_path, "JSON report");
+        demold::check_render_outputs(analyze_outputs, false);
+      },
+      [&] {
+        // "auto": analyze_file ranks candidate directions after loading.
+        params.auto_direction = direction_text == "auto";
+        const demold::Vec3 d = params.auto_direction
+                                   ? demold::Vec3{0, 0, 1}
+                                   : demold::parse_direction(direction_text);
+        // Testing aid: the screening tests need workers that are still busy
+        // when they kill them or the screener.
+        if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
+          std::this_thread::sleep_for(
+              std::chrono::duration<double>(std::atof(delay)));
+        const demold::AnalysisReport report =
+            demold::analyze_file(part_path, d, params);
+        demold::enter_stage(demold::Stage::kWrite);
+        const bool json_to_stdout = json_path == "-";
+        demold::print_report_warnings(std::cerr, report);
+        if (!quiet && !json_to_stdout)
+          demold::print_report_table(std::cout, report);
+        if (!json_path.empty())
+          demold::write_text_output(json_path, demold::report_json(report),
+                                    "JSON report");
+        demold::write_render_outputs(report, analyze_outputs);
+        demold::check_stdout();
+        if (report.solids.empty())
+          return fail(ExitCode::kInvalidShape, "no solid could be analyzed");
+        return 0;
+      });
 }
