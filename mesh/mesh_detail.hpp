@@ -25,6 +25,16 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 
 inline Vec3 to_vec3(const OpenMesh::Vec3d& p) { return {p[0], p[1], p[2]}; }
 
+/// The corners of triangle `f`, in its winding order.
+inline std::array<Vec3, 3> facet_corners(const TriMesh& mesh,
+                                         TriMesh::FaceHandle f) {
+  const auto h = mesh.halfedge_handle(f);
+  return {
+      to_vec3(mesh.point(mesh.from_vertex_handle(h))),
+      to_vec3(mesh.point(mesh.to_vertex_handle(h))),
+      to_vec3(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))))};
+}
+
 /// A triangle soup: positions and corner indices.
 struct Soup {
   std::vector<Vec3> points;

@@ -21,11 +21,7 @@ namespace {
 constexpr size_t kMaxPolyline = 33;
 
 Vec3 facet_normal(const TriMesh& mesh, TriMesh::FaceHandle f) {
-  auto h = mesh.halfedge_handle(f);
-  const Vec3 a = to_vec3(mesh.point(mesh.from_vertex_handle(h)));
-  const Vec3 b = to_vec3(mesh.point(mesh.to_vertex_handle(h)));
-  const Vec3 c =
-      to_vec3(mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
+  const auto [a, b, c] = facet_corners(mesh, f);
   return normalized(cross(b - a, c - a));
 }
 

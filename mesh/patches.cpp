@@ -17,11 +17,7 @@ std::vector<int32_t> grow_patches(const TriMesh& mesh, double max_angle_deg,
   const double cos_max = std::cos(max_angle_deg * M_PI / 180.0);
   std::vector<Vec3> normal(n);
   for (auto f : mesh.faces()) {
-    auto h = mesh.halfedge_handle(f);
-    const Vec3 a = to_vec3(mesh.point(mesh.from_vertex_handle(h)));
-    const Vec3 b = to_vec3(mesh.point(mesh.to_vertex_handle(h)));
-    const Vec3 c = to_vec3(
-        mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
+    const auto [a, b, c] = facet_corners(mesh, f);
     normal[f.idx()] = normalized(cross(b - a, c - a));
   }
   auto degenerate = [&](int f) { return norm(normal[f]) < 0.5; };

@@ -414,19 +414,12 @@ bool outward(const TriMesh& mesh) {
     }
   }
   // Boxes, then volumes about each box's centre.
-  auto corners = [&](TriMesh::FaceHandle f, Vec3 c[3]) {
-    auto h = mesh.halfedge_handle(f);
-    for (int k = 0; k < 3; ++k, h = mesh.next_halfedge_handle(h))
-      c[k] = to_vec3(mesh.point(mesh.from_vertex_handle(h)));
-  };
-  Vec3 c[3];
-  for (auto f : mesh.faces()) {
-    corners(f, c);
-    for (const Vec3& p : c) comps.box[comps.of[f.idx()]].add(p);
-  }
+  for (auto f : mesh.faces())
+    for (const Vec3& p : facet_corners(mesh, f))
+      comps.box[comps.of[f.idx()]].add(p);
   comps.volume.assign(comps.box.size(), 0.0);
   for (auto f : mesh.faces()) {
-    corners(f, c);
+    const std::array<Vec3, 3> c = facet_corners(mesh, f);
     const uint32_t k = comps.of[f.idx()];
     comps.volume[k] += signed_volume(c[0], c[1], c[2], center_of(comps.box[k]));
   }
@@ -442,11 +435,7 @@ void measure(const TriMesh& mesh, RepairReport& report) {
   for (auto v : mesh.vertices()) box.add(to_vec3(mesh.point(v)));
   const Vec3 o = center_of(box);
   for (auto f : mesh.faces()) {
-    auto h = mesh.halfedge_handle(f);
-    const Vec3 a = to_vec3(mesh.point(mesh.from_vertex_handle(h)));
-    const Vec3 b = to_vec3(mesh.point(mesh.to_vertex_handle(h)));
-    const Vec3 c = to_vec3(
-        mesh.point(mesh.to_vertex_handle(mesh.next_halfedge_handle(h))));
+    const auto [a, b, c] = facet_corners(mesh, f);
     report.area += 0.5 * norm(cross(b - a, c - a));
     report.volume += signed_volume(a, b, c, o);
     if (mesh.status(f).fixed_nonmanifold()) ++report.nonmanifold_triangles;
