@@ -27,11 +27,18 @@ add_library(demold_brep STATIC
   tessellate.cpp)
 target_include_directories(demold_brep
   PUBLIC ${PROJECT_SOURCE_DIR}/include
-  # prepare.hpp is included as "brep/prepare.hpp" by datasets/ and tests.
-  PUBLIC ${PROJECT_SOURCE_DIR})
+  PRIVATE ${PROJECT_SOURCE_DIR})
 # SYSTEM: OCCT's own headers trip -Wdeprecated-declarations (std::iterator).
 target_include_directories(demold_brep SYSTEM
   PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(demold_brep PRIVATE ${DEMOLD_OCCT_LIBS})
 target_compile_options(demold_brep PRIVATE ${DEMOLD_WARNINGS})
 target_compile_features(demold_brep PUBLIC cxx_std_17)
+
+# For tests only: brep's internal headers ("brep/prepare.hpp", OCCT types)
+# and the OCCT libraries they need.
+add_library(demold_brep_internals INTERFACE)
+target_include_directories(demold_brep_internals INTERFACE ${PROJECT_SOURCE_DIR})
+target_include_directories(demold_brep_internals SYSTEM INTERFACE
+                           ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(demold_brep_internals INTERFACE demold_brep ${DEMOLD_OCCT_LIBS})

@@ -17,11 +17,6 @@
 
 namespace demold {
 
-/// Parses a parting direction: "x,y,z" (any non-zero finite vector, made
-/// unit) or an axis shorthand "+x", "-y", "z". Throws
-/// Error(kInvalidDirection) for zero, NaN, infinite or unparsable input.
-Vec3 parse_direction(const std::string& text);
-
 struct AnalyzeParams {
   LoadParams load;
   /// How a mesh input (.stl, .obj, .ply, .off) becomes faces.

@@ -8,7 +8,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "../src/feature_invariants.hpp"
+#include "../features/feature_invariants.hpp"
 #include "brep/prepare.hpp"
 #include "demold/analyze.hpp"
 #include "feature_parts.hpp"

@@ -3,7 +3,7 @@
 # their B-rep originals (test_mesh_parts.cpp), the command line and
 # screening of a mesh-only catalogue (test_mesh_cli.cpp).
 add_executable(test_mesh test_mesh_read.cpp test_mesh_parts.cpp)
-target_link_libraries(test_mesh PRIVATE demold_core demold_datasets
+target_link_libraries(test_mesh PRIVATE demold_pipeline demold_brep_internals demold_datasets
                       OpenMeshCore GTest::gtest_main)
 target_compile_options(test_mesh PRIVATE ${DEMOLD_WARNINGS})
 gtest_discover_tests(test_mesh DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

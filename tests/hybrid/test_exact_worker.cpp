@@ -12,7 +12,7 @@
 #include "demold/brep.hpp"
 #include "demold/hybrid.hpp"
 #include "labelled_parts.hpp"
-#include "real_parts.hpp"
+#include "exact_real_parts.hpp"
 
 namespace demold {
 namespace {

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "demold/analyze.hpp"
+#include "parse_direction.hpp"
 #include "demold/error.hpp"
 
 namespace demold {

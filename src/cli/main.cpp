@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cli_checks.hpp"
+#include "parse_direction.hpp"
 #include "cli_reference.hpp"
 #include "cli_render.hpp"
 #include "cli_screen.hpp"

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "cli_checks.hpp"
+#include "parse_direction.hpp"
 #include "demold/error.hpp"
 #include "demold/stage.hpp"
 #include "demold/visual.hpp"

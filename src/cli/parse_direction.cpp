@@ -2,7 +2,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "demold/analyze.hpp"
+#include "parse_direction.hpp"
 #include "demold/error.hpp"
 
 namespace demold {

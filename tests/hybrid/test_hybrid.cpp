@@ -33,7 +33,7 @@
 #include "demold/projected_faces.hpp"
 #include "demold/rays.hpp"
 #include "labelled_parts.hpp"
-#include "real_parts.hpp"
+#include "exact_real_parts.hpp"
 
 namespace demold {
 namespace {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli_checks.hpp"
+#include "parse_direction.hpp"
 #include "demold/analyze.hpp"
 #include "demold/error.hpp"
 

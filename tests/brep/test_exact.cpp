@@ -9,7 +9,7 @@
 #include "demold/accessibility.hpp"
 #include "demold/exact.hpp"
 #include "labelled_parts.hpp"
-#include "real_parts.hpp"
+#include "exact_real_parts.hpp"
 
 namespace demold {
 namespace {

@@ -22,7 +22,7 @@
 #include "demold/rays.hpp"
 #include "labelled_parts.hpp"
 #include "part_builders.hpp"
-#include "real_parts.hpp"
+#include "exact_real_parts.hpp"
 
 namespace demold {
 namespace {

@@ -1,0 +1,12 @@
+# classify/: accessibility along +-d by ray bundles (the paper's section 3),
+# dual-face regions, the Eq. 2 type of inaccessible faces, and draft.
+add_library(demold_classify STATIC
+  classify_accessibility.cpp
+  draft.cpp
+  inaccessible_type.cpp
+  split_regions.cpp)
+add_library(demold::classify ALIAS demold_classify)
+target_include_directories(demold_classify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(demold_classify PUBLIC demold_common demold_rays demold_brep
+                                      PRIVATE Eigen3::Eigen TBB::tbb)
+target_compile_options(demold_classify PRIVATE ${DEMOLD_WARNINGS})

@@ -1,0 +1,5 @@
+# The ray classification (src/classify/) on procedural parts, no OCCT.
+demold_add_test(test_classify
+  SOURCES test_classify_accessibility.cpp test_inaccessible_type.cpp
+  LIBS demold_classify demold_test_support
+  INCLUDES ${PROJECT_SOURCE_DIR}/src/classify)
