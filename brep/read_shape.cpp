@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "brep/prepare.hpp"
+#include "demold/file_format.hpp"
 
 namespace demold {
 namespace {
@@ -201,10 +202,9 @@ std::string lower_extension(const std::string& path) {
 }  // namespace
 
 std::string format_of_path(const std::string& path) {
+  const FileFormat format = file_format_of(path);
+  if (is_brep_format(format)) return file_format_name(format);
   const std::string ext = lower_extension(path);
-  if (ext == ".step" || ext == ".stp") return "step";
-  if (ext == ".iges" || ext == ".igs") return "iges";
-  if (ext == ".brep" || ext == ".brp") return "brep";
   fail_to_read(path, "unknown extension '" + ext +
                          "' (expected .step, .stp, .iges, .igs or .brep)");
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "demold/error.hpp"
+#include "demold/file_format.hpp"
 #include "mesh/mesh_detail.hpp"
 
 namespace demold {
@@ -58,10 +59,7 @@ std::vector<std::string> repair_warnings(const mesh_detail::RepairReport& r) {
 }  // namespace
 
 bool is_mesh_path(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off";
+  return is_mesh_format(file_format_of(path));
 }
 
 LoadResult load_mesh(const std::string& path, const LoadParams& load,

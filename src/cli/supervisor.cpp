@@ -18,6 +18,7 @@
 
 #include "address_space.hpp"
 #include "demold/error.hpp"
+#include "demold/file_format.hpp"
 #include "demold/stage.hpp"
 #include "heap_pages.hpp"
 
@@ -96,15 +97,11 @@ int process_fd(pid_t pid) {
 }  // namespace
 
 std::string reader_name(const std::string& path) {
-  const size_t dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (ext == "step" || ext == "stp") return "STEP reader";
-  if (ext == "iges" || ext == "igs") return "IGES reader";
-  if (ext == "brep") return "BREP reader";
-  if (ext == "stl" || ext == "obj" || ext == "ply" || ext == "off")
-    return "mesh reader";
+  const FileFormat format = file_format_of(path);
+  if (format == FileFormat::kStep) return "STEP reader";
+  if (format == FileFormat::kIges) return "IGES reader";
+  if (format == FileFormat::kBrep) return "BREP reader";
+  if (is_mesh_format(format)) return "mesh reader";
   return "file reader";
 }
 

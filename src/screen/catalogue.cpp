@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "demold/error.hpp"
+#include "demold/file_format.hpp"
 #include "demold/mesh.hpp"
 #include "demold/screen.hpp"
 
@@ -17,11 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 bool is_part_file(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  return ext == ".step" || ext == ".stp" || ext == ".iges" || ext == ".igs" ||
-         ext == ".brep" || is_mesh_path(p.string());
+  return file_format_of(p.string()) != FileFormat::kUnknown;
 }
 
 uint64_t fnv1a(const char* data, size_t n,

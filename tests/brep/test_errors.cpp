@@ -15,6 +15,7 @@
 
 #include "brep/prepare.hpp"
 #include "demold/brep.hpp"
+#include "demold/file_format.hpp"
 #include "test_shapes.hpp"
 
 namespace demold {
@@ -183,6 +184,23 @@ TEST(FormatOfPath, ByExtensionInAnyCase) {
   EXPECT_EQ(format_of_path("b.iges"), "iges");
   EXPECT_EQ(format_of_path("b.brep"), "brep");
   EXPECT_THROW(format_of_path("b.step.gz"), Error);
+}
+
+TEST(FileFormats, OneRuleForEveryReader) {
+  EXPECT_EQ(file_format_of("dir/part.BRP"), FileFormat::kBrep);
+  EXPECT_EQ(file_format_of("scan.Stl"), FileFormat::kStl);
+  EXPECT_EQ(file_format_of("m.obj"), FileFormat::kObj);
+  EXPECT_EQ(file_format_of("m.PLY"), FileFormat::kPly);
+  EXPECT_EQ(file_format_of("m.off"), FileFormat::kOff);
+  // A dot in a folder's name is no extension.
+  EXPECT_EQ(file_format_of("v1.2/part"), FileFormat::kUnknown);
+  EXPECT_EQ(file_format_of("part.step.gz"), FileFormat::kUnknown);
+  EXPECT_TRUE(is_brep_format(file_format_of("a.igs")));
+  EXPECT_FALSE(is_brep_format(file_format_of("a.stl")));
+  EXPECT_TRUE(is_mesh_format(file_format_of("a.stl")));
+  EXPECT_FALSE(is_mesh_format(file_format_of("a.step")));
+  EXPECT_STREQ(file_format_name(FileFormat::kIges), "iges");
+  EXPECT_STREQ(file_format_name(FileFormat::kUnknown), "");
 }
 
 }  // namespace

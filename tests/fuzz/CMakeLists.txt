@@ -4,6 +4,7 @@
 find_package(Threads REQUIRED)
 add_library(demold_fuzz_lib STATIC mutate.cpp run_demold.cpp)
 target_link_libraries(demold_fuzz_lib PUBLIC nlohmann_json::nlohmann_json)
+target_include_directories(demold_fuzz_lib PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_compile_options(demold_fuzz_lib PRIVATE ${DEMOLD_WARNINGS})
 
 add_executable(demold-fuzz fuzz_main.cpp)

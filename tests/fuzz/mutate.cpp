@@ -1,5 +1,7 @@
 #include "mutate.hpp"
 
+#include "demold/file_format.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <sstream>
@@ -289,14 +291,8 @@ std::string mutate(const std::string& text, const std::string& format,
 }
 
 std::string format_of(const std::string& path) {
-  const size_t dot = path.find_last_of('.');
-  std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return std::tolower(c); });
-  if (ext == "step" || ext == "stp") return "step";
-  if (ext == "iges" || ext == "igs") return "iges";
-  if (ext == "brep") return "brep";
-  return "";
+  const FileFormat format = file_format_of(path);
+  return is_brep_format(format) ? file_format_name(format) : "";
 }
 
 }  // namespace demold::fuzz
