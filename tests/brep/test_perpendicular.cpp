@@ -61,7 +61,8 @@ TEST(ExactPerpendicular, PowerJackRodStripIsWalledIn) {
   ASSERT_EQ(loaded.solids.size(), 1u);
   const PartData& part = loaded.solids[0];
   ASSERT_EQ(part.face(96).surface, SurfaceType::kCylinder);
-  ExactAnalyzer plus(part, {1, 0, 0}), minus(part, {-1, 0, 0});
+  ExactAnalyzer plus(part, {1, 0, 0}, patient_exact()),
+      minus(part, {-1, 0, 0}, patient_exact());
   for (ExactAnalyzer* exact : {&plus, &minus}) {
     const ExactFaceResult r = exact->face(96);
     ASSERT_FALSE(r.failed) << r.error;

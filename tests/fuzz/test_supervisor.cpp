@@ -115,16 +115,22 @@ TEST(Supervisor, NoChildOutlivesAKilledCommand) {
           static_cast<char*>(nullptr));
     _exit(127);
   }
+  // Waits are generous and polled: a loaded machine starts and ends
+  // processes slowly, and only the end state is the rule under test.
   std::vector<pid_t> children;
-  for (int i = 0; i < 250 && children.empty(); ++i) {
+  for (int i = 0; i < 3000 && children.empty(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     children = children_of(pid);
   }
   ASSERT_EQ(children.size(), 1u);
   kill(pid, SIGKILL);
   waitpid(pid, nullptr, 0);
-  std::this_thread::sleep_for(std::chrono::seconds(1));
-  EXPECT_FALSE(alive(children[0]));
+  bool child_alive = true;
+  for (int i = 0; i < 500 && child_alive; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    child_alive = alive(children[0]);
+  }
+  EXPECT_FALSE(child_alive);
 }
 
 }  // namespace

@@ -263,7 +263,7 @@ TEST(Hybrid, ShadowProbesSettleThinOccludersOfARealPart) {
   AccessResult access = classify_accessibility(part, scene, d);
   mark_thin_occluders(part, access);
   ExactStats stats;
-  confirm_by_lines(part, access, ExactParams{}, stats);
+  confirm_by_lines(part, access, patient_exact(), stats);
   // 181 and 338 are dual: some of their probes lie where the exact normal
   // faces -y, and are decided along -y, as the exact path sweeps them.
   for (const FaceId id : {128, 181, 203, 298, 338}) {
@@ -731,7 +731,7 @@ TEST(Hybrid, SendsTheFacesBesideAnUnsampledPiece) {
   const Vec3 d{1, 0, 0};
   const RayScene scene(part.mesh);
   const AccessResult rays = classify_accessibility(part, scene, d);
-  ExactAnalyzer exact(part, d);
+  ExactAnalyzer exact(part, d, patient_exact());
   for (const auto& [id, why] :
        {std::pair<FaceId, const char*>{80, "unsampled_piece"},
         {246, "beside_unsampled_piece"},

@@ -20,11 +20,14 @@ inline std::string real_part_or_empty(const std::string& relative) {
 }
 
 /// Budgets for the exact checks of a real part's faces in a test: 60 s a
-/// face, 120 s in all (the defaults, 1 s and 3 s, are for interactive use).
+/// face, 120 s in all, and the whole face budget for the Eq. 2 type (the
+/// defaults, 1 s, 3 s and a quarter, are for interactive use). Budgets are
+/// wall-clock: on a loaded machine a test must not fail by a budget.
 inline ExactParams patient_exact() {
   ExactParams p;
   p.face_timeout_s = 60;
   p.part_timeout_s = 120;
+  p.type_budget_fraction = 1.0;
   return p;
 }
 
