@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(DEMOLD_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(DEMOLD_WERROR "Turn compiler warnings into errors (on in scripts/test.sh)" OFF)
 
 # Every dependency is a Debian 12 package: scripts/install-deps.sh installs them.
 # OCCT's version file accepts only exact versions: check the minor by hand.
@@ -30,6 +31,9 @@ find_package(SQLite3 REQUIRED)
 find_package(OpenMesh REQUIRED CONFIG)
 
 set(DEMOLD_WARNINGS -Wall -Wextra -Wpedantic)
+if(DEMOLD_WERROR)
+  list(APPEND DEMOLD_WARNINGS -Werror)
+endif()
 
 # The OCCT libraries demold links (brep/ and datasets/ only).
 set(DEMOLD_OCCT_LIBS TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo
