@@ -39,11 +39,11 @@ std::vector<FileSolid> read_solids(const std::string& path,
   try {
     solids = make_solids(shape, info.warnings);
   } catch (const Error& error) {
-    throw Error(error.code(), "'" + path + "': " + error.what());
+    throw Error(error.kind(), "'" + path + "': " + error.what());
   } catch (const Standard_OutOfMemory&) {
     throw std::bad_alloc();
   } catch (const Standard_Failure& failure) {
-    throw Error(ExitCode::kNoSolid, "cannot collect the solids of '" + path +
+    throw Error(ErrorKind::kNoSolid, "cannot collect the solids of '" + path +
                                         "': " + failure.GetMessageString());
   }
 
@@ -57,7 +57,7 @@ std::vector<FileSolid> read_solids(const std::string& path,
           "fails the validity check after healing (" + healed.problem + ")";
       if (!params.allow_invalid) {
         info.solid_errors.push_back(
-            {index, ExitCode::kInvalidShape,
+            {index, ErrorKind::kInvalidShape,
              prefix + message + " (--allow-invalid analyzes it anyway)"});
         continue;
       }
@@ -75,7 +75,7 @@ std::vector<FileSolid> read_solids(const std::string& path,
                               : "all " + std::to_string(solids.size()) +
                                     " solids fail the validity check; " +
                                     info.solid_errors.front().message;
-    throw Error(ExitCode::kInvalidShape, "'" + path + "': " + message);
+    throw Error(ErrorKind::kInvalidShape, "'" + path + "': " + message);
   }
   return accepted;
 }
@@ -100,18 +100,18 @@ LoadResult load_part(const std::string& path, const LoadParams& params) {
       result.solids.push_back(std::move(part));
     } catch (const Error& error) {
       result.solid_errors.push_back(
-          {solid.solid_index, error.code(), prefix + error.what()});
+          {solid.solid_index, error.kind(), prefix + error.what()});
     } catch (const Standard_OutOfMemory&) {
       throw std::bad_alloc();
     } catch (const Standard_Failure& failure) {
       result.solid_errors.push_back(
-          {solid.solid_index, ExitCode::kInvalidShape,
+          {solid.solid_index, ErrorKind::kInvalidShape,
            prefix + "cannot be prepared: " + failure.GetMessageString()});
     }
   }
   if (result.solids.empty()) {
     const SolidError& first = result.solid_errors.front();
-    throw Error(first.code, "'" + path + "': " + first.message);
+    throw Error(first.kind, "'" + path + "': " + first.message);
   }
   return result;
 }

@@ -52,7 +52,7 @@ std::vector<TopoDS_Shape> make_solids(const TopoDS_Shape& shape,
                                       std::vector<std::string>& warnings) {
   std::vector<TopoDS_Shape> solids;
   if (shape.IsNull())
-    throw Error(ExitCode::kNoSolid, "the file holds no shape");
+    throw Error(ErrorKind::kNoSolid, "the file holds no shape");
 
   TopTools_IndexedMapOfShape solid_map;
   TopExp::MapShapes(shape, TopAbs_SOLID, solid_map);
@@ -127,7 +127,7 @@ std::vector<TopoDS_Shape> make_solids(const TopoDS_Shape& shape,
   }
 
   if (solids.empty())
-    throw Error(ExitCode::kNoSolid,
+    throw Error(ErrorKind::kNoSolid,
                 "no solid in the file, and its " + std::to_string(open_shells) +
                     " open shell(s) and " + std::to_string(free_faces) +
                     " free face(s) do not sew into a closed one");

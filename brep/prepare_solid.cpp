@@ -45,11 +45,11 @@ PartData empty_part(const SolidTopology& topology, int32_t solid_index) {
 PartData prepare_solid(const TopoDS_Shape& solid, int32_t solid_index,
                        const LoadParams& params, LoadTimings* timings) {
   if (solid.IsNull())
-    throw Error(ExitCode::kInvalidShape, "the solid is a null shape");
+    throw Error(ErrorKind::kInvalidShape, "the solid is a null shape");
   TopoDS_Shape shape = solid;
   auto topology = std::make_unique<SolidTopology>(shape);
   if (topology->faces.Extent() == 0)
-    throw Error(ExitCode::kInvalidShape, "the solid has no face");
+    throw Error(ErrorKind::kInvalidShape, "the solid has no face");
 
   enter_stage(Stage::kTessellate);
   Stopwatch tessellate_watch;

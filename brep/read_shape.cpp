@@ -31,7 +31,7 @@ namespace {
 
 [[noreturn]] void fail_to_read(const std::string& path,
                                const std::string& reason) {
-  throw Error(ExitCode::kUnreadableFile,
+  throw Error(ErrorKind::kUnreadableFile,
               "cannot read '" + path + "': " + reason);
 }
 
@@ -84,7 +84,7 @@ TopoDS_Shape read_step(const std::string& path,
   // Sets the unit on the model, which exists only once the file is read.
   reader.SetSystemLengthUnit(1.0);  // 1.0 = millimetre
   if (reader.NbRootsForTransfer() == 0)
-    throw Error(ExitCode::kNoSolid,
+    throw Error(ErrorKind::kNoSolid,
                 "'" + path + "' holds no shape to transfer (no STEP roots)");
   const int roots = reader.NbRootsForTransfer();
   const int transferred = reader.TransferRoots();
@@ -95,7 +95,7 @@ TopoDS_Shape read_step(const std::string& path,
   TopoDS_Shape shape;
   if (reader.NbShapes() > 0) shape = reader.OneShape();
   if (shape.IsNull())
-    throw Error(ExitCode::kNoSolid,
+    throw Error(ErrorKind::kNoSolid,
                 "'" + path + "': no STEP root could be transferred to a shape");
   return shape;
 }
@@ -107,7 +107,7 @@ TopoDS_Shape read_iges(const std::string& path,
   if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
     fail_to_read(path, "not a valid IGES file");
   if (reader.NbRootsForTransfer() == 0)
-    throw Error(ExitCode::kNoSolid,
+    throw Error(ErrorKind::kNoSolid,
                 "'" + path + "' holds no shape to transfer (no IGES roots)");
   const int roots = reader.NbRootsForTransfer();
   const int transferred = reader.TransferRoots();
@@ -119,7 +119,7 @@ TopoDS_Shape read_iges(const std::string& path,
   if (reader.NbShapes() > 0) shape = reader.OneShape();
   if (shape.IsNull())
     throw Error(
-        ExitCode::kNoSolid,
+        ErrorKind::kNoSolid,
         "'" + path + "': no IGES entity could be transferred to a shape");
   return shape;
 }

@@ -331,7 +331,7 @@ ReferenceResult reference_file(const std::string& path, const Vec3& d,
         .count();
   };
   if (norm(d) < 1e-12)
-    throw Error(ExitCode::kInvalidDirection, "zero direction");
+    throw Error(ErrorKind::kInvalidDirection, "zero direction");
   ReferenceResult result;
   result.input = path;
   result.direction = normalized(d);

@@ -79,19 +79,19 @@ LoadResult load_mesh(const std::string& path, const LoadParams& load,
   result.timings.heal = ms_since(repair_start);
   const std::string where = "'" + path + "': ";
   if (mesh.n_faces() == 0)
-    throw Error(ExitCode::kNoSolid, where + "the mesh holds no triangles");
+    throw Error(ErrorKind::kNoSolid, where + "the mesh holds no triangles");
   BBox box;
   for (auto v : mesh.vertices()) box.add(to_vec3(mesh.point(v)));
   const double size = box.diagonal();
   if (report.area > 0 &&
       report.hole_area > params.max_hole_area_share * report.area)
-    throw Error(ExitCode::kNoSolid,
+    throw Error(ErrorKind::kNoSolid,
                 where + "the mesh is open (" +
                     std::to_string(report.hole_loops) + " boundary loops, " +
                     percent(report.hole_area / report.area) +
                     " of its area missing): it bounds no volume");
   if (!(std::abs(report.volume) > 1e-9 * size * size * size))
-    throw Error(ExitCode::kNoSolid, where + "the mesh bounds no volume");
+    throw Error(ErrorKind::kNoSolid, where + "the mesh bounds no volume");
   std::vector<std::string> warnings = repair_warnings(report);
 
   const auto patch_start = std::chrono::steady_clock::now();

@@ -137,7 +137,7 @@ void read_with_openmesh(const std::string& path, std::string& format,
   format = ext.empty() ? "" : ext.substr(1);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw Error(ExitCode::kUnreadableFile, "cannot read '" + path + "'");
+    throw Error(ErrorKind::kUnreadableFile, "cannot read '" + path + "'");
   mesh.clear();
   OpenMesh::IO::Options options;
   bool ok = false;
@@ -155,7 +155,7 @@ void read_with_openmesh(const std::string& path, std::string& format,
     ok = in && OpenMesh::IO::read_mesh(mesh, in, ext, options);
   }
   if (!ok)
-    throw Error(ExitCode::kUnreadableFile,
+    throw Error(ErrorKind::kUnreadableFile,
                 "cannot parse '" + path + "' as " + format);
 }
 

@@ -19,7 +19,7 @@ void write_tagged_mesh(const std::string& path, const TaggedMesh& tagged,
                  [](unsigned char c) { return std::tolower(c); });
   if (ext != ".ply" && ext != ".om")
     throw Error(
-        ExitCode::kBadOption,
+        ErrorKind::kBadParameter,
         "--mesh-out '" + path + "': the tagged mesh is written as .ply or .om");
   using Mesh = OpenMesh::TriMesh_ArrayKernelT<>;
   Mesh mesh;
@@ -41,7 +41,7 @@ void write_tagged_mesh(const std::string& path, const TaggedMesh& tagged,
     }
     f = mesh.add_face(copy[0], copy[1], copy[2]);
     if (!f.is_valid())
-      throw Error(ExitCode::kInternal, "--mesh-out: cannot add a triangle");
+      throw Error(ErrorKind::kInternal, "--mesh-out: cannot add a triangle");
   }
   std::vector<std::pair<std::string, const std::vector<int>*>> all = {
       {"face_id", nullptr}};
@@ -63,7 +63,7 @@ void write_tagged_mesh(const std::string& path, const TaggedMesh& tagged,
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Custom;
   options += OpenMesh::IO::Options::Binary;
   if (!OpenMesh::IO::write_mesh(mesh, path, options))
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kWriteFailed,
                 "--mesh-out: cannot write '" + path + "'");
 }
 

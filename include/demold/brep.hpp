@@ -57,7 +57,7 @@ struct LoadTimings {
 /// A solid of the file that could not be prepared.
 struct SolidError {
   int32_t solid_index = 0;
-  ExitCode code = ExitCode::kInvalidShape;
+  ErrorKind kind = ErrorKind::kInvalidShape;
   std::string message;
 };
 

@@ -1,4 +1,6 @@
-// Errors that reach the user: each kind has its own process exit code.
+// Errors the library throws for bad input or a failed output. Each says what
+// went wrong (its ErrorKind); only the command line turns a kind into a
+// process exit code (src/cli/exit_codes.hpp, README "Exit codes").
 #pragma once
 
 #include <stdexcept>
@@ -6,63 +8,55 @@
 
 namespace demold {
 
-/// Process exit codes of the `demold` executable. Stable: scripts rely on
-/// them.
-enum class ExitCode : int {
-  kOk = 0,
-  kInternal = 1,          ///< a bug or an unexpected exception
-  kBadOption = 2,         ///< command line could not be parsed
-  kUnreadableFile = 3,    ///< missing, unreadable or unparsable file
-  kNoSolid = 4,           ///< the file holds no solid and none could be made
-  kInvalidShape = 5,      ///< the solid fails the validity check after healing
-  kInvalidDirection = 6,  ///< zero, NaN or unparsable parting direction
-  kTimeout = 7,           ///< a time budget ran out
-  kOutOfMemory = 8,       ///< memory ran out (--max-memory, or the machine's)
-  kCrashed = 9,           ///< the analysis died by a signal (a crash in OCCT)
-  kWriteFailed = 10,  ///< a report, picture or database could not be written
+/// What went wrong.
+enum class ErrorKind : int {
+  kInternal,          ///< a bug or an unexpected state
+  kBadParameter,      ///< a parameter, option value or name out of its domain
+  kUnreadableFile,    ///< missing, unreadable or unparsable file
+  kNoSolid,           ///< the file holds no solid and none could be made
+  kInvalidShape,      ///< the solid fails the validity check after healing
+  kInvalidDirection,  ///< zero, NaN or unparsable parting direction
+  kTimeout,           ///< a time budget ran out
+  kOutOfMemory,       ///< memory ran out
+  kWriteFailed,       ///< a report, picture, mesh or database was not written
 };
 
-/// The largest exit code demold gives.
-constexpr ExitCode kLastExitCode = ExitCode::kWriteFailed;
-
-/// Short machine name of an exit code ("no_solid", ...), used in reports.
-inline const char* exit_code_name(ExitCode code) {
-  switch (code) {
-    case ExitCode::kOk:
-      return "ok";
-    case ExitCode::kInternal:
+/// Short machine name of a kind ("no_solid", ...), used in reports' rows of
+/// rejected solids. The kinds that share an exit code share its name
+/// (README "Exit codes"), but for kBadParameter ("bad_parameter").
+inline const char* error_kind_name(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kInternal:
       return "internal_error";
-    case ExitCode::kBadOption:
-      return "bad_option";
-    case ExitCode::kUnreadableFile:
+    case ErrorKind::kBadParameter:
+      return "bad_parameter";
+    case ErrorKind::kUnreadableFile:
       return "unreadable_file";
-    case ExitCode::kNoSolid:
+    case ErrorKind::kNoSolid:
       return "no_solid";
-    case ExitCode::kInvalidShape:
+    case ErrorKind::kInvalidShape:
       return "invalid_shape";
-    case ExitCode::kInvalidDirection:
+    case ErrorKind::kInvalidDirection:
       return "invalid_direction";
-    case ExitCode::kTimeout:
+    case ErrorKind::kTimeout:
       return "timeout";
-    case ExitCode::kOutOfMemory:
+    case ErrorKind::kOutOfMemory:
       return "out_of_memory";
-    case ExitCode::kCrashed:
-      return "crashed";
-    case ExitCode::kWriteFailed:
+    case ErrorKind::kWriteFailed:
       return "write_failed";
   }
   return "internal_error";
 }
 
-/// The one exception type demold throws for bad input.
+/// The one exception type demold throws for bad input and failed outputs.
 class Error : public std::runtime_error {
  public:
-  Error(ExitCode code, const std::string& message)
-      : std::runtime_error(message), code_(code) {}
-  ExitCode code() const { return code_; }
+  Error(ErrorKind kind, const std::string& message)
+      : std::runtime_error(message), kind_(kind) {}
+  ErrorKind kind() const { return kind_; }
 
  private:
-  ExitCode code_;
+  ErrorKind kind_;
 };
 
 }  // namespace demold

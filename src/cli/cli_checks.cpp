@@ -113,7 +113,7 @@ CLI::Validator finite_number(double lo, double hi, bool lo_open) {
 void check_output_path(const std::string& path, const std::string& what) {
   if (path.empty() || path == "-") return;
   const auto fail = [&](const std::string& why) {
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 "cannot write the " + what + " to '" + path + "': " + why);
   };
   std::error_code ec;
@@ -141,14 +141,14 @@ void write_text_output(const std::string& path, const std::string& text,
   out << text << "\n";
   out.close();
   if (!out)
-    throw Error(ExitCode::kWriteFailed,
+    throw Error(ErrorKind::kWriteFailed,
                 "cannot write the " + what + " to '" + path + "'");
 }
 
 void check_stdout() {
   std::cout.flush();
   if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout))
-    throw Error(ExitCode::kWriteFailed, "cannot write to standard output");
+    throw Error(ErrorKind::kWriteFailed, "cannot write to standard output");
 }
 
 }  // namespace demold

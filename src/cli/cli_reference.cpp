@@ -64,7 +64,7 @@ int run_reference_command(const ReferenceCommand& c) {
           colon == std::string::npos ? c.trace : c.trace.substr(colon + 1));
     } catch (const std::exception&) {
       throw Error(
-          ExitCode::kBadOption,
+          ErrorKind::kBadParameter,
           "--trace: expected FACE or SOLID:FACE, got '" + c.trace + "'");
     }
   }
@@ -72,7 +72,7 @@ int run_reference_command(const ReferenceCommand& c) {
   for (const std::string& path : c.releases) {
     std::ifstream in(path);
     if (!in)
-      throw Error(ExitCode::kBadOption, "cannot read report '" + path + "'");
+      throw Error(ErrorKind::kBadParameter, "cannot read report '" + path + "'");
     std::stringstream text;
     text << in.rdbuf();
     for (ReleaseQuery& q : verified_releases(text.str()))
@@ -85,7 +85,7 @@ int run_reference_command(const ReferenceCommand& c) {
     write_text_output(c.json, reference_json(result), "JSON reference");
   check_stdout();
   if (result.solids.empty())
-    throw Error(ExitCode::kInvalidShape, "no solid could be judged");
+    throw Error(ErrorKind::kInvalidShape, "no solid could be judged");
   return 0;
 }
 

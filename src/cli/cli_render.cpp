@@ -51,7 +51,7 @@ void write_render_outputs(const AnalysisReport& report,
     parse_size(o.size, opts.width, opts.height);
     const Image image = render_report(report, opts);
     if (!write_png(image, o.png))
-      throw Error(ExitCode::kWriteFailed,
+      throw Error(ErrorKind::kWriteFailed,
                   "cannot write PNG to '" + o.png + "'");
   }
   if (!o.gltf.empty()) write_glb(report, o.gltf);
@@ -98,12 +98,12 @@ int run_render_command(const RenderCommand& c, const AnalyzeParams& params) {
   if (!c.cmd || !c.cmd->parsed()) return -1;
   const Vec3 d = parse_direction(c.direction);
   AnalyzeParams run = params;
-  if (is_mesh_path(c.part)) run.mode = "fast";  // the only mode for a mesh
+  if (is_mesh_path(c.part)) run.mode = Mode::kFast;  // the only mode for a mesh
   const AnalysisReport report = analyze_file(c.part, d, run);
   enter_stage(Stage::kWrite);
   write_render_outputs(report, c.out);
   if (report.solids.empty())
-    throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");
+    throw Error(ErrorKind::kInvalidShape, "no solid could be analyzed");
   return 0;
 }
 

@@ -19,6 +19,7 @@
 #include "demold/analyze.hpp"
 #include "demold/compare.hpp"
 #include "demold/error.hpp"
+#include "exit_codes.hpp"
 #include "demold/stage.hpp"
 #include "supervisor.hpp"
 
@@ -135,10 +136,10 @@ int main(int argc, char** argv) {
         "hybrid: send every ambiguous face to the sweeps, also those whose "
         "doubtful samples exact lines would confirm");
   };
-  params.mode = "hybrid";  // the command line's default (issue 3)
+  std::string mode = "hybrid";  // the command line's default (issue 3)
   CLI::Option* mode_option =
       analyze
-          ->add_option("--mode", params.mode,
+          ->add_option("--mode", mode,
                        "fast (rays), exact (OCCT sweeps and booleans on every "
                        "face) or hybrid (exact on the faces rays mark "
                        "ambiguous); a mesh has no B-rep: fast, its default, "
@@ -227,7 +228,8 @@ int main(int argc, char** argv) {
   params.load.heal = !no_heal;
   // A mesh has fast mode only: without --mode it is what the user expects.
   if (*analyze && mode_option->count() == 0 && demold::is_mesh_path(part_path))
-    params.mode = "fast";
+    mode = "fast";
+  params.mode = demold::parse_mode(mode);  // CLI11 checked the name
   params.recognize_features = !no_features;
 
   // Commands that read no part: screen (its workers are analyze runs),
@@ -239,7 +241,7 @@ int main(int argc, char** argv) {
     const int code = demold::run_screen_commands(catalogue_commands, self_exe);
     if (code >= 0) return code;
   } catch (const Error& e) {
-    return fail(e.code(), e.what());
+    return fail(demold::exit_code_of(e.kind()), e.what());
   } catch (const std::bad_alloc&) {
     return fail(ExitCode::kOutOfMemory, "out of memory");
   } catch (const std::exception& e) {
@@ -252,7 +254,7 @@ int main(int argc, char** argv) {
     try {
       return body();
     } catch (const Error& e) {
-      return fail(e.code(), e.what());
+      return fail(demold::exit_code_of(e.kind()), e.what());
     } catch (const std::bad_alloc&) {
       return fail(ExitCode::kOutOfMemory, "out of memory");
     } catch (const std::exception& e) {

@@ -9,7 +9,7 @@ namespace demold {
 
 Vec3 parse_direction(const std::string& text) {
   auto fail = [&](const std::string& why) -> Vec3 {
-    throw Error(ExitCode::kInvalidDirection,
+    throw Error(ErrorKind::kInvalidDirection,
                 "invalid direction '" + text + "': " + why);
   };
   std::string s;

@@ -17,7 +17,7 @@
 #include <cstring>
 
 #include "address_space.hpp"
-#include "demold/error.hpp"
+#include "demold/exit_code.hpp"
 #include "demold/stage.hpp"
 #include "heap_pages.hpp"
 

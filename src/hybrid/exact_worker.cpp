@@ -22,13 +22,17 @@
 #include <new>
 #include <string>
 
-#include "demold/error.hpp"
 #include "demold/hybrid.hpp"
 
 namespace demold {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// How an exact worker process ends when it does not finish its jobs (its
+// parent tells the two apart in its message; the values are the CLI's).
+constexpr int kWorkerFailed = 1;
+constexpr int kWorkerOutOfMemory = 8;
 
 double seconds_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -230,9 +234,9 @@ Cursor settle(const std::vector<ExactTask>& tasks, Cursor c) {
       }
     }
   } catch (const std::bad_alloc&) {
-    _exit(static_cast<int>(ExitCode::kOutOfMemory));
+    _exit(kWorkerOutOfMemory);
   } catch (...) {
-    _exit(static_cast<int>(ExitCode::kInternal));
+    _exit(kWorkerFailed);
   }
   _exit(0);
 }
@@ -243,7 +247,7 @@ std::string death_of(int status) {
            std::to_string(WTERMSIG(status)) + " (" +
            strsignal(WTERMSIG(status)) + ")";
   if (WIFEXITED(status) &&
-      WEXITSTATUS(status) == static_cast<int>(ExitCode::kOutOfMemory))
+      WEXITSTATUS(status) == kWorkerOutOfMemory)
     return "the exact worker ran out of memory";
   return "the exact worker exited with code " +
          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);

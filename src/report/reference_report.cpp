@@ -178,11 +178,11 @@ std::vector<ReleaseQuery> verified_releases(
   try {
     j = json::parse(report_json_text);
   } catch (const json::exception& e) {
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 std::string("releases: not JSON: ") + e.what());
   }
   if (!j.is_object() || !j.contains("solids") || !j["solids"].is_array())
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 "releases: not a demold report (no solids[])");
   std::vector<ReleaseQuery> out;
   const std::string label = j.value("mode", std::string("report"));
@@ -204,7 +204,7 @@ std::vector<ReleaseQuery> verified_releases(
       }
     }
   } catch (const json::exception& e) {
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 std::string("releases: bad feature entry: ") + e.what());
   }
   return out;

@@ -176,7 +176,7 @@ std::string report_json(const AnalysisReport& r, int indent) {
     j["direction_auto"] = {{"chosen", vec(r.auto_direction.best)},
                            {"candidates", ranked}};
   }
-  j["mode"] = r.mode;
+  j["mode"] = mode_name(r.mode);
   j["parameters"] = {
       {"relative_deflection", r.params.load.relative_deflection},
       {"samples_per_solid", r.params.load.samples_per_solid},
@@ -234,7 +234,7 @@ std::string report_json(const AnalysisReport& r, int indent) {
   json errors = json::array();
   for (const SolidError& e : r.solid_errors)
     errors.push_back({{"index", e.solid_index},
-                      {"error", exit_code_name(e.code)},
+                      {"error", error_kind_name(e.kind)},
                       {"message", e.message}});
   j["solid_errors"] = errors;
   j["timings_ms"] = timings_json(r.timings);
@@ -250,7 +250,7 @@ void print_report_warnings(std::ostream& err, const AnalysisReport& r) {
 void print_report_table(std::ostream& out, const AnalysisReport& r) {
   out << "demold: " << r.input << "  direction (" << r.direction.x << ", "
       << r.direction.y << ", " << r.direction.z << ")"
-      << (r.auto_direction.used ? " (auto)" : "") << "  mode " << r.mode
+      << (r.auto_direction.used ? " (auto)" : "") << "  mode " << mode_name(r.mode)
       << "\n";
   if (r.auto_direction.used) {
     // The ranking's top candidates with their scores.
@@ -271,7 +271,7 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
     }
   }
   for (const SolidError& e : r.solid_errors)
-    out << "solid " << e.solid_index << ": " << exit_code_name(e.code) << ": "
+    out << "solid " << e.solid_index << ": " << error_kind_name(e.kind) << ": "
         << e.message << "\n";
   for (const SolidReport& s : r.solids) {
     out << "\nsolid " << s.part.solid_index << ": " << s.access.faces.size()

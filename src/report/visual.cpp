@@ -178,10 +178,10 @@ std::vector<std::string> parse_views(const std::string& text) {
         v == "draft")
       views.push_back(v == "d" ? "+d" : v);
     else
-      throw Error(ExitCode::kBadOption,
+      throw Error(ErrorKind::kBadParameter,
                   "unknown view '" + v + "' (iso, iso-, +d, -d, draft)");
   }
-  if (views.empty()) throw Error(ExitCode::kBadOption, "no views given");
+  if (views.empty()) throw Error(ErrorKind::kBadParameter, "no views given");
   return views;
 }
 
@@ -191,7 +191,7 @@ void parse_size(const std::string& text, int& width, int& height) {
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 ||
       (x != 'x' && x != 'X') || w < 64 || h < 48 || w > 8192 || h > 8192)
     throw Error(
-        ExitCode::kBadOption,
+        ErrorKind::kBadParameter,
         "--size must be WxH with 64 <= W, 48 <= H, both <= 8192, not '" + text +
             "'");
   width = w;
@@ -660,7 +660,7 @@ void write_glb(const AnalysisReport& report, const std::string& path) {
   out.write(reinterpret_cast<const char*>(bytes.data()),
             static_cast<std::streamsize>(bytes.size()));
   if (!out)
-    throw Error(ExitCode::kWriteFailed, "cannot write glTF to '" + path + "'");
+    throw Error(ErrorKind::kWriteFailed, "cannot write glTF to '" + path + "'");
 }
 
 }  // namespace demold

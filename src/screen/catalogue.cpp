@@ -59,7 +59,7 @@ std::vector<CatalogueEntry> collect_catalogue(
       }
       std::ifstream in(p);
       if (!in)
-        throw Error(ExitCode::kUnreadableFile,
+        throw Error(ErrorKind::kUnreadableFile,
                     "cannot read manifest '" + input + "'");
       const fs::path base = p.parent_path();
       for (std::string line; std::getline(in, line);) {
@@ -74,7 +74,7 @@ std::vector<CatalogueEntry> collect_catalogue(
         out.push_back({part.lexically_normal().string(), direction});
       }
     } else {
-      throw Error(ExitCode::kUnreadableFile,
+      throw Error(ErrorKind::kUnreadableFile,
                   "no such file or folder '" + input + "'");
     }
   }
@@ -105,11 +105,11 @@ Shard parse_shard(const std::string& text) {
     s.count = std::stoi(count, &used);
     if (used != count.size()) throw std::invalid_argument("count");
   } catch (const std::exception&) {
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 "--shard must be I/N with 1 <= I <= N, not '" + text + "'");
   }
   if (s.count < 1 || s.index < 1 || s.index > s.count)
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 "--shard must be I/N with 1 <= I <= N, not '" + text + "'");
   return s;
 }

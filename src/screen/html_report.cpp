@@ -49,7 +49,7 @@ void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& o,
     const int rc = sqlite3_step(st);
     sqlite3_finalize(st);
     if (rc != SQLITE_DONE)
-      throw Error(ExitCode::kInternal, std::string("cannot store picture: ") +
+      throw Error(ErrorKind::kInternal, std::string("cannot store picture: ") +
                                            sqlite3_errmsg(db.handle()));
   }
 }
@@ -155,14 +155,14 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
   {
     std::ifstream probe(db_path);
     if (!probe)
-      throw Error(ExitCode::kUnreadableFile,
+      throw Error(ErrorKind::kUnreadableFile,
                   "cannot read database '" + db_path + "'");
   }
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(fs::path(dir) / "img", ec);
   if (ec)
-    throw Error(ExitCode::kWriteFailed,
+    throw Error(ErrorKind::kWriteFailed,
                 "cannot create '" + dir + "': " + ec.message());
   SqliteDb db(db_path);
   const bool have_images = table_exists(db, "image");
@@ -330,7 +330,7 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
     out << "</body></html>\n";
     out.close();
     if (!out)
-      throw Error(ExitCode::kWriteFailed,
+      throw Error(ErrorKind::kWriteFailed,
                   "cannot write '" + (fs::path(dir) / page).string() + "'");
   }
 
@@ -360,7 +360,7 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
         << "</script>\n</body></html>\n";
   index.close();
   if (!index)
-    throw Error(ExitCode::kWriteFailed,
+    throw Error(ErrorKind::kWriteFailed,
                 "cannot write '" + dir + "/index.html'");
   return count;
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "demold/error.hpp"
+#include "demold/exit_code.hpp"
 
 namespace demold {
 namespace {
@@ -447,7 +448,7 @@ void WorkDatabase::snapshot() {
   fs::remove(out_ + "-shm", ec);
   fs::rename(partial, out_, ec);
   if (ec)
-    throw Error(ExitCode::kWriteFailed,
+    throw Error(ErrorKind::kWriteFailed,
                 "cannot publish '" + out_ + "': " + ec.message());
 }
 

@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "address_space.hpp"
-#include "demold/error.hpp"
+#include "demold/exit_code.hpp"
 #include "results_db.hpp"
 #include "results_images.hpp"
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "demold/error.hpp"
+#include "demold/exit_code.hpp"
 #include "demold/screen.hpp"
 #include "results_db.hpp"
 #include "results_images.hpp"
@@ -53,7 +54,7 @@ int merge_databases(const std::string& out,
     {
       std::ifstream probe(in);
       if (!probe)
-        throw Error(ExitCode::kUnreadableFile,
+        throw Error(ErrorKind::kUnreadableFile,
                     "cannot read database '" + in + "'");
     }
     SqliteStatement attach(db.handle(), "ATTACH DATABASE ? AS src");
@@ -178,7 +179,7 @@ std::string error_name(int64_t code) {
 void export_parts(const std::string& db_path, const std::string& format,
                   const std::string& out_path) {
   if (format != "csv" && format != "jsonl")
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 "--export must be csv or jsonl, not '" + format + "'");
   SqliteDb db(db_path);
   create_results_schema(db);  // a database from before the added columns
@@ -186,7 +187,7 @@ void export_parts(const std::string& db_path, const std::string& format,
                                       " FROM part ORDER BY path, solid_index");
   std::ofstream out(out_path);
   if (!out)
-    throw Error(ExitCode::kWriteFailed, "cannot write '" + out_path + "'");
+    throw Error(ErrorKind::kWriteFailed, "cannot write '" + out_path + "'");
   const int n = st.column_count();
   std::vector<std::string> names;
   for (int c = 0; c < n; ++c) names.push_back(st.column_name(c));
@@ -218,14 +219,14 @@ void export_parts(const std::string& db_path, const std::string& format,
   }
   out.close();
   if (!out)
-    throw Error(ExitCode::kWriteFailed, "cannot write '" + out_path + "'");
+    throw Error(ErrorKind::kWriteFailed, "cannot write '" + out_path + "'");
 }
 
 std::string screening_report(const std::string& db_path) {
   {
     std::ifstream probe(db_path);
     if (!probe)
-      throw Error(ExitCode::kUnreadableFile,
+      throw Error(ErrorKind::kUnreadableFile,
                   "cannot read database '" + db_path + "'");
   }
   SqliteDb db(db_path);

@@ -6,7 +6,7 @@ namespace demold {
 
 namespace {
 [[noreturn]] void fail(sqlite3* db, const std::string& what) {
-  throw Error(ExitCode::kUnreadableFile,
+  throw Error(ErrorKind::kUnreadableFile,
               what + ": " + (db ? sqlite3_errmsg(db) : "sqlite error"));
 }
 }  // namespace
@@ -78,7 +78,7 @@ SqliteDb::SqliteDb(const std::string& path) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "cannot open";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw Error(ExitCode::kUnreadableFile,
+    throw Error(ErrorKind::kUnreadableFile,
                 "cannot open database '" + path + "': " + msg);
   }
   sqlite3_busy_timeout(db_, 30000);
@@ -100,7 +100,7 @@ void SqliteDb::exec(const std::string& sql) {
   if (rc != SQLITE_OK) {
     const std::string msg = err ? err : "sqlite error";
     sqlite3_free(err);
-    throw Error(ExitCode::kUnreadableFile, "database: " + msg);
+    throw Error(ErrorKind::kUnreadableFile, "database: " + msg);
   }
 }
 int64_t SqliteDb::last_insert_id() const {
@@ -128,7 +128,7 @@ void copy_database(sqlite3* from, const std::string& to_path) {
   const auto fail = [&](const std::string& why) {
     const std::string msg = to ? sqlite3_errmsg(to) : why;
     sqlite3_close(to);
-    throw Error(ExitCode::kWriteFailed,
+    throw Error(ErrorKind::kWriteFailed,
                 "cannot write database '" + to_path + "': " + msg);
   };
   if (sqlite3_open(to_path.c_str(), &to) != SQLITE_OK) fail("cannot open");

@@ -1,5 +1,5 @@
 // Bad input never crashes: every kind of unusable file is a demold::Error
-// with the right exit code, and shells are turned into solids when they can
+// of the right kind, and shells are turned into solids when they can
 // be.
 #include <gtest/gtest.h>
 
@@ -10,6 +10,7 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Shell.hxx>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -22,16 +23,16 @@ namespace {
 
 using test::TempDir;
 
-/// The exit code load_part fails with, or kOk when it succeeds.
-ExitCode load_error(const std::string& path, const LoadParams& params = {},
+/// The kind of error load_part fails with, or none when it succeeds.
+std::optional<ErrorKind> load_error(const std::string& path, const LoadParams& params = {},
                     std::string* message = nullptr) {
   try {
     load_part(path, params);
   } catch (const Error& e) {
     if (message) *message = e.what();
-    return e.code();
+    return e.kind();
   }
-  return ExitCode::kOk;
+  return std::nullopt;
 }
 
 void write_bytes(const std::string& path, const std::string& bytes) {
@@ -55,7 +56,7 @@ TopoDS_Shell box_shell() {
 TEST(LoadErrors, MissingFile) {
   std::string message;
   EXPECT_EQ(load_error("/nonexistent/dir/part.step", {}, &message),
-            ExitCode::kUnreadableFile);
+            ErrorKind::kUnreadableFile);
   EXPECT_NE(message.find("cannot read '/nonexistent/dir/part.step'"),
             std::string::npos)
       << message;
@@ -65,14 +66,14 @@ TEST(LoadErrors, MissingFile) {
 TEST(LoadErrors, DirectoryIsUnreadable) {
   TempDir dir;
   std::filesystem::create_directory(dir.file("x.step"));
-  EXPECT_EQ(load_error(dir.file("x.step")), ExitCode::kUnreadableFile);
+  EXPECT_EQ(load_error(dir.file("x.step")), ErrorKind::kUnreadableFile);
 }
 
 TEST(LoadErrors, EmptyFile) {
   TempDir dir;
   for (const char* name : {"empty.step", "empty.iges", "empty.brep"}) {
     write_bytes(dir.file(name), "");
-    EXPECT_EQ(load_error(dir.file(name)), ExitCode::kUnreadableFile) << name;
+    EXPECT_EQ(load_error(dir.file(name)), ErrorKind::kUnreadableFile) << name;
   }
 }
 
@@ -80,8 +81,8 @@ TEST(LoadErrors, UnknownExtension) {
   TempDir dir;
   write_bytes(dir.file("part.stl"), "solid x\nendsolid x\n");
   write_bytes(dir.file("noextension"), "ISO-10303-21;");
-  EXPECT_EQ(load_error(dir.file("part.stl")), ExitCode::kUnreadableFile);
-  EXPECT_EQ(load_error(dir.file("noextension")), ExitCode::kUnreadableFile);
+  EXPECT_EQ(load_error(dir.file("part.stl")), ErrorKind::kUnreadableFile);
+  EXPECT_EQ(load_error(dir.file("noextension")), ErrorKind::kUnreadableFile);
 }
 
 TEST(LoadErrors, RandomBytesDoNotCrash) {
@@ -92,11 +93,11 @@ TEST(LoadErrors, RandomBytesDoNotCrash) {
       const std::string path = dir.file(std::to_string(i) + name);
       write_bytes(path, random_bytes(size, 1234 + i++));
       testing::internal::CaptureStdout();
-      const ExitCode code = load_error(path);
+      const std::optional<ErrorKind> code = load_error(path);
       const std::string printed = testing::internal::GetCapturedStdout();
-      EXPECT_TRUE(code == ExitCode::kUnreadableFile ||
-                  code == ExitCode::kNoSolid)
-          << path << ": " << exit_code_name(code);
+      EXPECT_TRUE(code == ErrorKind::kUnreadableFile ||
+                  code == ErrorKind::kNoSolid)
+          << path << ": " << (code ? error_kind_name(*code) : "ok");
       EXPECT_EQ(printed, "") << "OCCT printed on stdout";
     }
 }
@@ -108,9 +109,9 @@ TEST(LoadErrors, TruncatedStep) {
   std::ifstream in(good, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), {});
   write_bytes(dir.file("cut.step"), text.substr(0, text.size() / 2));
-  const ExitCode code = load_error(dir.file("cut.step"));
-  EXPECT_TRUE(code == ExitCode::kUnreadableFile || code == ExitCode::kNoSolid)
-      << exit_code_name(code);
+  const std::optional<ErrorKind> code = load_error(dir.file("cut.step"));
+  EXPECT_TRUE(code == ErrorKind::kUnreadableFile || code == ErrorKind::kNoSolid)
+      << (code ? error_kind_name(*code) : "ok");
 }
 
 TEST(LoadErrors, OpenShellIsNoSolid) {
@@ -125,7 +126,7 @@ TEST(LoadErrors, OpenShellIsNoSolid) {
   test::write_shape(shell, dir.file("open.brep"));
   std::string message;
   EXPECT_EQ(load_error(dir.file("open.brep"), {}, &message),
-            ExitCode::kNoSolid);
+            ErrorKind::kNoSolid);
   EXPECT_NE(message.find("open shell"), std::string::npos) << message;
 }
 
@@ -173,7 +174,7 @@ TEST(LoadErrors, WireOnlyIsNoSolid) {
                                  gp_Pnt(1, 1, 0), true)
           .Shape();
   test::write_shape(wire, dir.file("wire.brep"));
-  EXPECT_EQ(load_error(dir.file("wire.brep")), ExitCode::kNoSolid);
+  EXPECT_EQ(load_error(dir.file("wire.brep")), ErrorKind::kNoSolid);
 }
 
 TEST(FormatOfPath, ByExtensionInAnyCase) {

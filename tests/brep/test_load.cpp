@@ -309,7 +309,7 @@ TEST(PrepareSolid, NullShapeIsAnError) {
     prepare_solid(TopoDS_Shape(), 1, LoadParams{}, nullptr);
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::kInvalidShape);
+    EXPECT_EQ(e.kind(), ErrorKind::kInvalidShape);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "demold/brep.hpp"
@@ -16,14 +17,14 @@ namespace {
   const std::string var = test::real_part(relative); \
   if (var.empty()) GTEST_SKIP() << "no datasets/real folder"
 
-/// The exit code load_part fails with, or kOk.
-ExitCode load_error(const std::string& path, const LoadParams& params = {}) {
+/// The kind of error load_part fails with, or none.
+std::optional<ErrorKind> load_error(const std::string& path, const LoadParams& params = {}) {
   try {
     load_part(path, params);
   } catch (const Error& e) {
-    return e.code();
+    return e.kind();
   }
-  return ExitCode::kOk;
+  return std::nullopt;
 }
 
 bool warned_about_face(const PartData& part, FaceId id) {
@@ -88,9 +89,9 @@ TEST(RealParts, Screw) {
 
 TEST(RealParts, NoRootsIsAnError) {
   REAL_PART_OR_SKIP(path, "occt/bug29241.stp");
-  const ExitCode code = load_error(path);
-  EXPECT_TRUE(code == ExitCode::kNoSolid || code == ExitCode::kUnreadableFile)
-      << exit_code_name(code);
+  const std::optional<ErrorKind> code = load_error(path);
+  EXPECT_TRUE(code == ErrorKind::kNoSolid || code == ErrorKind::kUnreadableFile)
+      << (code ? error_kind_name(*code) : "ok");
 }
 
 TEST(RealParts, SurfacesOnlyIges) {
@@ -101,13 +102,13 @@ TEST(RealParts, SurfacesOnlyIges) {
     EXPECT_FALSE(result.solids.empty());
     expect_faces_usable(result, {});
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::kNoSolid) << e.what();
+    EXPECT_EQ(e.kind(), ErrorKind::kNoSolid) << e.what();
   }
 }
 
 TEST(RealParts, InvalidSolidRejectedUnlessAllowed) {
   REAL_PART_OR_SKIP(path, "occt/trj7_b1-ec-214.stp");
-  EXPECT_EQ(load_error(path), ExitCode::kInvalidShape);
+  EXPECT_EQ(load_error(path), ErrorKind::kInvalidShape);
   LoadParams params;
   params.allow_invalid = true;
   const LoadResult result = load_part(path, params);

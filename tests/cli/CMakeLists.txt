@@ -1,6 +1,7 @@
-# The command line's own parts (src/cli/): direction parsing, huge pages.
+# The command line's own parts (src/cli/): direction parsing, huge pages,
+# exit codes.
 demold_add_test(test_cli_parts
-  SOURCES test_parse_direction.cpp test_heap_pages.cpp
+  SOURCES test_parse_direction.cpp test_heap_pages.cpp test_exit_codes.cpp
   LIBS demold_cli
   INCLUDES ${PROJECT_SOURCE_DIR}/src/cli)
 

@@ -33,7 +33,7 @@ TEST(ParseDirection, RejectsBadInputWithItsOwnCode) {
       parse_direction(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
     } catch (const Error& e) {
-      EXPECT_EQ(e.code(), ExitCode::kInvalidDirection) << bad;
+      EXPECT_EQ(e.kind(), ErrorKind::kInvalidDirection) << bad;
     }
   }
 }

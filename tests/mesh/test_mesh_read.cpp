@@ -301,7 +301,7 @@ TEST(MeshRead, OpenMeshBoundsNoVolumeButASmallHoleIsAWarning) {
     load_mesh((d / "open.stl").string());
     FAIL() << "an open box loaded";
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::kNoSolid);
+    EXPECT_EQ(e.kind(), ErrorKind::kNoSolid);
     EXPECT_NE(std::string(e.what()).find("bounds no volume"),
               std::string::npos);
   }
@@ -316,8 +316,8 @@ TEST(MeshRead, OpenMeshBoundsNoVolumeButASmallHoleIsAWarning) {
     load_mesh((d / "junk.stl").string());
     FAIL() << "junk loaded";
   } catch (const Error& e) {
-    EXPECT_TRUE(e.code() == ExitCode::kUnreadableFile ||
-                e.code() == ExitCode::kNoSolid);
+    EXPECT_TRUE(e.kind() == ErrorKind::kUnreadableFile ||
+                e.kind() == ErrorKind::kNoSolid);
   }
 }
 
