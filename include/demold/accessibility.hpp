@@ -257,6 +257,11 @@ struct DoubtfulSample {
 /// Everything classify_accessibility produces for one solid.
 struct AccessResult {
   Vec3 direction;                 ///< unit
+  /// The band the faces were classified with
+  /// (AccessParams::perpendicular_band_deg, degrees): the exact path
+  /// (apply_exact) and the features take it from here, so that one band
+  /// reaches every stage.
+  double perpendicular_band_deg = 0.5;
   std::vector<FaceAccess> faces;  ///< faces[i].id == i + 1
   size_t ray_count = 0;
   double rays_ms = 0;      ///< tracing

@@ -12,6 +12,7 @@
 #include "demold/features.hpp"
 #include "demold/hybrid.hpp"
 #include "demold/mesh.hpp"
+#include "demold/mode.hpp"
 #include "demold/parting_line.hpp"
 #include "demold/rays.hpp"
 
@@ -23,12 +24,12 @@ struct AnalyzeParams {
   MeshParams mesh;
   SceneParams scene;
   AccessParams access;
-  /// "fast" (rays only), "exact" (the exact path on every face) or "hybrid"
-  /// (the exact path on the faces the rays mark ambiguous). The library
+  /// Fast (rays only), exact (the exact path on every face) or hybrid (the
+  /// exact path on the faces the rays mark ambiguous). The library
   /// defaults to fast (tests, benchmarks and batch screening rely on its
   /// speed); the `demold analyze` command line defaults to hybrid (fast for
   /// a mesh). A mesh has no B-rep for the exact path: fast only.
-  std::string mode = "fast";
+  Mode mode = Mode::kFast;
   ExactParams exact;
   /// Ignore the direction given to analyze_file and choose one
   /// (`--direction auto`, auto_direction.hpp).
@@ -94,7 +95,7 @@ struct AnalysisReport {
   std::string input;
   std::string format;
   Vec3 direction;
-  std::string mode = "fast";
+  Mode mode = Mode::kFast;
   AnalyzeParams params;
   std::vector<SolidReport> solids;
   std::vector<SolidError> solid_errors;

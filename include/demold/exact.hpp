@@ -93,7 +93,10 @@ struct ExactParams {
   /// tell them. Default 1e-5 (0.17 um on a 17 mm part; the 0.01 mm bridge
   /// of the hybrid tests on a 100 mm part still casts its shadow).
   double sliver_width_relative = 1e-5;
-  /// |n.d| <= sin(band) is perpendicular (as AccessParams). Degrees.
+  /// |n.d| <= sin(band) is perpendicular. Degrees. Default 0.5. apply_exact
+  /// sets it to the band of the classification it refines
+  /// (AccessResult::perpendicular_band_deg), so that --band reaches the rays
+  /// and the exact path alike (tests/hybrid/test_one_band.cpp).
   double perpendicular_band_deg = 0.5;
   /// Time budget of one face's check and of all exact checks of one part,
   /// seconds (<= 0: none). Defaults 1 and 3: hybrid stays interactive and a

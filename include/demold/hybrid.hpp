@@ -7,12 +7,10 @@
 
 #include "demold/accessibility.hpp"
 #include "demold/exact.hpp"
+#include "demold/mode.hpp"
 #include "demold/part.hpp"
 
 namespace demold {
-
-/// "fast", "exact" or "hybrid"; throws Error(kBadOption) for anything else.
-void check_mode(const std::string& mode);
 
 /// What apply_exact did on one solid.
 struct ExactStats {
@@ -172,7 +170,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
 int exact_cost_rank(const FaceAccess& f);
 
 /// Runs the exact path on the faces of `access` that `mode` selects (none
-/// for "fast", the ambiguous ones for "hybrid", all for "exact") and
+/// for fast, the ambiguous ones for hybrid, all for exact) and
 /// replaces their classes with the exact ones: first the faces the rays
 /// find fully accessible (where a wrong ray result is a missed undercut),
 /// each group cheapest first by exact_cost_rank, ties in id order. Source
@@ -184,7 +182,7 @@ int exact_cost_rank(const FaceAccess& f);
 /// reason "exact_type_timeout". Parts without a B-rep solid
 /// (procedural test data) are left as they are.
 ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       const std::string& mode, const ExactParams& params);
+                       Mode mode, const ExactParams& params);
 
 /// One solid for apply_exact on many.
 struct ExactSolid {
@@ -196,7 +194,7 @@ struct ExactSolid {
 /// process (run_exact_tasks); each solid keeps its own budgets and gets its
 /// own stats (its ms: its marks, lines, checks and merge).
 std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
-                                    const std::string& mode,
+                                    Mode mode,
                                     const ExactParams& params);
 
 /// Copies one exact result onto a face (the policy of apply_exact).
@@ -217,14 +215,15 @@ inline constexpr int kOverruleLines = 3;
 /// Hybrid, before a change of class by the sweeps (src/sweep_overrule.cpp):
 /// exact lines from up to about `max_lines` of the face's interior samples,
 /// spread over it (along the side of d each faces, both ways from a
-/// perpendicular one; none within 3 degrees of perpendicular but inside
-/// the band). True, the sweeps overruled and the rays' class kept, when no
+/// perpendicular one, within perpendicular_band_deg of perpendicular; none
+/// within 3 degrees of perpendicular but outside the band). True, the sweeps overruled and the rays' class kept, when no
 /// line agrees with the sweeps (a free line where they open the face, a
 /// blocked one where they close it) and at least kOverruleLines agree with
 /// the rays. Lines cast are added to `cast` (optional). Pinned by
 /// tests/exact/test_sweep_overrule.cpp.
 bool sweeps_overruled(const PartData& part, ExactLines& lines,
                       const FaceAccess& rays, SweepChange change,
-                      const Vec3& direction, int max_lines, int* cast);
+                      const Vec3& direction, int max_lines, int* cast,
+                      double perpendicular_band_deg);
 
 }  // namespace demold

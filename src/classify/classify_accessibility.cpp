@@ -72,6 +72,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   AccessResult result;
   const Vec3 d = normalized(direction);
   result.direction = d;
+  result.perpendicular_band_deg = params.perpendicular_band_deg;
 
   const double size = part.scale();
   const double deflection = part.deflection_or_default();

@@ -1,6 +1,8 @@
 // Report names of the classification enums. These strings are part of the
 // JSON schema (README, "Classes").
 #include "demold/accessibility.hpp"
+#include "demold/error.hpp"
+#include "demold/mode.hpp"
 
 namespace demold {
 
@@ -62,6 +64,29 @@ const char* element_name(Element e) {
       break;
   }
   return "unknown";
+}
+
+}  // namespace demold
+
+namespace demold {
+
+const char* mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kFast:
+      return "fast";
+    case Mode::kExact:
+      return "exact";
+    case Mode::kHybrid:
+      return "hybrid";
+  }
+  return "fast";
+}
+
+Mode parse_mode(const std::string& name) {
+  for (Mode mode : {Mode::kFast, Mode::kExact, Mode::kHybrid})
+    if (name == mode_name(mode)) return mode;
+  throw Error(ErrorKind::kBadParameter,
+              "unknown mode '" + name + "' (fast, exact or hybrid)");
 }
 
 }  // namespace demold

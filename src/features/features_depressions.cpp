@@ -34,8 +34,8 @@ bool inaccessible(const FaceAccess& a) {
 /// lug and above a flange is shadowed only by the lug although its rays
 /// down meet the flange first (a perpendicular face needs one way out).
 bool freed_without(const Context& ctx, FaceId f, const FaceSet& transparent) {
-  // The classes' default band (the result does not keep the one used).
-  const double sin_band = std::sin(AccessParams{}.perpendicular_band_deg *
+  // The band the classes were found with.
+  const double sin_band = std::sin(ctx.access.perpendicular_band_deg *
                                    3.14159265358979 / 180.0);
   const double offset = 2.0 * ctx.deflection;
   const double perp = std::max(3.0 * ctx.deflection, 1e-3 * ctx.size);

@@ -171,12 +171,6 @@ void mark_edge_partials(AccessResult& access) {
       add_reason(f, "edge_partial");
 }
 
-void check_mode(const std::string& mode) {
-  if (mode != "fast" && mode != "exact" && mode != "hybrid")
-    throw Error(ExitCode::kBadOption,
-                "unknown mode '" + mode + "' (fast, exact or hybrid)");
-}
-
 bool hybrid_sends(const FaceAccess& f) {
   if (!f.ambiguous || f.lines_confirmed > 0) return false;
   // On a face the rays find fully accessible, inside_hit means only that
@@ -491,14 +485,14 @@ struct SentFaces {
 // Before the checks: the marks, hybrid's lines, and the faces to send, in
 // the order they are checked.
 SentFaces select_faces(const PartData& part, AccessResult& access,
-                       const std::string& mode, const ExactParams& params,
+                       Mode mode, const ExactParams& params,
                        ExactStats& stats) {
   SentFaces sent;
   mark_thin_occluders(part, access);
   mark_edge_partials(access);
-  if (mode == "hybrid") confirm_by_lines(part, access, params, stats);
+  if (mode == Mode::kHybrid) confirm_by_lines(part, access, params, stats);
   for (FaceAccess& f : access.faces) {
-    if (mode == "hybrid" && !hybrid_sends(f)) continue;
+    if (mode == Mode::kHybrid && !hybrid_sends(f)) continue;
     sent.faces.push_back(&f);
   }
   // Faces the rays find fully accessible first: if they are wrong there,
@@ -518,13 +512,15 @@ SentFaces select_faces(const PartData& part, AccessResult& access,
   for (FaceAccess* f : sent.faces)
     sent.task.jobs.push_back(
         {f->id, &f->occluders,
-         mode == "hybrid" && f->access == Access::kFullyInaccessible
+         mode == Mode::kHybrid && f->access == Access::kFullyInaccessible
              ? f->inaccessible_type
              : 0});
   sent.task.part = &part;
   sent.task.direction = access.direction;
   // The lines' time comes out of the part's budget.
   sent.task.params = params;
+  // One band: the exact path's perpendicular faces are the rays'.
+  sent.task.params.perpendicular_band_deg = access.perpendicular_band_deg;
   if (params.part_timeout_s > 0)
     sent.task.params.part_timeout_s =
         std::max(1e-3, params.part_timeout_s - 1e-3 * stats.lines_ms);
@@ -540,7 +536,8 @@ constexpr int kOverruleMaxLines = 24;
 // stands only if exact lines from the face's samples do not all side with
 // the rays (sweeps_overruled).
 void merge_results(const PartData& part, const Vec3& direction,
-                   const std::string& mode, const ExactParams& params,
+                   double perpendicular_band_deg, Mode mode,
+                   const ExactParams& params,
                    const SentFaces& sent,
                    const std::vector<ExactFaceResult>& results,
                    ExactStats& stats) {
@@ -556,7 +553,7 @@ void merge_results(const PartData& part, const Vec3& direction,
       ++stats.failed;
       add_reason(f, "exact_failed");
     } else {
-      const SweepChange change = mode == "hybrid" && part.solid
+      const SweepChange change = mode == Mode::kHybrid && part.solid
                                      ? sweep_change(f, r)
                                      : SweepChange::kNone;
       if (change != SweepChange::kNone) {
@@ -566,7 +563,8 @@ void merge_results(const PartData& part, const Vec3& direction,
           lines = std::make_unique<ExactLines>(part, lp);
         }
         if (sweeps_overruled(part, *lines, f, change, direction,
-                             kOverruleMaxLines, &stats.lines_cast)) {
+                             kOverruleMaxLines, &stats.lines_cast,
+                             perpendicular_band_deg)) {
           ++stats.overruled;
           add_reason(f, "sweep_overruled");
           continue;
@@ -584,11 +582,10 @@ void merge_results(const PartData& part, const Vec3& direction,
 }  // namespace
 
 std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
-                                    const std::string& mode,
+                                    Mode mode,
                                     const ExactParams& params) {
-  check_mode(mode);
   std::vector<ExactStats> stats(solids.size());
-  if (mode == "fast") return stats;
+  if (mode == Mode::kFast) return stats;
   std::vector<SentFaces> sent(solids.size());
   std::vector<ExactTask> tasks;
   std::vector<size_t> task_of(solids.size(), solids.size());
@@ -608,7 +605,8 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
   for (size_t s = 0; s < solids.size(); ++s) {
     if (task_of[s] == solids.size()) continue;
     const auto start = std::chrono::steady_clock::now();
-    merge_results(*solids[s].part, solids[s].access->direction, mode, params,
+    merge_results(*solids[s].part, solids[s].access->direction,
+                  solids[s].access->perpendicular_band_deg, mode, params,
                   sent[s], results[task_of[s]], stats[s]);
     stats[s].killed = run[task_of[s]].killed;
     stats[s].crashed = run[task_of[s]].crashed;
@@ -618,7 +616,7 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
 }
 
 ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       const std::string& mode, const ExactParams& params) {
+                       Mode mode, const ExactParams& params) {
   return apply_exact({{&part, &access}}, mode, params)[0];
 }
 

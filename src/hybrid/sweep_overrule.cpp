@@ -26,14 +26,15 @@ SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact) {
 
 bool sweeps_overruled(const PartData& part, ExactLines& lines,
                       const FaceAccess& rays, SweepChange change,
-                      const Vec3& direction, int max_lines, int* cast) {
+                      const Vec3& direction, int max_lines, int* cast,
+                      double perpendicular_band_deg) {
   if (change == SweepChange::kNone || rays.id <= 0 ||
       static_cast<size_t>(rays.id) > part.faces.size())
     return false;
   const FaceData& face = part.faces[static_cast<size_t>(rays.id - 1)];
   // Samples whose normal lies between the perpendicular band and 3 degrees
   // off it run almost along the surface: their lines prove little.
-  const double sin_band = std::sin(0.5 * M_PI / 180.0);
+  const double sin_band = std::sin(perpendicular_band_deg * M_PI / 180.0);
   const double sin_near = std::sin(3.0 * M_PI / 180.0);
   std::vector<const FaceSample*> usable;
   for (const FaceSample& s : face.samples) {

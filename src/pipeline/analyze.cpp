@@ -136,12 +136,11 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.input = path;
   report.direction = normalized(direction);
   report.params = params;
-  check_mode(params.mode);
   report.mode = params.mode;
   const bool mesh = is_mesh_path(path);
-  if (mesh && params.mode != "fast")
-    throw Error(ExitCode::kBadOption,
-                "--mode " + params.mode +
+  if (mesh && params.mode != Mode::kFast)
+    throw Error(ErrorKind::kBadParameter,
+                std::string("--mode ") + mode_name(params.mode) +
                     " needs a B-rep (STEP, IGES, BREP): '" + path +
                     "' is a mesh, which only --mode fast analyzes");
   LoadResult loaded = mesh ? load_mesh(path, params.load, params.mesh)

@@ -163,12 +163,12 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   report.direction = normalized(direction);
   params.recognize_features = false;
   if (is_mesh_path(path))
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 "compare needs a B-rep (STEP, IGES, BREP): '" + path +
                     "' is a mesh, which has no exact path to compare with");
   LoadResult loaded = load_part(path, params.load);
   if (loaded.solids.empty())
-    throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");
+    throw Error(ErrorKind::kInvalidShape, "no solid could be analyzed");
 
   // One pass per mode over all solids, as analyze_file runs its stages, so
   // that no mode is timed in the wake of another. Each exact check forks a
@@ -181,7 +181,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
     double fast_ms = 0;
   };
   std::vector<SolidRun> runs(loaded.solids.size());
-  params.mode = "fast";
+  params.mode = Mode::kFast;
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
     SolidReport fast =
         analyze_solid(loaded.solids[s], report.direction, params);
@@ -193,7 +193,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   // A mode's exact checks on the rays' result of every solid, in one worker
   // (apply_exact on many solids); each solid's time is its rays' and its
   // checks'.
-  auto run_mode = [&](AccessResult SolidRun::*result, const char* mode,
+  auto run_mode = [&](AccessResult SolidRun::*result, Mode mode,
                       const ExactParams& exact_params, double& ms) {
     std::vector<ExactSolid> solids;
     for (size_t s = 0; s < loaded.solids.size(); ++s) {
@@ -211,10 +211,10 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       with_budgets(params.exact, hybrid_budgets.face_timeout_s,
                    hybrid_budgets.part_timeout_s);
   for (const ExactStats& s :
-       run_mode(&SolidRun::hybrid, "hybrid", hybrid_exact, report.hybrid_ms))
+       run_mode(&SolidRun::hybrid, Mode::kHybrid, hybrid_exact, report.hybrid_ms))
     report.hybrid_sent += s.sent;
   // Exact: every face (the rays are its orientation hints and fall-back).
-  run_mode(&SolidRun::exact, "exact", params.exact, report.exact_ms);
+  run_mode(&SolidRun::exact, Mode::kExact, params.exact, report.exact_ms);
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
     const SolidRun& run = runs[s];
     std::vector<bool> resolved(run.exact.faces.size());

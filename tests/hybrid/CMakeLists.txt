@@ -2,7 +2,7 @@
 # shadow thinner than the ray sampling, compare, and the CLI's --mode.
 demold_add_test(test_hybrid CLI
   SOURCES test_hybrid.cpp test_exact_worker.cpp test_exact_lines.cpp
-          test_wire_strip.cpp
+          test_wire_strip.cpp test_one_band.cpp
   LIBS demold_brep_internals demold_pipeline demold_datasets
        nlohmann_json::nlohmann_json)
 

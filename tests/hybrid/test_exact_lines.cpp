@@ -576,7 +576,7 @@ TEST(ConfirmByLines, ConfirmedFacesOfARealPartHaveExactsClass) {
   const Vec3 d{1, 0, 0};
   AnalyzeParams p;
   p.recognize_features = false;
-  p.mode = "hybrid";
+  p.mode = Mode::kHybrid;
   p.exact = patient_exact();
   const SolidReport hybrid = analyze_solid(part, d, p);
   int confirmed = 0, resolved = 0;
@@ -670,9 +670,9 @@ TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsType1) {
   const Vec3 d{1, 0, 0};
   AnalyzeParams p;
   p.recognize_features = false;
-  p.mode = "fast";
+  p.mode = Mode::kFast;
   const SolidReport fast = analyze_solid(part, d, p);
-  p.mode = "hybrid";
+  p.mode = Mode::kHybrid;
   p.exact = patient_exact();
   const SolidReport hybrid = analyze_solid(part, d, p);
   for (const FaceId id : {47, 55, 56, 61, 66}) {
@@ -708,7 +708,7 @@ TEST(ConfirmByLines, StripSamplesOfDualCylindersAndSpheresConfirmThem) {
   const Vec3 d{0, 1, 0};
   AnalyzeParams p;
   p.recognize_features = false;
-  p.mode = "fast";
+  p.mode = Mode::kFast;
   SolidReport fast = analyze_solid(part, d, p);
   ExactStats stats;
   confirm_by_lines(part, fast.access, patient_exact(), stats);

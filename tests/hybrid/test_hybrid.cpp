@@ -72,8 +72,8 @@ ThreeModes analyze_three_ways(const PartData& part, const Vec3& d) {
   p.recognize_features = false;
   ThreeModes out;
   for (const auto& [mode, report] :
-       {std::pair{"fast", &out.fast}, std::pair{"hybrid", &out.hybrid},
-        std::pair{"exact", &out.exact}}) {
+       {std::pair{Mode::kFast, &out.fast}, std::pair{Mode::kHybrid, &out.hybrid},
+        std::pair{Mode::kExact, &out.exact}}) {
     p.mode = mode;
     *report = analyze_solid(part, d, p);
   }
@@ -186,7 +186,7 @@ TEST(Hybrid, ShadowProbesLieUnderTheThinFace) {
       projected.shadow_points(top, beam, depth, -1, deflection, 8).empty());
 
   AnalyzeParams fast;
-  fast.mode = "fast";
+  fast.mode = Mode::kFast;
   fast.recognize_features = false;
   AccessResult marked = analyze_solid(part, d, fast).access;
   ASSERT_EQ(marked.faces[top - 1].access, Access::kFullyAccessible);
@@ -312,7 +312,7 @@ TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
   const AccessResult fast = classify_accessibility(part, scene, d, access);
   AnalyzeParams p;
   p.recognize_features = false;
-  p.mode = "exact";
+  p.mode = Mode::kExact;
   const SolidReport exact = analyze_solid(part, d, p);
   for (const FaceId id : {wall_a, wall_b}) {
     const FaceAccess& f = fast.faces[id - 1];
@@ -478,7 +478,7 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
     ASSERT_GT(torus, 0);
     AnalyzeParams hybrid_p;
     hybrid_p.recognize_features = false;
-    hybrid_p.mode = "hybrid";
+    hybrid_p.mode = Mode::kHybrid;
     hybrid_p.exact = patient_exact();
     const SolidReport hybrid = analyze_solid(part, {1, 0, 0}, hybrid_p);
     // The casts from closer that meet the far side head-on block their
@@ -653,7 +653,7 @@ TEST(Fast, TypeOfEveryInaccessibleFaceIsExactsOnAPocketedPart) {
   for (const Vec3& d : {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}) {
     const AccessResult rays = classify_accessibility(part, scene, d);
     AccessResult exact = rays;
-    apply_exact(part, exact, "exact", patient_exact());
+    apply_exact(part, exact, Mode::kExact, patient_exact());
     int typed = 0;
     for (size_t i = 0; i < rays.faces.size(); ++i) {
       const FaceAccess &r = rays.faces[i], &e = exact.faces[i];
@@ -702,7 +702,7 @@ TEST(Hybrid, SendsAFaceWhosePiecePastTheSilhouetteNoRegionHolds) {
   EXPECT_TRUE(hybrid_sends(fast));
   AnalyzeParams p;
   p.recognize_features = false;
-  p.mode = "hybrid";
+  p.mode = Mode::kHybrid;
   p.exact = patient_exact();
   const SolidReport hybrid = analyze_solid(part, d, p);
   const FaceAccess& h = hybrid.access.faces[wall - 1];
@@ -812,7 +812,7 @@ TEST(Hybrid, SilhouetteStripsOfADualFaceAreNotCurvedInBand) {
 // The rays' classes of a part (no features).
 SolidReport fast_report(const PartData& part, const Vec3& d) {
   AnalyzeParams p;
-  p.mode = "fast";
+  p.mode = Mode::kFast;
   p.recognize_features = false;
   return analyze_solid(part, d, p);
 }
@@ -836,7 +836,7 @@ TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
     const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
     const SolidReport fast = fast_report(part, lp.direction);
     AccessResult access = fast.access;
-    apply_exact(part, access, "exact", eq2_starved());
+    apply_exact(part, access, Mode::kExact, eq2_starved());
     for (size_t i = 0; i < access.faces.size(); ++i) {
       const FaceAccess& f = access.faces[i];
       const bool flagged = has_reason(f, "exact_type_timeout");
@@ -872,7 +872,7 @@ TEST(Hybrid, ConfirmedType1OfTheRaysSkipsEq2) {
     for (FaceAccess& f : access.faces) add_reason(f, "thin_occluder");
     ExactParams starved = eq2_starved();
     starved.confirm_by_lines = false;  // no face is settled before the sweeps
-    apply_exact(part, access, "hybrid", starved);
+    apply_exact(part, access, Mode::kHybrid, starved);
     for (size_t i = 0; i < access.faces.size(); ++i) {
       const FaceAccess& f = access.faces[i];
       const FaceAccess& ray = fast.access.faces[i];
@@ -904,11 +904,11 @@ TEST_P(FastExactAgree, OnTheLabelledParts) {
   const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
   AnalyzeParams p;
   p.recognize_features = false;
-  p.mode = "fast";
+  p.mode = Mode::kFast;
   const SolidReport fast = analyze_solid(part, lp.direction, p);
-  p.mode = "hybrid";
+  p.mode = Mode::kHybrid;
   const SolidReport hybrid = analyze_solid(part, lp.direction, p);
-  p.mode = "exact";
+  p.mode = Mode::kExact;
   const SolidReport exact = analyze_solid(part, lp.direction, p);
   for (size_t i = 0; i < exact.access.faces.size(); ++i) {
     SCOPED_TRACE(GetParam() + " face " + std::to_string(i + 1));

@@ -60,7 +60,7 @@ TEST_P(LocalDepth, GivesTheExpectedClasses) {
   const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
   AnalyzeParams p;
   p.recognize_features = false;
-  p.mode = mode;
+  p.mode = parse_mode(mode);
   // Budgets that no face of these small parts reaches: the classes, not
   // the timeouts, are under test.
   p.exact.face_timeout_s = 30;

@@ -12,6 +12,8 @@
 namespace demold {
 namespace {
 
+const double kBand = AccessParams{}.perpendicular_band_deg;
+
 struct Fixture {
   datasets::LabelledPart part;
   PartData data;
@@ -74,17 +76,17 @@ TEST(SweepsOverruled, ByLinesFromTheFacesSamples) {
   ASSERT_EQ(floor.access, Access::kFullyInaccessible);
   int cast = 0;
   EXPECT_TRUE(sweeps_overruled(fx.data, lines, floor, SweepChange::kOpens, d,
-                               24, &cast));
+                               24, &cast, kBand));
   EXPECT_GE(cast, kOverruleLines);
   FaceAccess top = fx.face("plate_top");
   ASSERT_EQ(top.access, Access::kFullyAccessible);
   EXPECT_TRUE(sweeps_overruled(fx.data, lines, top, SweepChange::kCloses, d, 24,
-                               &cast));
+                               &cast, kBand));
   top.access = Access::kFullyInaccessible;
   EXPECT_FALSE(
-      sweeps_overruled(fx.data, lines, top, SweepChange::kOpens, d, 24, &cast));
+      sweeps_overruled(fx.data, lines, top, SweepChange::kOpens, d, 24, &cast, kBand));
   EXPECT_FALSE(sweeps_overruled(fx.data, lines, floor, SweepChange::kNone, d,
-                                24, &cast));
+                                24, &cast, kBand));
 }
 
 // Directed faces: the end wall at +x faces -d and is closed by the other
@@ -95,13 +97,13 @@ TEST(SweepsOverruled, DirectedFace) {
   const FaceAccess end = fx.face("pocket_end_xhi");
   ASSERT_EQ(end.access, Access::kFullyInaccessible);
   EXPECT_TRUE(sweeps_overruled(fx.data, lines, end, SweepChange::kOpens,
-                               fx.part.direction, 24, nullptr));
+                               fx.part.direction, 24, nullptr, kBand));
   FaceAccess wall = fx.face("plate_xw");  // faces +d, free
   EXPECT_TRUE(sweeps_overruled(fx.data, lines, wall, SweepChange::kCloses,
-                               fx.part.direction, 24, nullptr));
+                               fx.part.direction, 24, nullptr, kBand));
   wall.access = Access::kFullyInaccessible;
   EXPECT_FALSE(sweeps_overruled(fx.data, lines, wall, SweepChange::kOpens,
-                                fx.part.direction, 24, nullptr));
+                                fx.part.direction, 24, nullptr, kBand));
 }
 
 }  // namespace

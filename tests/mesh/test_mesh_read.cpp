@@ -341,6 +341,19 @@ TEST(MeshExport, FacePropertiesRoundTripThroughOm) {
   write_tagged_mesh((d / "t.om").string(), p.mesh, {{"twice", doubled}});
   write_tagged_mesh((d / "t.ply").string(), p.mesh, {{"twice", doubled}});
   EXPECT_THROW(write_tagged_mesh((d / "t.obj").string(), p.mesh, {}), Error);
+  // A wrong extension is a bad parameter; a file that cannot be written is a
+  // failed write (exit 10, README "Exit codes"), not a bad option.
+  const auto kind_of = [&](const std::string& path) {
+    try {
+      write_tagged_mesh(path, p.mesh, {});
+    } catch (const Error& e) {
+      return e.kind();
+    }
+    return ErrorKind::kInternal;
+  };
+  EXPECT_EQ(kind_of((d / "t.obj").string()), ErrorKind::kBadParameter);
+  EXPECT_EQ(kind_of((d / "missing" / "t.ply").string()),
+            ErrorKind::kWriteFailed);
   Mesh back;
   OpenMesh::FPropHandleT<int> id, twice;
   back.add_property(id, "face_id");

@@ -35,7 +35,7 @@ TEST(RealParts, EveryValidPartClassifiesAlongSixDirections) {
   // The fast path's classification: test_features_real_parts covers
   // recognition, tests/exact the exact path.
   AnalyzeParams params;
-  params.mode = "fast";
+  params.mode = Mode::kFast;
   params.recognize_features = false;
   for (const testing::RealPart& rp : parts) {
     SCOPED_TRACE(rp.file);
@@ -88,7 +88,7 @@ void expect_type_one_along_x(const fs::path& file,
   const LoadResult loaded = load_part(file.string());
   ASSERT_EQ(loaded.solids.size(), 1u);
   AnalyzeParams params;
-  params.mode = "fast";
+  params.mode = Mode::kFast;
   params.recognize_features = false;
   const SolidReport r = analyze_solid(loaded.solids[0], {1, 0, 0}, params);
   for (FaceId id : ids) {
