@@ -15,7 +15,6 @@ add_library(demold_brep STATIC
   heal.cpp
   load_part.cpp
   make_solids.cpp
-  projected_faces.cpp
   prepare_solid.cpp
   read_shape.cpp
   reference_lines.cpp
@@ -31,7 +30,8 @@ target_include_directories(demold_brep
 # SYSTEM: OCCT's own headers trip -Wdeprecated-declarations (std::iterator).
 target_include_directories(demold_brep SYSTEM
   PRIVATE ${OpenCASCADE_INCLUDE_DIR})
-target_link_libraries(demold_brep PRIVATE ${DEMOLD_OCCT_LIBS})
+# The faces' meshes seen along d (projected_faces.hpp) prune the sweeps.
+target_link_libraries(demold_brep PUBLIC demold_common PRIVATE ${DEMOLD_OCCT_LIBS})
 target_compile_options(demold_brep PRIVATE ${DEMOLD_WARNINGS})
 target_compile_features(demold_brep PUBLIC cxx_std_17)
 

@@ -15,6 +15,7 @@
 #include "demold/mode.hpp"
 #include "demold/parting_line.hpp"
 #include "demold/rays.hpp"
+#include "demold/summary.hpp"
 
 namespace demold {
 
@@ -31,6 +32,8 @@ struct AnalyzeParams {
   /// a mesh). A mesh has no B-rep for the exact path: fast only.
   Mode mode = Mode::kFast;
   ExactParams exact;
+  /// The exact worker's hard budgets (--exact-in-process: no worker).
+  WorkerParams exact_worker;
   /// Ignore the direction given to analyze_file and choose one
   /// (`--direction auto`, auto_direction.hpp).
   bool auto_direction = false;
@@ -54,24 +57,6 @@ struct StageTimings {
   /// A file: from the start of analyze_file to its end. A solid: the sum of
   /// its own stages (bvh to features; reading is the file's).
   double total = 0;
-};
-
-/// Counts and shares that summarise one solid.
-struct SolidSummary {
-  int faces = 0;
-  int positive = 0, negative = 0, perpendicular = 0, dual = 0;
-  int fully_accessible = 0, partially_accessible = 0, fully_inaccessible = 0,
-      unknown = 0;
-  int cavity = 0, core = 0, core_cavity = 0, side_core = 0;
-  int ambiguous = 0;
-  /// Connected groups of side-core faces in the face graph: how many side
-  /// cores the part needs, before feature recognition says better.
-  int side_core_groups = 0;
-  double area = 0;
-  /// Area of faces that need a side core, over the solid's area.
-  double side_core_area_share = 0;
-  /// Inaccessible area (by the accessible fractions), over the solid's area.
-  double undercut_area_share = 0;
 };
 
 struct SolidReport {
@@ -103,8 +88,6 @@ struct AnalysisReport {
   StageTimings timings;
   AutoDirection auto_direction;  ///< the ranking, when chosen automatically
 };
-
-SolidSummary summarize(const AccessResult& access, const FaceGraph& graph);
 
 /// Reads `path` (a B-rep file through load_part, a mesh through load_mesh)
 /// and classifies every face of every solid along `direction` (unit).

@@ -64,7 +64,7 @@
 #include <string>
 #include <vector>
 
-#include "demold/accessibility.hpp"
+#include "demold/classes.hpp"
 #include "demold/part.hpp"
 
 namespace demold {
@@ -78,9 +78,9 @@ struct ExactParams {
   /// Thickness of the perpendicular offset body (§3.3, the paper's 0.5 mm),
   /// relative to the diagonal. Default 1e-3.
   double offset_relative = 1e-3;
-  /// Fuzzy value of the booleans, relative to the diagonal. Default 0: on
-  /// the mfcad parts a fuzzy 1e-6 made the exact path 1.7x slower and changed
-  /// no result (the labelled parts pass either way).
+  /// Fuzzy value of the booleans, relative to the diagonal. Default 0: a
+  /// fuzzy value slows every boolean down, and the labelled parts
+  /// (tests/brep/test_exact.cpp) pass either way.
   double fuzzy_relative = 0;
   /// A shadow smaller than this fraction of the face's area (or volume, for
   /// perpendicular faces) counts as none, and a free part that small as
@@ -88,8 +88,7 @@ struct ExactParams {
   double volume_relative_tolerance = 1e-5;
   /// A shadow (or a free part) narrower than this x diagonal counts as none:
   /// its area is compared with width x the outer wire's length. Such strips
-  /// are what booleans leave where two faces share an edge (on an mfcad
-  /// part, shadows of 1.6e-5 of a face along its edge), and no mold can
+  /// are what booleans leave where two faces share an edge, and no mold can
   /// tell them. Default 1e-5 (0.17 um on a 17 mm part; the 0.01 mm bridge
   /// of the hybrid tests on a 100 mm part still casts its shadow).
   double sliver_width_relative = 1e-5;
@@ -112,11 +111,13 @@ struct ExactParams {
   /// A face given with the rays' type 1 (ExactAnalyzer::face's rays_type:
   /// hybrid gives it, exact mode never) that the exact path finds fully
   /// inaccessible too keeps type 1 without Eq. 2's split
-  /// (ExactFaceResult::type_from_rays), the dearest step. Over 54 reference
-  /// runs (18 parts x +x, +y, +z) Eq. 2 of such faces took 10 s of hybrid's
-  /// 87 s of exact time, and gave type 1 on all 110 it typed; over every
-  /// face both find fully inaccessible, 97.7 % of the rays' type 1 are
-  /// exact's. Off: Eq. 2 runs on every face. Default true.
+  /// (ExactFaceResult::type_from_rays), the dearest step: where both paths
+  /// find a face fully inaccessible, the rays' type 1 is almost always
+  /// exact's (docs/design/evidence.md), and hybrid keeps the reason
+  /// "exact_type_from_rays". Pinned by tests/brep/test_exact.cpp
+  /// (ExactTypeFromRays) and tests/hybrid/test_hybrid.cpp
+  /// (ConfirmedType1OfTheRaysSkipsEq2). Off: Eq. 2 runs on every face.
+  /// Default true.
   bool type_from_rays = true;
   /// Type 1 without Eq. 2's split when the sweep of a single piece of a
   /// plane, cylinder, cone, sphere or torus alone cuts away a fully
@@ -127,10 +128,8 @@ struct ExactParams {
   /// A face gives up (timed out: it keeps the rays' result) once the cuts
   /// left in one of its booleans' runs, at the mean time of its cuts so
   /// far (two at least), would take more than this many times the time
-  /// left before its deadline. On occt/Bottom.brep along +x four dual
-  /// B-spline faces of 37 pieces each ran 4 s to their timeout, at 200-500
-  /// ms a cut with 10-20 cuts to go: 16 s of hybrid's 22 s. 0: never.
-  /// Default 2.
+  /// left before its deadline: a face of many pieces whose cuts are dear
+  /// would only run to its timeout. 0: never. Default 2.
   double give_up_factor = 2.0;
   /// Benchmark baseline only: per face, the prism of the face against the
   /// whole solid (Eqs. 1 and 2, no pruning, no reuse, no fraction).
@@ -152,42 +151,26 @@ struct ExactParams {
   /// of each side). One line a side proves the class: a line that crosses
   /// a face of the part transversally stays blocked nearby, and one that
   /// misses the part from a point facing d stays free nearby, so each side
-  /// has area. Over 54 reference runs (18 real parts along +x, +y, +z), 1
-  /// and 2 each kept one face from the sweeps that exact finds fully
-  /// inaccessible (0.01 mm2), and 1 sent 40 faces fewer. 0: no witnesses.
-  /// Default 1.
+  /// has area (tests/hybrid/test_exact_lines.cpp,
+  /// APartialFaceIsKeptByWitnessesOfBothSides). 0: no witnesses. Default 1.
   int witness_lines = 1;
   /// A face with more doubtful samples than this goes to the sweeps
-  /// unchecked (lines cost 0.2-0.5 ms each on the real parts; the lines
-  /// budget below bounds them all). Default 2000: at 200, occt/
-  /// ec_soapbox-A.stp along +x sent face 69, whose 513 lines all agree with
-  /// the rays, to 4 s of sweeps; over 54 reference runs 2000 sent 4 faces
-  /// fewer, and changed no class.
+  /// unchecked (the lines budget below bounds them all). A line costs far
+  /// less than a sweep, so the cap is high: a face with hundreds of doubtful
+  /// samples that all agree with the rays is kept from the sweeps. Default
+  /// 2000.
   int max_lines_per_face = 2000;
   /// All of a solid's lines stop once they have taken this share of
-  /// part_timeout_s; the faces left go to the sweeps. Default 0.5: at 0.2,
-  /// occt/Bottom.brep along +z (lines 450-650 ms from run to run) reached
-  /// the 600 ms of the default budget in some runs, and 17 faces more went
-  /// to the sweeps, which cost far more than their lines.
+  /// part_timeout_s; the faces left go to the sweeps, which cost far more
+  /// than their lines, so the lines may take half the part's budget.
+  /// Default 0.5.
   double lines_budget_fraction = 0.5;
   /// On a face the rays find fully inaccessible, a line that comes out free
   /// sends the face only if lines from points this far away on the face,
   /// x the diagonal, are free too (confirm_by_lines, free_around). 0: any
   /// free line sends it. Default 1e-4 (ten times sliver_width_relative).
   double free_line_spread_relative = 1e-4;
-  /// Hard budgets (run_exact_checks, src/exact_worker.cpp; ExactAnalyzer
-  /// itself ignores these): OCCT's booleans poll the user break only between
-  /// stages, and one face-face intersection can run for tens of seconds (a
-  /// cut of occt/Bottom.brep face 288 took 28 s on a 4 s budget). With
-  /// `isolate` the checks run in a child process, which is killed once a
-  /// face has run face_timeout_s x (1 + overrun_fraction) + overrun_s, or
-  /// the part part_timeout_s + overrun_s (past the part's budget every face
-  /// times out anyway); the face is then timed out, and a fresh child goes
-  /// on with the next one. A child that crashes costs its face only
-  /// ("exact_failed"). Defaults true, 0.25, 0.25 s.
-  bool isolate = true;
-  double overrun_fraction = 0.25;
-  double overrun_s = 0.25;
+  // The worker's hard budgets are WorkerParams (exact_worker.hpp).
 };
 
 /// The exact classification of one face. Regions are its silhouette pieces
@@ -229,10 +212,9 @@ class ExactAnalyzer {
   ExactAnalyzer& operator=(const ExactAnalyzer&) = delete;
 
   /// Classifies face `id`. `occluder_hint` (the rays' first-hit faces) is
-  /// not used: the exact result never depends on the ray sampling, and
-  /// cutting by the occluders' sweeps first, tried as a speed-up, saved no
-  /// time over 54 real runs and met an OCCT cut that never returns (occt/
-  /// Bottom.brep +y, face 290 by the sweep of face 289). Never throws for
+  /// not used: the exact result never depends on the ray sampling (cutting
+  /// by the occluders' sweeps first, tried as a speed-up, saved no time and
+  /// met an OCCT cut that never returns). Never throws for
   /// geometry: failures and timeouts are flagged in the result.
   /// `rays_type`: the rays' type of a face they found fully inaccessible
   /// (0: none; see ExactParams::type_from_rays).

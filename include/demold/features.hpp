@@ -51,9 +51,8 @@ struct FeatureParams {
   double release_band_deg = 1.0;
   /// Samples per face used to verify a release direction (evenly strided
   /// over the face's interior samples). Default 100000: all of them, so
-  /// that every verified direction holds for every sample (a stride of 48
-  /// let 3 of 242 verified directions on the real parts fail the check with
-  /// all samples). Rays are cheap; the search pre-filters each candidate
+  /// that every verified direction holds for every sample (a stride lets a
+  /// verified direction fail the check with all samples). Rays are cheap; the search pre-filters each candidate
   /// direction on 12 samples a face.
   int verify_samples_per_face = 100000;
   /// A face counts as free along r when at least this share of its probed

@@ -7,6 +7,7 @@
 
 #include "demold/accessibility.hpp"
 #include "demold/exact.hpp"
+#include "demold/exact_worker.hpp"
 #include "demold/mode.hpp"
 #include "demold/part.hpp"
 
@@ -42,11 +43,12 @@ struct ExactStats {
 
 /// Whether hybrid mode sends face `f` to the exact path: every face the rays
 /// mark ambiguous ("thin_occluder" included), except those whose only
-/// reason is "small_face": of 453 such faces that exact checked on 16 real
-/// parts (+x and +z) it changed the class of none, while they were a
-/// quarter of all faces sent (60 % on M.2-E +x); nor "inside_hit" on a face
-/// the rays find fully accessible (samples held back, every other one free:
-/// exact agreed on all 229 such faces it resolved over 48 reference runs).
+/// reason is "small_face" (the exact path does not change their class, and
+/// they would be many of the faces sent); nor "inside_hit" on a face the
+/// rays find fully accessible (samples held back, every other one free).
+/// Pinned by tests/hybrid/test_exact_worker.cpp
+/// (HybridSendsAmbiguousFacesButSmallOnes) and tests/hybrid/test_hybrid.cpp
+/// (InsideHitAloneSendsOnlyFacesNotFullyAccessible).
 /// Nor a face whose doubtful samples exact lines confirmed
 /// (lines_confirmed > 0, confirm_by_lines). The reasons stay in the report.
 bool hybrid_sends(const FaceAccess& f);
@@ -70,9 +72,9 @@ bool hybrid_sends(const FaceAccess& f);
 void mark_thin_occluders(const PartData& part, AccessResult& access);
 
 /// Adds "edge_partial" to every partially accessible face whose accessible
-/// fraction is below 0.05 or above 0.95: on the real parts these are where
-/// the rays' verdict rests on a few samples at the face's edges, and where
-/// fast and exact disagree most (bench-compare). apply_exact runs it in
+/// fraction is below 0.05 or above 0.95: the rays' verdict then rests on a
+/// few samples at the face's edges, where fast and exact disagree most
+/// (scripts/bench-compare). apply_exact runs it in
 /// hybrid and exact modes.
 void mark_edge_partials(AccessResult& access);
 
@@ -109,64 +111,12 @@ void mark_edge_partials(AccessResult& access);
 void confirm_by_lines(const PartData& part, AccessResult& access,
                       const ExactParams& params, ExactStats& stats);
 
-/// One face to check and the rays' occluders of it (ordering hint, may be
-/// null; see ExactAnalyzer::face).
-struct ExactJob {
-  FaceId id = 0;
-  const std::vector<FaceId>* occluder_hint = nullptr;
-  /// The rays' type where they found the face fully inaccessible and the
-  /// mode is hybrid, else 0 (ExactParams::type_from_rays).
-  int rays_type = 0;
-};
-
-/// What run_exact_checks had to do beyond the checks themselves.
-struct ExactRunStats {
-  int children = 0;  ///< worker processes started (0: ran in process)
-  int killed = 0;    ///< faces whose worker was killed past the hard budget
-  int crashed = 0;   ///< faces whose worker died on its own
-};
-
-/// ExactAnalyzer::face on every job, in order, under the hard budgets of
-/// `params` (isolate, overrun_*): results[i] is jobs[i]'s. Implemented in
-/// src/exact_worker.cpp (POSIX fork and pipes), so that a stuck or crashing
-/// OCCT operation costs one face, never the analysis. Without isolation, or
-/// with no budget at all, the checks run in this process.
-std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
-                                              const Vec3& direction,
-                                              const ExactParams& params,
-                                              const std::vector<ExactJob>& jobs,
-                                              ExactRunStats* stats = nullptr);
-
-/// The exact checks of one solid: run_exact_tasks runs those of many
-/// solids in one worker process.
-struct ExactTask {
-  const PartData* part = nullptr;
-  Vec3 direction;
-  ExactParams params;
-  std::vector<ExactJob> jobs;
-};
-
-/// run_exact_checks on many solids, task after task, in one worker process
-/// where it can. A fork costs 10-15 ms here and the faults after it more:
-/// with the rays of all solids kept for the features (analyze_file), a
-/// worker per solid made hybrid's exact checks of the 21 solids of
-/// 2x20_P2.54mm_Socket_SMD_RA.stp along +y take 1.0 s, against 0.3 s in
-/// one worker (idle machine). Each task keeps its own budgets: its part
-/// budget runs from when its first check starts. results[t][i] is
-/// tasks[t].jobs[i]'s, and (optional) task_stats[t] and task_ms[t] its run
-/// stats and wall time (a worker's fork counts for the task it starts
-/// with). The parts must live, unchanged, until it returns.
-std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
-    const std::vector<ExactTask>& tasks,
-    std::vector<ExactRunStats>* task_stats = nullptr,
-    std::vector<double>* task_ms = nullptr);
-
 /// How dear a face's exact check is, by the rays' orientation and the
-/// surface, from cheap to dear (mean ms on four real parts along x):
-/// 0 perpendicular analytic (60), 1 directed plane (145), 2 directed
-/// cylinder, cone, sphere or torus (260), 3 dual analytic (430), 4 directed
-/// free-form (600), 5 dual free-form (1050): dual faces are split at their
-/// silhouettes first, free-form ones numerically.
+/// surface, from cheap to dear: 0 perpendicular analytic, 1 directed plane,
+/// 2 directed cylinder, cone, sphere or torus, 3 dual analytic, 4 directed
+/// free-form, 5 dual free-form: dual faces are split at their silhouettes
+/// first, free-form ones numerically (tests/hybrid/test_exact_worker.cpp,
+/// CostRankOrdersTheKindsOfFaces).
 int exact_cost_rank(const FaceAccess& f);
 
 /// Runs the exact path on the faces of `access` that `mode` selects (none
@@ -181,8 +131,10 @@ int exact_cost_rank(const FaceAccess& f);
 /// ran out of its budget takes the exact class, the rays' type and the
 /// reason "exact_type_timeout". Parts without a B-rep solid
 /// (procedural test data) are left as they are.
+/// The checks run under `worker`'s hard budgets (run_exact_tasks).
 ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       Mode mode, const ExactParams& params);
+                       Mode mode, const ExactParams& params,
+                       const WorkerParams& worker = {});
 
 /// One solid for apply_exact on many.
 struct ExactSolid {
@@ -195,7 +147,8 @@ struct ExactSolid {
 /// own stats (its ms: its marks, lines, checks and merge).
 std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
                                     Mode mode,
-                                    const ExactParams& params);
+                                    const ExactParams& params,
+                                    const WorkerParams& worker = {});
 
 /// Copies one exact result onto a face (the policy of apply_exact).
 void merge_exact(const ExactFaceResult& exact, FaceAccess& face);

@@ -1,7 +1,7 @@
 // The independent reference (issue 31): each face judged by exact OCCT lines
 // cast from dense, area-stratified points of its B-rep, kept off its
 // boundary. It shares no code with the rays (rays/, src/classify*) nor with
-// the exact path (brep/exact_*.cpp, brep/projected_faces.cpp), so that every
+// the exact path (brep/exact_*.cpp, src/common/projected_faces.cpp), so that every
 // mode can be scored against it (docs/design/reference.md).
 #pragma once
 

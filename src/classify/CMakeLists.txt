@@ -4,7 +4,8 @@ add_library(demold_classify STATIC
   classify_accessibility.cpp
   draft.cpp
   inaccessible_type.cpp
-  split_regions.cpp)
+  split_regions.cpp
+  summary.cpp)
 add_library(demold::classify ALIAS demold_classify)
 target_include_directories(demold_classify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demold_classify PUBLIC demold_common demold_rays demold_brep

@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
         ->check(demold::finite_number(0))
         ->capture_default_str();
     cmd->add_flag_callback(
-        "--exact-in-process", [&params] { params.exact.isolate = false; },
+        "--exact-in-process", [&params] { params.exact_worker.isolate = false; },
         "run the exact checks in this process (for a debugger): budgets are "
         "then only polled by OCCT, which can overrun them");
     cmd->add_flag_callback(

@@ -1,8 +1,9 @@
-// Exact checks under hard budgets (include/demold/hybrid.hpp,
+// Exact checks under hard budgets (include/demold/exact_worker.hpp,
 // run_exact_checks). OCCT's booleans poll the user break only between their
-// stages, so a deadline inside the exact path is a wish, not a limit: on
-// occt/Bottom.brep one cut ran 28 s on a 4 s face budget, and a splitter 17 s
-// on a 1 s share. The checks therefore run in a forked child that sends each
+// stages, so a deadline inside the exact path is a wish, not a limit: one
+// cut or splitter can run many times its face's budget
+// (tests/hybrid/test_exact_worker.cpp pins such a face). The checks
+// therefore run in a forked child that sends each
 // result down a pipe as soon as it has it; the parent watches the clock and
 // kills the child once a face overruns by more than the margin. The next
 // face goes to a fresh child, forked again from the parent (its caches of
@@ -22,7 +23,7 @@
 #include <new>
 #include <string>
 
-#include "demold/hybrid.hpp"
+#include "demold/exact_worker.hpp"
 
 namespace demold {
 namespace {
@@ -191,8 +192,8 @@ bool write_all(int fd, const std::string& s) {
 }
 
 // Whether a task's checks need a worker: under a budget, isolated.
-bool needs_worker(const ExactParams& p) {
-  return p.isolate && (p.face_timeout_s > 0 || p.part_timeout_s > 0);
+bool needs_worker(const ExactParams& p, const WorkerParams& worker) {
+  return worker.isolate && (p.face_timeout_s > 0 || p.part_timeout_s > 0);
 }
 
 // A position in the tasks' jobs: task t, job j.
@@ -214,14 +215,14 @@ Cursor settle(const std::vector<ExactTask>& tasks, Cursor c) {
 // left of it); each later task starts with its own budgets.
 [[noreturn]] void child_main(int fd, const std::vector<ExactTask>& tasks,
                              Cursor from, const ExactParams& first_params,
-                             pid_t parent) {
+                             const WorkerParams& worker, pid_t parent) {
   // Dies with the parent (its watchdog ends the process with _Exit).
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(1);
   try {
     for (Cursor c = from; c.t < tasks.size(); c = settle(tasks, {c.t + 1, 0})) {
       const ExactTask& task = tasks[c.t];
-      if (!needs_worker(task.params)) break;  // the parent runs it
+      if (!needs_worker(task.params, worker)) break;  // the parent runs it
       ExactAnalyzer analyzer(*task.part, task.direction,
                              c.t == from.t ? first_params : task.params);
       for (size_t i = c.j; i < task.jobs.size(); ++i) {
@@ -267,7 +268,8 @@ std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
                                               const Vec3& direction,
                                               const ExactParams& params,
                                               const std::vector<ExactJob>& jobs,
-                                              ExactRunStats* stats) {
+                                              ExactRunStats* stats,
+                                              const WorkerParams& worker) {
   std::vector<ExactTask> tasks(1);
   tasks[0].part = &part;
   tasks[0].direction = direction;
@@ -275,14 +277,14 @@ std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
   tasks[0].jobs = jobs;
   std::vector<ExactRunStats> task_stats;
   std::vector<ExactFaceResult> out =
-      std::move(run_exact_tasks(tasks, &task_stats)[0]);
+      std::move(run_exact_tasks(tasks, &task_stats, nullptr, worker)[0]);
   if (stats) *stats = task_stats[0];
   return out;
 }
 
 std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
     const std::vector<ExactTask>& tasks, std::vector<ExactRunStats>* task_stats,
-    std::vector<double>* task_ms) {
+    std::vector<double>* task_ms, const WorkerParams& worker) {
   std::vector<std::vector<ExactFaceResult>> out(tasks.size());
   for (size_t t = 0; t < tasks.size(); ++t) {
     out[t].resize(tasks[t].jobs.size());
@@ -293,8 +295,8 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
   std::vector<ExactRunStats> local;
   std::vector<ExactRunStats>& st = task_stats ? *task_stats : local;
   st.assign(tasks.size(), ExactRunStats{});
-  auto margin = [](const ExactParams& p, double budget) {
-    return budget * p.overrun_fraction + p.overrun_s;
+  auto margin = [&worker](double budget) {
+    return budget * worker.overrun_fraction + worker.overrun_s;
   };
   const pid_t self = getpid();
   Cursor next = settle(tasks, {});
@@ -333,7 +335,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
       started = next.t;
       task_start = Clock::now();
     }
-    if (!needs_worker(params)) {
+    if (!needs_worker(params, worker)) {
       finish_here(params);
       continue;
     }
@@ -365,7 +367,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
     }
     if (pid == 0) {
       close(fds[0]);
-      child_main(fds[1], tasks, next, first_params, self);
+      child_main(fds[1], tasks, next, first_params, worker, self);
     }
     close(fds[1]);
     ++st[next.t].children;
@@ -377,17 +379,17 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
       const bool face_bound = p.face_timeout_s > 0;
       // Past the part's budget every face left times out (its deadline is
       // the part's at most): the child is killed overrun_s after it, not
-      // after a margin in proportion. On occt/Bottom.brep along +y, a cut
-      // running at the deadline kept hybrid's 3 s solid busy for 3.4 s.
+      // after a margin in proportion (test_exact_worker.cpp,
+      // KillsAtThePartBudgetPlusTheFixedOverrun).
       const Clock::time_point part_end =
           p.part_timeout_s > 0
-              ? after(task_start, p.part_timeout_s + p.overrun_s)
+              ? after(task_start, p.part_timeout_s + worker.overrun_s)
               : Clock::time_point::max();
       const Clock::time_point deadline =
           face_bound
               ? std::min(part_end,
                          after(face_start,
-                               p.face_timeout_s + margin(p, p.face_timeout_s)))
+                               p.face_timeout_s + margin(p.face_timeout_s)))
               : part_end;
       const double wait_s = seconds_between(Clock::now(), deadline);
       pollfd pf{fds[0], POLLIN, 0};
@@ -446,7 +448,7 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
         out[t][job] = std::move(r);
         step_past({t, job}, now);
         face_start = now;
-        if (next.t < tasks.size() && !needs_worker(tasks[next.t].params)) {
+        if (next.t < tasks.size() && !needs_worker(tasks[next.t].params, worker)) {
           // The worker stops at a task that needs none; this one runs here.
           done = true;
           break;

@@ -583,7 +583,8 @@ void merge_results(const PartData& part, const Vec3& direction,
 
 std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
                                     Mode mode,
-                                    const ExactParams& params) {
+                                    const ExactParams& params,
+                                    const WorkerParams& worker) {
   std::vector<ExactStats> stats(solids.size());
   if (mode == Mode::kFast) return stats;
   std::vector<SentFaces> sent(solids.size());
@@ -601,7 +602,7 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
   std::vector<ExactRunStats> run;
   std::vector<double> task_ms;
   const std::vector<std::vector<ExactFaceResult>> results =
-      run_exact_tasks(tasks, &run, &task_ms);
+      run_exact_tasks(tasks, &run, &task_ms, worker);
   for (size_t s = 0; s < solids.size(); ++s) {
     if (task_of[s] == solids.size()) continue;
     const auto start = std::chrono::steady_clock::now();
@@ -616,8 +617,9 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
 }
 
 ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       Mode mode, const ExactParams& params) {
-  return apply_exact({{&part, &access}}, mode, params)[0];
+                       Mode mode, const ExactParams& params,
+                       const WorkerParams& worker) {
+  return apply_exact({{&part, &access}}, mode, params, worker)[0];
 }
 
 }  // namespace demold

@@ -10,76 +10,6 @@
 
 namespace demold {
 
-SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
-  SolidSummary s;
-  double side_area = 0, blocked_area = 0;
-  for (const FaceAccess& f : access.faces) {
-    ++s.faces;
-    s.area += f.area;
-    switch (f.orientation) {
-      case Orientation::kPositive:
-        ++s.positive;
-        break;
-      case Orientation::kNegative:
-        ++s.negative;
-        break;
-      case Orientation::kPerpendicular:
-        ++s.perpendicular;
-        break;
-      case Orientation::kDual:
-        ++s.dual;
-        break;
-      case Orientation::kUnknown:
-        break;
-    }
-    switch (f.access) {
-      case Access::kFullyAccessible:
-        ++s.fully_accessible;
-        break;
-      case Access::kPartiallyAccessible:
-        ++s.partially_accessible;
-        break;
-      case Access::kFullyInaccessible:
-        ++s.fully_inaccessible;
-        break;
-      case Access::kUnknown:
-        ++s.unknown;
-        break;
-    }
-    switch (f.element) {
-      case Element::kCavity:
-        ++s.cavity;
-        break;
-      case Element::kCore:
-        ++s.core;
-        break;
-      case Element::kCoreCavity:
-        ++s.core_cavity;
-        break;
-      case Element::kSideCore:
-      case Element::kAdditional:
-        ++s.side_core;
-        break;
-      case Element::kUnknown:
-        break;
-    }
-    s.ambiguous += f.ambiguous;
-    if (f.element == Element::kSideCore) side_area += f.area;
-    if (f.access != Access::kUnknown)
-      blocked_area += f.area * (1.0 - f.accessible_fraction);
-  }
-  // Side-core faces joined through the graph, each group one side core.
-  std::vector<FaceId> side;
-  for (const FaceAccess& f : access.faces)
-    if (f.element == Element::kSideCore) side.push_back(f.id);
-  s.side_core_groups = static_cast<int>(graph.components(side).size());
-  if (s.area > 0) {
-    s.side_core_area_share = side_area / s.area;
-    s.undercut_area_share = blocked_area / s.area;
-  }
-  return s;
-}
-
 int side_core_count(const SolidReport& solid) {
   return solid.features.features.empty() ? solid.summary.side_core_groups
                                          : solid.features.side_cores;
@@ -123,7 +53,8 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
   RayScene scene(out.part.mesh, params.scene);
   classify_solid(out, scene, direction, params);
   enter_stage(Stage::kExact);
-  out.exact = apply_exact(out.part, out.access, params.mode, params.exact);
+  out.exact = apply_exact(out.part, out.access, params.mode, params.exact,
+                          params.exact_worker);
   out.timings.exact = out.exact.ms;
   finish_solid(out, scene, params);
   return out;
@@ -183,7 +114,7 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   for (SolidReport& r : report.solids) solids.push_back({&r.part, &r.access});
   enter_stage(Stage::kExact);
   const std::vector<ExactStats> exact =
-      apply_exact(solids, params.mode, params.exact);
+      apply_exact(solids, params.mode, params.exact, params.exact_worker);
   for (size_t i = 0; i < n; ++i) {
     report.solids[i].exact = exact[i];
     report.solids[i].timings.exact = exact[i].ms;

@@ -6,7 +6,11 @@
 #include <cmath>
 #include <memory>
 
-#include "demold/analyze.hpp"
+#include "demold/accessibility.hpp"
+#include "demold/features.hpp"
+#include "demold/parting_line.hpp"
+#include "demold/rays.hpp"
+#include "demold/summary.hpp"
 
 namespace demold {
 namespace {

@@ -201,7 +201,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       solids.push_back({&loaded.solids[s], &(runs[s].*result)});
     }
     const std::vector<ExactStats> stats =
-        apply_exact(solids, mode, exact_params);
+        apply_exact(solids, mode, exact_params, params.exact_worker);
     for (size_t s = 0; s < loaded.solids.size(); ++s)
       ms += runs[s].fast_ms + stats[s].ms;
     return stats;
@@ -255,7 +255,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       if (!task.jobs.empty()) tasks.push_back(std::move(task));
     }
     const auto start = Clock::now();
-    for (const std::vector<ExactFaceResult>& results : run_exact_tasks(tasks))
+    for (const std::vector<ExactFaceResult>& results : run_exact_tasks(tasks, nullptr, nullptr, params.exact_worker))
       for (const ExactFaceResult& r : results)
         report.naive_unresolved += r.timed_out || r.failed;
     report.naive_ms = ms_since(start);

@@ -13,7 +13,8 @@ target_compile_definitions(test_brep
   PRIVATE DEMOLD_SHARED_DIR="${DEMOLD_SHARED_DIR}")
 gtest_discover_tests(test_brep DISCOVERY_TIMEOUT 60)
 
-# The exact path (brep/exact_*.cpp, silhouette_split.cpp, projected_faces.cpp)
+# The exact path (brep/exact_*.cpp, silhouette_split.cpp, and the
+# src/common/projected_faces.cpp its pruning uses)
 # on the labelled parts of datasets/ and on procedural shapes.
 demold_add_test(test_exact
   SOURCES test_exact.cpp test_silhouette.cpp test_projected_faces.cpp

@@ -1,4 +1,4 @@
-// run_exact_checks and run_exact_tasks (src/exact_worker.cpp): the exact
+// run_exact_checks and run_exact_tasks (src/hybrid/exact_worker.cpp): the exact
 // checks in a child process give the same results as in this one, the
 // checks of many solids share one child, each with its own budgets, and a
 // face stuck inside an OCCT boolean past its hard budget is killed without
@@ -10,12 +10,15 @@
 
 #include "brep/prepare.hpp"
 #include "demold/brep.hpp"
-#include "demold/hybrid.hpp"
+#include "demold/exact_worker.hpp"
 #include "labelled_parts.hpp"
 #include "exact_real_parts.hpp"
 
 namespace demold {
 namespace {
+
+// The checks in this process: no worker, no hard budgets.
+const WorkerParams in_process{false};
 
 std::vector<ExactJob> every_face(const PartData& part) {
   std::vector<ExactJob> jobs;
@@ -36,9 +39,8 @@ TEST(ExactWorker, ChildGivesTheResultsOfThisProcess) {
     ExactRunStats isolated_stats, local_stats;
     const std::vector<ExactFaceResult> isolated =
         run_exact_checks(part, lp.direction, params, jobs, &isolated_stats);
-    params.isolate = false;
-    const std::vector<ExactFaceResult> local =
-        run_exact_checks(part, lp.direction, params, jobs, &local_stats);
+    const std::vector<ExactFaceResult> local = run_exact_checks(
+        part, lp.direction, params, jobs, &local_stats, in_process);
     EXPECT_EQ(isolated_stats.children, 1) << name;
     EXPECT_EQ(local_stats.children, 0) << name;
     ASSERT_EQ(isolated.size(), jobs.size());
@@ -98,13 +100,12 @@ TEST(ExactWorker, TasksOfManySolidsShareOneWorker) {
   EXPECT_EQ(children, 1);
   EXPECT_EQ(stats[0].children, 1);
   EXPECT_TRUE(isolated[1].empty());
-  ExactParams local_params = params;
-  local_params.isolate = false;
   for (size_t t = 0; t < tasks.size(); ++t) {
     if (tasks[t].jobs.empty()) continue;
     EXPECT_GT(ms[t], 0) << t;
     const std::vector<ExactFaceResult> local = run_exact_checks(
-        *tasks[t].part, tasks[t].direction, local_params, tasks[t].jobs);
+        *tasks[t].part, tasks[t].direction, params, tasks[t].jobs, nullptr,
+        in_process);
     ASSERT_EQ(isolated[t].size(), local.size());
     for (size_t i = 0; i < local.size(); ++i) {
       SCOPED_TRACE("task " + std::to_string(t) + " face " +
@@ -225,7 +226,7 @@ TEST(ExactWorker, KillsAtThePartBudgetPlusTheFixedOverrun) {
   EXPECT_TRUE(r[0][0].timed_out);
   EXPECT_TRUE(r[0][1].timed_out);  // the part's budget is spent
   EXPECT_EQ(stats[0].killed, 1);
-  const double hard_ms = 1e3 * (params.part_timeout_s + params.overrun_s);
+  const double hard_ms = 1e3 * (params.part_timeout_s + WorkerParams{}.overrun_s);
   EXPECT_GE(ms[0], hard_ms - 50);
   // Well below the proportional margin (2.75 s), with room for a late
   // wake-up on a loaded machine.
