@@ -52,9 +52,9 @@ struct ExactLines::Impl {
     for (int i = 1; i <= faces.Extent(); ++i) {
       const TopoDS_Face& face = TopoDS::Face(faces(i));
       // The boxes of the exact geometry and of the triangulation, and a
-      // deflection more: neither alone encloses every face (a torus of
-      // occt/ec_soapbox-A.stp met 4e-6 mm outside its geometric box, and
-      // a triangulation lies inside a curved surface by the deflection).
+      // deflection more: neither alone encloses every face (a line can meet
+      // a torus a few nm outside its geometric box, and a triangulation
+      // lies inside a curved surface by the deflection).
       Reach& r = reach[static_cast<size_t>(i)];
       r.slack = 10 * (kTolerance + BRep_Tool::Tolerance(face));
       BRepBndLib::Add(face, r.box, false);
@@ -72,8 +72,8 @@ struct ExactLines::Impl {
   // outline: outside their box, or planes it runs parallel to (off them)
   // or crosses outside the range. Most planes of a part lie along d or
   // behind the line's start, and OCCT's classification of the crossing
-  // point in a plane's wires (0.1 ms on a printed circuit board outline of
-  // sparkfun/M.2-E) was most of a free line's cost.
+  // point in a plane's wires (dear on a long outline) is most of a free
+  // line's cost.
   bool cannot_meet(int i, const gp_Lin& line, double until) const {
     const Reach& p = reach[static_cast<size_t>(i)];
     if (p.box.IsOut(line)) return true;
@@ -205,10 +205,11 @@ struct ExactLines::Impl {
   double start, end, perpendicular_offset, max_projection;
   TopTools_IndexedMapOfShape faces;
   // Each face's OCCT intersector, loaded on first need. One per face, not
-  // IntCurvesFace_ShapeIntersector on the whole solid: the same verdicts on
-  // all 131 908 doubtful samples of the real parts along the six
-  // directions, in 17 s instead of 57 s, as planes the line cannot meet
-  // are left out before OCCT classifies a point in their wires.
+  // IntCurvesFace_ShapeIntersector on the whole solid: the same verdicts
+  // (tests/hybrid/test_exact_lines.cpp,
+  // VerdictsAreThoseOfTheWholeSolidsIntersector) in a fraction of the time,
+  // as planes the line cannot meet are left out before OCCT classifies a
+  // point in their wires.
   std::vector<std::unique_ptr<IntCurvesFace_Intersector>> per_face;
   std::vector<Reach> reach;     // per face id
   std::vector<double> offsets;  // per face id, -1 until offset_of
@@ -228,10 +229,9 @@ LineVerdict ExactLines::verdict(const DoubtfulSample& s) {
     // A mesh point (the centroid standing in for a region no sample
     // reached) lies off a curved surface by up to the deflection: its line
     // starts from its foot on the exact surface, if that is inside the
-    // face and faces the line's way (sparkfun/Tactal_Switch_THRU along
-    // +x: of 16 faces whose lines did not all agree, 14 failed only
-    // there). A shadow probe whose foot falls outside the face tries its
-    // fallback, by its polygon's centroid.
+    // face and faces the line's way (tests/hybrid/test_exact_lines.cpp,
+    // AMeshPointOffACurvedFaceStartsOnItsFoot). A shadow probe whose foot
+    // falls outside the face tries its fallback, by its polygon's centroid.
     if (!s.exact_point && !impl_->project(s.face, s.point, point, normal) &&
         !(s.has_fallback && impl_->project(s.face, s.fallback, point, normal)))
       return LineVerdict::kUnsure;

@@ -85,8 +85,9 @@ TopoDS_Shape mid_face(ExactContext& ctx, const TopoDS_Face& face, double t) {
   // the thickness out of an inner point. The thick solid (offset_body)
   // was the first choice here, but where OCCT builds it inside-out, cuts
   // of the reversed solid leave it whole where sweeps cover it (a cylinder
-  // of sparkfun/Power_Jack_PTH.step came out free where every ray is
-  // blocked), and its solid-by-solid cuts cost several times more.
+  // comes out free where every ray is blocked: tests/brep/
+  // test_perpendicular.cpp, PowerJackRodStripIsWalledIn), and its
+  // solid-by-solid cuts cost several times more.
   const Vec3 want = q + n * (0.5 * t);
   const TopoDS_Vertex probe =
       BRepBuilderAPI_MakeVertex(gp_Pnt(want.x, want.y, want.z));
@@ -126,37 +127,32 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
   objects.Append(body);
   // Along +d the body meets O where faces facing -d lie above it.
   // Only faces that, seen along d, come near the face's outline can reach
-  // its body (on occt/Bottom.brep along y, a wall's box met 91 sweeps).
+  // its body (a wall's box alone can meet most of a part's sweeps).
   const TopTools_ListOfShape up = ctx.shadow_tools(
       box, Orientation::kNegative, id, k, nullptr, ExactContext::Prune::kNear);
   const TopTools_ListOfShape down = ctx.shadow_tools(
       box, Orientation::kPositive, id, k, nullptr, ExactContext::Prune::kNear);
   // The body stands out of the face by its thickness, so a free strip that
   // wide along the face's edge comes from how the body ends there, not
-  // from the part: chamfers of sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp held
-  // both ways came out 3 % free along x, where every ray and every line
-  // from them is blocked. So a free piece no wider than the thickness (by
-  // twice its area over its perimeter) is no free part, while the strips
-  // make at most a twentieth of the face: on a narrow face they are most of
-  // it (M.2-E's walls). Wider pieces count whatever their share: occt/
-  // r0901_ec.stp face 116 along z, 2468 mm2, has 0.6 % and 1.4 % free
-  // along +z and -z, columns every OCCT line confirms, which a rule by
-  // share alone (up to the thickness x the perimeter over the area, 3.6 %
-  // there) threw away.
+  // from the part (a chamfer held both ways comes out a few % free:
+  // tests/brep/test_perpendicular.cpp, ChamferHeldBothWaysHasNoFreeStrip).
+  // So a free piece no wider than the thickness (by twice its area over its
+  // perimeter) is no free part, while the strips make at most a twentieth
+  // of the face: on a narrow face they are most of it. Wider pieces count
+  // whatever their share: on a large wall a free column of 1 % is real,
+  // and a rule by share alone throws it away
+  // (FreePiecesWiderThanTheBodyCountOnALargeWall).
   //
   // Nor is a piece that lies inside the part: where the next face folds
   // back over this one at a small angle θ (an acute concave edge), the
   // mid-surface, half the thickness out, runs into the next face's material
   // for (t/2)/tan θ from the edge, and no sweep covers the inside of the
-  // part. On sparkfun/Power_Jack_PTH.step along x, faces 96 and 99 beside
-  // edges of 18° and 5° came out 2.7 % and 23 % free in such strips (0.032
-  // and 0.126 mm wide), Screw_Terminal_3.5mm_2P_Black's chamfers 97 and 119
-  // (12.5°) 3 %; every ray and every line from their samples is blocked.
-  // On a face with such an edge (a fold-back of 60° or less, from the face
+  // part: such strips come out free where every ray and every line from the
+  // face's samples is blocked (tests/brep/test_perpendicular.cpp,
+  // StripOfTheBodyInsideThePartIsNotFree). On a face with such an edge (a fold-back of 60° or less, from the face
   // graph), a piece up to 10 thicknesses wide (θ of 3° or more) whose inner
   // point OCCT classifies inside the solid is dropped. (Classifying every
-  // free piece, on every face, took the exact path on IDC-Header_2x20 along
-  // -z from all 762 faces in 10 s to 300.)
+  // free piece, on every face, makes the exact path many times slower.)
   const bool acute_edge = ctx.has_concave_edge_over(id, 300);
   auto inside_part = [&](const TopoDS_Face& piece) {
     Vec3 x, n;

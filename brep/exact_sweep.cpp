@@ -79,9 +79,8 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   objects.Append(swept);
   // Only faces that, seen along d, overlap the piece can reach into its
   // sweep and divide it (a face beside the sweep at most touches its
-  // walls), and only in front of it along the sweep. On a torus of
-  // occt/Bottom.brep spanning the part, splitting by every face in the
-  // sweep's box took 28 s.
+  // walls), and only in front of it along the sweep: a split by every face
+  // in the sweep's box of a face spanning the part takes many seconds.
   for (FaceId g = 1; g <= ctx.face_count(); ++g)
     if (g != id && !ctx.face_box(g).IsOut(box) &&
         ctx.may_overlap_along_d(id, g, sign > 0 ? +1 : -1, sign > 0 ? +1 : -1))
@@ -103,15 +102,12 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
   // The face's other pieces are sheets of ∂O too, and the cells lie wholly
   // inside or outside O only if every sheet in the sweep divides it: the
   // far half of a bore across d cuts off the near half's sweep, whatever
-  // else does. On occt/r0901_ec.stp along +z (face 3, a 46 mm bore through
-  // a 2.5 mm plate), the 24 other faces in its sweep split off nothing, and
-  // the one cell ran from the bore to the far end: type 2, on that bore and
-  // ten more dual cylinders of the part. They are added only to a split
+  // else does (tests/brep/test_exact.cpp,
+  // TheFarHalfOfABoreCutsOffTheNearHalfsSweep). They are added only to a split
   // that found type 2: more sheets can only part cells, but a piece beside
   // this one meets its sweep's wall tangentially along their silhouette,
-  // which OCCT's splitter does not always survive (a B-spline of
-  // occt/ec_soapbox-A.stp along +y came out one cell with its neighbour
-  // piece in, and apart without it).
+  // which OCCT's splitter does not always survive (a B-spline piece can
+  // come out one cell with its neighbour piece in, and apart without it).
   const std::vector<SilhouettePiece>& own = ctx.pieces(id);
   bool more = false;
   for (size_t j = 0; j < own.size(); ++j) {
@@ -131,8 +127,8 @@ int inaccessible_type(ExactContext& ctx, FaceId id, size_t k) {
 }
 
 // Eq. 2 for the pieces `ks` under its own share of the face's budget: the
-// split of a sweep by the faces in it is the dearest step (28 s for a torus
-// spanning occt/Bottom.brep), and it only tells type 1 from type 2 of a face
+// split of a sweep by the faces in it is the dearest step (many seconds for
+// a face spanning the part), and it only tells type 1 from type 2 of a face
 // whose class is already known. Type 2 when any piece is; when the share
 // runs out first the type is unknown (-1), and so it is where an OCCT
 // operation of it fails (-2): the hybrid mode keeps the rays' type, and the
@@ -164,8 +160,9 @@ int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
     ctx.check_deadline();  // the face's own budget: a timeout of the face
     type = -1;
   } catch (const ExactFailure&) {
-    // The class stands without its type (the split of Eq. 2 fails where the
-    // cut did on sparkfun/Tactal_Switch_THRU_12mmx12mmx8mm_Black.stp).
+    // The class stands without its type (the split of Eq. 2 can fail where
+    // the cut did not; tests/hybrid/test_hybrid.cpp keeps such a face's
+    // class, TypeTimeoutKeepsTheExactClassAndTheRaysType).
     type = -2;
   }
   ctx.set_deadline(face_deadline);
@@ -178,8 +175,8 @@ int inaccessible_type_within_budget(ExactContext& ctx, FaceId id,
 // sheet of the part's boundary across the whole of their sweep, in front of
 // them, with the part just behind it: every path from the pieces to the far
 // end of their sweep crosses G, into the part. The sweep is cut off: type 1.
-// (The split costs 130-190 ms a face on sparkfun/Power_Jack_PTH.step, the
-// extra cut, where one is needed, 5-30 ms.) `steps`: the cuts that emptied
+// (The split costs far more than the extra cut, where one is needed:
+// tests/brep/test_exact.cpp, CoveredFacesNeedNoSplit.) `steps`: the cuts that emptied
 // the pieces, of total area `area`; `tol`: the emptiness tolerance.
 bool covered_by_one_sheet(ExactContext& ctx,
                           const TopTools_ListOfShape& objects,
@@ -212,8 +209,8 @@ int classify_directed_pieces(ExactContext& ctx, FaceId id,
                                   ? Orientation::kNegative
                                   : Orientation::kPositive;
   // All pieces of one orientation are cut together: one boolean per sweep
-  // instead of one per sweep and piece (a B-spline face of occt/Bottom.brep
-  // has 53 pieces, most under the same sweeps).
+  // instead of one per sweep and piece (a B-spline face can have tens of
+  // pieces, most under the same sweeps).
   Bnd_Box box;
   TopoDS_Compound group;
   BRep_Builder builder;

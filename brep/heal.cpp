@@ -141,7 +141,7 @@ void fix_solid(const TopoDS_Shape& solid, HealedSolid& out) {
 
 HealedSolid heal_solid(const TopoDS_Shape& solid, bool heal) {
   // Check first: most solids of real files are valid, and ShapeFix costs
-  // about twice the check (M.2-E: 517 ms against 254). Only a solid that
+  // about twice the check. Only a solid that
   // fails is healed, then checked again.
   HealedSolid out;
   out.shape = solid;

@@ -2,8 +2,8 @@
 // whose silhouette has no closed form (B-splines, tori seen across their
 // axis...): marching squares on n.d over a grid, each crossing refined on the
 // surface itself. silhouette_split cuts the face along these curves in one
-// split, where a bisection along iso-lines needed hundreds (occt/Bottom.brep
-// along +y: 1 248 pieces of 120 B-spline faces, 7 s).
+// split, where a bisection along iso-lines needs hundreds of pieces
+// (tests/brep/test_silhouette.cpp, BSplineBumpIsCutAlongItsSilhouetteCurve).
 #include <BRepTools.hxx>
 #include <cmath>
 #include <limits>

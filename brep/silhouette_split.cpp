@@ -41,18 +41,17 @@ namespace {
 
 constexpr int kMaxDepth = 9;
 // n.d samples per side of a piece's UV box. A piece has no mesh nodes to
-// add: with 7, one cut of occt/Bottom.brep face 64 along +y left a piece
-// labelled positive of which 1.16 mm2 in 19.9 faces the other way.
+// add: a coarser grid labels a piece positive of which a part faces the
+// other way.
 constexpr int kGrid = 15;
 constexpr int kFaceGrid = 11;      // on a whole face (with its mesh nodes)
 constexpr int kContourCells = 32;  // grid of silhouette_contours, per side
 constexpr size_t kFewPieces = 6;   // of a bisection, before the contours
 // Cuts deep of that bisection before the contours: a piece still dual three
-// cuts down is most often a curved silhouette being stair-stepped. On every
-// curved face of the 18 real parts along +x, +y and +z, the pieces came out
-// the same (area of each orientation to 0.1 %), and the bisections that gave
-// up split 346 times instead of 900 (occt/Bottom.brep along +y: hybrid's
-// splits 1.54 -> 1.08 s).
+// cuts down is most often a curved silhouette being stair-stepped: giving
+// up there for the contours leaves the area of each orientation the same
+// and splits far fewer times (tests/brep/test_silhouette.cpp,
+// BSplineBumpIsCutAlongItsSilhouetteCurve).
 constexpr int kFewDepth = 3;
 
 Orientation orientation_of(double lo, double hi, double sin_band) {
@@ -178,8 +177,7 @@ bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
   double lo = 0, hi = 0;
   const bool sampled = normal_dot_range(face, d, kGrid, lo, hi);
   // The area is measured on the pieces kept only: a B-spline face's area
-  // costs as much as its split (a quarter of hybrid's time on occt/
-  // Bottom.brep along +y went to areas of pieces split again).
+  // costs as much as its split, and pieces split again would pay it twice.
   SilhouettePiece piece;
   piece.face = face;
   auto keep = [&](Orientation o, bool straddles) {
@@ -213,8 +211,9 @@ bool bisect(const TopoDS_Face& face, const gp_Dir& d, double sin_band,
     // Zero of n.d on [a, b] along one parameter, the other fixed: of the
     // sign changes the scan sees, the one nearest the middle, and none near
     // the ends (slivers would use up the depth). Taking the first change
-    // only, a torus fillet of occt/Bottom.brep whose silhouette starts just
-    // past u = 0 never got its cut at the second one, mid-face.
+    // only, a torus fillet whose silhouette starts just past u = 0 never
+    // gets its cut at the second one, mid-face
+    // (TorusFilletAcrossItsAxisInFewPieces, tests/brep/test_silhouette.cpp).
     auto crossing = [&](bool along_u, double a, double b, double fixed,
                         double& at) {
       constexpr int kScan = 16;
@@ -354,11 +353,10 @@ bool split_at_contours(const TopoDS_Face& face, const gp_Dir& d,
     // areas to 0.1 %.
     for (const TopoDS_Face& part : parts)
       bisect(part, d, sin_band, fuzzy, 0, pieces, 0, face_area_precise);
-    // The pieces must cover the face: a split can lose one (a B-spline of
-    // occt/Bottom.brep, face 51 along +z, a fifth of it within the band,
-    // came out 2.4 mm2 short of its 36.6). Both areas by the adaptive
-    // integration: the default one is off by up to 0.15 % on B-spline faces
-    // (occt/bug33398.step, solid 3, face 126: 8.1069 mm2 for 8.1186).
+    // The pieces must cover the face: a split can lose one (a B-spline face
+    // much of which lies within the band). Both areas by the adaptive
+    // integration: the default one is off by up to 0.15 % on B-spline
+    // faces.
     double covered = 0;
     for (const SilhouettePiece& p : pieces) covered += p.area;
     const double area = face_area_precise(face);
@@ -404,11 +402,11 @@ bool normal_dot_range(const TopoDS_Face& face, const gp_Dir& d, int grid,
         any = true;
       });
   // And the nodes of the face's mesh, on its edges too: a strip past the
-  // silhouette narrower than the grid's spacing holds some (a hole's face of
-  // Power_Jack_PTH.step, face 92 along +z, reaches 0.07 mm below its axis:
-  // taken for negative, its strip facing +z was swept down through the
-  // part's material, and the face came out 6 % free where every OCCT line
-  // from it is blocked).
+  // silhouette narrower than the grid's spacing holds some (a hole's face
+  // that reaches a little below its axis, taken for negative, has its strip
+  // facing +d swept down through the part's material, and comes out free
+  // where every OCCT line from it is blocked: tests/brep/
+  // test_silhouette.cpp, StripsPastTheSilhouetteNarrowerThanTheGrid).
   TopLoc_Location loc;
   const Handle(Poly_Triangulation) mesh = BRep_Tool::Triangulation(face, loc);
   if (!mesh.IsNull() && mesh->HasUVNodes()) {
@@ -436,9 +434,8 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
     p.face = face;
     p.area = face_area_of(face);
     // A plane's normal is the same everywhere, inside the face or not: no
-    // point need be found in it (a grid missed every point of a ring 0.06
-    // mm wide on Power_Jack_PTH.step, face 122, which came out
-    // perpendicular and free instead of facing face 124).
+    // point need be found in it (a grid can miss every point of a thin ring:
+    // tests/brep/test_silhouette.cpp, ThinPlanarRingKeepsItsSide).
     double u0, u1, v0, v1;
     BRepTools::UVBounds(face, u0, u1, v0, v1);
     Vec3 at, n;
@@ -501,8 +498,8 @@ std::vector<SilhouettePiece> silhouette_split(const TopoDS_Face& face,
   // A few iso-line cuts first: where the silhouette runs along or near
   // iso-lines (a torus seen across its axis), they split it exactly and
   // cheaply. Beyond a few pieces the bisection only stair-steps along a
-  // curved silhouette (41 pieces, 0.17 s, for a B-spline fillet of occt/
-  // Bottom.brep along +y), and labels each step by its majority: the
+  // curved silhouette (tens of pieces for a B-spline fillet), and labels
+  // each step by its majority: the
   // silhouette's own curve is cut instead.
   std::vector<SilhouettePiece> few;
   if (bisect(face, d, sin_band, fuzzy, 0, few, kFewPieces)) return few;

@@ -69,11 +69,9 @@ struct Tracer {
     ++layers;
     // Cut short by max_layers in material, the column has no known path to
     // infinity. In free space it is traced on to the next material it
-    // enters. An interval cut short there, taken as escaping, let the flood
-    // out through the 32nd hit of a ray along a row of 21 pins (42 hits
-    // before the wall behind them). Over the 54 exact reference runs, 19
-    // faces exact finds type 1 were type 2 by it (17 of sparkfun/M.2-E.step
-    // along +x, 14 of them pin ends), and 2 of type 2 were right by chance.
+    // enters: an interval cut short there, taken as escaping, lets the flood
+    // out through a ray along a row of many pins, and a type 1 face comes
+    // out type 2.
     if (layers >= max_layers && in_material) done = true;
     if (layers >= 2 * max_layers) cut_short();
   }
@@ -169,9 +167,9 @@ class Sweep {
     // The face is fully inaccessible: a column that runs straight out of
     // the sweep is one whose sample the class did not count (a wire sample
     // off the face's edge, a sample held back), and no path of the face's
-    // own free space. Linked in, it made the face type 2: over 54 exact
-    // reference runs, exact found type 1 on 295 of the 309 positive and
-    // negative faces the rays called type 2.
+    // own free space. Linked in, it makes a type 1 face type 2
+    // (tests/classify/test_inaccessible_type.cpp,
+    // AColumnThatRunsOutIsNoPathOfTheFace).
     size_t kept = 0;
     for (size_t c = 0; c < n; ++c) {
       const Interval a = start(c);
@@ -355,10 +353,9 @@ void inset_wire_columns(std::vector<SweepColumn>& columns,
 // k-th nearest is nearer than any cell farther out. With four points a
 // cell the first ring mostly holds the k = 8 nearest, and each point keeps
 // its k best so far in a small sorted array. (The search it replaced, two
-// points a cell and an nth_element per ring, gave the same links in 1.6-2.4
-// times the time, and most of the floods' samples in a profile: the sweeps
-// of Screw_Terminal_3.5mm_2P_Black along +x took 15.9 ms with it, 11.1 ms
-// now.)
+// points a cell and an nth_element per ring, gave the same links in about
+// twice the time; tests/classify/test_inaccessible_type.cpp,
+// NearestNeighbours, pins the links.)
 std::vector<std::vector<uint32_t>> nearest_neighbours(
     const std::vector<std::pair<double, double>>& q, size_t k) {
   const size_t n = q.size();

@@ -82,8 +82,8 @@ struct SweepJob {
 /// rays per layer, and each job's flood then traces its columns further,
 /// one ray at a time, only where a neighbour's interval reaches past what
 /// is known (a trace through every layer of every column, one ray at a
-/// time, took 420 of the 526 ms of the rays' classification of
-/// sparkfun/M.2-E.step along +x). The floods run in parallel (oneTBB).
+/// time, would be most of the rays' classification time on a part with
+/// many inaccessible faces). The floods run in parallel (oneTBB).
 std::vector<int> inaccessible_types(const RayScene& scene,
                                     const TaggedMesh& mesh,
                                     const std::vector<SweepJob>& jobs);

@@ -2,10 +2,9 @@
 //
 // Why: on the machines measured here a page fault costs microseconds (the
 // VM's paging is paravirtualised), and the classification builds its ray
-// bundles and sample records in fresh memory. On mfcad/1-1-3-3-3-23.step
-// (+x) the fast path's rays and classification took 42 ms, 25 of them
-// faulting in the pages of a few vectors, against 19-28 ms on huge pages;
-// the whole `analyze` 260 ms against 200-220 ms. Debian's kernels have
+// bundles and sample records in fresh memory: on small parts, faulting in
+// the pages of a few vectors can be half the fast path's time (benchmarks
+// in docs/benchmarks/). Debian's kernels have
 // transparent huge pages on `madvise`, and glibc (2.36) advises its heap only
 // when the environment says so at start-up (GLIBC_TUNABLES), too late for a
 // process to choose: this reserves a stretch of the heap and advises it.

@@ -18,7 +18,8 @@ struct SupervisorParams {
   /// The reader's name for the read stage ("STEP reader").
   std::string reader = "file reader";
   /// Seconds the reading stages (read, heal, check) may take from the
-  /// start; 0: no limit. Default 60 (the largest real parts read in 2 s).
+  /// start; 0: no limit. Default 60, far above what a sound file of a
+  /// molded part takes to read.
   double read_timeout_s = 60;
   /// Seconds the whole command may take; 0: no limit.
   double timeout_s = 0;

@@ -116,9 +116,8 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       // beside f, or its box's corner over f, casts no shadow on it. Only a
       // face whose triangles overlap f's, seen along d, and lie in front of
       // them, can. By any depth: the shadows the rays miss are thinner than
-      // the deflection (0.04 mm along an edge of r0901_ec.stp face 45, +y,
-      // cast by a torus 10 mm away), and of 429 faces sent for boxes alone,
-      // exact changed 4.
+      // the deflection (tests/hybrid/test_hybrid.cpp,
+      // ThinOccluderOnlyWhereItsTrianglesHangOverTheFace).
       const FaceId gid = static_cast<FaceId>(j + 1);
       const double depth = 1e-7 * size;
       for (const int toward : {+1, -1}) {
@@ -175,12 +174,11 @@ bool hybrid_sends(const FaceAccess& f) {
   if (!f.ambiguous || f.lines_confirmed > 0) return false;
   // On a face the rays find fully accessible, inside_hit means only that
   // some samples started inside the part and were held back, or decided by
-  // a cast from closer: every other sample is free. Over 48 reference runs
-  // exact agreed on all 229 such faces it resolved (a shadow hidden in the
+  // a cast from closer: every other sample is free. A shadow hidden in the
   // held samples alone would be thinner than a deflection: thin_occluder
   // still marks the face under such a lip, and the lines from its shadow
-  // probes or the sweeps decide it). Sending them cost 5 % of the
-  // exact time, spent on faces that need every cut.
+  // probes or the sweeps decide it (tests/hybrid/test_hybrid.cpp,
+  // InsideHitAloneSendsOnlyFacesNotFullyAccessible).
   const bool free = f.access == Access::kFullyAccessible;
   for (const std::string& why : f.ambiguity) {
     if (why == "small_face") continue;
@@ -196,9 +194,9 @@ namespace {
 // wire_only too, on a face fully (in)accessible: the wire samples the
 // interior overrode must be wrong (DoubtfulSample::overridden). Not on a
 // partial face: there the lines of its free side may start by the
-// silhouette or a rim, where a free line proves no free area (occt/r103ec
-// along +x and +y, faces 61 and 48, cylinders in holes: every line agreed
-// with the rays, and exact finds them fully inaccessible).
+// silhouette or a rim, where a free line proves no free area (a cylinder
+// in a hole: every line agrees with the rays, and exact finds it fully
+// inaccessible).
 // thin_occluder too, on a face with shadow probes (mark_thin_occluders):
 // the points where a thin face overlaps it, seen along d. few_samples too,
 // on a face fully inaccessible: the few free samples taken as none must be
@@ -222,12 +220,11 @@ bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
 // unsure: nothing tells). A free line with only blocked ones or ones off
 // the face around it stands alone: it runs along a face of the part and
 // slips past it (OCCT's intersector finds no point on a line that lies in
-// a face: sparkfun/MagJack_PoE_RJ45.step along +x, slot walls whose edge
-// lies on the side plane), or it is tangent to its own face at the
-// silhouette. Over the 54 reference runs such lines sent 41 fully
-// inaccessible faces to the sweeps, and exact found all 41 fully
-// inaccessible. Where the rays miss a real free patch, lines beside the
-// free one are free too (it is wider than 2 spread).
+// a face, such as a slot wall whose edge lies on the side plane), or it is
+// tangent to its own face at the silhouette. Where the rays miss a real
+// free patch, lines beside the free one are free too (it is wider than 2
+// spread). Pinned by tests/hybrid/test_exact_lines.cpp
+// (AFreeLineBesideFreeOnesSendsTheFace, AFreeLineAloneOnARealPartSendsNoFace).
 bool free_around(ExactLines& lines, const DoubtfulSample& s, double spread,
                  int& cast) {
   const Vec3 d = normalized(s.direction);
@@ -276,23 +273,21 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
 // strip along its silhouette lies on one of them, and is decided, as there,
 // along that piece's way (+d or -d), from the face itself
 // (DoubtfulSample::by_normal). As a perpendicular one, its line ignored the
-// face and was not followed past it: on occt/r0901_ec.stp along +y, lines
-// from such samples of 8 cylinders and spheres came out free where the
-// face curves into them, and exact finds all 8 fully inaccessible. Other
-// dual surfaces (B-splines) are split numerically into directed pieces, a
-// piece left straddling labelled by its majority: their strip samples too.
-// On occt/Bottom.brep along +x and -x, five fillet patches partial only by
-// their strips (free either way) had every free line blocked so, and exact
-// finds all five fully inaccessible. Over 42 runs (7 parts x 6
-// directions) 68 fewer faces went to the sweeps (534 -> 466); 13 faces
-// moved to exact's class, none away from it but by the part budget.
+// face and was not followed past it, and came out free where the face
+// curves into the line, where exact finds the face fully inaccessible.
+// Other dual surfaces (B-splines) are split numerically into directed
+// pieces, a piece left straddling labelled by its majority: their strip
+// samples too. Pinned by tests/hybrid/test_exact_lines.cpp
+// (AStripSampleOfADualCylinderIsDecidedAsItsPiece,
+// StripSamplesOfDualCylindersAndSpheresConfirmThem,
+// StripSamplesOfDualBSplinesAreDecidedAsTheirPieces).
 DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   DoubtfulSample q = s;
   q.by_normal = s.both_ways && f.orientation == Orientation::kDual;
   // A shadow probe of a dual face (B-spline ones too) is a mesh point: by
-  // the silhouette its exact foot can lie on the piece swept the other way.
-  // On r0901_ec.stp +y, faces 181 and 338 were sent for such probes alone
-  // ("faces away", unsure), and exact finds both fully accessible.
+  // the silhouette its exact foot can lie on the piece swept the other way,
+  // where its line would face away from the face (unsure) and send a face
+  // exact finds fully accessible.
   if (s.shadow_probe && f.orientation == Orientation::kDual) q.by_normal = true;
   return q;
 }
@@ -377,12 +372,9 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // A partial face whose free side is its smaller one (type_if_blocked):
     // where a line blocks every free sample, no sample of it is free, and
     // it is fully inaccessible, of the type its sweeps give (type 2 still
-    // goes to the sweeps, below). Six runs that sent 96 partial faces
-    // (Bottom.brep +y, r0901_ec.stp +y, r103ec.stp +x, bug33398.step +y,
-    // MagJack_PoE_RJ45.step +x, Tactal_Switch +x): 28 had their free sides
-    // blocked so, and exact found all 28 fully inaccessible; of the partial
-    // faces exact kept partial, none. Not on a face with a piece no ray
-    // probes, nor one that curves into its own rays.
+    // goes to the sweeps, below; tests/hybrid/test_exact_lines.cpp,
+    // APartialFaceWhoseFreeSamplesLinesBlockIsType1). Not on a face with a
+    // piece no ray probes, nor one that curves into its own rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
         !has_reason(f, "unsampled_piece") && !has_reason(f, "curved_in_band")) {
       int blocked = 0;

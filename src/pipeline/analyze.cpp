@@ -94,12 +94,9 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   }
   // Three passes over the solids: the rays of all, then the exact checks of
   // all in one worker process, then the summaries and features. One worker
-  // forks once per part, not once per solid. Beside a bench-compare run
-  // (patient exact workers on the other core), solid by solid, the rays of
-  // the solids after one with exact checks ran 3x slower
-  // (2x20_P2.54mm_Socket_SMD_RA.stp +y, 21 solids: BVH, rays and
-  // classification 750 ms against 230 ms in fast mode); idle, or beside
-  // another analyze, both orders cost the same.
+  // forks once per part, not once per solid: after a fork every page the
+  // parent writes first costs a fault, and run solid by solid, the rays of
+  // the solids after one with exact checks ran slower on a loaded machine.
   const size_t n = loaded.solids.size();
   report.solids.resize(n);  // no reallocation: each scene holds its mesh
   std::vector<std::unique_ptr<RayScene>> scenes(n);

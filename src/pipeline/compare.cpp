@@ -173,9 +173,8 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   // One pass per mode over all solids, as analyze_file runs its stages, so
   // that no mode is timed in the wake of another. Each exact check forks a
   // worker, and after a fork every page the parent writes first costs a
-  // fault: run solid by solid, the exact run's forks slowed the next
-  // solid's rays (2x20_P2.54mm_Socket_SMD_RA, 21 solids: fast 684 ms here
-  // against 200 ms in `analyze --mode fast`).
+  // fault: run solid by solid, the exact run's forks would slow the next
+  // solid's rays, and fast mode's time would not be its own.
   struct SolidRun {
     AccessResult fast, hybrid, exact;
     double fast_ms = 0;

@@ -57,8 +57,7 @@ TEST(InaccessibleType, OneArmOverTheFloorCutsItsSweepOff) {
 // A column that runs straight out of the sweep belongs to a sample the face's
 // class did not count (here one just past the floor's edge, where an offset
 // wire sample lands): it is no path of the floor's free space, and must not
-// make the floor type 2. It did, on 223 faces of 54 reference runs that the
-// exact path finds type 1.
+// make the floor type 2 (the exact path finds such a floor type 1).
 TEST(InaccessibleType, AColumnThatRunsOutIsNoPathOfTheFace) {
   const PartData part = extruded_part(notch(), 20);
   const RayScene scene(part.mesh);
