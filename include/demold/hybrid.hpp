@@ -74,7 +74,7 @@ void mark_thin_occluders(const PartData& part, AccessResult& access);
 /// Adds "edge_partial" to every partially accessible face whose accessible
 /// fraction is below 0.05 or above 0.95: the rays' verdict then rests on a
 /// few samples at the face's edges, where fast and exact disagree most
-/// (scripts/bench-compare). apply_exact runs it in
+/// (scripts/bench-compare.sh). apply_exact runs it in
 /// hybrid and exact modes.
 void mark_edge_partials(AccessResult& access);
 

@@ -29,8 +29,11 @@ struct ReferenceParams {
   /// (trimmed faces filling little of their UV box). Default 4.
   int max_refinements = 4;
   /// Half-width of the perpendicular band, degrees: |n.d| <= sin(band) is a
-  /// perpendicular point, free when either way along d is free. Default 0.5
-  /// (AccessParams::perpendicular_band_deg).
+  /// perpendicular point, free when either way along d is free. The
+  /// reference's own (`demold reference --band`), shares nothing with the
+  /// analysis's band; its default 0.5 is the same as
+  /// AccessParams::perpendicular_band_deg's, so that by default both judge
+  /// the same points perpendicular.
   double perpendicular_band_deg = 0.5;
   /// A point is kept only this far (3D, mm) from every edge of its face:
   /// max(margin_tolerances x the largest tolerance of the edges of the face
