@@ -11,6 +11,7 @@
 #include "brep/prepare.hpp"
 #include "demold/brep.hpp"
 #include "demold/exact_worker.hpp"
+#include "demold/hybrid.hpp"
 #include "labelled_parts.hpp"
 #include "exact_real_parts.hpp"
 
