@@ -116,9 +116,8 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       // beside f, or its box's corner over f, casts no shadow on it. Only a
       // face whose triangles overlap f's, seen along d, and lie in front of
       // them, can. By any depth: the shadows the rays miss are thinner than
-      // the deflection (0.04 mm along an edge of r0901_ec.stp face 45, +y,
-      // cast by a torus 10 mm away), and of 429 faces sent for boxes alone,
-      // exact changed 4.
+      // the deflection (tests/hybrid/test_hybrid.cpp,
+      // ThinOccluderOnlyWhereItsTrianglesHangOverTheFace).
       const FaceId gid = static_cast<FaceId>(j + 1);
       const double depth = 1e-7 * size;
       for (const int toward : {+1, -1}) {
@@ -171,22 +170,15 @@ void mark_edge_partials(AccessResult& access) {
       add_reason(f, "edge_partial");
 }
 
-void check_mode(const std::string& mode) {
-  if (mode != "fast" && mode != "exact" && mode != "hybrid")
-    throw Error(ExitCode::kBadOption,
-                "unknown mode '" + mode + "' (fast, exact or hybrid)");
-}
-
 bool hybrid_sends(const FaceAccess& f) {
   if (!f.ambiguous || f.lines_confirmed > 0) return false;
   // On a face the rays find fully accessible, inside_hit means only that
   // some samples started inside the part and were held back, or decided by
-  // a cast from closer: every other sample is free. Over 48 reference runs
-  // exact agreed on all 229 such faces it resolved (a shadow hidden in the
+  // a cast from closer: every other sample is free. A shadow hidden in the
   // held samples alone would be thinner than a deflection: thin_occluder
   // still marks the face under such a lip, and the lines from its shadow
-  // probes or the sweeps decide it). Sending them cost 5 % of the
-  // exact time, spent on faces that need every cut.
+  // probes or the sweeps decide it (tests/hybrid/test_hybrid.cpp,
+  // InsideHitAloneSendsOnlyFacesNotFullyAccessible).
   const bool free = f.access == Access::kFullyAccessible;
   for (const std::string& why : f.ambiguity) {
     if (why == "small_face") continue;
@@ -202,9 +194,9 @@ namespace {
 // wire_only too, on a face fully (in)accessible: the wire samples the
 // interior overrode must be wrong (DoubtfulSample::overridden). Not on a
 // partial face: there the lines of its free side may start by the
-// silhouette or a rim, where a free line proves no free area (occt/r103ec
-// along +x and +y, faces 61 and 48, cylinders in holes: every line agreed
-// with the rays, and exact finds them fully inaccessible).
+// silhouette or a rim, where a free line proves no free area (a cylinder
+// in a hole: every line agrees with the rays, and exact finds it fully
+// inaccessible).
 // thin_occluder too, on a face with shadow probes (mark_thin_occluders):
 // the points where a thin face overlaps it, seen along d. few_samples too,
 // on a face fully inaccessible: the few free samples taken as none must be
@@ -228,12 +220,11 @@ bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
 // unsure: nothing tells). A free line with only blocked ones or ones off
 // the face around it stands alone: it runs along a face of the part and
 // slips past it (OCCT's intersector finds no point on a line that lies in
-// a face: sparkfun/MagJack_PoE_RJ45.step along +x, slot walls whose edge
-// lies on the side plane), or it is tangent to its own face at the
-// silhouette. Over the 54 reference runs such lines sent 41 fully
-// inaccessible faces to the sweeps, and exact found all 41 fully
-// inaccessible. Where the rays miss a real free patch, lines beside the
-// free one are free too (it is wider than 2 spread).
+// a face, such as a slot wall whose edge lies on the side plane), or it is
+// tangent to its own face at the silhouette. Where the rays miss a real
+// free patch, lines beside the free one are free too (it is wider than 2
+// spread). Pinned by tests/hybrid/test_exact_lines.cpp
+// (AFreeLineBesideFreeOnesSendsTheFace, AFreeLineAloneOnARealPartSendsNoFace).
 bool free_around(ExactLines& lines, const DoubtfulSample& s, double spread,
                  int& cast) {
   const Vec3 d = normalized(s.direction);
@@ -282,23 +273,21 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
 // strip along its silhouette lies on one of them, and is decided, as there,
 // along that piece's way (+d or -d), from the face itself
 // (DoubtfulSample::by_normal). As a perpendicular one, its line ignored the
-// face and was not followed past it: on occt/r0901_ec.stp along +y, lines
-// from such samples of 8 cylinders and spheres came out free where the
-// face curves into them, and exact finds all 8 fully inaccessible. Other
-// dual surfaces (B-splines) are split numerically into directed pieces, a
-// piece left straddling labelled by its majority: their strip samples too.
-// On occt/Bottom.brep along +x and -x, five fillet patches partial only by
-// their strips (free either way) had every free line blocked so, and exact
-// finds all five fully inaccessible. Over 42 runs (7 parts x 6
-// directions) 68 fewer faces went to the sweeps (534 -> 466); 13 faces
-// moved to exact's class, none away from it but by the part budget.
+// face and was not followed past it, and came out free where the face
+// curves into the line, where exact finds the face fully inaccessible.
+// Other dual surfaces (B-splines) are split numerically into directed
+// pieces, a piece left straddling labelled by its majority: their strip
+// samples too. Pinned by tests/hybrid/test_exact_lines.cpp
+// (AStripSampleOfADualCylinderIsDecidedAsItsPiece,
+// StripSamplesOfDualCylindersAndSpheresConfirmThem,
+// StripSamplesOfDualBSplinesAreDecidedAsTheirPieces).
 DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   DoubtfulSample q = s;
   q.by_normal = s.both_ways && f.orientation == Orientation::kDual;
   // A shadow probe of a dual face (B-spline ones too) is a mesh point: by
-  // the silhouette its exact foot can lie on the piece swept the other way.
-  // On r0901_ec.stp +y, faces 181 and 338 were sent for such probes alone
-  // ("faces away", unsure), and exact finds both fully accessible.
+  // the silhouette its exact foot can lie on the piece swept the other way,
+  // where its line would face away from the face (unsure) and send a face
+  // exact finds fully accessible.
   if (s.shadow_probe && f.orientation == Orientation::kDual) q.by_normal = true;
   return q;
 }
@@ -383,12 +372,9 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // A partial face whose free side is its smaller one (type_if_blocked):
     // where a line blocks every free sample, no sample of it is free, and
     // it is fully inaccessible, of the type its sweeps give (type 2 still
-    // goes to the sweeps, below). Six runs that sent 96 partial faces
-    // (Bottom.brep +y, r0901_ec.stp +y, r103ec.stp +x, bug33398.step +y,
-    // MagJack_PoE_RJ45.step +x, Tactal_Switch +x): 28 had their free sides
-    // blocked so, and exact found all 28 fully inaccessible; of the partial
-    // faces exact kept partial, none. Not on a face with a piece no ray
-    // probes, nor one that curves into its own rays.
+    // goes to the sweeps, below; tests/hybrid/test_exact_lines.cpp,
+    // APartialFaceWhoseFreeSamplesLinesBlockIsType1). Not on a face with a
+    // piece no ray probes, nor one that curves into its own rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
         !has_reason(f, "unsampled_piece") && !has_reason(f, "curved_in_band")) {
       int blocked = 0;
@@ -491,14 +477,14 @@ struct SentFaces {
 // Before the checks: the marks, hybrid's lines, and the faces to send, in
 // the order they are checked.
 SentFaces select_faces(const PartData& part, AccessResult& access,
-                       const std::string& mode, const ExactParams& params,
+                       Mode mode, const ExactParams& params,
                        ExactStats& stats) {
   SentFaces sent;
   mark_thin_occluders(part, access);
   mark_edge_partials(access);
-  if (mode == "hybrid") confirm_by_lines(part, access, params, stats);
+  if (mode == Mode::kHybrid) confirm_by_lines(part, access, params, stats);
   for (FaceAccess& f : access.faces) {
-    if (mode == "hybrid" && !hybrid_sends(f)) continue;
+    if (mode == Mode::kHybrid && !hybrid_sends(f)) continue;
     sent.faces.push_back(&f);
   }
   // Faces the rays find fully accessible first: if they are wrong there,
@@ -518,13 +504,15 @@ SentFaces select_faces(const PartData& part, AccessResult& access,
   for (FaceAccess* f : sent.faces)
     sent.task.jobs.push_back(
         {f->id, &f->occluders,
-         mode == "hybrid" && f->access == Access::kFullyInaccessible
+         mode == Mode::kHybrid && f->access == Access::kFullyInaccessible
              ? f->inaccessible_type
              : 0});
   sent.task.part = &part;
   sent.task.direction = access.direction;
   // The lines' time comes out of the part's budget.
   sent.task.params = params;
+  // One band: the exact path's perpendicular faces are the rays'.
+  sent.task.params.perpendicular_band_deg = access.perpendicular_band_deg;
   if (params.part_timeout_s > 0)
     sent.task.params.part_timeout_s =
         std::max(1e-3, params.part_timeout_s - 1e-3 * stats.lines_ms);
@@ -540,7 +528,8 @@ constexpr int kOverruleMaxLines = 24;
 // stands only if exact lines from the face's samples do not all side with
 // the rays (sweeps_overruled).
 void merge_results(const PartData& part, const Vec3& direction,
-                   const std::string& mode, const ExactParams& params,
+                   double perpendicular_band_deg, Mode mode,
+                   const ExactParams& params,
                    const SentFaces& sent,
                    const std::vector<ExactFaceResult>& results,
                    ExactStats& stats) {
@@ -556,7 +545,7 @@ void merge_results(const PartData& part, const Vec3& direction,
       ++stats.failed;
       add_reason(f, "exact_failed");
     } else {
-      const SweepChange change = mode == "hybrid" && part.solid
+      const SweepChange change = mode == Mode::kHybrid && part.solid
                                      ? sweep_change(f, r)
                                      : SweepChange::kNone;
       if (change != SweepChange::kNone) {
@@ -566,7 +555,8 @@ void merge_results(const PartData& part, const Vec3& direction,
           lines = std::make_unique<ExactLines>(part, lp);
         }
         if (sweeps_overruled(part, *lines, f, change, direction,
-                             kOverruleMaxLines, &stats.lines_cast)) {
+                             kOverruleMaxLines, &stats.lines_cast,
+                             perpendicular_band_deg)) {
           ++stats.overruled;
           add_reason(f, "sweep_overruled");
           continue;
@@ -584,11 +574,11 @@ void merge_results(const PartData& part, const Vec3& direction,
 }  // namespace
 
 std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
-                                    const std::string& mode,
-                                    const ExactParams& params) {
-  check_mode(mode);
+                                    Mode mode,
+                                    const ExactParams& params,
+                                    const WorkerParams& worker) {
   std::vector<ExactStats> stats(solids.size());
-  if (mode == "fast") return stats;
+  if (mode == Mode::kFast) return stats;
   std::vector<SentFaces> sent(solids.size());
   std::vector<ExactTask> tasks;
   std::vector<size_t> task_of(solids.size(), solids.size());
@@ -604,11 +594,12 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
   std::vector<ExactRunStats> run;
   std::vector<double> task_ms;
   const std::vector<std::vector<ExactFaceResult>> results =
-      run_exact_tasks(tasks, &run, &task_ms);
+      run_exact_tasks(tasks, &run, &task_ms, worker);
   for (size_t s = 0; s < solids.size(); ++s) {
     if (task_of[s] == solids.size()) continue;
     const auto start = std::chrono::steady_clock::now();
-    merge_results(*solids[s].part, solids[s].access->direction, mode, params,
+    merge_results(*solids[s].part, solids[s].access->direction,
+                  solids[s].access->perpendicular_band_deg, mode, params,
                   sent[s], results[task_of[s]], stats[s]);
     stats[s].killed = run[task_of[s]].killed;
     stats[s].crashed = run[task_of[s]].crashed;
@@ -618,8 +609,9 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
 }
 
 ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       const std::string& mode, const ExactParams& params) {
-  return apply_exact({{&part, &access}}, mode, params)[0];
+                       Mode mode, const ExactParams& params,
+                       const WorkerParams& worker) {
+  return apply_exact({{&part, &access}}, mode, params, worker)[0];
 }
 
 }  // namespace demold

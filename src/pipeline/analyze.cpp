@@ -10,76 +10,6 @@
 
 namespace demold {
 
-SolidSummary summarize(const AccessResult& access, const FaceGraph& graph) {
-  SolidSummary s;
-  double side_area = 0, blocked_area = 0;
-  for (const FaceAccess& f : access.faces) {
-    ++s.faces;
-    s.area += f.area;
-    switch (f.orientation) {
-      case Orientation::kPositive:
-        ++s.positive;
-        break;
-      case Orientation::kNegative:
-        ++s.negative;
-        break;
-      case Orientation::kPerpendicular:
-        ++s.perpendicular;
-        break;
-      case Orientation::kDual:
-        ++s.dual;
-        break;
-      case Orientation::kUnknown:
-        break;
-    }
-    switch (f.access) {
-      case Access::kFullyAccessible:
-        ++s.fully_accessible;
-        break;
-      case Access::kPartiallyAccessible:
-        ++s.partially_accessible;
-        break;
-      case Access::kFullyInaccessible:
-        ++s.fully_inaccessible;
-        break;
-      case Access::kUnknown:
-        ++s.unknown;
-        break;
-    }
-    switch (f.element) {
-      case Element::kCavity:
-        ++s.cavity;
-        break;
-      case Element::kCore:
-        ++s.core;
-        break;
-      case Element::kCoreCavity:
-        ++s.core_cavity;
-        break;
-      case Element::kSideCore:
-      case Element::kAdditional:
-        ++s.side_core;
-        break;
-      case Element::kUnknown:
-        break;
-    }
-    s.ambiguous += f.ambiguous;
-    if (f.element == Element::kSideCore) side_area += f.area;
-    if (f.access != Access::kUnknown)
-      blocked_area += f.area * (1.0 - f.accessible_fraction);
-  }
-  // Side-core faces joined through the graph, each group one side core.
-  std::vector<FaceId> side;
-  for (const FaceAccess& f : access.faces)
-    if (f.element == Element::kSideCore) side.push_back(f.id);
-  s.side_core_groups = static_cast<int>(graph.components(side).size());
-  if (s.area > 0) {
-    s.side_core_area_share = side_area / s.area;
-    s.undercut_area_share = blocked_area / s.area;
-  }
-  return s;
-}
-
 int side_core_count(const SolidReport& solid) {
   return solid.features.features.empty() ? solid.summary.side_core_groups
                                          : solid.features.side_cores;
@@ -123,7 +53,8 @@ SolidReport analyze_solid(PartData part, const Vec3& direction,
   RayScene scene(out.part.mesh, params.scene);
   classify_solid(out, scene, direction, params);
   enter_stage(Stage::kExact);
-  out.exact = apply_exact(out.part, out.access, params.mode, params.exact);
+  out.exact = apply_exact(out.part, out.access, params.mode, params.exact,
+                          params.exact_worker);
   out.timings.exact = out.exact.ms;
   finish_solid(out, scene, params);
   return out;
@@ -136,12 +67,11 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   report.input = path;
   report.direction = normalized(direction);
   report.params = params;
-  check_mode(params.mode);
   report.mode = params.mode;
   const bool mesh = is_mesh_path(path);
-  if (mesh && params.mode != "fast")
-    throw Error(ExitCode::kBadOption,
-                "--mode " + params.mode +
+  if (mesh && params.mode != Mode::kFast)
+    throw Error(ErrorKind::kBadParameter,
+                std::string("--mode ") + mode_name(params.mode) +
                     " needs a B-rep (STEP, IGES, BREP): '" + path +
                     "' is a mesh, which only --mode fast analyzes");
   LoadResult loaded = mesh ? load_mesh(path, params.load, params.mesh)
@@ -164,12 +94,9 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   }
   // Three passes over the solids: the rays of all, then the exact checks of
   // all in one worker process, then the summaries and features. One worker
-  // forks once per part, not once per solid. Beside a bench-compare run
-  // (patient exact workers on the other core), solid by solid, the rays of
-  // the solids after one with exact checks ran 3x slower
-  // (2x20_P2.54mm_Socket_SMD_RA.stp +y, 21 solids: BVH, rays and
-  // classification 750 ms against 230 ms in fast mode); idle, or beside
-  // another analyze, both orders cost the same.
+  // forks once per part, not once per solid: after a fork every page the
+  // parent writes first costs a fault, and run solid by solid, the rays of
+  // the solids after one with exact checks ran slower on a loaded machine.
   const size_t n = loaded.solids.size();
   report.solids.resize(n);  // no reallocation: each scene holds its mesh
   std::vector<std::unique_ptr<RayScene>> scenes(n);
@@ -184,7 +111,7 @@ AnalysisReport analyze_file(const std::string& path, const Vec3& direction,
   for (SolidReport& r : report.solids) solids.push_back({&r.part, &r.access});
   enter_stage(Stage::kExact);
   const std::vector<ExactStats> exact =
-      apply_exact(solids, params.mode, params.exact);
+      apply_exact(solids, params.mode, params.exact, params.exact_worker);
   for (size_t i = 0; i < n; ++i) {
     report.solids[i].exact = exact[i];
     report.solids[i].timings.exact = exact[i].ms;

@@ -163,25 +163,24 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   report.direction = normalized(direction);
   params.recognize_features = false;
   if (is_mesh_path(path))
-    throw Error(ExitCode::kBadOption,
+    throw Error(ErrorKind::kBadParameter,
                 "compare needs a B-rep (STEP, IGES, BREP): '" + path +
                     "' is a mesh, which has no exact path to compare with");
   LoadResult loaded = load_part(path, params.load);
   if (loaded.solids.empty())
-    throw Error(ExitCode::kInvalidShape, "no solid could be analyzed");
+    throw Error(ErrorKind::kInvalidShape, "no solid could be analyzed");
 
   // One pass per mode over all solids, as analyze_file runs its stages, so
   // that no mode is timed in the wake of another. Each exact check forks a
   // worker, and after a fork every page the parent writes first costs a
-  // fault: run solid by solid, the exact run's forks slowed the next
-  // solid's rays (2x20_P2.54mm_Socket_SMD_RA, 21 solids: fast 684 ms here
-  // against 200 ms in `analyze --mode fast`).
+  // fault: run solid by solid, the exact run's forks would slow the next
+  // solid's rays, and fast mode's time would not be its own.
   struct SolidRun {
     AccessResult fast, hybrid, exact;
     double fast_ms = 0;
   };
   std::vector<SolidRun> runs(loaded.solids.size());
-  params.mode = "fast";
+  params.mode = Mode::kFast;
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
     SolidReport fast =
         analyze_solid(loaded.solids[s], report.direction, params);
@@ -193,7 +192,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   // A mode's exact checks on the rays' result of every solid, in one worker
   // (apply_exact on many solids); each solid's time is its rays' and its
   // checks'.
-  auto run_mode = [&](AccessResult SolidRun::*result, const char* mode,
+  auto run_mode = [&](AccessResult SolidRun::*result, Mode mode,
                       const ExactParams& exact_params, double& ms) {
     std::vector<ExactSolid> solids;
     for (size_t s = 0; s < loaded.solids.size(); ++s) {
@@ -201,7 +200,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       solids.push_back({&loaded.solids[s], &(runs[s].*result)});
     }
     const std::vector<ExactStats> stats =
-        apply_exact(solids, mode, exact_params);
+        apply_exact(solids, mode, exact_params, params.exact_worker);
     for (size_t s = 0; s < loaded.solids.size(); ++s)
       ms += runs[s].fast_ms + stats[s].ms;
     return stats;
@@ -211,10 +210,10 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       with_budgets(params.exact, hybrid_budgets.face_timeout_s,
                    hybrid_budgets.part_timeout_s);
   for (const ExactStats& s :
-       run_mode(&SolidRun::hybrid, "hybrid", hybrid_exact, report.hybrid_ms))
+       run_mode(&SolidRun::hybrid, Mode::kHybrid, hybrid_exact, report.hybrid_ms))
     report.hybrid_sent += s.sent;
   // Exact: every face (the rays are its orientation hints and fall-back).
-  run_mode(&SolidRun::exact, "exact", params.exact, report.exact_ms);
+  run_mode(&SolidRun::exact, Mode::kExact, params.exact, report.exact_ms);
   for (size_t s = 0; s < loaded.solids.size(); ++s) {
     const SolidRun& run = runs[s];
     std::vector<bool> resolved(run.exact.faces.size());
@@ -255,7 +254,7 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       if (!task.jobs.empty()) tasks.push_back(std::move(task));
     }
     const auto start = Clock::now();
-    for (const std::vector<ExactFaceResult>& results : run_exact_tasks(tasks))
+    for (const std::vector<ExactFaceResult>& results : run_exact_tasks(tasks, nullptr, nullptr, params.exact_worker))
       for (const ExactFaceResult& r : results)
         report.naive_unresolved += r.timed_out || r.failed;
     report.naive_ms = ms_since(start);

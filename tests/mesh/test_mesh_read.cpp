@@ -301,7 +301,7 @@ TEST(MeshRead, OpenMeshBoundsNoVolumeButASmallHoleIsAWarning) {
     load_mesh((d / "open.stl").string());
     FAIL() << "an open box loaded";
   } catch (const Error& e) {
-    EXPECT_EQ(e.code(), ExitCode::kNoSolid);
+    EXPECT_EQ(e.kind(), ErrorKind::kNoSolid);
     EXPECT_NE(std::string(e.what()).find("bounds no volume"),
               std::string::npos);
   }
@@ -316,8 +316,8 @@ TEST(MeshRead, OpenMeshBoundsNoVolumeButASmallHoleIsAWarning) {
     load_mesh((d / "junk.stl").string());
     FAIL() << "junk loaded";
   } catch (const Error& e) {
-    EXPECT_TRUE(e.code() == ExitCode::kUnreadableFile ||
-                e.code() == ExitCode::kNoSolid);
+    EXPECT_TRUE(e.kind() == ErrorKind::kUnreadableFile ||
+                e.kind() == ErrorKind::kNoSolid);
   }
 }
 
@@ -341,6 +341,19 @@ TEST(MeshExport, FacePropertiesRoundTripThroughOm) {
   write_tagged_mesh((d / "t.om").string(), p.mesh, {{"twice", doubled}});
   write_tagged_mesh((d / "t.ply").string(), p.mesh, {{"twice", doubled}});
   EXPECT_THROW(write_tagged_mesh((d / "t.obj").string(), p.mesh, {}), Error);
+  // A wrong extension is a bad parameter; a file that cannot be written is a
+  // failed write (exit 10, README "Exit codes"), not a bad option.
+  const auto kind_of = [&](const std::string& path) {
+    try {
+      write_tagged_mesh(path, p.mesh, {});
+    } catch (const Error& e) {
+      return e.kind();
+    }
+    return ErrorKind::kInternal;
+  };
+  EXPECT_EQ(kind_of((d / "t.obj").string()), ErrorKind::kBadParameter);
+  EXPECT_EQ(kind_of((d / "missing" / "t.ply").string()),
+            ErrorKind::kWriteFailed);
   Mesh back;
   OpenMesh::FPropHandleT<int> id, twice;
   back.add_property(id, "face_id");
