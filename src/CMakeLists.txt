@@ -27,6 +27,7 @@ add_library(demold_core STATIC
   results_db.cpp
   screen.cpp
   screen_tools.cpp
+  screening_report.cpp
   side_actions.cpp
   split_regions.cpp
   sweep_overrule.cpp

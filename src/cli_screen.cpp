@@ -72,6 +72,17 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
   c.report->add_option("db", c.report_db, "results database")->required();
   c.report->add_option("--html", c.report_html,
                        "also write a browsable HTML report to this folder");
+  c.report
+      ->add_option("--top", c.report_params.top,
+                   "solids in each ranked list and in the list of faces "
+                   "where fast and exact differ")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  c.report
+      ->add_option("--sort", c.report_params.sort,
+                   "order of the ranked solids, largest first")
+      ->check(CLI::IsMember({"side_cores", "undercut_share", "time"}))
+      ->capture_default_str();
 }
 
 namespace {
@@ -105,10 +116,17 @@ void print_screen_summary(std::ostream& out, const ScreenParams& p,
   if (s.taken > 0) out << ", " << s.taken << " taken by another screener";
   if (s.interrupted) out << ", " << s.not_run << " not run (interrupted)";
   out << ") in " << seconds << " s -> " << p.out << std::endl;
+  if (s.pictures_added + s.pictures_failed > 0)
+    out << "--thumbnails: pictures added for " << s.pictures_added
+        << (s.pictures_added == 1 ? " run" : " runs") << " already done"
+        << (s.pictures_failed ? ", " + std::to_string(s.pictures_failed) +
+                                    " failed (warnings above)"
+                              : std::string())
+        << std::endl;
   if (!p.export_format.empty() && !s.interrupted)
     out << "exported the part table to " << p.out << "." << p.export_format
         << std::endl;
-  if (s.skipped > 0 && s.ok + s.failed == 0 && !p.force)
+  if (s.skipped > 0 && s.ok + s.failed + s.pictures_added == 0 && !p.force)
     std::cerr << "demold: hint: every run was already in " << p.out
               << "; --force redoes them" << std::endl;
 }
@@ -136,7 +154,7 @@ int run_screen_commands(ScreenCommands& c, const std::string& self_exe) {
     return 0;
   }
   if (c.report->parsed()) {
-    std::cout << screening_report(c.report_db);
+    std::cout << screening_report(c.report_db, c.report_params);
     if (!c.report_html.empty())
       std::cout << "\nHTML report: "
                 << write_html_report(c.report_db, c.report_html) << " parts -> "

@@ -20,6 +20,7 @@ struct ScreenCommands {
   std::vector<std::string> merge_inputs;
   std::string report_db;
   std::string report_html;  ///< --html DIR
+  ReportParams report_params;
 };
 
 /// Registers the subcommands on `app`; `c` must outlive parsing.

@@ -31,9 +31,10 @@ void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& o,
   if (bytes.empty()) return;
   create_image_table(db);
   SqliteStatement ids(db.handle(),
-                      "SELECT id FROM part WHERE run_id = ? AND path = ? AND "
-                      "content_hash = ? AND options_key = ? AND id NOT IN "
-                      "(SELECT part_id FROM image)");
+                      "SELECT id FROM part WHERE (?1 = 0 OR run_id = ?1) AND "
+                      "path = ?2 AND content_hash = ?3 AND options_key = ?4 "
+                      "AND status = 'ok' AND id NOT IN (SELECT part_id FROM "
+                      "image)");
   ids.bind(1, run_id).bind(2, o.path).bind(3, o.hash).bind(4, o.options_key);
   std::vector<int64_t> rows;
   while (ids.step()) rows.push_back(ids.column_int(0));
@@ -52,6 +53,17 @@ void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& o,
       throw Error(ExitCode::kInternal, std::string("cannot store picture: ") +
                                            sqlite3_errmsg(db.handle()));
   }
+}
+
+bool part_lacks_image(SqliteDb& db, const std::string& path,
+                      const std::string& hash, const std::string& options_key) {
+  create_image_table(db);
+  SqliteStatement st(db.handle(),
+                     "SELECT 1 FROM part WHERE path = ? AND content_hash = ? "
+                     "AND options_key = ? AND status = 'ok' AND id NOT IN "
+                     "(SELECT part_id FROM image) LIMIT 1");
+  st.bind(1, path).bind(2, hash).bind(3, options_key);
+  return st.step();
 }
 
 namespace {

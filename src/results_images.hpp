@@ -11,9 +11,13 @@ namespace demold {
 void create_image_table(SqliteDb& db);
 
 /// Stores the PNG file at `png_path` for every part row of `outcome` in run
-/// `run_id` that has no picture yet (a file's solids share one picture).
-/// Does nothing when the file is missing or empty.
+/// `run_id` (0: any run) that has no picture yet (a file's solids share one
+/// picture). Does nothing when the file is missing or empty.
 void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& outcome,
                        const std::string& png_path);
+
+/// True when (path, hash, options) has an ok row without a picture.
+bool part_lacks_image(SqliteDb& db, const std::string& path,
+                      const std::string& hash, const std::string& options_key);
 
 }  // namespace demold

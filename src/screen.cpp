@@ -38,6 +38,9 @@ struct Job {
   std::string mode;     ///< fast, hybrid or exact (compare: one job each)
   uintmax_t bytes = 0;  ///< file size, for the order of the queue
   std::string hash, options_key, direction;
+  /// Done before, without its picture: the worker only renders it
+  /// (--thumbnails on an existing database).
+  bool picture_only = false;
 };
 
 struct Running {
@@ -181,6 +184,27 @@ class Progress {
   double last_ = -1e9;
 };
 
+// The picture of a part done before (a picture-only job): stored for its
+// rows of any run; a worker that failed leaves them without one and says so.
+void record_picture(SqliteDb& db, const Running& r, int status,
+                    ScreenSummary& summary) {
+  const std::string png = r.json_path + ".png";
+  std::error_code ec;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::file_size(png, ec) > 0) {
+    record_part_image(db, 0, outcome_of(r.job), png);
+    ++summary.pictures_added;
+  } else {
+    ++summary.pictures_failed;
+    std::fprintf(stderr, "demold: warning: no picture of %s: %s\n",
+                 r.job.entry.path.c_str(),
+                 WIFEXITED(status) ? last_line(r.err_path).c_str()
+                                   : "the worker was killed");
+  }
+  fs::remove(r.json_path, ec);
+  fs::remove(png, ec);
+  fs::remove(r.err_path, ec);
+}
+
 }  // namespace
 
 ScreenSummary screen_catalogue(const ScreenParams& p) {
@@ -227,6 +251,10 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
       job.options_key = options_key(job.direction, job.mode, p);
       if (!p.force && part_done(db, e.path, job.hash, job.options_key)) {
         ++summary.skipped;
+        job.picture_only =
+            p.thumbnails &&
+            part_lacks_image(db, e.path, job.hash, job.options_key);
+        if (job.picture_only) queue.push_back(std::move(job));
         continue;
       }
       if (p.force) forget_part(db, e.path, job.options_key);
@@ -267,8 +295,10 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     while (!g_stop && running.size() < static_cast<size_t>(jobs) &&
            next < queue.size()) {
       const Job& job = queue[next];
-      const ClaimResult claim = claim_part(db, run_id, job.entry.path, job.hash,
-                                           job.options_key, lease_s);
+      const ClaimResult claim =
+          job.picture_only ? ClaimResult::kClaimed
+                           : claim_part(db, run_id, job.entry.path, job.hash,
+                                        job.options_key, lease_s);
       if (claim != ClaimResult::kClaimed) {
         // Another screener of this database did it, or is doing it.
         ++(claim == ClaimResult::kDone ? summary.skipped : summary.taken);
@@ -317,6 +347,14 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     running.erase(it);
     if (g_stop) {
       ++summary.not_run;
+      continue;
+    }
+    if (r.job.picture_only) {
+      record_picture(db, r, status, summary);
+      ++done;
+      progress.update(done, summary.failed,
+                      done == static_cast<int>(queue.size()));
+      work.part_recorded();
       continue;
     }
     PartOutcome o = outcome_of(r.job);

@@ -1,5 +1,5 @@
-// Results databases after screening: merge shards, export the part table,
-// and summarise a run (`demold report`).
+// Results databases after screening: merge shards and export the part
+// table (`demold report` is in screening_report.cpp).
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -166,13 +166,6 @@ std::string csv_field(const std::string& v) {
   return out + "\"";
 }
 
-std::string error_name(int64_t code) {
-  if (code >= 0 && code <= static_cast<int64_t>(kLastExitCode))
-    return exit_code_name(static_cast<ExitCode>(code));
-  if (code > 128) return "crashed (signal " + std::to_string(code - 128) + ")";
-  return "exit " + std::to_string(code);
-}
-
 }  // namespace
 
 void export_parts(const std::string& db_path, const std::string& format,
@@ -219,122 +212,6 @@ void export_parts(const std::string& db_path, const std::string& format,
   out.close();
   if (!out)
     throw Error(ExitCode::kWriteFailed, "cannot write '" + out_path + "'");
-}
-
-std::string screening_report(const std::string& db_path) {
-  {
-    std::ifstream probe(db_path);
-    if (!probe)
-      throw Error(ExitCode::kUnreadableFile,
-                  "cannot read database '" + db_path + "'");
-  }
-  SqliteDb db(db_path);
-  std::ostringstream out;
-  out << std::fixed;
-  auto scalar = [&](const std::string& sql) {
-    SqliteStatement st(db.handle(), sql);
-    return st.step() ? st.column_int(0) : 0;
-  };
-  out << "demold report: " << db_path << "\n";
-  out << "runs: " << scalar("SELECT COUNT(*) FROM run")
-      << ", files: " << scalar("SELECT COUNT(DISTINCT path) FROM part")
-      << ", rows (one per solid, or one error row per file): "
-      << scalar("SELECT COUNT(*) FROM part") << "\n\n";
-
-  out << "status\n";
-  {
-    SqliteStatement st(db.handle(),
-                       "SELECT status, COUNT(*), COUNT(DISTINCT path) FROM "
-                       "part GROUP BY status ORDER BY status");
-    while (st.step())
-      out << "  " << std::left << std::setw(8) << st.column_text(0)
-          << std::right << std::setw(7) << st.column_int(1) << " rows, "
-          << st.column_int(2) << " files\n";
-  }
-  out << "\nside cores per solid (connected groups of side-core faces, or "
-         "undercut features when recognized)\n";
-  {
-    SqliteStatement st(db.handle(),
-                       "SELECT side_cores, COUNT(*) FROM part WHERE status = "
-                       "'ok' GROUP BY side_cores ORDER BY side_cores");
-    while (st.step())
-      out << "  " << std::setw(4)
-          << (st.column_is_null(0) ? std::string("?") : st.column_text(0))
-          << ": " << st.column_int(1) << "\n";
-  }
-  out << "\nlargest undercut share (inaccessible area / area)\n";
-  {
-    SqliteStatement st(
-        db.handle(),
-        "SELECT path, solid_index, undercut_area_share, "
-        "side_core_area_share, side_cores FROM part WHERE "
-        "status = 'ok' ORDER BY undercut_area_share DESC LIMIT 10");
-    while (st.step())
-      out << "  " << std::setprecision(1) << std::setw(6)
-          << 100 * st.column_double(2) << "%  side-core faces " << std::setw(5)
-          << 100 * st.column_double(3) << "%  " << st.column_text(0) << " #"
-          << st.column_int(1) << "\n";
-  }
-  out << "\nfast vs exact (parts screened in both modes, same file and "
-         "direction)\n";
-  for (const char* reference : {"exact", "hybrid"}) {
-    // Face by face: the fast row's classes against the reference row's.
-    SqliteStatement st(
-        db.handle(),
-        "SELECT COUNT(DISTINCT pa.id), COUNT(*), "
-        "SUM(a.access IS b.access AND a.element IS b.element), SUM(b.area), "
-        "SUM(CASE WHEN a.access IS b.access AND a.element IS b.element THEN "
-        "b.area ELSE 0 END), "
-        "SUM(a.element IS NOT 'side_core' AND b.element IS 'side_core'), "
-        "SUM(a.element IS 'side_core' AND b.element IS NOT 'side_core') "
-        "FROM part pa JOIN part pb ON pa.path = pb.path AND pa.content_hash "
-        "= pb.content_hash AND pa.solid_index = pb.solid_index AND "
-        "pa.direction = pb.direction JOIN face a ON a.part_id = pa.id JOIN "
-        "face b ON b.part_id = pb.id AND b.face_id = a.face_id WHERE pa.mode "
-        "= 'fast' AND pb.mode = ? AND pa.status = 'ok' AND pb.status = 'ok'");
-    st.bind(1, std::string(reference));
-    if (!st.step() || st.column_int(1) == 0) {
-      out << "  " << reference << ": no part screened both ways\n";
-      continue;
-    }
-    const double faces = static_cast<double>(st.column_int(1));
-    const double area = st.column_double(3);
-    out << "  " << reference << ": " << st.column_int(0) << " solids, "
-        << st.column_int(1) << " faces, agreement " << std::setprecision(2)
-        << 100.0 * st.column_int(2) / faces << "% of faces, "
-        << (area > 0 ? 100.0 * st.column_double(4) / area : 100.0)
-        << "% of area; missed undercut faces (fast says core/cavity) "
-        << st.column_int(5) << ", false undercut faces " << st.column_int(6)
-        << "\n";
-  }
-  out << "\nslowest parts (worker wall time)\n";
-  {
-    SqliteStatement st(db.handle(),
-                       "SELECT path, MAX(wall_ms), MAX(peak_rss_mb), status "
-                       "FROM part GROUP BY path ORDER BY MAX(wall_ms) DESC "
-                       "LIMIT 10");
-    while (st.step())
-      out << "  " << std::setprecision(0) << std::setw(8) << st.column_double(1)
-          << " ms " << std::setw(6) << st.column_double(2) << " MB  "
-          << st.column_text(3) << "  " << st.column_text(0) << "\n";
-  }
-  out << "\nerrors by kind\n";
-  {
-    SqliteStatement st(db.handle(),
-                       "SELECT error_code, COUNT(*), MIN(path), MIN(error) "
-                       "FROM part WHERE status = 'error' GROUP BY error_code "
-                       "ORDER BY COUNT(*) DESC");
-    bool any = false;
-    while (st.step()) {
-      any = true;
-      out << "  " << std::left << std::setw(20) << error_name(st.column_int(0))
-          << std::right << std::setw(5) << st.column_int(1) << "  e.g. "
-          << st.column_text(2) << ": " << st.column_text(3) << "\n";
-    }
-    if (!any) out << "  none\n";
-    out << std::flush;
-  }
-  return out.str();
 }
 
 }  // namespace demold

@@ -59,7 +59,8 @@ struct ScreenParams {
   std::vector<std::string> analyze_args;
   std::string export_format;  ///< "", "csv" or "jsonl": also write OUT.EXT
   /// Store a picture of each part in the `image` table (workers run
-  /// analyze --png; `demold report --html` shows them).
+  /// analyze --png; `demold report --html` shows them). Parts already done
+  /// without a picture are analyzed again for their picture alone.
   bool thumbnails = false;
   bool progress_tty = false;  ///< draw a bar (else plain periodic lines)
   /// Node-local folder for the working database ("" = work on `out`
@@ -79,6 +80,9 @@ struct ScreenSummary {
   int ok = 0;       ///< analyzed
   int failed = 0;   ///< error rows written
   int not_run = 0;  ///< left when interrupted
+  /// --thumbnails: pictures rendered for parts done before without one
+  /// (counted in `skipped` too), and those whose worker failed.
+  int pictures_added = 0, pictures_failed = 0;
   bool interrupted = false;
   double wall_s = 0;
 };
@@ -98,7 +102,20 @@ int merge_databases(const std::string& out,
 void export_parts(const std::string& db, const std::string& format,
                   const std::string& out_path);
 
-/// The text summary of `demold report results.db`.
-std::string screening_report(const std::string& db);
+/// What `demold report` lists.
+struct ReportParams {
+  int top = 10;  ///< rows of each ranked list, and solids whose faces differ
+  /// Order of the ranked solids: "undercut_share" (inaccessible area /
+  /// area), "side_cores" or "time" (worker wall time); largest first.
+  std::string sort = "undercut_share";
+};
+
+/// The text summary of `demold report results.db`: status, side cores, the
+/// solids ranked by `params.sort` with their mode, fast against exact and
+/// hybrid with the faces that differ per solid, the slowest files and every
+/// failed file. Throws Error(kBadOption) for a bad `params`,
+/// Error(kUnreadableFile) for a missing database.
+std::string screening_report(const std::string& db,
+                             const ReportParams& params = {});
 
 }  // namespace demold

@@ -67,6 +67,32 @@ std::vector<std::string> query(const fs::path& db, const std::string& sql) {
   return rows;
 }
 
+// Runs statements on a database (to set up a case the report must show).
+void exec(const fs::path& db, const std::string& sql) {
+  sqlite3* h = nullptr;
+  ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+  char* err = nullptr;
+  const int rc = sqlite3_exec(h, sql.c_str(), nullptr, nullptr, &err);
+  EXPECT_EQ(rc, SQLITE_OK) << (err ? err : "") << " in " << sql;
+  sqlite3_free(err);
+  sqlite3_close(h);
+}
+
+// The lines of `text` after the line starting with `heading`, up to the
+// next line that does not start with two spaces.
+std::vector<std::string> section(const std::string& text,
+                                 const std::string& heading) {
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (inside && line.rfind("  ", 0) != 0) break;
+    if (inside) lines.push_back(line);
+    if (line.rfind(heading, 0) == 0) inside = true;
+  }
+  return lines;
+}
+
 class Screen : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -145,8 +171,16 @@ TEST_F(Screen, GoodAndBrokenPartsEachGetARow) {
   // And the report summarises it.
   std::string report;
   ASSERT_EQ(run("report " + db.string(), &report), 0);
-  EXPECT_NE(report.find("errors by kind"), std::string::npos) << report;
-  EXPECT_NE(report.find("unreadable_file"), std::string::npos) << report;
+  EXPECT_NE(report.find("unreadable_file ("), std::string::npos) << report;
+  // Every failed file is listed, not one per kind of error.
+  const auto failed = section(report, "failed files");
+  EXPECT_EQ(failed.size(), errors.size() + 2) << report;  // + 2 kinds' heads
+  for (const std::string& e : errors) {
+    const std::string path = e.substr(0, e.find('|'));
+    EXPECT_NE(report.find("    " + path + " [fast]: "), std::string::npos)
+        << path << "\n"
+        << report;
+  }
 }
 
 TEST_F(Screen, ResumeSkipsDonePartsAndForceRedoesThem) {
@@ -422,6 +456,45 @@ TEST_F(Screen, MergeKeepsThumbnails) {
 
 namespace {
 
+// --thumbnails on a finished database renders the pictures it lacks, and
+// leaves the rows as they were.
+TEST_F(Screen, ThumbnailsOnAFinishedDatabaseAddTheMissingPictures) {
+  const fs::path two = dir_ / "two";
+  fs::create_directories(two);
+  fs::copy(root_ / "parts" / "plain_box.step", two / "plain_box.step");
+  fs::copy(root_ / "parts" / "free_rod.step", two / "free_rod.step");
+  std::ofstream(two / "empty.step");  // an error row: no picture to make
+  const fs::path db = dir_ / "r.db";
+  ASSERT_EQ(run("screen " + two.string() + " -o " + db.string()), 0);
+  const std::string rows_sql =
+      "SELECT id, run_id, path, status, finished_at FROM part ORDER BY id";
+  const auto rows = query(db, rows_sql);
+  ASSERT_EQ(rows.size(), 3u);
+  std::string out;
+  ASSERT_EQ(run("screen " + two.string() + " -o " + db.string() +
+                    " --thumbnails",
+                &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("3 already done"), std::string::npos) << out;
+  EXPECT_NE(out.find("pictures added for 2 runs already done"),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("--force redoes them"), std::string::npos) << out;
+  EXPECT_EQ(query(db, rows_sql), rows);
+  EXPECT_EQ(query(db,
+                  "SELECT p.status, length(i.png) > 100 FROM part p JOIN "
+                  "image i ON i.part_id = p.id"),
+            (std::vector<std::string>{"ok|1", "ok|1"}));
+  // Once they are there, nothing more to do.
+  ASSERT_EQ(run("screen " + two.string() + " -o " + db.string() +
+                    " --thumbnails",
+                &out),
+            0);
+  EXPECT_EQ(out.find("pictures added"), std::string::npos) << out;
+  EXPECT_NE(out.find("--force redoes them"), std::string::npos) << out;
+}
+
 TEST_F(Screen, ReportComparesFastAndExactRunsOfTheSameParts) {
   const fs::path two = dir_ / "two";
   fs::create_directories(two);
@@ -444,6 +517,101 @@ TEST_F(Screen, ReportComparesFastAndExactRunsOfTheSameParts) {
       << report;
   EXPECT_NE(report.find("hybrid: no part screened both ways"),
             std::string::npos);
+  EXPECT_EQ(report.find("faces differ"), std::string::npos) << report;
+  // Where they differ, the report names the solid and its faces: fast made
+  // two faces of the box a side core, one face of the holed box additional.
+  exec(db,
+       "UPDATE face SET element = 'side_core', access = "
+       "'fully_inaccessible' WHERE face_id IN (2, 5) AND part_id = (SELECT "
+       "id FROM part WHERE mode = 'fast' AND path LIKE '%plain_box.step'); "
+       "UPDATE face SET element = 'additional' WHERE face_id = 3 AND part_id "
+       "= (SELECT id FROM part WHERE mode = 'fast' AND path LIKE "
+       "'%box_through_side_hole.step')");
+  // The exact classes of the box's two faces, which the report sets against.
+  const auto exact_box = query(
+      db,
+      "SELECT f.face_id, f.element FROM face f JOIN part p ON p.id = "
+      "f.part_id WHERE p.mode = 'exact' AND p.path LIKE '%plain_box.step' "
+      "AND f.face_id IN (2, 5) ORDER BY f.face_id");
+  ASSERT_EQ(exact_box.size(), 2u);
+  ASSERT_EQ(run("report " + db.string(), &report), 0);
+  const std::string box = (two / "plain_box.step").string() + " #1 [0.0,0.0,1.0]";
+  const std::string holed =
+      (two / "box_through_side_hole.step").string() + " #1 [0.0,0.0,1.0]";
+  // Most differing faces first.
+  const size_t at_box = report.find("    " + box + ": 2 faces differ\n");
+  const size_t at_holed = report.find("    " + holed + ": 1 faces differ\n");
+  ASSERT_NE(at_box, std::string::npos) << report;
+  ASSERT_NE(at_holed, std::string::npos) << report;
+  EXPECT_LT(at_box, at_holed);
+  // Each face on the line of its pair of classes, between the box's heading
+  // and the holed box's.
+  const std::string box_lines = report.substr(at_box, at_holed - at_box);
+  for (const std::string& f : exact_box) {
+    const std::string id = f.substr(0, f.find('|'));
+    const std::string exact = f.substr(f.find('|') + 1);
+    const size_t line =
+        box_lines.find("      fast side_core FI, exact " + exact + " ");
+    ASSERT_NE(line, std::string::npos) << f << "\n" << report;
+    const std::string text =
+        box_lines.substr(line, box_lines.find('\n', line) - line);
+    const std::string ids = " " + text.substr(text.find("): ") + 2) + " ";
+    EXPECT_NE(ids.find(" " + id + " "), std::string::npos) << text;
+  }
+  EXPECT_NE(report.find("      fast additional "), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("1 faces (" , at_holed), std::string::npos);
+  EXPECT_NE(report.find("exact: 2 solids, 13 faces, agreement 76.92% of faces"),
+            std::string::npos)
+      << report;
+  // --top 1 keeps the solid with the most, and says what it left.
+  ASSERT_EQ(run("report " + db.string() + " --top 1", &report), 0);
+  EXPECT_NE(report.find(box + ": 2 faces differ"), std::string::npos);
+  EXPECT_EQ(report.find(holed + ": 1 faces differ"), std::string::npos);
+  EXPECT_NE(report.find("... and 1 more solids (--top 2 lists them)"),
+            std::string::npos)
+      << report;
+}
+
+// The ranked solids: --top rows, in --sort order, each with its mode.
+TEST_F(Screen, ReportRanksSolidsByTheSortKeyWithTheirMode) {
+  const fs::path db = dir_ / "r.db";
+  ASSERT_EQ(run("screen " + (root_ / "parts").string() + " -o " + db.string()),
+            0);
+  struct Key {
+    std::string sort, column;
+  };
+  for (const Key& key : {Key{"side_cores", "side_cores"},
+                         Key{"undercut_share", "undercut_area_share"},
+                         Key{"time", "wall_ms"}}) {
+    std::string report;
+    ASSERT_EQ(
+        run("report " + db.string() + " --top 4 --sort " + key.sort, &report),
+        0);
+    const auto rows = section(report, "solids by ");
+    ASSERT_EQ(rows.size(), 5u) << report;  // a header and 4 solids
+    // The 4 listed are the 4 largest: none left out is larger.
+    const auto largest = query(db, "SELECT path, " + key.column +
+                                       " FROM part WHERE status = 'ok' ORDER "
+                                       "BY " + key.column + " DESC LIMIT 5");
+    ASSERT_EQ(largest.size(), 5u);
+    for (int i = 1; i <= 4; ++i) {
+      EXPECT_EQ(rows[i].rfind("  fast ", 0), 0u) << rows[i];
+      const std::string& q = largest[i - 1];
+      const std::string value = q.substr(q.find('|') + 1);
+      const std::string path = q.substr(0, q.find('|'));
+      // Ties may swap: a listed path has the value of the i-th largest.
+      const auto listed = query(
+          db, "SELECT " + key.column + " FROM part WHERE status = 'ok' AND '" +
+                  rows[i] + "' LIKE '%' || path || ' #%'");
+      ASSERT_EQ(listed.size(), 1u) << rows[i];
+      EXPECT_EQ(listed[0], value) << key.sort << ": " << rows[i] << " vs "
+                                  << path;
+    }
+  }
+  std::string out;
+  EXPECT_EQ(run("report " + db.string() + " --sort size", &out), 2) << out;
+  EXPECT_EQ(run("report " + db.string() + " --top 0", &out), 2) << out;
 }
 
 }  // namespace
