@@ -26,6 +26,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(TinyGLTF REQUIRED)  # Debian libtinygltf-dev: the shared library
 # Debian's libopenmesh-dev: the OpenMeshCore target (mesh inputs, issue 36).
 find_package(OpenMesh REQUIRED CONFIG)
 

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs every build and test dependency of demold from Debian 12 packages.
 # Idempotent: does nothing (and prints nothing) when everything is present.
+# chromium runs the HTML report's browser test (tests/src/test_visual_cli.cpp);
+# libjs-three is the 3D viewer the HTML report copies next to its pages.
 set -euo pipefail
 
 PKGS=(
@@ -9,8 +11,9 @@ PKGS=(
   libocct-data-exchange-dev libocct-ocaf-dev libocct-visualization-dev
   libembree-dev libopenmesh-dev libeigen3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libsqlite3-dev libstb-dev
+  libcli11-dev nlohmann-json3-dev libsqlite3-dev libstb-dev libtinygltf-dev
   jq time sqlite3 slurm-wlm munge
+  chromium libjs-three
 )
 
 missing=()

@@ -13,6 +13,7 @@ add_library(demold_core STATIC
   features_groups.cpp
   features_protrusions.cpp
   features_type_ii.cpp
+  gltf_export.cpp
   exact_worker.cpp
   hybrid.cpp
   inaccessible_type.cpp
@@ -38,7 +39,7 @@ target_include_directories(demold_core PUBLIC ${PROJECT_SOURCE_DIR}/include
                                        PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(demold_core PUBLIC demold_brep demold_rays demold_mesh
                                   PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb
-                                  SQLite::SQLite3)
+                                  SQLite::SQLite3 TinyGLTF::TinyGLTF)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
 
 add_executable(demold main.cpp cli_checks.cpp cli_reference.cpp cli_render.cpp

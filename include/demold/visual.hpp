@@ -60,7 +60,8 @@ Image render_report(const AnalysisReport& report, const PictureOptions& opts);
 /// materials per element, vertices in mm under a root node scaled to
 /// metres. Node extras: solid, face_id, surface, orientation, access,
 /// element, shown_as, accessible_fraction, inaccessible_type, feature,
-/// feature_type. Root extras: schema "demold.gltf/1", input, direction.
+/// feature_type, each absent where the JSON report says null. Root extras:
+/// schema "demold.gltf/1", input, direction. Written by tinygltf.
 std::vector<uint8_t> report_glb(const AnalysisReport& report);
 /// Writes report_glb to `path`; throws Error(kBadOption) when it cannot.
 void write_glb(const AnalysisReport& report, const std::string& path);

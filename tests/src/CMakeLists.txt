@@ -13,7 +13,7 @@ add_executable(test_core
   test_report.cpp)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(test_core PRIVATE demold_core nlohmann_json::nlohmann_json
-                                        GTest::gtest_main)
+                                        TinyGLTF::TinyGLTF GTest::gtest_main)
 target_compile_options(test_core PRIVATE ${DEMOLD_WARNINGS})
 target_compile_definitions(test_core PRIVATE DEMOLD_SHARED_DIR="${DEMOLD_SHARED_DIR}")
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)

@@ -1,12 +1,14 @@
 // glTF export and pictures of an analysed procedural part: the .glb reads
-// back with as many triangles per face id as the tessellation, with its
-// classes as extras; partial faces are split into free and blocked parts.
+// back (through tinygltf) with as many triangles per face id as the
+// tessellation, with its classes as extras, absent where the JSON report
+// says null; partial faces are split into free and blocked parts.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
 
 #include "demold/error.hpp"
 #include "demold/visual.hpp"
@@ -30,71 +32,76 @@ AnalysisReport c_part() {
   return report;
 }
 
-struct Glb {
-  nlohmann::json doc;
-  std::vector<uint8_t> bin;
-};
-
-uint32_t u32(const uint8_t* p) {
-  return p[0] | (p[1] << 8) | (p[2] << 16) |
-         (static_cast<uint32_t>(p[3]) << 24);
-}
-
-Glb parse_glb(const std::vector<uint8_t>& b) {
-  Glb g;
-  EXPECT_GE(b.size(), 28u);
-  EXPECT_EQ(u32(&b[0]), 0x46546C67u);
-  EXPECT_EQ(u32(&b[4]), 2u);
-  EXPECT_EQ(u32(&b[8]), b.size());
-  const uint32_t jlen = u32(&b[12]);
-  EXPECT_EQ(u32(&b[16]), 0x4E4F534Au);
-  EXPECT_EQ(jlen % 4, 0u);
-  g.doc =
-      nlohmann::json::parse(std::string(b.begin() + 20, b.begin() + 20 + jlen));
-  const size_t at = 20 + jlen;
-  const uint32_t blen = u32(&b[at]);
-  EXPECT_EQ(u32(&b[at + 4]), 0x004E4942u);
-  g.bin.assign(b.begin() + at + 8, b.begin() + at + 8 + blen);
-  return g;
+// The .glb read back by tinygltf, the library that wrote it, which checks
+// the container, the chunks and every index on the way.
+tinygltf::Model parse_glb(const std::vector<uint8_t>& bytes) {
+  tinygltf::Model model;
+  tinygltf::TinyGLTF reader;
+  std::string err, warn;
+  EXPECT_TRUE(reader.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
+                                          static_cast<unsigned>(bytes.size())))
+      << err;
+  EXPECT_EQ(err, "");
+  EXPECT_EQ(warn, "");
+  return model;
 }
 
 template <typename T>
-std::vector<T> read_accessor(const Glb& g, int index) {
-  const auto& a = g.doc["accessors"][index];
-  const auto& v = g.doc["bufferViews"][a["bufferView"].get<int>()];
-  const size_t comps = a["type"] == "VEC3" ? 3 : 1;
-  std::vector<T> out(a["count"].get<size_t>() * comps);
-  const size_t off = v["byteOffset"].get<size_t>();
-  EXPECT_EQ(v["byteLength"].get<size_t>(), out.size() * sizeof(T));
-  std::memcpy(out.data(), g.bin.data() + off, out.size() * sizeof(T));
+std::vector<T> read_accessor(const tinygltf::Model& m, int index) {
+  const tinygltf::Accessor& a = m.accessors.at(index);
+  const tinygltf::BufferView& v = m.bufferViews.at(a.bufferView);
+  const size_t comps = a.type == TINYGLTF_TYPE_VEC3 ? 3 : 1;
+  std::vector<T> out(a.count * comps);
+  EXPECT_EQ(v.byteLength, out.size() * sizeof(T));
+  const auto& data = m.buffers.at(v.buffer).data;
+  EXPECT_LE(v.byteOffset + a.byteOffset + out.size() * sizeof(T), data.size());
+  std::memcpy(out.data(), data.data() + v.byteOffset + a.byteOffset,
+              out.size() * sizeof(T));
   return out;
+}
+
+std::string text(const tinygltf::Value& v, const char* key) {
+  return v.Has(key) ? v.Get(key).Get<std::string>() : "(absent)";
 }
 
 TEST(Gltf, RoundTripsTrianglesPerFaceWithClasses) {
   const AnalysisReport report = c_part();
   const SolidReport& solid = report.solids[0];
-  const Glb g = parse_glb(report_glb(report));
-  EXPECT_EQ(g.doc["asset"]["version"], "2.0");
-  EXPECT_EQ(g.doc["nodes"][0]["extras"]["schema"], "demold.gltf/1");
+  const tinygltf::Model g = parse_glb(report_glb(report));
+  EXPECT_EQ(g.asset.version, "2.0");
+  ASSERT_FALSE(g.nodes.empty());
+  EXPECT_EQ(text(g.nodes[0].extras, "schema"), "demold.gltf/1");
   std::map<int, size_t> expected, got;
   for (FaceId f : solid.part.mesh.triangle_face) ++expected[f];
-  int nodes = 0;
-  for (const auto& node : g.doc["nodes"]) {
-    if (!node.contains("mesh")) continue;
+  int nodes = 0, typed = 0, untyped = 0;
+  for (const tinygltf::Node& node : g.nodes) {
+    if (node.mesh < 0 || !node.extras.Has("face_id")) continue;
     ++nodes;
-    const auto& ex = node["extras"];
-    const int face = ex["face_id"];
+    const tinygltf::Value& ex = node.extras;
+    const int face = ex.Get("face_id").Get<int>();
     const FaceAccess& fa = solid.access.faces.at(face - 1);
-    EXPECT_EQ(ex["element"], element_name(fa.element));
-    EXPECT_EQ(ex["access"], access_name(fa.access));
-    EXPECT_EQ(ex["orientation"], orientation_name(fa.orientation));
-    EXPECT_EQ(ex["feature"], solid.features.face_feature.at(face - 1));
-    for (const auto& prim :
-         g.doc["meshes"][node["mesh"].get<int>()]["primitives"]) {
-      const std::vector<uint32_t> idx =
-          read_accessor<uint32_t>(g, prim["indices"]);
+    EXPECT_EQ(text(ex, "element"), element_name(fa.element));
+    EXPECT_EQ(text(ex, "access"), access_name(fa.access));
+    EXPECT_EQ(text(ex, "orientation"), orientation_name(fa.orientation));
+    // Null in the JSON report is an absent member here, never 0.
+    const int feature = solid.features.face_feature.at(face - 1);
+    EXPECT_EQ(ex.Has("feature"), feature > 0) << "face " << face;
+    if (feature > 0) {
+      EXPECT_EQ(ex.Get("feature").Get<int>(), feature);
+    }
+    EXPECT_EQ(ex.Has("inaccessible_type"), fa.inaccessible_type != 0)
+        << "face " << face;
+    if (fa.inaccessible_type != 0) {
+      EXPECT_EQ(ex.Get("inaccessible_type").Get<int>(), fa.inaccessible_type);
+      ++typed;
+    } else {
+      ++untyped;
+    }
+    for (const tinygltf::Primitive& prim : g.meshes.at(node.mesh).primitives) {
+      EXPECT_EQ(prim.mode, TINYGLTF_MODE_TRIANGLES);
+      const std::vector<uint32_t> idx = read_accessor<uint32_t>(g, prim.indices);
       const std::vector<float> pos =
-          read_accessor<float>(g, prim["attributes"]["POSITION"]);
+          read_accessor<float>(g, prim.attributes.at("POSITION"));
       EXPECT_EQ(idx.size() % 3, 0u);
       got[face] += idx.size() / 3;
       // Every triangle is one of the face's, at the same place.
@@ -111,6 +118,9 @@ TEST(Gltf, RoundTripsTrianglesPerFaceWithClasses) {
   }
   EXPECT_EQ(nodes, static_cast<int>(solid.part.faces.size()));
   EXPECT_EQ(got, expected);
+  // The C has faces of both kinds: the nulls were put to the test.
+  EXPECT_GT(typed, 0);
+  EXPECT_GT(untyped, 0);
 }
 
 TEST(Gltf, PartialFaceIsSplitIntoFreeAndBlockedTriangles) {
@@ -139,16 +149,19 @@ TEST(Gltf, PartialFaceIsSplitIntoFreeAndBlockedTriangles) {
         EXPECT_FALSE(blocked[t]);
     }
   // In the glTF, the floor has two primitives, the second blocked.
-  const Glb g = parse_glb(report_glb(report));
-  for (const auto& node : g.doc["nodes"])
-    if (node.contains("extras") && node["extras"].value("face_id", 0) == 4) {
-      const auto& prims =
-          g.doc["meshes"][node["mesh"].get<int>()]["primitives"];
+  const tinygltf::Model g = parse_glb(report_glb(report));
+  int floors = 0;
+  for (const tinygltf::Node& node : g.nodes)
+    if (node.extras.Has("face_id") &&
+        node.extras.Get("face_id").Get<int>() == 4) {
+      ++floors;
+      const auto& prims = g.meshes.at(node.mesh).primitives;
       ASSERT_EQ(prims.size(), 2u);
-      EXPECT_EQ(prims[1]["extras"]["blocked"], true);
-      EXPECT_EQ(g.doc["materials"][prims[1]["material"].get<int>()]["name"],
-                "blocked");
+      EXPECT_FALSE(prims[0].extras.Get("blocked").Get<bool>());
+      EXPECT_TRUE(prims[1].extras.Get("blocked").Get<bool>());
+      EXPECT_EQ(g.materials.at(prims[1].material).name, "blocked");
     }
+  EXPECT_EQ(floors, 1);
 }
 
 TEST(Picture, RendersTheReportDeterministically) {
