@@ -41,6 +41,12 @@ target_link_libraries(demold_core PUBLIC demold_brep demold_rays demold_mesh
                                   PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen TBB::tbb
                                   SQLite::SQLite3 TinyGLTF::TinyGLTF)
 target_compile_options(demold_core PRIVATE ${DEMOLD_WARNINGS})
+# The HTML report's 3D view copies three.js (Debian's libjs-three) from here.
+find_path(DEMOLD_THREE_JS_DIR build/three.min.js PATHS /usr/share/javascript/three)
+if(NOT DEMOLD_THREE_JS_DIR)
+  set(DEMOLD_THREE_JS_DIR "")
+endif()
+target_compile_definitions(demold_core PRIVATE DEMOLD_THREE_JS_DIR="${DEMOLD_THREE_JS_DIR}")
 
 add_executable(demold main.cpp cli_checks.cpp cli_reference.cpp cli_render.cpp
                       cli_screen.cpp

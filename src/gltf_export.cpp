@@ -108,8 +108,8 @@ class GltfBuilder {
     n.mesh = static_cast<int>(model_.meshes.size()) - 1;
     n.extras = to_value(extras);
     model_.nodes.push_back(n);
-    model_.nodes[0].children.push_back(
-        static_cast<int>(model_.nodes.size()) - 1);
+    model_.nodes[0].children.push_back(static_cast<int>(model_.nodes.size()) -
+                                       1);
   }
 
  private:

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -20,15 +21,31 @@ namespace demold {
 void create_image_table(SqliteDb& db) {
   db.exec(
       "CREATE TABLE IF NOT EXISTS image (part_id INTEGER PRIMARY KEY "
-      "REFERENCES part(id), png BLOB)");
+      "REFERENCES part(id), png BLOB, glb BLOB)");
+  bool has_glb = false;
+  {
+    SqliteStatement st(db.handle(), "PRAGMA table_info(image)");
+    while (st.step()) has_glb |= st.column_text(1) == "glb";
+  }
+  if (!has_glb) db.exec("ALTER TABLE image ADD COLUMN glb BLOB");
 }
 
+namespace {
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)),
+                     std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
 void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& o,
-                       const std::string& png_path) {
-  std::ifstream in(png_path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)),
-                          std::istreambuf_iterator<char>());
+                       const std::string& png_path,
+                       const std::string& glb_path) {
+  const std::string bytes = file_bytes(png_path);
   if (bytes.empty()) return;
+  const std::string glb = file_bytes(glb_path);
   create_image_table(db);
   SqliteStatement ids(db.handle(),
                       "SELECT id FROM part WHERE (?1 = 0 OR run_id = ?1) AND "
@@ -42,11 +59,14 @@ void record_part_image(SqliteDb& db, int64_t run_id, const PartOutcome& o,
     sqlite3_stmt* st = nullptr;
     sqlite3_prepare_v2(
         db.handle(),
-        "INSERT OR REPLACE INTO image (part_id, png) VALUES (?, ?)", -1, &st,
-        nullptr);
+        "INSERT OR REPLACE INTO image (part_id, png, glb) VALUES (?, ?, ?)", -1,
+        &st, nullptr);
     sqlite3_bind_int64(st, 1, id);
     sqlite3_bind_blob(st, 2, bytes.data(), static_cast<int>(bytes.size()),
                       SQLITE_TRANSIENT);
+    if (!glb.empty())
+      sqlite3_bind_blob(st, 3, glb.data(), static_cast<int>(glb.size()),
+                        SQLITE_TRANSIENT);
     const int rc = sqlite3_step(st);
     sqlite3_finalize(st);
     if (rc != SQLITE_DONE)
@@ -109,6 +129,143 @@ bool table_exists(SqliteDb& db, const std::string& name) {
   return st.step();
 }
 
+// --- The 3D view: three.js (Debian's libjs-three) copied to DIR/viewer/,
+// each part's glTF as DIR/model/<id>.glb and as base64 in DIR/model/<id>.js
+// (a page opened from file:// may not fetch a file; it may run a script).
+
+// The three.js files the viewer needs, relative to the three.js folder.
+const char* kViewerFiles[] = {"build/three.min.js",
+                              "examples/js/loaders/GLTFLoader.js",
+                              "examples/js/controls/OrbitControls.js"};
+
+std::string three_js_dir() {
+  const char* env = std::getenv("DEMOLD_THREE_JS_DIR");
+  return env && *env ? env : DEMOLD_THREE_JS_DIR;
+}
+
+// Copies the viewer and its licence to DIR/viewer; false when three.js is
+// not installed (the pages then say so instead of showing the 3D view).
+bool copy_viewer(const std::filesystem::path& dir) {
+  namespace fs = std::filesystem;
+  const fs::path from = three_js_dir();
+  std::error_code ec;
+  for (const char* f : kViewerFiles)
+    if (from.empty() || !fs::exists(from / f, ec)) return false;
+  fs::create_directories(dir / "viewer", ec);
+  for (const char* f : kViewerFiles)
+    fs::copy_file(from / f, dir / "viewer" / fs::path(f).filename(),
+                  fs::copy_options::overwrite_existing, ec);
+  for (const fs::path& licence :
+       {from / "LICENSE", fs::path("/usr/share/doc/libjs-three/copyright")})
+    if (fs::exists(licence, ec)) {
+      fs::copy_file(licence, dir / "viewer" / "LICENSE",
+                    fs::copy_options::overwrite_existing, ec);
+      break;
+    }
+  return !ec;
+}
+
+std::string base64(const void* data, size_t n) {
+  static const char* abc =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((n + 2) / 3 * 4);
+  for (size_t i = 0; i < n; i += 3) {
+    const uint32_t v = (p[i] << 16) | (i + 1 < n ? p[i + 1] << 8 : 0) |
+                       (i + 2 < n ? p[i + 2] : 0);
+    out += abc[(v >> 18) & 63];
+    out += abc[(v >> 12) & 63];
+    out += i + 1 < n ? abc[(v >> 6) & 63] : '=';
+    out += i + 2 < n ? abc[v & 63] : '=';
+  }
+  return out;
+}
+
+// Renders window.demoldModel (a GLB in base64) with orbit controls, viewed
+// from the side of d, d up. When drawn, <body> gets data-viewer="rendered",
+// the meshes' count and the count of pixels that are not background.
+const char* kViewerScript = R"js(
+(function(){
+var el=document.getElementById('view3d');
+function fail(m){el.textContent='3D view: '+m;document.body.setAttribute('data-viewer','failed: '+m);}
+if(!window.THREE||!THREE.GLTFLoader||!THREE.OrbitControls){fail('viewer scripts missing');return;}
+if(!window.demoldModel){fail('no model');return;}
+var s=atob(window.demoldModel),bytes=new Uint8Array(s.length);
+for(var i=0;i<s.length;i++)bytes[i]=s.charCodeAt(i);
+var renderer;
+try{renderer=new THREE.WebGLRenderer({antialias:true,preserveDrawingBuffer:true});}
+catch(e){fail('no WebGL in this browser');return;}
+var w=el.clientWidth||800,h=el.clientHeight||480;
+renderer.setSize(w,h);renderer.setClearColor(0xffffff,1);el.appendChild(renderer.domElement);
+var scene=new THREE.Scene();scene.add(new THREE.HemisphereLight(0xffffff,0x777777,0.8));
+var camera=new THREE.PerspectiveCamera(35,w/h,0.001,1000);
+var sun=new THREE.DirectionalLight(0xffffff,0.7);sun.position.set(0.5,1,1);camera.add(sun);scene.add(camera);
+new THREE.GLTFLoader().parse(bytes.buffer,'',function(g){
+  scene.add(g.scene);
+  var root=g.scene.children[0],dv=(root&&root.userData.direction)||[0,0,1];
+  var d=new THREE.Vector3(dv[0],dv[1],dv[2]).normalize();
+  var u=new THREE.Vector3(1,0,0);if(Math.abs(d.x)>0.9)u.set(0,1,0);
+  u.sub(d.clone().multiplyScalar(u.dot(d))).normalize();
+  var v=new THREE.Vector3().crossVectors(d,u);
+  var box=new THREE.Box3().setFromObject(g.scene),c=box.getCenter(new THREE.Vector3());
+  var r=box.getSize(new THREE.Vector3()).length()/2||1;
+  var eye=u.multiplyScalar(1).add(v.multiplyScalar(-0.8)).add(d.clone().multiplyScalar(0.7)).normalize();
+  camera.position.copy(c).add(eye.multiplyScalar(3.3*r));camera.up.copy(d);
+  camera.near=r/50;camera.far=r*50;camera.updateProjectionMatrix();camera.lookAt(c);
+  var controls=new THREE.OrbitControls(camera,renderer.domElement);controls.target.copy(c);controls.update();
+  function draw(){renderer.render(scene,camera);}
+  controls.addEventListener('change',draw);draw();
+  var meshes=0;g.scene.traverse(function(o){if(o.isMesh)meshes++;});
+  var gl=renderer.getContext(),px=new Uint8Array(4*gl.drawingBufferWidth*gl.drawingBufferHeight);
+  gl.readPixels(0,0,gl.drawingBufferWidth,gl.drawingBufferHeight,gl.RGBA,gl.UNSIGNED_BYTE,px);
+  var drawn=0;for(var k=0;k<px.length;k+=4)if(px[k]<245||px[k+1]<245||px[k+2]<245)drawn++;
+  document.body.setAttribute('data-viewer-meshes',meshes);
+  document.body.setAttribute('data-viewer-pixels',drawn);
+  document.body.setAttribute('data-viewer-size',gl.drawingBufferWidth*gl.drawingBufferHeight);
+  document.body.setAttribute('data-viewer','rendered');
+},function(e){fail('cannot read the model: '+e);});
+})();
+)js";
+
+// The part page's 3D view, or a line saying why there is none.
+std::string viewer_html(const std::string& model_base, bool have_model,
+                        bool have_viewer) {
+  if (!have_model)
+    return "<p>No 3D view: screen with --thumbnails to store the model.</p>\n";
+  if (!have_viewer)
+    return "<p>No 3D view: three.js is not installed (Debian: libjs-three); "
+           "the model is <a href=\"" +
+           model_base + ".glb\">" + model_base + ".glb</a>.</p>\n";
+  std::string out =
+      "<h2>3D view</h2>\n<p><small>drag to turn, wheel to zoom, right-drag to "
+      "pan; <a href=\"" +
+      model_base +
+      ".glb\">the glTF</a></small></p>\n"
+      "<div id=\"view3d\" style=\"width:100%;max-width:960px;height:480px;"
+      "border:1px solid #ccc\"></div>\n";
+  for (const char* f : kViewerFiles)
+    out += "<script src=\"viewer/" +
+           std::filesystem::path(f).filename().string() + "\"></script>\n";
+  out += "<script src=\"" + model_base + ".js\"></script>\n<script>" +
+         std::string(kViewerScript) + "</script>\n";
+  return out;
+}
+
+// DIR/model/<id>.glb and DIR/model/<id>.js (the same bytes in base64).
+bool write_model(const std::string& dir, int64_t id, const void* glb, int n) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(fs::path(dir) / "model", ec);
+  const fs::path base = fs::path(dir) / "model" / std::to_string(id);
+  std::ofstream bin(base.string() + ".glb", std::ios::binary);
+  bin.write(static_cast<const char*>(glb), n);
+  std::ofstream js(base.string() + ".js");
+  js << "window.demoldModel=\"" << base64(glb, static_cast<size_t>(n))
+     << "\";\n";
+  return bin && js;
+}
+
 const char* kStyle = R"css(
 body{font-family:sans-serif;margin:1.2em;color:#222}
 table{border-collapse:collapse;font-size:13px}
@@ -144,6 +301,9 @@ for(var i=0;i<heads.length;i++){(function(i){heads[i].addEventListener('click',f
   rows.forEach(function(r){body.appendChild(r);});});})(i);}
 var text=document.getElementById('filter'),status=document.getElementById('status'),
     sc=document.getElementById('sidecores');
+// index.html#filter=TEXT&status=ok|error: a filtered view to link to.
+var q=/[#&]filter=([^&]*)/.exec(location.hash),st=/[#&]status=([^&]*)/.exec(location.hash);
+if(q)text.value=decodeURIComponent(q[1]);if(st)status.value=decodeURIComponent(st[1]);
 function apply(){var t=text.value.toLowerCase(),s=status.value,k=sc.value;var shown=0;
   Array.prototype.forEach.call(body.rows,function(r){
     var ok=(!t||r.textContent.toLowerCase().indexOf(t)>=0)&&
@@ -179,12 +339,16 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
   SqliteDb db(db_path);
   const bool have_images = table_exists(db, "image");
 
-  // Pictures first: which parts have one.
-  std::map<int64_t, bool> has_image;
+  // Pictures and models first: which parts have one.
+  std::map<int64_t, bool> has_image, has_model;
   if (have_images) {
     sqlite3_stmt* st = nullptr;
-    sqlite3_prepare_v2(db.handle(), "SELECT part_id, png FROM image", -1, &st,
-                       nullptr);
+    sqlite3_prepare_v2(
+        db.handle(),
+        ("SELECT part_id, png, " +
+         select_columns(db, "main", "image", {"glb"}) + " FROM image")
+            .c_str(),
+        -1, &st, nullptr);
     while (sqlite3_step(st) == SQLITE_ROW) {
       const int64_t id = sqlite3_column_int64(st, 0);
       const void* data = sqlite3_column_blob(st, 1);
@@ -194,9 +358,13 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
                         std::ios::binary);
       out.write(static_cast<const char*>(data), n);
       has_image[id] = static_cast<bool>(out);
+      const void* glb = sqlite3_column_blob(st, 2);
+      const int glb_n = sqlite3_column_bytes(st, 2);
+      if (glb && glb_n > 0) has_model[id] = write_model(dir, id, glb, glb_n);
     }
     sqlite3_finalize(st);
   }
+  const bool have_viewer = !has_model.empty() && copy_viewer(dir);
 
   std::ostringstream rows;
   int count = 0, ok = 0, errors = 0;
@@ -259,6 +427,9 @@ int write_html_report(const std::string& db_path, const std::string& dir) {
     if (has_image.count(id))
       out << "<p><img id=\"render\" src=\"" << img
           << "\" alt=\"render\" style=\"max-width:100%\"></p>\n";
+    if (status == "ok")
+      out << viewer_html("model/" + std::to_string(id), has_model.count(id),
+                         have_viewer);
     out << "<table class=\"meta\">\n";
     const char* labels[] = {nullptr,
                             "path",

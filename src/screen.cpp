@@ -95,8 +95,8 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   }
   for (const std::string& a : p.analyze_args) args.push_back(a);
   if (p.thumbnails)
-    args.insert(args.end(),
-                {"--png", r.json_path + ".png", "--size", "960x360"});
+    args.insert(args.end(), {"--png", r.json_path + ".png", "--size", "960x360",
+                             "--gltf", r.json_path + ".glb"});
   const pid_t screener = getpid();
   const pid_t pid = fork();
   if (pid > 0) setpgid(pid, pid);  // both sides, so no kill can race it
@@ -190,8 +190,9 @@ void record_picture(SqliteDb& db, const Running& r, int status,
                     ScreenSummary& summary) {
   const std::string png = r.json_path + ".png";
   std::error_code ec;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::file_size(png, ec) > 0) {
-    record_part_image(db, 0, outcome_of(r.job), png);
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0 &&
+      fs::file_size(png, ec) > 0) {
+    record_part_image(db, 0, outcome_of(r.job), png, r.json_path + ".glb");
     ++summary.pictures_added;
   } else {
     ++summary.pictures_failed;
@@ -202,6 +203,7 @@ void record_picture(SqliteDb& db, const Running& r, int status,
   }
   fs::remove(r.json_path, ec);
   fs::remove(png, ec);
+  fs::remove(r.json_path + ".glb", ec);
   fs::remove(r.err_path, ec);
 }
 
@@ -399,7 +401,8 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     }
     record_part(db, run_id, o, have_report ? &report : nullptr);
     if (p.thumbnails && have_report)
-      record_part_image(db, run_id, o, r.json_path + ".png");
+      record_part_image(db, run_id, o, r.json_path + ".png",
+                        r.json_path + ".glb");
     if (have_report)
       ++summary.ok;
     else
@@ -408,6 +411,7 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     std::error_code ec;
     fs::remove(r.json_path, ec);
     fs::remove(r.json_path + ".png", ec);
+    fs::remove(r.json_path + ".glb", ec);
     fs::remove(r.err_path, ec);
     progress.update(done, summary.failed,
                     done == static_cast<int>(queue.size()));

@@ -121,7 +121,9 @@ int merge_databases(const std::string& out,
     if (images)
       pictures = std::make_unique<SqliteStatement>(
           db.handle(),
-          "INSERT INTO image SELECT ?, png FROM src.image WHERE part_id = ?");
+          "INSERT INTO image (part_id, png, glb) SELECT ?, png, " +
+              select_columns(db, "src", "image", {"glb"}) +
+              " FROM src.image WHERE part_id = ?");
     while (parts.step()) {
       ins.reset();
       for (int c = 1; c <= kPartColumnCount; ++c) {

@@ -68,8 +68,8 @@ void ranked_section(SqliteDb& db, const ReportParams& p, std::ostream& out) {
     order = "undercut_area_share DESC";
     title = "undercut share (inaccessible area / area)";
   }
-  out << "\nsolids by " << title << ", top " << p.top << " (--sort "
-      << p.sort << ")\n";
+  out << "\nsolids by " << title << ", top " << p.top << " (--sort " << p.sort
+      << ")\n";
   out << "  " << std::left << std::setw(7) << "mode" << std::right
       << std::setw(9) << "undercut" << std::setw(11) << "side-core"
       << std::setw(7) << "cores" << std::setw(10) << "ms"
@@ -125,15 +125,14 @@ std::string class_sql(char alias) {
 void differing_faces(SqliteDb& db, const std::string& reference, int top,
                      std::ostream& out) {
   SqliteStatement st(
-      db.handle(),
-      "SELECT pa.path, pa.solid_index, pa.direction, " + class_sql('a') +
-          ", " + class_sql('b') +
-          ", group_concat(a.face_id, ' '), COUNT(*), SUM(b.area), "
-          "(SELECT SUM(area) FROM face WHERE part_id = pb.id), "
-          "SUM(COUNT(*)) OVER (PARTITION BY pa.id, pb.id) AS n " +
-          kPairJoin + " AND " + kDiffer +
-          " GROUP BY pa.id, pb.id, 4, 5 ORDER BY n DESC, pa.path, "
-          "pa.solid_index, pa.direction, 7 DESC, 4, 5");
+      db.handle(), "SELECT pa.path, pa.solid_index, pa.direction, " +
+                       class_sql('a') + ", " + class_sql('b') +
+                       ", group_concat(a.face_id, ' '), COUNT(*), SUM(b.area), "
+                       "(SELECT SUM(area) FROM face WHERE part_id = pb.id), "
+                       "SUM(COUNT(*)) OVER (PARTITION BY pa.id, pb.id) AS n " +
+                       kPairJoin + " AND " + kDiffer +
+                       " GROUP BY pa.id, pb.id, 4, 5 ORDER BY n DESC, pa.path, "
+                       "pa.solid_index, pa.direction, 7 DESC, 4, 5");
   st.bind(1, reference);
   std::string current;
   int solids = 0, more = 0;
@@ -205,8 +204,8 @@ void slowest_section(SqliteDb& db, int top, std::ostream& out) {
   st.bind(1, static_cast<int64_t>(top));
   while (st.step()) {
     char line[64];
-    std::snprintf(line, sizeof line, "%8.0f ms %6.0f MB  ",
-                  st.column_double(1), st.column_double(2));
+    std::snprintf(line, sizeof line, "%8.0f ms %6.0f MB  ", st.column_double(1),
+                  st.column_double(2));
     out << "  " << line << st.column_text(3) << "  " << st.column_text(0)
         << "\n";
   }

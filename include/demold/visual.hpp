@@ -76,11 +76,14 @@ void write_glb(const AnalysisReport& report, const std::string& path);
 void write_mesh_out(const AnalysisReport& report, const std::string& path);
 
 /// The HTML report of a results database: DIR/index.html (sortable,
-/// filterable part table with thumbnails), DIR/part-<id>.html (render,
-/// face and feature tables) and DIR/img/<id>.png from the database's
-/// `image` table (written by `demold screen --thumbnails`). No network at
-/// view time: inline CSS and JS, local images. Returns the number of
-/// part pages.
+/// filterable part table with thumbnails; #filter=TEXT&status=S in the URL
+/// sets the filter), DIR/part-<id>.html (render, 3D view of the glTF, face
+/// and feature tables), DIR/img/<id>.png and DIR/model/<id>.glb (and .js,
+/// base64) from the database's `image` table (written by `demold screen
+/// --thumbnails`), and DIR/viewer/: three.js, its glTF loader and orbit
+/// controls and their licence, copied from DEMOLD_THREE_JS_DIR (Debian's
+/// libjs-three; the pages say when it is missing). No network at view time.
+/// Returns the number of part pages.
 int write_html_report(const std::string& db_path, const std::string& dir);
 
 }  // namespace demold

@@ -3,12 +3,12 @@
 // tessellation, with its classes as extras, absent where the JSON report
 // says null; partial faces are split into free and blocked parts.
 #include <gtest/gtest.h>
+#include <tiny_gltf.h>
 
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <tiny_gltf.h>
 
 #include "demold/error.hpp"
 #include "demold/visual.hpp"
@@ -99,7 +99,8 @@ TEST(Gltf, RoundTripsTrianglesPerFaceWithClasses) {
     }
     for (const tinygltf::Primitive& prim : g.meshes.at(node.mesh).primitives) {
       EXPECT_EQ(prim.mode, TINYGLTF_MODE_TRIANGLES);
-      const std::vector<uint32_t> idx = read_accessor<uint32_t>(g, prim.indices);
+      const std::vector<uint32_t> idx =
+          read_accessor<uint32_t>(g, prim.indices);
       const std::vector<float> pos =
           read_accessor<float>(g, prim.attributes.at("POSITION"));
       EXPECT_EQ(idx.size() % 3, 0u);

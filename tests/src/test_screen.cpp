@@ -471,10 +471,10 @@ TEST_F(Screen, ThumbnailsOnAFinishedDatabaseAddTheMissingPictures) {
   const auto rows = query(db, rows_sql);
   ASSERT_EQ(rows.size(), 3u);
   std::string out;
-  ASSERT_EQ(run("screen " + two.string() + " -o " + db.string() +
-                    " --thumbnails",
-                &out),
-            0)
+  ASSERT_EQ(
+      run("screen " + two.string() + " -o " + db.string() + " --thumbnails",
+          &out),
+      0)
       << out;
   EXPECT_NE(out.find("3 already done"), std::string::npos) << out;
   EXPECT_NE(out.find("pictures added for 2 runs already done"),
@@ -487,10 +487,10 @@ TEST_F(Screen, ThumbnailsOnAFinishedDatabaseAddTheMissingPictures) {
                   "image i ON i.part_id = p.id"),
             (std::vector<std::string>{"ok|1", "ok|1"}));
   // Once they are there, nothing more to do.
-  ASSERT_EQ(run("screen " + two.string() + " -o " + db.string() +
-                    " --thumbnails",
-                &out),
-            0);
+  ASSERT_EQ(
+      run("screen " + two.string() + " -o " + db.string() + " --thumbnails",
+          &out),
+      0);
   EXPECT_EQ(out.find("pictures added"), std::string::npos) << out;
   EXPECT_NE(out.find("--force redoes them"), std::string::npos) << out;
 }
@@ -535,7 +535,8 @@ TEST_F(Screen, ReportComparesFastAndExactRunsOfTheSameParts) {
       "AND f.face_id IN (2, 5) ORDER BY f.face_id");
   ASSERT_EQ(exact_box.size(), 2u);
   ASSERT_EQ(run("report " + db.string(), &report), 0);
-  const std::string box = (two / "plain_box.step").string() + " #1 [0.0,0.0,1.0]";
+  const std::string box =
+      (two / "plain_box.step").string() + " #1 [0.0,0.0,1.0]";
   const std::string holed =
       (two / "box_through_side_hole.step").string() + " #1 [0.0,0.0,1.0]";
   // Most differing faces first.
@@ -558,9 +559,8 @@ TEST_F(Screen, ReportComparesFastAndExactRunsOfTheSameParts) {
     const std::string ids = " " + text.substr(text.find("): ") + 2) + " ";
     EXPECT_NE(ids.find(" " + id + " "), std::string::npos) << text;
   }
-  EXPECT_NE(report.find("      fast additional "), std::string::npos)
-      << report;
-  EXPECT_NE(report.find("1 faces (" , at_holed), std::string::npos);
+  EXPECT_NE(report.find("      fast additional "), std::string::npos) << report;
+  EXPECT_NE(report.find("1 faces (", at_holed), std::string::npos);
   EXPECT_NE(report.find("exact: 2 solids, 13 faces, agreement 76.92% of faces"),
             std::string::npos)
       << report;
@@ -581,9 +581,9 @@ TEST_F(Screen, ReportRanksSolidsByTheSortKeyWithTheirMode) {
   struct Key {
     std::string sort, column;
   };
-  for (const Key& key : {Key{"side_cores", "side_cores"},
-                         Key{"undercut_share", "undercut_area_share"},
-                         Key{"time", "wall_ms"}}) {
+  for (const Key& key :
+       {Key{"side_cores", "side_cores"},
+        Key{"undercut_share", "undercut_area_share"}, Key{"time", "wall_ms"}}) {
     std::string report;
     ASSERT_EQ(
         run("report " + db.string() + " --top 4 --sort " + key.sort, &report),
@@ -593,7 +593,8 @@ TEST_F(Screen, ReportRanksSolidsByTheSortKeyWithTheirMode) {
     // The 4 listed are the 4 largest: none left out is larger.
     const auto largest = query(db, "SELECT path, " + key.column +
                                        " FROM part WHERE status = 'ok' ORDER "
-                                       "BY " + key.column + " DESC LIMIT 5");
+                                       "BY " +
+                                       key.column + " DESC LIMIT 5");
     ASSERT_EQ(largest.size(), 5u);
     for (int i = 1; i <= 4; ++i) {
       EXPECT_EQ(rows[i].rfind("  fast ", 0), 0u) << rows[i];
@@ -605,8 +606,8 @@ TEST_F(Screen, ReportRanksSolidsByTheSortKeyWithTheirMode) {
           db, "SELECT " + key.column + " FROM part WHERE status = 'ok' AND '" +
                   rows[i] + "' LIKE '%' || path || ' #%'");
       ASSERT_EQ(listed.size(), 1u) << rows[i];
-      EXPECT_EQ(listed[0], value) << key.sort << ": " << rows[i] << " vs "
-                                  << path;
+      EXPECT_EQ(listed[0], value)
+          << key.sort << ": " << rows[i] << " vs " << path;
     }
   }
   std::string out;

@@ -1,6 +1,6 @@
 // `demold render`, `analyze --png/--gltf` and `report --html` end to end on
 // the parts datasets/ makes; the HTML report also in headless Chromium
-// when /usr/bin/chromium is installed (skipped otherwise).
+// (Debian's chromium, from scripts/install-deps.sh): filters and 3D view.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -169,43 +169,102 @@ TEST_F(VisualCli, HtmlReportOfAScreenedCatalogue) {
   EXPECT_EQ(thumbs, 3);
   EXPECT_EQ(index.find("http"), std::string::npos);  // nothing from the network
   int pages = 0;
+  fs::path t_slot_page;
   for (const auto& e : fs::directory_iterator(html))
     if (e.path().filename().string().rfind("part-", 0) == 0) {
       ++pages;
       const std::string page = slurp(e.path());
       EXPECT_NE(page.find("id=\"faces\""), std::string::npos);
       EXPECT_NE(page.find("id=\"features\""), std::string::npos);
+      if (page.find("<h1>t_slot.step") != std::string::npos)
+        t_slot_page = e.path();
+      // Every analysed part has its 3D view, from files beside the pages.
+      if (page.find("<td>status</td><td>ok</td>") != std::string::npos) {
+        EXPECT_NE(page.find("id=\"view3d\""), std::string::npos);
+        const std::regex model("src=\"(model/[0-9]+)\\.js\"");
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(page, m, model)) << e.path();
+        EXPECT_EQ(slurp(html / (m[1].str() + ".glb")).substr(0, 4), "glTF");
+      }
     }
   EXPECT_EQ(pages, 4);
+  ASSERT_FALSE(t_slot_page.empty());
+  for (const char* f :
+       {"three.min.js", "GLTFLoader.js", "OrbitControls.js", "LICENSE"})
+    EXPECT_GT(fs::file_size(html / "viewer" / f), 1000u) << f;
 
-  // In a real browser: the script ran, every row is shown, every
-  // thumbnail decoded; and a screenshot for people to look at.
+  // In a real browser (scripts/install-deps.sh installs Debian's chromium):
+  // the script ran, every row is shown, every thumbnail decoded; the table
+  // filters; the part page draws its 3D view. Screenshots for people.
   const char* chromium = "/usr/bin/chromium";
-  if (!fs::exists(chromium)) GTEST_SKIP() << "no " << chromium;
+  ASSERT_TRUE(fs::exists(chromium))
+      << "no " << chromium << ": run scripts/install-deps.sh";
   const std::string flags =
       " --headless --no-sandbox --disable-gpu --disable-background-networking "
       "--disable-component-update --disable-sync --no-first-run "
       "--virtual-time-budget=5000 --user-data-dir=" +
       (dir_ / "chrome").string();
+  auto dump = [&](const std::string& url) {
+    const fs::path dom = dir_ / "dom.html";
+    EXPECT_EQ(sh(std::string(chromium) + flags + " --dump-dom '" + url + "' >" +
+                 dom.string() + " 2>/dev/null"),
+              0);
+    return slurp(dom);
+  };
   const std::string url =
       "file://" + fs::absolute(html / "index.html").string();
-  const fs::path dom = dir_ / "dom.html";
-  ASSERT_EQ(sh(std::string(chromium) + flags + " --dump-dom " + url + " >" +
-               dom.string() + " 2>/dev/null"),
-            0);
-  const std::string d = slurp(dom);
+  const std::string d = dump(url);
   EXPECT_NE(d.find("<span id=\"shown\">4</span>"), std::string::npos);
   EXPECT_NE(d.find("data-images-loaded=\"3\""), std::string::npos);
   EXPECT_NE(d.find("data-images-total=\"3\""), std::string::npos);
-  const fs::path shot = dir_ / "report.png";
-  ASSERT_EQ(sh(std::string(chromium) + flags +
-               " --window-size=1280,800 --screenshot=" + shot.string() + " " +
-               url + " >/dev/null 2>&1"),
-            0);
-  EXPECT_EQ(png_size(slurp(shot)), std::make_pair(1280, 800));
-  if (const char* out = std::getenv("DEMOLD_RENDER_OUT"))
-    fs::copy_file(shot, fs::path(out) / "report.png",
-                  fs::copy_options::overwrite_existing);
+  // Filtered by text and by status (a link sets the filter).
+  EXPECT_NE(dump(url + "#filter=t_slot").find("<span id=\"shown\">1</span>"),
+            std::string::npos);
+  EXPECT_NE(dump(url + "#status=error").find("<span id=\"shown\">1</span>"),
+            std::string::npos);
+  EXPECT_NE(
+      dump(url + "#filter=.step&status=ok").find("<span id=\"shown\">3</span>"),
+      std::string::npos);
+  // The 3D view: drawn, a mesh per face at least (two for a partial face),
+  // and the part covers a good share of the view.
+  const std::string part_url = "file://" + fs::absolute(t_slot_page).string();
+  const std::string p = dump(part_url);
+  EXPECT_NE(p.find("data-viewer=\"rendered\""), std::string::npos)
+      << p.substr(0, 400);
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_search(p, m, std::regex("data-viewer-meshes=\"([0-9]+)\"")));
+  const size_t table = p.find("id=\"faces\"");
+  ASSERT_NE(table, std::string::npos);
+  const std::string face_rows =
+      p.substr(table, p.find("</table>", table) - table);
+  const std::regex face_row("<tr><td class=\"num\">");
+  const int faces = static_cast<int>(std::distance(
+      std::sregex_iterator(face_rows.begin(), face_rows.end(), face_row),
+      std::sregex_iterator()));
+  EXPECT_GE(std::stoi(m[1]), faces);
+  EXPECT_GT(faces, 5);
+  std::smatch px, size;
+  ASSERT_TRUE(
+      std::regex_search(p, px, std::regex("data-viewer-pixels=\"([0-9]+)\"")));
+  ASSERT_TRUE(
+      std::regex_search(p, size, std::regex("data-viewer-size=\"([0-9]+)\"")));
+  EXPECT_GT(std::stod(px[1]), 0.05 * std::stod(size[1]))
+      << px[1] << " of " << size[1];
+  EXPECT_LT(std::stod(px[1]), 0.9 * std::stod(size[1]))
+      << px[1] << " of " << size[1];
+  for (const auto& [page, name] : {std::make_pair(url, "report.png"),
+                                   std::make_pair(part_url, "part.png")}) {
+    const fs::path shot = dir_ / name;
+    ASSERT_EQ(sh(std::string(chromium) + flags +
+                 " --window-size=1280,1000 --screenshot=" + shot.string() +
+                 " " + page + " >/dev/null 2>&1"),
+              0);
+    EXPECT_EQ(png_size(slurp(shot)), std::make_pair(1280, 1000));
+    if (const char* out = std::getenv("DEMOLD_RENDER_OUT"))
+      fs::copy_file(shot, fs::path(out) / name,
+                    fs::copy_options::overwrite_existing);
+  }
 }
 
 }  // namespace
