@@ -170,17 +170,28 @@ void draw_circle(Image& im, double cx, double cy, double radius, double width,
     }
 }
 
-void draw_arrow(Image& im, const PanelCamera& cam, const Arrow& a, int scale) {
+// Where a label goes: near `x, y`, preferably towards `ux, uy`.
+struct LabelSpot {
+  double x = 0, y = 0, ux = 1, uy = 0;
+};
+
+// The arrow's shape (or its circle when it lies along the view); returns
+// where its label should go.
+LabelSpot draw_arrow(Image& im, const PanelCamera& cam, const Arrow& a,
+                     int scale) {
   double ax, ay, bx, by;
   cam.project(a.from, ax, ay);
   cam.project(a.from + a.direction * a.length, bx, by);
   const double len = std::hypot(bx - ax, by - ay);
   const double w = a.thickness * scale * 0.75 + 0.5;
   const double head = 5.0 * w + 4;
-  int lx, ly;
   if (len < std::max(8.0, 1.2 * head)) {
     // Along the view: a circle, with a dot towards the viewer, a cross away.
     const double r = 4.0 * w + 3;
+    if (a.corner_when_along_view) {
+      ax = cam.x0 + cam.width - r - 10 * scale - text_width(a.label, scale);
+      ay = cam.y0 + r + 6 * scale;
+    }
     draw_circle(im, ax, ay, r + 1, w + 2, {255, 255, 255});
     draw_circle(im, ax, ay, r, w, a.colour);
     if (dot(a.direction, cam.look) < 0) {
@@ -190,21 +201,163 @@ void draw_arrow(Image& im, const PanelCamera& cam, const Arrow& a, int scale) {
       draw_line(im, ax - k, ay - k, ax + k, ay + k, w, a.colour);
       draw_line(im, ax - k, ay + k, ax + k, ay - k, w, a.colour);
     }
-    lx = static_cast<int>(ax + r + 4);
-    ly = static_cast<int>(ay - r - 4);
-  } else {
-    const double ux = (bx - ax) / len, uy = (by - ay) / len;
-    const double sx = bx - ux * head, sy = by - uy * head;
-    draw_line(im, ax, ay, sx, sy, w + 2, {255, 255, 255});
-    draw_line(im, ax, ay, sx, sy, w, a.colour);
-    const double hw = head * 0.45;
-    fill_triangle(im, bx, by, sx - uy * hw, sy + ux * hw, sx + uy * hw,
-                  sy - ux * hw, a.colour);
-    lx = static_cast<int>(bx + ux * 4 +
-                          (ux >= 0 ? 2 : -2 - text_width(a.label, scale)));
-    ly = static_cast<int>(by + uy * 4 - 5 * scale);
+    return {ax + r, ay, 1, 0};
   }
-  draw_text(im, lx, ly, a.label, scale, a.colour);
+  const double ux = (bx - ax) / len, uy = (by - ay) / len;
+  const double sx = bx - ux * head, sy = by - uy * head;
+  draw_line(im, ax, ay, sx, sy, w + 2, {255, 255, 255});
+  draw_line(im, ax, ay, sx, sy, w, a.colour);
+  const double hw = head * 0.45;
+  fill_triangle(im, bx, by, sx - uy * hw, sy + ux * hw, sx + uy * hw,
+                sy - ux * hw, a.colour);
+  return {bx, by, ux, uy};
+}
+
+// A marker: a ring with a white halo and a dot.
+LabelSpot draw_marker(Image& im, const PanelCamera& cam, const Marker& m,
+                      int scale) {
+  double x, y;
+  cam.project(m.at, x, y);
+  const double r = 3.0 * scale + 2;
+  draw_circle(im, x, y, r, 2.0 * scale + 3, {255, 255, 255});
+  draw_circle(im, x, y, r, 1.5 * scale + 0.5, m.colour);
+  draw_circle(im, x, y, 0.5, 1.5 * scale, m.colour);
+  return {x + r, y - r, 0.7071, -0.7071};
+}
+
+// Places labels in one panel: each at the nearest spot around its point,
+// first towards its preferred side, that lies inside the panel and meets
+// no label placed before (nor the panel's name).
+class LabelPlacer {
+ public:
+  LabelPlacer(const PanelCamera& cam, int scale, int panel)
+      : cam_(cam), s_(scale), panel_(panel) {}
+  void occupy(int x0, int y0, int x1, int y1) {
+    boxes_.push_back({"", x0, y0, x1, y1, panel_});
+  }
+  PlacedLabel place(Image& im, const std::string& text, const LabelSpot& at,
+                    Rgb colour) {
+    const int w = text_width(text, s_) + 2, h = 8 * s_ + 2;
+    const double base = std::atan2(at.uy, at.ux);
+    for (int ring = 0; ring < 10; ++ring) {
+      const double radius = 3 * s_ + ring * (h + 1);
+      for (int k = 0; k < 16; ++k) {
+        // base, base + 1/16 turn, base - 1/16 turn, ...
+        const int step = (k + 1) / 2 * (k % 2 ? 1 : -1);
+        const double t = base + step * (2 * M_PI / 16);
+        const double ux = std::cos(t), uy = std::sin(t);
+        const double cx =
+            at.x + ux * (radius + 0.5 * (std::abs(ux) * w + std::abs(uy) * h));
+        const double cy =
+            at.y + uy * (radius + 0.5 * (std::abs(ux) * w + std::abs(uy) * h));
+        PlacedLabel b{text,
+                      static_cast<int>(std::lround(cx - w / 2.0)),
+                      static_cast<int>(std::lround(cy - h / 2.0)),
+                      0,
+                      0,
+                      panel_};
+        b.x0 = std::clamp(b.x0, cam_.x0 + 2, cam_.x0 + cam_.width - w - 2);
+        b.y0 = std::clamp(b.y0, cam_.y0 + 2, cam_.y0 + cam_.height - h - 2);
+        b.x1 = b.x0 + w;
+        b.y1 = b.y0 + h;
+        if (b.x0 < cam_.x0 || b.y0 < cam_.y0 || collides(b)) continue;
+        boxes_.push_back(b);
+        // A leader line to a label set away from its point.
+        const double nx = std::clamp(at.x, 1.0 * b.x0, 1.0 * b.x1);
+        const double ny = std::clamp(at.y, 1.0 * b.y0, 1.0 * b.y1);
+        if (std::hypot(nx - at.x, ny - at.y) > 6 * s_)
+          draw_line(im, at.x, at.y, nx, ny, 1.0, colour);
+        draw_text(im, b.x0 + 1, b.y0 + 1, text, s_, colour);
+        return b;
+      }
+    }
+    return {text, 0, 0, 0, 0, -2};  // no room: left out
+  }
+
+ private:
+  bool collides(const PlacedLabel& b) const {
+    for (const PlacedLabel& o : boxes_)
+      if (b.x0 < o.x1 + 1 && o.x0 < b.x1 + 1 && b.y0 < o.y1 + 1 &&
+          o.y0 < b.y1 + 1)
+        return true;
+    return false;
+  }
+  const PanelCamera& cam_;
+  int s_, panel_;
+  std::vector<PlacedLabel> boxes_;
+};
+
+// The arrows, markers and their labels, and the name of panel `i`.
+void draw_overlays(Image& im, const PanelCamera& c, const RenderInput& input,
+                   int s, int i, std::vector<PlacedLabel>* placed) {
+  std::vector<LabelSpot> arrow_spots, marker_spots;
+  for (const Marker& m : input.markers)
+    marker_spots.push_back(draw_marker(im, c, m, s));
+  for (const Arrow& a : input.arrows)
+    arrow_spots.push_back(draw_arrow(im, c, a, s));
+  draw_text(im, c.x0 + 6 * s, c.y0 + 4 * s, c.view.name, s + 1, {30, 30, 30});
+  LabelPlacer labels(c, s, i);
+  labels.occupy(c.x0, c.y0, c.x0 + 10 * s + text_width(c.view.name, s + 1),
+                c.y0 + 16 * s);
+  std::vector<PlacedLabel> out;
+  for (size_t k = 0; k < input.arrows.size(); ++k)
+    out.push_back(labels.place(im, input.arrows[k].label, arrow_spots[k],
+                               input.arrows[k].colour));
+  for (size_t k = 0; k < input.markers.size(); ++k)
+    out.push_back(labels.place(im, input.markers[k].label, marker_spots[k],
+                               input.markers[k].colour));
+  if (placed) placed->insert(placed->end(), out.begin(), out.end());
+}
+
+// Rows of the side list per column, in a panel `ph` pixels high.
+int side_list_rows(int ph, int s) {
+  return std::max(1, (ph - 12 * s) / (11 * s));
+}
+
+// The side list's font scale and its width at that scale: the views' font
+// when the list fits in a third of the image, else one size smaller.
+int side_list_layout(const RenderInput& input, const RenderParams& params,
+                     int& width) {
+  width = 0;
+  if (input.side_list.empty()) return 1;
+  const int ph = std::max(8, params.height - legend_height(input, params));
+  int s = font_scale(params);
+  for (;; --s) {
+    const int rows = side_list_rows(ph, s);
+    int colw = 0;
+    for (const std::string& l : input.side_list)
+      colw = std::max(colw, text_width(l, s) + 10 * s);
+    const int n = static_cast<int>(input.side_list.size());
+    width = ((n + rows - 1) / rows) * colw + 6 * s;
+    if (width <= params.width / 3 || s == 1) break;
+  }
+  width = std::min(width, params.width / 3);
+  return s;
+}
+
+// The side list: columns of lines at the right of the views.
+void draw_side_list(Image& im, const RenderInput& input,
+                    const RenderParams& params, int ph,
+                    std::vector<PlacedLabel>* placed) {
+  int listw = 0;
+  const int s = side_list_layout(input, params, listw);
+  if (listw == 0) return;
+  const int x0 = params.width - listw;
+  fill_rect(im, x0, 0, params.width, ph, {250, 250, 250});
+  fill_rect(im, x0, 0, x0 + 1, ph, {200, 200, 200});
+  const int rows = side_list_rows(ph, s);
+  int colw = 0;
+  for (const std::string& l : input.side_list)
+    colw = std::max(colw, text_width(l, s) + 10 * s);
+  for (size_t k = 0; k < input.side_list.size(); ++k) {
+    const int x = x0 + 6 * s + static_cast<int>(k / rows) * colw;
+    const int y = 6 * s + static_cast<int>(k % rows) * 11 * s;
+    if (x + colw > params.width + 10 * s) break;  // the list is cut short
+    draw_text(im, x, y, input.side_list[k], s, {20, 20, 20}, false);
+    if (placed)
+      placed->push_back({input.side_list[k], x, y,
+                         x + text_width(input.side_list[k], s), y + 8 * s, -1});
+  }
 }
 
 }  // namespace
@@ -259,6 +412,12 @@ int legend_height(const RenderInput& input, const RenderParams& params) {
   return rows ? rows * line + 8 : 0;
 }
 
+int side_list_width(const RenderInput& input, const RenderParams& params) {
+  int width = 0;
+  side_list_layout(input, params, width);
+  return width;
+}
+
 std::vector<PanelCamera> panel_cameras(const RenderInput& input,
                                        const RenderParams& params) {
   if (!input.mesh) throw std::invalid_argument("render: no mesh");
@@ -269,6 +428,7 @@ std::vector<PanelCamera> panel_cameras(const RenderInput& input,
   const int lh = legend_height(input, params);
   const int ph = std::max(8, params.height - lh);
   const int s = font_scale(params);
+  const int views_w = params.width - side_list_width(input, params);
   std::vector<PanelCamera> cams;
   for (int i = 0; i < n; ++i) {
     PanelCamera c;
@@ -277,8 +437,8 @@ std::vector<PanelCamera> panel_cameras(const RenderInput& input,
     c.up = normalized(c.view.up - c.look * dot(c.view.up, c.look));
     if (norm(c.up) < 0.5) c.up = perpendicular_axis(c.look);
     c.right = cross(c.look, c.up);
-    c.x0 = params.width * i / n;
-    c.width = params.width * (i + 1) / n - c.x0;
+    c.x0 = views_w * i / n;
+    c.width = views_w * (i + 1) / n - c.x0;
     c.y0 = 0;
     c.height = ph;
     double lo_r = 1e300, hi_r = -1e300, lo_u = 1e300, hi_u = -1e300,
@@ -311,7 +471,8 @@ std::vector<PanelCamera> panel_cameras(const RenderInput& input,
   return cams;
 }
 
-Image render(const RenderInput& input, const RenderParams& params) {
+Image render(const RenderInput& input, const RenderParams& params,
+             std::vector<PlacedLabel>* placed) {
   const std::vector<PanelCamera> cams = panel_cameras(input, params);
   const TaggedMesh& mesh = *input.mesh;
   if (input.triangle_colour.size() != mesh.triangles.size())
@@ -450,14 +611,14 @@ Image render(const RenderInput& input, const RenderParams& params) {
         };
         im.set(c.x0 + x, c.y0 + y, {q(acc[0]), q(acc[1]), q(acc[2])});
       }
-    for (const Arrow& a : input.arrows) draw_arrow(im, c, a, s);
-    draw_text(im, c.x0 + 6 * s, c.y0 + 4 * s, c.view.name, s + 1, {30, 30, 30});
+    draw_overlays(im, c, input, s, static_cast<int>(&c - cams.data()), placed);
     if (c.x0 > 0)
       fill_rect(im, c.x0, c.y0, c.x0 + 1, c.y0 + c.height, {200, 200, 200});
   }
 
   // Legend strip: the title, then colour swatches with their labels.
   const int lh = legend_height(input, params);
+  draw_side_list(im, input, params, params.height - lh, placed);
   if (lh > 0) {
     const int top = params.height - lh;
     fill_rect(im, 0, top, params.width, params.height, {245, 245, 245});

@@ -220,6 +220,88 @@ Vec3 feature_anchor(const SolidReport& s, const Feature& f) {
   return area > 0 ? sum / area : Vec3{};
 }
 
+const Rgb kReleaseColour{120, 0, 110}, kNoReleaseColour{200, 30, 40};
+
+// More side cores than this crowd the views: they are numbered 1..n in
+// the views, and a list beside the views says which feature each is.
+constexpr int kCrowdedSideCores = 6;
+
+// Every side core of the report: an arrow along its release, or a ring
+// when it has no straight release; numbered and listed when crowded.
+struct SideCoreMarks {
+  std::vector<Arrow> arrows;
+  std::vector<Marker> markers;
+  std::vector<std::string> list;
+};
+
+SideCoreMarks side_core_marks(const AnalysisReport& report, double diag) {
+  int count = 0;
+  for (const SolidReport& s : report.solids)
+    for (const Feature& f : s.features.features) count += f.side_core();
+  const bool crowded = count > kCrowdedSideCores;
+  SideCoreMarks out;
+  if (crowded) out.list.push_back("side cores:");
+  int k = 0;
+  struct Run {
+    int solid = 0, first_k = 0, first_feature = 0, last_feature = 0, count = 0;
+  } run;
+  for (const SolidReport& s : report.solids)
+    for (const Feature& f : s.features.features) {
+      if (!f.side_core()) continue;
+      const std::string feature =
+          (report.solids.size() > 1
+               ? "S" + std::to_string(s.part.solid_index) + " "
+               : "") +
+          "F" + std::to_string(f.id);
+      const std::string label = crowded ? std::to_string(++k) : feature;
+      if (f.has_release) {
+        Arrow a;
+        a.from = feature_anchor(s, f);
+        a.direction = normalized(f.release_direction);
+        a.length = std::min(std::max(0.25 * diag, f.stroke), 0.45 * diag);
+        a.colour = kReleaseColour;
+        a.label = label;
+        out.arrows.push_back(a);
+      } else {
+        out.markers.push_back({feature_anchor(s, f), label, kNoReleaseColour});
+      }
+      if (!crowded) continue;
+      const Vec3 r = normalized(f.release_direction);
+      char line[160];
+      if (f.has_release) {
+        std::snprintf(line, sizeof line, "%2s %s %s (%.2g,%.2g,%.2g)",
+                      label.c_str(), feature.c_str(),
+                      side_action_name(f.side_action), r.x + 0.0, r.y + 0.0,
+                      r.z + 0.0);
+        out.list.push_back(line);
+        run = {};
+        continue;
+      }
+      // Side cores in a row without a release, of features in a row: one
+      // line ("3-9 F3-F9 no straight release").
+      if (run.count > 0 && run.solid == s.part.solid_index &&
+          run.last_feature + 1 == f.id) {
+        out.list.pop_back();
+      } else {
+        run = {s.part.solid_index, k, f.id, 0, 0};
+      }
+      run.last_feature = f.id;
+      ++run.count;
+      const std::string prefix =
+          report.solids.size() > 1
+              ? "S" + std::to_string(s.part.solid_index) + " "
+              : "";
+      if (run.count == 1)
+        std::snprintf(line, sizeof line, "%2s %s no straight release",
+                      label.c_str(), feature.c_str());
+      else
+        std::snprintf(line, sizeof line, "%d-%d %sF%d-F%d no straight release",
+                      run.first_k, k, prefix.c_str(), run.first_feature, f.id);
+      out.list.push_back(line);
+    }
+  return out;
+}
+
 }  // namespace
 
 Rgb draft_colour(DraftClass c) {
@@ -318,25 +400,14 @@ Image render_report(const AnalysisReport& report, const PictureOptions& given) {
     a.colour = {20, 20, 20};
     a.label = "d";
     a.thickness = 3;
+    a.corner_when_along_view = true;  // off the part in the +-d views
     in.arrows.push_back(a);
   }
-  bool any_release = false;
-  for (const SolidReport& s : report.solids)
-    for (const Feature& f : s.features.features) {
-      if (!f.side_core() || !f.has_release) continue;
-      Arrow a;
-      a.from = feature_anchor(s, f);
-      a.direction = normalized(f.release_direction);
-      a.length = std::max(0.25 * diag, f.stroke);
-      a.length = std::min(a.length, 0.45 * diag);
-      a.colour = {120, 0, 110};
-      a.label = (report.solids.size() > 1
-                     ? "S" + std::to_string(s.part.solid_index) + " "
-                     : "") +
-                "F" + std::to_string(f.id);
-      in.arrows.push_back(a);
-      any_release = true;
-    }
+  const SideCoreMarks marks = side_core_marks(report, diag);
+  in.arrows.insert(in.arrows.end(), marks.arrows.begin(), marks.arrows.end());
+  in.markers = marks.markers;
+  in.side_list = marks.list;
+  const bool any_release = !marks.arrows.empty();
   const std::pair<Element, const char*> legend[] = {
       {Element::kCavity, "cavity"},          {Element::kCore, "core"},
       {Element::kCoreCavity, "core/cavity"}, {Element::kSideCore, "side core"},
@@ -359,8 +430,16 @@ Image render_report(const AnalysisReport& report, const PictureOptions& given) {
         {blocked_colour(), "blocked part of a partial face", true});
   in.legend.push_back({{20, 20, 20}, "d: parting direction", false});
   if (any_release)
-    in.legend.push_back({{120, 0, 110},
-                         "F<n>: release direction of undercut feature n",
+    in.legend.push_back({kReleaseColour,
+                         marks.list.empty()
+                             ? "F<n>: release direction of undercut feature n"
+                             : "<k>: release direction of side core k (list)",
+                         false});
+  if (!marks.markers.empty())
+    in.legend.push_back({kNoReleaseColour,
+                         marks.list.empty()
+                             ? "ring F<n>: side core without a straight release"
+                             : "ring <k>: side core k, no straight release",
                          false});
   char dir[96];
   std::snprintf(dir, sizeof dir, "d = (%.3g, %.3g, %.3g)", d.x, d.y, d.z);

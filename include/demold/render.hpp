@@ -62,6 +62,26 @@ struct Arrow {
   Rgb colour;
   std::string label;
   int thickness = 2;  ///< pixels
+  /// A direction rather than a place (demold: d): when it lies along the
+  /// view, its circle goes to the panel's top-right corner, off the part.
+  bool corner_when_along_view = false;
+};
+
+/// A numbered point of the part drawn as a ring with its label (demold: a
+/// side core without a straight release, at its faces' centroid).
+struct Marker {
+  Vec3 at;
+  std::string label;
+  Rgb colour;
+};
+
+/// A label as render() placed it: its box in image pixels (x1, y1
+/// exclusive) and its panel (-1: the side list). Labels of one panel never
+/// overlap one another nor the panel's name, and lie inside their panel.
+struct PlacedLabel {
+  std::string text;
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  int panel = 0;
 };
 
 struct LegendEntry {
@@ -89,6 +109,10 @@ struct RenderInput {
   double probe_offset = 0;
   Rgb probe_blocked_colour;
   std::vector<Arrow> arrows;
+  std::vector<Marker> markers;
+  /// Lines drawn in a column at the right of the views (demold: the
+  /// numbered side cores when the views are crowded); empty: no column.
+  std::vector<std::string> side_list;
   std::vector<LegendEntry> legend;
   std::string title;  ///< drawn above the legend; may be empty
 };
@@ -120,11 +144,19 @@ std::vector<PanelCamera> panel_cameras(const RenderInput& input,
 
 /// Height in pixels of the legend strip at the bottom of the image.
 int legend_height(const RenderInput& input, const RenderParams& params);
+/// Width in pixels of the side list's column (0 without a list): its
+/// columns of lines, at most a third of the image.
+int side_list_width(const RenderInput& input, const RenderParams& params);
 
 /// Renders every view. Deterministic: the same input gives the same bytes.
+/// Arrow and marker labels are placed around their point, the nearest free
+/// spot inside the panel (a leader line when it is far); a label with no
+/// free spot is left out and still listed in `placed` with panel -2.
 /// Throws std::invalid_argument for a missing mesh, colours of the wrong
 /// size, no views or a size below 16x16.
-Image render(const RenderInput& input, const RenderParams& params);
+/// @param placed when not null, receives every label as placed
+Image render(const RenderInput& input, const RenderParams& params,
+             std::vector<PlacedLabel>* placed = nullptr);
 
 /// PNG bytes of `image` (stb_image_write).
 std::vector<uint8_t> encode_png(const Image& image);

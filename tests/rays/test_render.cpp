@@ -207,3 +207,85 @@ TEST(Render, RejectsBadInput) {
 
 }  // namespace
 }  // namespace demold
+
+namespace demold {
+namespace {
+
+// A crowded picture: twelve arrows from one corner of the boss and twelve
+// markers at one point (side cores of one pocket, say), the d marker along
+// the ±d views, and a side list. Labels inside their panel, none on
+// another, none left out; the d circle in the corner, off the part; the
+// list at the right of the views.
+TEST(Render, CrowdedLabelsDoNotOverlapAndStayInTheirPanel) {
+  Labelled part;
+  Arrow d;
+  d.from = {15, 10, 20};
+  d.direction = {0, 0, 1};
+  d.length = 15;
+  d.label = "d";
+  d.corner_when_along_view = true;
+  part.input.arrows.push_back(d);
+  for (int k = 1; k <= 12; ++k) {
+    Arrow a;
+    a.from = {20, 15, 20};
+    a.direction = normalized(Vec3{1, 0.1 * k, 0});
+    a.length = 12;
+    a.label = "F" + std::to_string(k);
+    part.input.arrows.push_back(a);
+    part.input.markers.push_back({{0, 0, 0}, std::to_string(12 + k), kBoss});
+  }
+  for (int k = 0; k < 30; ++k)
+    part.input.side_list.push_back("side core " + std::to_string(k));
+  part.input.legend = {{kCavity, "cavity", false}};
+  const RenderParams params = three_views(960, 360);
+  std::vector<PlacedLabel> placed;
+  const Image im = render(part.input, params, &placed);
+  const std::vector<PanelCamera> cams = panel_cameras(part.input, params);
+  const int list_w = side_list_width(part.input, params);
+  EXPECT_GT(list_w, 0);
+  EXPECT_EQ(cams.back().x0 + cams.back().width, params.width - list_w);
+  int in_views = 0, in_list = 0;
+  for (size_t i = 0; i < placed.size(); ++i) {
+    const PlacedLabel& a = placed[i];
+    ASSERT_NE(a.panel, -2) << a.text << " left out";
+    if (a.panel == -1) {
+      ++in_list;
+      EXPECT_GE(a.x0, params.width - list_w) << a.text;
+      EXPECT_LE(a.x1, params.width) << a.text;
+      continue;
+    }
+    ++in_views;
+    const PanelCamera& c = cams.at(a.panel);
+    EXPECT_GE(a.x0, c.x0) << a.text;
+    EXPECT_LE(a.x1, c.x0 + c.width) << a.text;
+    EXPECT_GE(a.y0, c.y0) << a.text;
+    EXPECT_LE(a.y1, c.y0 + c.height) << a.text;
+    for (size_t j = 0; j < i; ++j) {
+      const PlacedLabel& b = placed[j];
+      if (b.panel != a.panel) continue;
+      const bool apart =
+          a.x1 <= b.x0 || b.x1 <= a.x0 || a.y1 <= b.y0 || b.y1 <= a.y0;
+      EXPECT_TRUE(apart) << a.text << " on " << b.text << " in panel "
+                         << a.panel;
+    }
+  }
+  EXPECT_EQ(in_views, 3 * 25);
+  EXPECT_EQ(in_list, 30);
+  // In the ±d views the d circle sits in the top-right corner, so its label
+  // is there too, beyond the part's projection.
+  for (int panel : {1, 2}) {
+    const PanelCamera& c = cams[panel];
+    double right, top;
+    c.project({40, 20, 20}, right, top);
+    for (const PlacedLabel& a : placed)
+      if (a.panel == panel && a.text == "d") {
+        EXPECT_GT(a.x0, c.x0 + c.width / 2) << panel;
+        EXPECT_LT(a.y1, c.y0 + c.height / 4) << panel;
+      }
+  }
+  if (const char* dir = std::getenv("DEMOLD_RENDER_OUT"))
+    write_png(im, std::string(dir) + "/crowded.png");
+}
+
+}  // namespace
+}  // namespace demold
