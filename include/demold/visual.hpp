@@ -60,7 +60,8 @@ Image render_report(const AnalysisReport& report, const PictureOptions& opts);
 /// materials per element, vertices in mm under a root node scaled to
 /// metres. Node extras: solid, face_id, surface, orientation, access,
 /// element, shown_as, accessible_fraction, inaccessible_type, feature,
-/// feature_type. Root extras: schema "demold.gltf/1", input, direction.
+/// feature_type, each absent where the JSON report says null. Root extras:
+/// schema "demold.gltf/1", input, direction. Written by tinygltf.
 std::vector<uint8_t> report_glb(const AnalysisReport& report);
 /// Writes report_glb to `path`; throws Error(kBadOption) when it cannot.
 void write_glb(const AnalysisReport& report, const std::string& path);
@@ -75,11 +76,14 @@ void write_glb(const AnalysisReport& report, const std::string& path);
 void write_mesh_out(const AnalysisReport& report, const std::string& path);
 
 /// The HTML report of a results database: DIR/index.html (sortable,
-/// filterable part table with thumbnails), DIR/part-<id>.html (render,
-/// face and feature tables) and DIR/img/<id>.png from the database's
-/// `image` table (written by `demold screen --thumbnails`). No network at
-/// view time: inline CSS and JS, local images. Returns the number of
-/// part pages.
+/// filterable part table with thumbnails; #filter=TEXT&status=S in the URL
+/// sets the filter), DIR/part-<id>.html (render, 3D view of the glTF, face
+/// and feature tables), DIR/img/<id>.png and DIR/model/<id>.glb (and .js,
+/// base64) from the database's `image` table (written by `demold screen
+/// --thumbnails`), and DIR/viewer/: three.js, its glTF loader and orbit
+/// controls and their licence, copied from DEMOLD_THREE_JS_DIR (Debian's
+/// libjs-three; the pages say when it is missing). No network at view time.
+/// Returns the number of part pages.
 int write_html_report(const std::string& db_path, const std::string& dir);
 
 }  // namespace demold

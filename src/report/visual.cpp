@@ -1,4 +1,5 @@
-// Pictures and glTF of an analysis report (visual.hpp).
+// Pictures of an analysis report (visual.hpp; the glTF is in
+// gltf_export.cpp).
 #include "demold/visual.hpp"
 
 #include <algorithm>
@@ -219,6 +220,88 @@ Vec3 feature_anchor(const SolidReport& s, const Feature& f) {
   return area > 0 ? sum / area : Vec3{};
 }
 
+const Rgb kReleaseColour{120, 0, 110}, kNoReleaseColour{200, 30, 40};
+
+// More side cores than this crowd the views: they are numbered 1..n in
+// the views, and a list beside the views says which feature each is.
+constexpr int kCrowdedSideCores = 6;
+
+// Every side core of the report: an arrow along its release, or a ring
+// when it has no straight release; numbered and listed when crowded.
+struct SideCoreMarks {
+  std::vector<Arrow> arrows;
+  std::vector<Marker> markers;
+  std::vector<std::string> list;
+};
+
+SideCoreMarks side_core_marks(const AnalysisReport& report, double diag) {
+  int count = 0;
+  for (const SolidReport& s : report.solids)
+    for (const Feature& f : s.features.features) count += f.side_core();
+  const bool crowded = count > kCrowdedSideCores;
+  SideCoreMarks out;
+  if (crowded) out.list.push_back("side cores:");
+  int k = 0;
+  struct Run {
+    int solid = 0, first_k = 0, first_feature = 0, last_feature = 0, count = 0;
+  } run;
+  for (const SolidReport& s : report.solids)
+    for (const Feature& f : s.features.features) {
+      if (!f.side_core()) continue;
+      const std::string feature =
+          (report.solids.size() > 1
+               ? "S" + std::to_string(s.part.solid_index) + " "
+               : "") +
+          "F" + std::to_string(f.id);
+      const std::string label = crowded ? std::to_string(++k) : feature;
+      if (f.has_release) {
+        Arrow a;
+        a.from = feature_anchor(s, f);
+        a.direction = normalized(f.release_direction);
+        a.length = std::min(std::max(0.25 * diag, f.stroke), 0.45 * diag);
+        a.colour = kReleaseColour;
+        a.label = label;
+        out.arrows.push_back(a);
+      } else {
+        out.markers.push_back({feature_anchor(s, f), label, kNoReleaseColour});
+      }
+      if (!crowded) continue;
+      const Vec3 r = normalized(f.release_direction);
+      char line[160];
+      if (f.has_release) {
+        std::snprintf(line, sizeof line, "%2s %s %s (%.2g,%.2g,%.2g)",
+                      label.c_str(), feature.c_str(),
+                      side_action_name(f.side_action), r.x + 0.0, r.y + 0.0,
+                      r.z + 0.0);
+        out.list.push_back(line);
+        run = {};
+        continue;
+      }
+      // Side cores in a row without a release, of features in a row: one
+      // line ("3-9 F3-F9 no straight release").
+      if (run.count > 0 && run.solid == s.part.solid_index &&
+          run.last_feature + 1 == f.id) {
+        out.list.pop_back();
+      } else {
+        run = {s.part.solid_index, k, f.id, 0, 0};
+      }
+      run.last_feature = f.id;
+      ++run.count;
+      const std::string prefix =
+          report.solids.size() > 1
+              ? "S" + std::to_string(s.part.solid_index) + " "
+              : "";
+      if (run.count == 1)
+        std::snprintf(line, sizeof line, "%2s %s no straight release",
+                      label.c_str(), feature.c_str());
+      else
+        std::snprintf(line, sizeof line, "%d-%d %sF%d-F%d no straight release",
+                      run.first_k, k, prefix.c_str(), run.first_feature, f.id);
+      out.list.push_back(line);
+    }
+  return out;
+}
+
 }  // namespace
 
 Rgb draft_colour(DraftClass c) {
@@ -317,25 +400,14 @@ Image render_report(const AnalysisReport& report, const PictureOptions& given) {
     a.colour = {20, 20, 20};
     a.label = "d";
     a.thickness = 3;
+    a.corner_when_along_view = true;  // off the part in the +-d views
     in.arrows.push_back(a);
   }
-  bool any_release = false;
-  for (const SolidReport& s : report.solids)
-    for (const Feature& f : s.features.features) {
-      if (!f.side_core() || !f.has_release) continue;
-      Arrow a;
-      a.from = feature_anchor(s, f);
-      a.direction = normalized(f.release_direction);
-      a.length = std::max(0.25 * diag, f.stroke);
-      a.length = std::min(a.length, 0.45 * diag);
-      a.colour = {120, 0, 110};
-      a.label = (report.solids.size() > 1
-                     ? "S" + std::to_string(s.part.solid_index) + " "
-                     : "") +
-                "F" + std::to_string(f.id);
-      in.arrows.push_back(a);
-      any_release = true;
-    }
+  const SideCoreMarks marks = side_core_marks(report, diag);
+  in.arrows.insert(in.arrows.end(), marks.arrows.begin(), marks.arrows.end());
+  in.markers = marks.markers;
+  in.side_list = marks.list;
+  const bool any_release = !marks.arrows.empty();
   const std::pair<Element, const char*> legend[] = {
       {Element::kCavity, "cavity"},          {Element::kCore, "core"},
       {Element::kCoreCavity, "core/cavity"}, {Element::kSideCore, "side core"},
@@ -358,8 +430,16 @@ Image render_report(const AnalysisReport& report, const PictureOptions& given) {
         {blocked_colour(), "blocked part of a partial face", true});
   in.legend.push_back({{20, 20, 20}, "d: parting direction", false});
   if (any_release)
-    in.legend.push_back({{120, 0, 110},
-                         "F<n>: release direction of undercut feature n",
+    in.legend.push_back({kReleaseColour,
+                         marks.list.empty()
+                             ? "F<n>: release direction of undercut feature n"
+                             : "<k>: release direction of side core k (list)",
+                         false});
+  if (!marks.markers.empty())
+    in.legend.push_back({kNoReleaseColour,
+                         marks.list.empty()
+                             ? "ring F<n>: side core without a straight release"
+                             : "ring <k>: side core k, no straight release",
                          false});
   char dir[96];
   std::snprintf(dir, sizeof dir, "d = (%.3g, %.3g, %.3g)", d.x, d.y, d.z);
@@ -385,282 +465,6 @@ Image render_report(const AnalysisReport& report, const PictureOptions& given) {
   if (all.mesh.triangles.empty())
     return Image(opts.width, opts.height, rp.background);
   return render(in, rp);
-}
-
-// --- glTF ----------------------------------------------------------------
-
-namespace {
-
-class GlbBuilder {
- public:
-  // Appends data (4-byte aligned) and returns its buffer view index.
-  int view(const void* data, size_t bytes, int target) {
-    while (bin_.size() % 4) bin_.push_back(0);
-    nlohmann::json v = {
-        {"buffer", 0}, {"byteOffset", bin_.size()}, {"byteLength", bytes}};
-    if (target) v["target"] = target;
-    const auto* p = static_cast<const uint8_t*>(data);
-    bin_.insert(bin_.end(), p, p + bytes);
-    views_.push_back(v);
-    return static_cast<int>(views_.size()) - 1;
-  }
-  int accessor(nlohmann::json a) {
-    accessors_.push_back(std::move(a));
-    return static_cast<int>(accessors_.size()) - 1;
-  }
-  std::vector<uint8_t> finish(nlohmann::json doc) {
-    while (bin_.size() % 4) bin_.push_back(0);
-    doc["buffers"] = nlohmann::json::array({{{"byteLength", bin_.size()}}});
-    doc["bufferViews"] = views_;
-    doc["accessors"] = accessors_;
-    std::string js = doc.dump();
-    while (js.size() % 4) js.push_back(' ');
-    std::vector<uint8_t> out;
-    auto u32 = [&out](uint32_t v) {
-      for (int i = 0; i < 4; ++i)
-        out.push_back(static_cast<uint8_t>(v >> (8 * i)));
-    };
-    u32(0x46546C67);  // "glTF"
-    u32(2);
-    u32(static_cast<uint32_t>(12 + 8 + js.size() + 8 + bin_.size()));
-    u32(static_cast<uint32_t>(js.size()));
-    u32(0x4E4F534A);  // "JSON"
-    out.insert(out.end(), js.begin(), js.end());
-    u32(static_cast<uint32_t>(bin_.size()));
-    u32(0x004E4942);  // "BIN\0"
-    out.insert(out.end(), bin_.begin(), bin_.end());
-    return out;
-  }
-
- private:
-  std::vector<uint8_t> bin_;
-  nlohmann::json views_ = nlohmann::json::array();
-  nlohmann::json accessors_ = nlohmann::json::array();
-};
-
-nlohmann::json material(const char* name, Rgb c) {
-  return {{"name", name},
-          {"pbrMetallicRoughness",
-           {{"baseColorFactor", {c.r / 255.0, c.g / 255.0, c.b / 255.0, 1.0}},
-            {"metallicFactor", 0.0},
-            {"roughnessFactor", 0.7}}}};
-}
-
-/// One node per loop of the solid's parting line: a mesh of LINES.
-void add_parting_nodes(GlbBuilder& b, const SolidReport& s, int material,
-                       nlohmann::json& meshes, nlohmann::json& nodes,
-                       nlohmann::json& children) {
-  const PartData& part = s.part;
-  // The parting line's loops as lines (docs/design/parting-line.md).
-  for (size_t k = 0; k < s.parting_line.loops.size(); ++k) {
-    const PartingLoop& loop = s.parting_line.loops[k];
-    if (loop.points.size() < 2) continue;
-    std::vector<float> pos;
-    Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    for (const Vec3& p : loop.points)
-      for (int c = 0; c < 3; ++c) {
-        pos.push_back(static_cast<float>(p[c]));
-        lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-        hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-      }
-    std::vector<uint32_t> idx;
-    const uint32_t n = static_cast<uint32_t>(loop.points.size());
-    for (uint32_t i = 0; i + 1 < n; ++i) idx.insert(idx.end(), {i, i + 1});
-    if (loop.closed) idx.insert(idx.end(), {n - 1, 0});
-    const int pa =
-        b.accessor({{"bufferView", b.view(pos.data(), pos.size() * 4, 34962)},
-                    {"componentType", 5126},
-                    {"count", n},
-                    {"type", "VEC3"},
-                    {"min", {lo.x, lo.y, lo.z}},
-                    {"max", {hi.x, hi.y, hi.z}}});
-    const int ia =
-        b.accessor({{"bufferView", b.view(idx.data(), idx.size() * 4, 34963)},
-                    {"componentType", 5125},
-                    {"count", idx.size()},
-                    {"type", "SCALAR"}});
-    meshes.push_back({{"name", "parting loop " + std::to_string(k + 1)},
-                      {"primitives",
-                       {{{"attributes", {{"POSITION", pa}}},
-                         {"indices", ia},
-                         {"mode", 1},  // LINES
-                         {"material", material}}}}});
-    children.push_back(nodes.size());
-    nodes.push_back({{"name", "solid " + std::to_string(part.solid_index) +
-                                  " parting loop " + std::to_string(k + 1)},
-                     {"mesh", meshes.size() - 1},
-                     {"extras",
-                      {{"solid", part.solid_index},
-                       {"parting_loop", k + 1},
-                       {"length", loop.length},
-                       {"closed", loop.closed},
-                       {"planar", loop.planar}}}});
-  }
-}
-
-}  // namespace
-
-std::vector<uint8_t> report_glb(const AnalysisReport& report) {
-  const Vec3 d = normalized(report.direction);
-  GlbBuilder b;
-  nlohmann::json doc;
-  doc["asset"] = {{"version", "2.0"}, {"generator", "demold 0.1.0"}};
-  const Element elements[] = {Element::kCavity,     Element::kCore,
-                              Element::kCoreCavity, Element::kSideCore,
-                              Element::kAdditional, Element::kUnknown};
-  nlohmann::json materials = nlohmann::json::array();
-  for (Element e : elements)
-    materials.push_back(material(element_name(e) ? element_name(e) : "unknown",
-                                 element_colour(e)));
-  materials[5]["name"] = "unknown";
-  materials.push_back(material("blocked", blocked_colour()));
-  const int kBlockedMaterial = 6;
-  materials.push_back(material("parting_line", {20, 20, 20}));
-  const int kPartingMaterial = 7;
-  doc["materials"] = materials;
-  auto material_of = [&](Element e) {
-    for (int i = 0; i < 6; ++i)
-      if (elements[i] == e) return i;
-    return 5;
-  };
-  nlohmann::json nodes = nlohmann::json::array();
-  nlohmann::json meshes = nlohmann::json::array();
-  nlohmann::json children = nlohmann::json::array();
-  nodes.push_back({});  // the root, filled below
-  for (const SolidReport& s : report.solids) {
-    const PartData& part = s.part;
-    const std::vector<uint8_t> blocked = blocked_triangles(s, d);
-    for (const FaceAccess& fa : s.access.faces) {
-      const FaceData& face = part.face(fa.id);
-      if (face.triangles.empty()) continue;
-      // The face's own vertices, with normals smoothed within the face.
-      std::map<uint32_t, uint32_t> local;
-      std::vector<float> pos, nrm;
-      std::vector<Vec3> acc;
-      for (uint32_t t : face.triangles)
-        for (uint32_t v : part.mesh.triangles[t])
-          if (local.emplace(v, static_cast<uint32_t>(local.size())).second)
-            acc.push_back({});
-      for (uint32_t t : face.triangles) {
-        const auto& tr = part.mesh.triangles[t];
-        const Vec3 n =
-            cross(part.mesh.vertices[tr[1]] - part.mesh.vertices[tr[0]],
-                  part.mesh.vertices[tr[2]] - part.mesh.vertices[tr[0]]);
-        for (uint32_t v : tr) acc[local[v]] += n;
-      }
-      pos.resize(3 * local.size());
-      nrm.resize(3 * local.size());
-      Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-      for (const auto& [v, i] : local) {
-        const Vec3 p = part.mesh.vertices[v];
-        Vec3 n = normalized(acc[i]);
-        if (norm(n) < 0.5) n = {0, 0, 1};
-        for (int k = 0; k < 3; ++k) {
-          pos[3 * i + k] = static_cast<float>(p[k]);
-          nrm[3 * i + k] = static_cast<float>(n[k]);
-        }
-      }
-      for (size_t i = 0; i < local.size(); ++i) {
-        lo = {std::min<double>(lo.x, pos[3 * i]),
-              std::min<double>(lo.y, pos[3 * i + 1]),
-              std::min<double>(lo.z, pos[3 * i + 2])};
-        hi = {std::max<double>(hi.x, pos[3 * i]),
-              std::max<double>(hi.y, pos[3 * i + 1]),
-              std::max<double>(hi.z, pos[3 * i + 2])};
-      }
-      const int pv = b.view(pos.data(), pos.size() * 4, 34962);
-      const int nv = b.view(nrm.data(), nrm.size() * 4, 34962);
-      const int pa = b.accessor({{"bufferView", pv},
-                                 {"componentType", 5126},
-                                 {"count", local.size()},
-                                 {"type", "VEC3"},
-                                 {"min", {lo.x, lo.y, lo.z}},
-                                 {"max", {hi.x, hi.y, hi.z}}});
-      const int na = b.accessor({{"bufferView", nv},
-                                 {"componentType", 5126},
-                                 {"count", local.size()},
-                                 {"type", "VEC3"}});
-      const Element shown = display_element(s, fa.id);
-      nlohmann::json prims = nlohmann::json::array();
-      // Accessible (or whole-face) triangles, then the blocked ones.
-      for (int part_blocked = 0; part_blocked < 2; ++part_blocked) {
-        std::vector<uint32_t> idx;
-        for (uint32_t t : face.triangles)
-          if ((blocked[t] != 0) == (part_blocked != 0))
-            for (uint32_t v : part.mesh.triangles[t]) idx.push_back(local[v]);
-        if (idx.empty()) continue;
-        const int iv = b.view(idx.data(), idx.size() * 4, 34963);
-        const int ia = b.accessor({{"bufferView", iv},
-                                   {"componentType", 5125},
-                                   {"count", idx.size()},
-                                   {"type", "SCALAR"}});
-        int mat = material_of(shown);
-        if (part_blocked)
-          mat = kBlockedMaterial;
-        else if (fa.access == Access::kPartiallyAccessible &&
-                 !fa.regions.empty()) {
-          const Orientation o = fa.regions.front().orientation;
-          mat =
-              material_of(o == Orientation::kPositive   ? Element::kCavity
-                          : o == Orientation::kNegative ? Element::kCore
-                                                        : Element::kCoreCavity);
-        }
-        prims.push_back({{"attributes", {{"POSITION", pa}, {"NORMAL", na}}},
-                         {"indices", ia},
-                         {"material", mat},
-                         {"extras", {{"blocked", part_blocked != 0}}}});
-      }
-      const int feature =
-          fa.id - 1 < static_cast<int>(s.features.face_feature.size())
-              ? s.features.face_feature[fa.id - 1]
-              : 0;
-      nlohmann::json extras = {
-          {"solid", part.solid_index},
-          {"face_id", fa.id},
-          {"surface", surface_type_name(fa.surface)},
-          {"orientation", orientation_name(fa.orientation)},
-          {"access", access_name(fa.access)},
-          {"element", element_name(fa.element)},
-          {"shown_as", element_name(shown)},
-          {"accessible_fraction", fa.accessible_fraction},
-          {"inaccessible_type", fa.inaccessible_type},
-          {"feature", feature},
-          {"feature_type",
-           feature > 0
-               ? feature_type_name(s.features.features[feature - 1].type)
-               : ""}};
-      meshes.push_back(
-          {{"name", "face " + std::to_string(fa.id)}, {"primitives", prims}});
-      children.push_back(nodes.size());
-      nodes.push_back({{"name", "solid " + std::to_string(part.solid_index) +
-                                    " face " + std::to_string(fa.id)},
-                       {"mesh", meshes.size() - 1},
-                       {"extras", extras}});
-    }
-    add_parting_nodes(b, s, kPartingMaterial, meshes, nodes, children);
-  }
-  nodes[0] = {{"name", "part"},
-              {"scale", {0.001, 0.001, 0.001}},
-              {"extras",
-               {{"schema", "demold.gltf/1"},
-                {"input", report.input},
-                {"units", "mm (scaled to m by this node)"},
-                {"direction", {d.x, d.y, d.z}}}}};
-  if (!children.empty()) nodes[0]["children"] = children;
-  doc["nodes"] = nodes;
-  if (!meshes.empty()) doc["meshes"] = meshes;
-  doc["scene"] = 0;
-  doc["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
-  return b.finish(doc);
-}
-
-void write_glb(const AnalysisReport& report, const std::string& path) {
-  const std::vector<uint8_t> bytes = report_glb(report);
-  std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  if (!out)
-    throw Error(ErrorKind::kWriteFailed, "cannot write glTF to '" + path + "'");
 }
 
 }  // namespace demold
