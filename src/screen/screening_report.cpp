@@ -1,7 +1,7 @@
 // `demold report results.db`: the text summary of a screened catalogue —
 // status, side-core counts, the parts ranked by --sort, fast against exact
 // (and hybrid) face by face with the faces that differ, the slowest files
-// and every failed file. Tests: tests/src/test_screen.cpp (Screen.Report*).
+// and every failed file. Tests: tests/screen/test_screen.cpp (Screen.Report*).
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "demold/error.hpp"
+#include "demold/exit_code.hpp"
 #include "demold/screen.hpp"
 #include "results_db.hpp"
 
