@@ -4,6 +4,7 @@ add_library(demold_core STATIC
   auto_direction.cpp
   catalogue.cpp
   classify_accessibility.cpp
+  ray_origin.cpp
   compare.cpp
   convex_hull_faces.cpp
   draft.cpp

@@ -7,9 +7,9 @@
 #include <set>
 
 #include "demold/accessibility.hpp"
-#include "demold/local_depth.hpp"
 #include "demold/rays.hpp"
 #include "inaccessible_type.hpp"
+#include "ray_origin.hpp"
 #include "stopwatch.hpp"
 
 namespace demold {
@@ -72,49 +72,19 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   AccessResult result;
   const Vec3 d = normalized(direction);
   result.direction = d;
+  result.params = params;
 
   const double size = part.scale();
   const double deflection = part.deflection_or_default();
-  const double offset =
-      std::max(params.origin_offset_deflections * deflection, 1e-7 * size);
-  const double perp_offset =
-      std::max(3.0 * deflection, params.perpendicular_offset_relative * size);
+  // Where every ray starts: the one rule the release checks share.
+  const ProbeOrigins origins(part, params);
+  // A curved face's offset off the band (the close recasts below start
+  // from fractions of it).
+  const double offset = origins.curved_offset();
   const double near_hit = params.near_hit_deflections * deflection;
-  const double jitter_length = params.sideways_jitter_relative * size;
-  const double planar_offset = params.planar_offset_relative * size;
-  // Curved perpendicular faces: the offset, but no more than a twentieth of
-  // the face's width (a small hole's probe points must stay in the hole),
-  // and at least a deflection (the chordal band; facets along d run
-  // parallel to the rays, and back-facing hits within the band are crossed).
-  // Where something stands beside the face, no farther out than kDepthShare
-  // x its local depth (a flat 0.05 mm outside a neck, the rim of a 0.3 mm
-  // pocket: tests/exact/test_local_depth.cpp), though then at least twice
-  // as far as the face's own facets stand outside its exact surface (on a
-  // concave face, a start nearer than its chords lies inside the meshed
-  // solid; on a convex one the chords lie inside and any start clears them).
-  std::vector<double> curved_offsets(part.faces.size(), -1.0);
   auto curved_perp_offset = [&](uint32_t fi) {
-    double& o = curved_offsets[fi];
-    if (o >= 0) return o;
-    const FaceData& face = part.faces[fi];
-    o = std::min(
-        perp_offset,
-        std::max(deflection, 0.05 * std::sqrt(std::max(face.area, 0.0))));
-    const double depth = local_depth(part, face.id);
-    if (kDepthShare * depth < o) {
-      double chord = 0;
-      for (const FaceSample& s : face.samples) {
-        if (s.triangle >= part.mesh.triangle_count()) continue;
-        const Vec3& v0 = part.mesh.vertices[part.mesh.triangles[s.triangle][0]];
-        chord = std::max(
-            chord, dot(part.mesh.triangle_normal(s.triangle), v0 - s.point));
-      }
-      o = std::min(o, std::max({offset_within_depth(o, depth), 2 * chord,
-                                planar_offset}));
-    }
-    return o;
+    return origins.curved_perpendicular_offset(fi);
   };
-  const Vec3 kJitterAxis = normalized(Vec3{0.5773, 0.2113, 0.7887});
   const double sin_band =
       std::sin(params.perpendicular_band_deg * M_PI / 180.0);
   const double sin_near =
@@ -219,51 +189,18 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
         tallies[fi][r].max_abs_nd =
             std::max(tallies[fi][r].max_abs_nd, std::abs(c));
       const Probe p{fi, si, r, s.on_outer_wire, s.weight, s.strip_twin};
-      // Samples lie on grids, and CAD walls on round coordinates: a ray
-      // could run exactly in a wall's plane along d, where the scene skips
-      // the wall's (coplanar) facets and a blocker sharing the wall's edge
-      // may not report its hit either. A tiny sideways shift, in a
-      // direction aligned with no axis, keeps rays off such planes.
-      // The shift stays well inside the face: a twentieth of its width (2 x
-      // area / outer wire) and a quarter of a wire sample's inset, or a
-      // wall 0.01 mm tall on a 300 mm part is sampled above its rim
-      // (shallow_pocket_0p01_plate300, tests/exact/test_local_depth.cpp).
-      const FaceData& face_data = part.faces[fi];
-      double shift = jitter_length;
-      if (face_data.outer_wire_length > 0)
-        shift =
-            std::min(shift, 0.1 * face_data.area / face_data.outer_wire_length);
-      if (!s.interior() && s.inset > 0) shift = std::min(shift, 0.25 * s.inset);
-      Vec3 jitter = cross(s.normal, kJitterAxis);
-      const double jl = norm(jitter);
-      jitter = jl > 1e-9 ? jitter * (shift / jl) : Vec3{0, 0, 0};
+      // Sideways jitter and offsets: ray_origin.hpp (samples lie on grids,
+      // CAD walls on round coordinates; a shallow wall stays sampled below
+      // its rim: shallow_pocket_0p01_plate300, test_local_depth.cpp).
       if (o == Orientation::kPerpendicular) {
-        // Off a plane, a short offset suffices too: rays along d clear its
-        // exact facets once they start as far out as the plane leans over
-        // its height (within the band); the long offset, near an acute
-        // concave corner, lands inside the neighbouring wall.
-        double o_n = curved_perp_offset(fi);
-        if (part.faces[fi].surface == SurfaceType::kPlane) {
-          const BBox& b = part.faces[fi].bbox;
-          const double height = std::abs(dot(b.hi - b.lo, d));
-          const double c = std::min(std::abs(dot(s.normal, d)), 0.5);
-          o_n = planar_offset + height * c / std::sqrt(1 - c * c);
-        }
-        const Vec3 origin = s.point + s.normal * o_n + jitter;
+        const Vec3 origin = origins.origin(fi, s, d, /*perpendicular=*/true);
         rays.push_back(Ray{origin, d});
         probes.push_back(p);
         rays.push_back(Ray{origin, -d});
         probes.push_back(p);
       } else {
         const Vec3 dir = o == Orientation::kPositive ? d : -d;
-        // A planar face's mesh is exact: its rays need not clear a chordal
-        // band, and a normal offset would shift them sideways off their
-        // column (by offset x sin of the face's tilt from d), past the edge
-        // of a blocker that ends right above the face's edge.
-        const double o_n = part.faces[fi].surface == SurfaceType::kPlane
-                               ? planar_offset
-                               : offset;
-        const Vec3 origin = s.point + s.normal * o_n + jitter;
+        const Vec3 origin = origins.origin(fi, s, dir, /*perpendicular=*/false);
         rays.push_back(Ray{origin, dir});
         probes.push_back(p);
       }
@@ -274,46 +211,17 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   const auto trace_start = std::chrono::steady_clock::now();
   std::vector<RayHit> hits;
   scene.intersect(rays, hits);
-  // A first hit on a facet's back means the ray started inside the meshed
-  // solid. When that facet is within the tessellation's chordal band of
-  // the origin (the offset plus a deflection, measured across the facet),
-  // the origin lies in a sliver between a neighbouring face's facets and
-  // its exact surface, which exact geometry does not have: the ray goes on
-  // past that facet, and what it meets next is what blocks it, if anything.
-  // `crossed_back` keeps the rays that needed it: when one of them is still
-  // blocked, the face is marked "inside_hit".
-  const double band = (params.origin_offset_deflections + 1) * deflection;
-  // Traces the rays of `cast` on past such facets, in place; `crossed`
-  // (optional) flags the rays that needed it.
+  // A first hit on a facet's back within the chordal band of the origin:
+  // the origin lies in a sliver between a neighbouring face's facets and its
+  // exact surface, which exact geometry does not have, and the ray goes on
+  // (ProbeOrigins::cross_chordal_backs). `crossed_back` keeps the rays that
+  // needed it: when one of them is still blocked, the face is marked
+  // "inside_hit".
   auto cross_backs = [&](const std::vector<Ray>& cast,
                          std::vector<RayHit>& cast_hits,
                          std::vector<char>* crossed) {
-    for (int pass = 0; pass < params.max_back_crossings; ++pass) {
-      std::vector<Ray> again;
-      std::vector<size_t> which;
-      for (size_t i = 0; i < cast.size(); ++i) {
-        const RayHit& h = cast_hits[i];
-        if (!h.hit()) continue;
-        const double cn =
-            dot(part.mesh.triangle_normal(h.triangle), cast[i].direction);
-        if (cn <= sin_grazing) continue;
-        // Only a thin band is a meshing artefact: an exit deeper than the
-        // band means the origin was pushed into real material (offset past
-        // a concave edge, right next to a blocker), and the ray stays
-        // blocked.
-        if (h.t * cn > band) continue;
-        if (crossed) (*crossed)[i] = 1;
-        Ray r = cast[i];
-        r.t_near = h.t + static_cast<float>(1e-3 * deflection);
-        again.push_back(r);
-        which.push_back(i);
-      }
-      if (again.empty()) break;
-      std::vector<RayHit> next;
-      scene.intersect(again, next);
-      for (size_t k = 0; k < which.size(); ++k) cast_hits[which[k]] = next[k];
-      result.ray_count += again.size();
-    }
+    result.ray_count +=
+        origins.cross_chordal_backs(scene, cast, cast_hits, crossed);
   };
   // The first casts' origins, for the exact lines of doubtful samples (the
   // recasts below move some rays closer to their face).

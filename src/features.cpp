@@ -79,6 +79,8 @@ FeatureResult recognize_features(const PartData& part,
               1,    1e-3,   {},    {}};
   ctx.size = part.scale();
   ctx.deflection = part.deflection_or_default();
+  const ProbeOrigins origins(part, access.params);
+  ctx.origins = &origins;
   prepare_probe_samples(ctx);
 
   FeatureResult result;

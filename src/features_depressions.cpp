@@ -34,18 +34,18 @@ bool inaccessible(const FaceAccess& a) {
 /// lug and above a flange is shadowed only by the lug although its rays
 /// down meet the flange first (a perpendicular face needs one way out).
 bool freed_without(const Context& ctx, FaceId f, const FaceSet& transparent) {
-  // The classes' default band (the result does not keep the one used).
-  const double sin_band = std::sin(AccessParams{}.perpendicular_band_deg *
+  const double sin_band = std::sin(ctx.access.params.perpendicular_band_deg *
                                    3.14159265358979 / 180.0);
-  const double offset = 2.0 * ctx.deflection;
-  const double perp = std::max(3.0 * ctx.deflection, 1e-3 * ctx.size);
   const float step = static_cast<float>(1e-4 * ctx.size);
   auto free_along = [&](const Vec3& origin, const Vec3& r) {
     Ray ray{origin, r};
     for (int k = 0; k < 64; ++k) {
       const RayHit h = ctx.scene.intersect(ray);
       if (!h.hit()) return true;
-      if (!transparent.count(h.face)) return false;
+      // A facet crossed from behind near the origin: the chordal band of
+      // the classification's origin rule (ray_origin.hpp), not a block.
+      if (!transparent.count(h.face) && !ctx.origins->chordal_back(ray, h))
+        return false;
       ray.t_near = h.t + step;
     }
     return false;
@@ -56,11 +56,11 @@ bool freed_without(const Context& ctx, FaceId f, const FaceSet& transparent) {
     const double c = dot(s.normal, ctx.d);
     bool ok;
     if (c > sin_band) {
-      ok = free_along(s.point + s.normal * offset, ctx.d);
+      ok = free_along(ctx.origins->origin(f - 1, s, ctx.d, false), ctx.d);
     } else if (c < -sin_band) {
-      ok = free_along(s.point + s.normal * offset, -ctx.d);
+      ok = free_along(ctx.origins->origin(f - 1, s, -ctx.d, false), -ctx.d);
     } else {
-      const Vec3 o = s.point + s.normal * perp;
+      const Vec3 o = ctx.origins->origin(f - 1, s, ctx.d, true);
       ok = free_along(o, ctx.d) || free_along(o, -ctx.d);
     }
     if (!ok) return false;

@@ -6,6 +6,7 @@
 
 #include "demold/features.hpp"
 #include "demold/rays.hpp"
+#include "ray_origin.hpp"
 
 namespace demold::features_detail {
 
@@ -24,6 +25,8 @@ struct Context {
   /// split of Fig. 15c); others a stride of their interior samples.
   std::vector<std::vector<FaceSample>> probe_samples;
   std::vector<char> split;  ///< per face: was split
+  /// Where every probe ray starts: the classification's rule.
+  const ProbeOrigins* origins = nullptr;
   const FaceAccess& fa(FaceId f) const { return access.faces.at(f - 1); }
 };
 

@@ -44,7 +44,8 @@ void prepare_probe_samples(Context& ctx) {
   const size_t n = part.faces.size();
   ctx.probe_samples.assign(n, {});
   ctx.split.assign(n, 0);
-  const double offset = 2.0 * ctx.deflection;
+  const double sin_band =
+      std::sin(ctx.access.params.perpendicular_band_deg * kPi / 180.0);
   for (size_t f = 0; f < n; ++f) {
     const auto& all = part.faces[f].samples;
     std::vector<FaceSample> interior;
@@ -62,12 +63,15 @@ void prepare_probe_samples(Context& ctx) {
       for (size_t i = 0; i < interior.size(); ++i) {
         const double c = dot(interior[i].normal, ctx.d);
         if (std::abs(c) < 1e-3) continue;
-        rays.push_back(Ray{interior[i].point + interior[i].normal * offset,
-                           c > 0 ? ctx.d : -ctx.d});
+        const Vec3 dir = c > 0 ? ctx.d : -ctx.d;
+        rays.push_back(
+            Ray{ctx.origins->origin(static_cast<uint32_t>(f), interior[i], dir,
+                                    std::abs(c) <= sin_band),
+                dir});
         which.push_back(i);
       }
       std::vector<RayHit> hits;
-      ctx.scene.intersect(rays, hits);
+      ctx.origins->trace(ctx.scene, rays, hits);
       std::vector<FaceSample> blocked;
       for (size_t k = 0; k < hits.size(); ++k)
         if (hits[k].hit()) blocked.push_back(interior[which[k]]);
@@ -166,8 +170,6 @@ std::map<FaceId, std::vector<char>> free_samples_along(
     const Context& ctx, const FaceSet& faces, const Vec3& r,
     const FaceSet& ignore, FaceSet* occluders, int max_samples) {
   const double sin_band = std::sin(ctx.params.release_band_deg * kPi / 180.0);
-  const double offset = 2.0 * ctx.deflection;
-  const double perp_offset = std::max(3.0 * ctx.deflection, 1e-3 * ctx.size);
   std::vector<Ray> rays;
   std::vector<std::pair<FaceId, size_t>> ray_sample;
   std::map<FaceId, std::vector<char>> out;
@@ -182,13 +184,14 @@ std::map<FaceId, std::vector<char>> free_samples_along(
       const double c = dot(s.normal, r);
       // Facing away from r: the side core cannot mold it.
       if (c < -sin_band) continue;
-      const double o = c <= sin_band ? perp_offset : offset;
-      rays.push_back(Ray{s.point + s.normal * o, r});
+      // The classification's origin rule (ray_origin.hpp): a release is
+      // verified from where the classes were found.
+      rays.push_back(Ray{ctx.origins->origin(f - 1, s, r, c <= sin_band), r});
       ray_sample.push_back({f, k});
     }
   }
   std::vector<RayHit> hits;
-  ctx.scene.intersect(rays, hits);
+  ctx.origins->trace(ctx.scene, rays, hits);
   for (size_t i = 0; i < hits.size(); ++i) {
     const bool blocked = hits[i].hit() && !ignore.count(hits[i].face);
     if (blocked && occluders) occluders->insert(hits[i].face);

@@ -33,16 +33,13 @@ constexpr double kPi = 3.14159265358979323846;
 bool free_over(const Context& ctx, const FaceSet& faces, const Vec3& r,
                double length, bool then_down) {
   const double sin_band = std::sin(ctx.params.release_band_deg * kPi / 180.0);
-  const double offset = 2.0 * ctx.deflection;
-  const double perp_offset = std::max(3.0 * ctx.deflection, 1e-3 * ctx.size);
   std::vector<Ray> rays;
   std::vector<Vec3> ends;
   for (FaceId f : faces) {
     for (const FaceSample& s : ctx.probe_samples[f - 1]) {
       const double c = dot(s.normal, r);
       if (c < -sin_band) return false;
-      const Vec3 o =
-          s.point + s.normal * (c <= sin_band ? perp_offset : offset);
+      const Vec3 o = ctx.origins->origin(f - 1, s, r, c <= sin_band);
       Ray ray{o, r};
       ray.t_far = static_cast<float>(length);
       rays.push_back(ray);
@@ -51,7 +48,7 @@ bool free_over(const Context& ctx, const FaceSet& faces, const Vec3& r,
   }
   if (rays.empty()) return false;
   std::vector<RayHit> hits;
-  ctx.scene.intersect(rays, hits);
+  ctx.origins->trace(ctx.scene, rays, hits);
   for (const RayHit& h : hits)
     if (h.hit()) return false;
   if (!then_down) return true;

@@ -257,6 +257,9 @@ struct DoubtfulSample {
 /// Everything classify_accessibility produces for one solid.
 struct AccessResult {
   Vec3 direction;                 ///< unit
+  /// The parameters it was classified with: the release checks probe from
+  /// the same ray origins (src/ray_origin.hpp).
+  AccessParams params;
   std::vector<FaceAccess> faces;  ///< faces[i].id == i + 1
   size_t ray_count = 0;
   double rays_ms = 0;      ///< tracing

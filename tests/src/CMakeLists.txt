@@ -9,6 +9,7 @@ add_executable(test_core
   test_heap_pages.cpp
   test_inaccessible_type.cpp
   test_parse_direction.cpp
+  test_ray_origin.cpp
   test_real_parts.cpp
   test_report.cpp)
 target_include_directories(test_core PRIVATE ${PROJECT_SOURCE_DIR}/src)
