@@ -70,20 +70,28 @@ class SolidLines {
   /// Whether the half-line from `start` along unit `dir` enters the solid
   /// (meets a face whose outward normal faces it) farther than `ignore`
   /// from `start`.
-  bool blocked(const gp_Pnt& start, const gp_Dir& dir, double ignore) {
-    return cast(start, dir, ignore, false, nullptr, nullptr);
+  /// A point within the band of its line slides along its own face: hits on
+  /// face `own` (1-based, 0: none) where the face is within `sin_slide` of
+  /// the line (|n.dir| <= sin_slide) do not block (a dish 0.4 um deep on a
+  /// wall along d; test ReferenceLines.PerpendicularFaceSlidesAlongItself).
+  /// Where its normal turns out of the band (a recess's rounded end) its
+  /// own face still blocks.
+  bool blocked(const gp_Pnt& start, const gp_Dir& dir, double ignore,
+               int own = 0, double sin_slide = 0) {
+    return cast(start, dir, ignore, false, nullptr, nullptr, own, sin_slide);
   }
   /// The same, and the nearest such hit: its face id (1-based) and its
   /// distance from `start` (for tracing lines by hand).
   bool nearest_hit(const gp_Pnt& start, const gp_Dir& dir, double ignore,
-                   int& face, double& distance) {
-    return cast(start, dir, ignore, true, &face, &distance);
+                   int& face, double& distance, int own = 0,
+                   double sin_slide = 0) {
+    return cast(start, dir, ignore, true, &face, &distance, own, sin_slide);
   }
   long lines() const { return lines_; }
 
  private:
   bool cast(const gp_Pnt& start, const gp_Dir& dir, double ignore, bool nearest,
-            int* face, double* distance);
+            int* face, double* distance, int own, double sin_slide);
   TopTools_IndexedMapOfShape faces_;
   std::vector<Bnd_Box> boxes_;  ///< enlarged by the edges' tolerance
   std::vector<double> edge_tolerances_;
@@ -95,7 +103,12 @@ class SolidLines {
   std::vector<std::unique_ptr<BRepTopAdaptor_FClass2d>> classifiers_;
   std::vector<std::unique_ptr<BRepAdaptor_Surface>> surfaces_;
   std::vector<char> flips_;  ///< outward normal is -(Du x Dv)
-  bool enters(int i, double u, double v, const gp_Dir& dir) const;
+  /// Whether the line enters the material at (u, v) of face i; `facing`
+  /// gets n.dir there.
+  bool enters(int i, double u, double v, const gp_Dir& dir,
+              double* facing) const;
+  bool stays_in_band(int i, const gp_Pnt& start, const gp_Dir& dir, double t,
+                     double sin_slide) const;
   double tolerance_;
   double reach_;  ///< longer than any chord of the solid
   long lines_ = 0;

@@ -9,6 +9,8 @@
 #include <BRepGProp.hxx>
 #include <BRep_Tool.hxx>
 #include <GProp_GProps.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_Surface.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
@@ -97,7 +99,9 @@ SolidLines::SolidLines(const TopoDS_Shape& solid, double tolerance)
 // line's own face at a grazing convex edge, inside that edge's tolerance
 // (test ReferenceLines.GrazingConvexEdgeDoesNotBlock); tangent touches do
 // not block either.
-bool SolidLines::enters(int i, double u, double v, const gp_Dir& dir) const {
+bool SolidLines::enters(int i, double u, double v, const gp_Dir& dir,
+                        double* facing) const {
+  *facing = -1;
   gp_Pnt p;
   gp_Vec du, dv;
   try {
@@ -108,11 +112,41 @@ bool SolidLines::enters(int i, double u, double v, const gp_Dir& dir) const {
   gp_Vec n = du.Crossed(dv);
   if (n.Magnitude() <= 1e-300) return true;  // a pole: keep the hit
   if (flips_[i]) n.Reverse();
-  return n.Normalized().Dot(gp_Vec(dir)) < -1e-9;
+  *facing = n.Normalized().Dot(gp_Vec(dir));
+  return *facing < -1e-9;
+}
+
+// Past an in-band hit on its own face, whether the face stays within the
+// band along the line: at 2, 4 and 8 times the hit's distance the nearest
+// point of the face (where it is still on the face) has |n.dir| <= sin_slide.
+// A shallow dish slides; a hole's wall seen from its silhouette turns out
+// of the band right after the hit, and blocks.
+bool SolidLines::stays_in_band(int i, const gp_Pnt& start, const gp_Dir& dir,
+                               double t, double sin_slide) const {
+  const TopoDS_Face& face = TopoDS::Face(faces_(i + 1));
+  const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+  if (surface.IsNull()) return false;
+  for (const double m : {2.0, 4.0, 8.0}) {
+    const gp_Pnt q = start.Translated(gp_Vec(dir) * (m * t));
+    try {
+      GeomAPI_ProjectPointOnSurf proj(q, surface);
+      if (proj.NbPoints() == 0) return false;
+      double u, v;
+      proj.LowerDistanceParameters(u, v);
+      if (classifiers_[i]->Perform(gp_Pnt2d(u, v)) == TopAbs_OUT) return true;
+      double facing;
+      enters(i, u, v, dir, &facing);
+      if (std::abs(facing) > sin_slide) return false;
+    } catch (const Standard_Failure&) {
+      return false;
+    }
+  }
+  return true;
 }
 
 bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
-                      bool nearest, int* face_hit, double* distance) {
+                      bool nearest, int* face_hit, double* distance, int own,
+                      double sin_slide) {
   ++lines_;
   bool hit = false;
   double best = reach_;
@@ -146,7 +180,11 @@ bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
       const TopAbs_State state =
           classifiers_[i]->Perform(gp_Pnt2d(x.UParameter(k), x.VParameter(k)));
       if (state != TopAbs_IN && state != TopAbs_ON) continue;
-      if (!enters(i, x.UParameter(k), x.VParameter(k), dir)) continue;
+      double facing;
+      if (!enters(i, x.UParameter(k), x.VParameter(k), dir, &facing)) continue;
+      if (i + 1 == own && -facing <= sin_slide &&
+          stays_in_band(i, start, dir, x.WParameter(k), sin_slide))
+        continue;  // slides along its own face
       if (!nearest) return true;
       if (!hit || x.WParameter(k) < best) {
         best = x.WParameter(k);
@@ -223,18 +261,33 @@ Vec3 to_vec3(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
 
 // One line, traced into `trace` when it is not null.
 bool cast(SolidLines& lines, const SamplePoint& p, const gp_Pnt& start,
-          const gp_Dir& dir, double offset, std::vector<TracedLine>* trace) {
-  if (!trace) return lines.blocked(start, dir, offset);
+          const gp_Dir& dir, double offset, std::vector<TracedLine>* trace,
+          int own = 0, double sin_slide = 0) {
+  if (!trace) return lines.blocked(start, dir, offset, own, sin_slide);
   TracedLine t;
   t.point = to_vec3(p.point.XYZ());
   t.normal = to_vec3(p.normal.XYZ());
   t.direction = to_vec3(dir.XYZ());
   t.offset = offset;
   int face = 0;
-  t.blocked = lines.nearest_hit(start, dir, offset, face, t.hit_distance);
+  t.blocked = lines.nearest_hit(start, dir, offset, face, t.hit_distance, own,
+                                sin_slide);
   t.hit_face = t.blocked ? face : 0;
   trace->push_back(t);
   return t.blocked;
+}
+
+// Whether point p (line start `start`) is blocked along the parting
+// direction: along +d or -d as it faces, both ways (and sliding along its
+// own face `own`) within the band.
+bool blocked_along_d(SolidLines& lines, const SamplePoint& p,
+                     const gp_Pnt& start, const gp_Dir& d, double o,
+                     double sin_band, int own, std::vector<TracedLine>* trace) {
+  const double c = p.normal.Dot(d);
+  if (c > sin_band) return cast(lines, p, start, d, o, trace);
+  if (c < -sin_band) return cast(lines, p, start, d.Reversed(), o, trace);
+  return cast(lines, p, start, d, o, trace, own, sin_band) &&
+         cast(lines, p, start, d.Reversed(), o, trace, own, sin_band);
 }
 
 ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
@@ -252,18 +305,14 @@ ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
   for (const SamplePoint& p : fs.points) {
     const double c = p.normal.Dot(d);
     const gp_Pnt start = p.point.Translated(gp_Vec(p.normal) * o);
-    bool blocked;
-    if (c > sin_band) {
+    if (c > sin_band)
       ++out.positive;
-      blocked = cast(lines, p, start, d, o, trace);
-    } else if (c < -sin_band) {
+    else if (c < -sin_band)
       ++out.negative;
-      blocked = cast(lines, p, start, d.Reversed(), o, trace);
-    } else {
+    else
       ++out.perpendicular;
-      blocked = cast(lines, p, start, d, o, trace) &&
-                cast(lines, p, start, d.Reversed(), o, trace);
-    }
+    const bool blocked = blocked_along_d(lines, p, start, d, o, sin_band,
+                                         static_cast<int>(id), trace);
     ++out.samples;
     total += p.weight;
     if (blocked)
@@ -279,8 +328,13 @@ ReferenceFace judge_face(SolidSampler& sampler, SolidLines& lines, FaceId id,
 // A release along +r: each point of each face cast along +r; a point facing
 // away from r (n.r < -sin(release band)) is blocked, as a side core pulled
 // along r cannot form it.
+//
+// A face the mode split (Fig. 15c) is the feature's only where it is
+// blocked along ±d: only its points the reference finds blocked along d are
+// checked. A point within the release band slides along its own face.
 void check_release(SolidSampler& sampler, SolidLines& lines,
-                   ReleaseCheck& check, const ReferenceParams& params) {
+                   ReleaseCheck& check, const gp_Dir& d,
+                   const ReferenceParams& params) {
   const Vec3 r = check.query.direction;
   if (norm(r) < 1e-12) {
     check.problem = "zero release direction";
@@ -296,25 +350,35 @@ void check_release(SolidSampler& sampler, SolidLines& lines,
       return;
     }
     const FaceSamples& fs = sampler.samples(id);
-    int blocked = 0;
+    const bool split = std::count(check.query.split_faces.begin(),
+                                  check.query.split_faces.end(), id) > 0;
+    const double sin_perp = std::sin(params.perpendicular_band_deg * kPi / 180);
+    int blocked = 0, checked = 0;
     double total = 0, free = 0;
     for (const SamplePoint& p : fs.points) {
       const gp_Pnt start =
           p.point.Translated(gp_Vec(p.normal) * fs.start_offset);
+      if (split && !blocked_along_d(lines, p, start, d, fs.start_offset,
+                                    sin_perp, static_cast<int>(id), nullptr))
+        continue;
+      ++checked;
       total += p.weight;
       // Facing away from r: blocked by its own material, no line needed
       // (a line would enter the face at the start offset itself).
-      if (p.normal.Dot(dir) < -sin_band ||
-          lines.blocked(start, dir, fs.start_offset))
+      const double c = p.normal.Dot(dir);
+      if (c < -sin_band ||
+          lines.blocked(start, dir, fs.start_offset,
+                        c <= sin_band ? static_cast<int>(id) : 0, sin_band))
         ++blocked;
       else
         free += p.weight;
     }
-    const double share = total > 0 ? free / total : 0;
-    check.samples.push_back(static_cast<int>(fs.points.size()));
+    // A split face whose points are all free along d: nothing to check.
+    const double share = total > 0 ? free / total : (split ? 1.0 : 0.0);
+    check.samples.push_back(checked);
     check.blocked.push_back(blocked);
     check.free_fraction.push_back(share);
-    if (fs.points.empty() || share < params.release_free_share)
+    if ((fs.points.empty() && !split) || share < params.release_free_share)
       check.free = false;
   }
 }
@@ -360,7 +424,7 @@ ReferenceResult reference_file(const std::string& path, const Vec3& d,
     for (const ReleaseQuery* q : by_solid[solid.solid_index]) {
       ReleaseCheck check;
       check.query = *q;
-      check_release(sampler, lines, check, params);
+      check_release(sampler, lines, check, dir, params);
       result.releases.push_back(std::move(check));
     }
     by_solid.erase(solid.solid_index);

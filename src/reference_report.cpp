@@ -200,6 +200,9 @@ std::vector<ReleaseQuery> verified_releases(
         q.direction = {r[0].get<double>(), r[1].get<double>(),
                        r[2].get<double>()};
         for (const json& id : f["faces"]) q.faces.push_back(id.get<FaceId>());
+        if (f.contains("split_faces") && f["split_faces"].is_array())
+          for (const json& id : f["split_faces"])
+            q.split_faces.push_back(id.get<FaceId>());
         out.push_back(std::move(q));
       }
     }

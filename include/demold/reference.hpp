@@ -79,6 +79,9 @@ struct ReleaseQuery {
   int feature_id = 0;
   Vec3 direction;
   std::vector<FaceId> faces;
+  /// Faces the mode split: the feature holds only their part blocked
+  /// along ±d, and only those points are checked.
+  std::vector<FaceId> split_faces;
 };
 
 /// One face along one direction, by its points' lines.

@@ -81,6 +81,14 @@ TopoDS_Shape side_hole_cube() {
   return unify(BRepAlgoAPI_Cut(cube, drill).Shape());
 }
 
+TopoDS_Shape shallow_groove_block(double radius, double depth) {
+  const TopoDS_Shape block =
+      BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), gp_Pnt(10, 10, 10)).Shape();
+  const gp_Ax2 axis(gp_Pnt(depth - radius, -1, 5), gp_Dir(0, 1, 0));
+  const TopoDS_Shape cyl = BRepPrimAPI_MakeCylinder(axis, radius, 12).Shape();
+  return BRepAlgoAPI_Cut(block, cyl).Shape();
+}
+
 void write_brep(const TopoDS_Shape& shape, const std::string& path) {
   ASSERT_TRUE(BRepTools::Write(shape, path.c_str())) << path;
 }

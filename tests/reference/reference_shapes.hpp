@@ -38,6 +38,11 @@ TopoDS_Shape overhang_block(double cover);
 /// from the face x = 0, centred at y = z = 10.
 TopoDS_Shape side_hole_cube();
 
+/// Block [0,10]^3 whose face x = 0 is replaced by a shallow concave
+/// groove: a cylinder of radius `radius` along y cut `depth` deep into it
+/// at z = 5 (its normals tilt by at most asin(5 / radius) off -x).
+TopoDS_Shape shallow_groove_block(double radius, double depth);
+
 /// Writes `shape` as an OCCT .brep file.
 void write_brep(const TopoDS_Shape& shape, const std::string& path);
 

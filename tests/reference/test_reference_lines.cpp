@@ -2,9 +2,12 @@
 // their geometry (brep/reference_lines.cpp).
 #include <gtest/gtest.h>
 
+#include <BRepAdaptor_Surface.hxx>
 #include <ShapeFix_ShapeTolerance.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <cmath>
 
 #include "brep/reference_detail.hpp"
 #include "reference_shapes.hpp"
@@ -196,6 +199,46 @@ TEST(ReferenceLines, SideHoleReleasesOnlyOutOfItsOpening) {
   EXPECT_EQ(r.solids[0].faces[wall - 1].access, Access::kFullyInaccessible);
   EXPECT_GT(r.solids[0].faces[wall - 1].positive, 0);
   EXPECT_GT(r.solids[0].faces[wall - 1].negative, 0);
+}
+
+// A point within the band slides along its own face: a groove 10 um deep
+// whose normals tilt at most 0.1 degree off the wall (the band is 0.5) is
+// perpendicular to z and free both ways, though lines along z from it
+// re-enter the groove's own surface within the band. A recess's rounded
+// end, where the own face turns out of the band, still blocks (the
+// stadium pockets of ShallowPocketFloorStaysClosedAtTwoSizes).
+TEST(ReferenceLines, PerpendicularFaceSlidesAlongItself) {
+  ScratchDir dir;
+  const std::string path = dir.file("part.brep");
+  write_brep(shallow_groove_block(3000, 0.01), path);
+  const TopoDS_Shape solid = read_back(path);
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(solid, TopAbs_FACE, faces);
+  FaceId groove = 0;
+  for (FaceId id = 1; id <= faces.Extent(); ++id)
+    if (BRepAdaptor_Surface(TopoDS::Face(faces(id))).GetType() ==
+        GeomAbs_Cylinder)
+      groove = id;
+  ASSERT_GT(groove, 0);
+  const ReferenceResult r = reference_file(path, {0, 0, 1}, {});
+  const ReferenceFace& f = r.solids.at(0).faces.at(groove - 1);
+  EXPECT_GE(f.perpendicular, 16);
+  EXPECT_EQ(f.access, Access::kFullyAccessible) << f.blocked << " blocked";
+  // Released along z tilted 0.3 degree into the groove: within the release
+  // band, free; tilted 3 degrees into it, the groove blocks.
+  std::vector<ReleaseQuery> queries;
+  for (double deg : {0.3, 3.0}) {
+    ReleaseQuery q;
+    q.solid_index = 1;
+    q.feature_id = static_cast<int>(queries.size()) + 1;
+    q.direction = {std::sin(deg * M_PI / 180), 0, std::cos(deg * M_PI / 180)};
+    q.faces = {groove};
+    queries.push_back(q);
+  }
+  const ReferenceResult rr = reference_file(path, {0, 0, 1}, queries);
+  ASSERT_EQ(rr.releases.size(), 2u);
+  EXPECT_TRUE(rr.releases[0].free);
+  EXPECT_FALSE(rr.releases[1].free);
 }
 
 // The rule behind the reference's lines: blocked where a line enters the
