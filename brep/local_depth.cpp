@@ -73,12 +73,16 @@ FaceTriangles triangles_of(const PartData& part, const FaceData& face) {
   return out;
 }
 
-/// Signed distance of `x` from the face's mesh: the distance to its nearest
-/// point, positive when `x` lies on the outward side of that triangle.
+/// Height of `x` above the face's mesh: along the normal of the triangle
+/// nearest it, from its nearest point (positive on the outward side). Over
+/// the face that is the distance; beyond its edge it is how far `x` rises
+/// above the face's tangent plane, not how far away it lies: a neighbour
+/// that continues a wall leaning out by 0.12 degree rises 0.01 mm over 5 mm
+/// (wall_over_leaning_face_*, tests/exact/test_local_depth.cpp).
 double height_above(const PartData& part, const FaceTriangles& tris,
                     const Vec3& x) {
   double best = std::numeric_limits<double>::infinity();
-  double sign = 1;
+  double height = std::numeric_limits<double>::infinity();
   size_t best_rank = std::numeric_limits<size_t>::max();
   const size_t n = tris.ids.size();
   // Outward from x's place in the order: below it (lo) and above it (hi).
@@ -107,18 +111,10 @@ double height_above(const PartData& part, const FaceTriangles& tris,
     if (d < best || (d == best && tris.rank[k] < best_rank)) {
       best = d;
       best_rank = tris.rank[k];
-      sign = dot(x - q, part.mesh.triangle_normal(t)) >= 0 ? 1.0 : -1.0;
+      height = dot(x - q, part.mesh.triangle_normal(t));
     }
   }
-  return sign * best;
-}
-
-/// Distance from `x` to the box `b` (0 inside).
-double box_distance(const BBox& b, const Vec3& x) {
-  const double dx = std::max({b.lo.x - x.x, 0.0, x.x - b.hi.x});
-  const double dy = std::max({b.lo.y - x.y, 0.0, x.y - b.hi.y});
-  const double dz = std::max({b.lo.z - x.z, 0.0, x.z - b.hi.z});
-  return std::sqrt(dx * dx + dy * dy + dz * dz);
+  return height;
 }
 
 }  // namespace
@@ -142,10 +138,6 @@ double local_depth(const PartData& part, FaceId id) {
   double depth = none;
   std::set<uint32_t> seen;
   const FaceTriangles tris = triangles_of(part, face);
-  // The box of the face's mesh: heights are measured from the mesh.
-  BBox box;
-  for (uint32_t t : tris.ids)
-    for (uint32_t v : part.mesh.triangles[t]) box.add(part.mesh.vertices[v]);
   for (FaceId next : g.neighbours(id)) {
     if (next == id || static_cast<size_t>(next) >= g.incident.size()) continue;
     for (uint32_t e : g.incident[next]) {
@@ -163,9 +155,6 @@ double local_depth(const PartData& part, FaceId id) {
           const Vec3 x = pl.size() == 1 ? pl[0]
                                         : pl[k] + (pl[k + 1] - pl[k]) *
                                                       (double(s) / split);
-          // No point farther from the face than the depth so far can lower
-          // it.
-          if (box_distance(box, x) >= depth) continue;
           const double h = height_above(part, tris, x);
           if (h > level) depth = std::min(depth, h);
         }

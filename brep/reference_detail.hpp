@@ -112,6 +112,9 @@ class SolidLines {
   double tolerance_;
   double reach_;  ///< longer than any chord of the solid
   long lines_ = 0;
+  /// Slides along its own face followed by the line being cast.
+  int slides_ = 0;
+  static constexpr int kMaxSlides = 64;
 };
 
 }  // namespace demold::reference_detail

@@ -150,6 +150,12 @@ bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
   ++lines_;
   bool hit = false;
   double best = reach_;
+  // Where the line first slides into its own face (own > 0): it goes on
+  // from there, lifted off the face again, and what it meets before that
+  // point is all that blocks it here.
+  double slide = reach_;
+  double slide_u = 0, slide_v = 0;
+  const bool all = nearest || own > 0;
   const gp_Lin line(start, dir);
   for (const int i : order_) {
     double t0 = ignore, t1 = reach_;
@@ -176,25 +182,57 @@ bool SolidLines::cast(const gp_Pnt& start, const gp_Dir& dir, double ignore,
     }
     if (!x.IsDone()) continue;
     for (int k = 1; k <= x.NbPnt(); ++k) {
-      if (x.WParameter(k) < ignore) continue;
+      const double t = x.WParameter(k);
+      if (t < ignore) continue;
       const TopAbs_State state =
           classifiers_[i]->Perform(gp_Pnt2d(x.UParameter(k), x.VParameter(k)));
       if (state != TopAbs_IN && state != TopAbs_ON) continue;
       double facing;
       if (!enters(i, x.UParameter(k), x.VParameter(k), dir, &facing)) continue;
       if (i + 1 == own && -facing <= sin_slide &&
-          stays_in_band(i, start, dir, x.WParameter(k), sin_slide))
-        continue;  // slides along its own face
-      if (!nearest) return true;
-      if (!hit || x.WParameter(k) < best) {
-        best = x.WParameter(k);
-        *face_hit = i + 1;
-        *distance = best;
+          stays_in_band(i, start, dir, t, sin_slide)) {
+        if (t < slide) {
+          slide = t;
+          slide_u = x.UParameter(k);
+          slide_v = x.VParameter(k);
+        }
+        continue;
+      }
+      if (!all) return true;
+      if (!hit || t < best) {
+        best = t;
+        if (face_hit) *face_hit = i + 1;
+        if (distance) *distance = best;
       }
       hit = true;
     }
   }
-  return hit;
+  if (hit && best < slide) return true;
+  if (slide >= reach_) return false;
+  if (slides_ >= kMaxSlides) return true;  // not shown free
+  // Slid along the own face: on from the slide point, lifted off the face
+  // by the start offset along its normal there, in the face's tangent
+  // plane there (the line bends by less than the band), so that what
+  // stands beyond a leaning face still blocks the line.
+  gp_Pnt on;
+  gp_Vec du, dv;
+  try {
+    surfaces_[own - 1]->D1(slide_u, slide_v, on, du, dv);
+  } catch (const Standard_Failure&) {
+    return true;
+  }
+  gp_Vec n = du.Crossed(dv);
+  if (n.Magnitude() <= 1e-300) return true;
+  if (flips_[own - 1]) n.Reverse();
+  n.Normalize();
+  const gp_Vec along = gp_Vec(dir) - n * gp_Vec(dir).Dot(n);
+  if (along.Magnitude() < 0.5) return true;
+  ++slides_;
+  const bool blocked = cast(on.Translated(n * ignore), gp_Dir(along), ignore,
+                            nearest, face_hit, distance, own, sin_slide);
+  --slides_;
+  if (blocked && distance) *distance += slide;
+  return blocked;
 }
 
 }  // namespace reference_detail
