@@ -67,6 +67,8 @@ constexpr Entry kLocalDepthParts[] = {
     {"neck_under_collar_280", detail::neck_under_collar_280},
     {"flat_cone_pocket_plate30", detail::flat_cone_pocket_plate30},
     {"flat_cone_pocket_plate300", detail::flat_cone_pocket_plate300},
+    {"wall_over_leaning_face_20", detail::wall_over_leaning_face_20},
+    {"wall_over_leaning_face_300", detail::wall_over_leaning_face_300},
 };
 
 // sin(0.5 deg): the perpendicular band of the contract.

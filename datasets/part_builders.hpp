@@ -125,5 +125,7 @@ LabelledPart neck_under_collar_10();
 LabelledPart neck_under_collar_280();
 LabelledPart flat_cone_pocket_plate30();
 LabelledPart flat_cone_pocket_plate300();
+LabelledPart wall_over_leaning_face_20();
+LabelledPart wall_over_leaning_face_300();
 
 }  // namespace demold::datasets::detail

@@ -182,6 +182,54 @@ LabelledPart flat_cone_pocket(double w) {
   return part;
 }
 
+// A block `length` mm long (along y) whose side wall (x = 0, z 8..17) lies
+// between an overhang 3 mm deep above it and, below it, a face continuing
+// it that leans out by 0.12 degree (within the perpendicular band) down to
+// a foot as deep as the overhang; d = +z. The leaning face rises
+// e = 5 tan(0.12 deg) = 0.0105 mm above the wall's plane at its far edge:
+// a point moved off the wall by less than that meets the overhang along
+// +z and the leaning face along -z: the wall is fully inaccessible. So is
+// the leaning face (the overhang above, the foot below), the overhang's
+// underside (over the foot and the leaning face) and the foot's top (under
+// the overhang). The block's other sides are free: the right side, the
+// overhang's and the foot's outer sides and the caps both ways
+// (core_cavity), the top (cavity) and the bottom (core).
+LabelledPart wall_over_leaning_face(double length) {
+  const double e = 5 * std::tan(0.12 * M_PI / 180.0);
+  const Profile profile = {{10, 0}, {10, 20}, {-3, 20}, {-3, 17}, {0, 17},
+                           {0, 8},  {-e, 3},  {-3, 3},  {-3, 0}};
+  LabelledPart part;
+  part.name = "wall_over_leaning_face_" + mm_name(length);
+  part.description = "block " + mm_name(length) +
+                     " mm long, a wall between an overhang and a face "
+                     "leaning out 0.12 degree below it, d = +z";
+  part.shape = prism_xz(profile, 0, length);
+  part.direction = kZ;
+  part.probe_margin = 0.25 * e;
+  const double y = 0.5 * length;
+  part.faces = {
+      accessible("right_side", edge_probe(profile, 0, y), kPerpendicular,
+                 kCoreCavity),
+      accessible("top", edge_probe(profile, 1, y), kPositive, kCavity),
+      accessible("overhang_side", edge_probe(profile, 2, y), kPerpendicular,
+                 kCoreCavity),
+      inaccessible("overhang_underside", edge_probe(profile, 3, y), kNegative,
+                   std::nullopt),
+      inaccessible("wall", edge_probe(profile, 4, y), kPerpendicular,
+                   std::nullopt),
+      inaccessible("leaning_face", edge_probe(profile, 5, y), kPerpendicular,
+                   std::nullopt),
+      inaccessible("foot_top", edge_probe(profile, 6, y), kPositive,
+                   std::nullopt),
+      accessible("foot_side", edge_probe(profile, 7, y), kPerpendicular,
+                 kCoreCavity),
+      accessible("bottom", edge_probe(profile, 8, y), kNegative, kCore),
+      accessible("cap_y0", {{5, 0, 10}, -kY}, kPerpendicular, kCoreCavity),
+      accessible("cap_yl", {{5, length, 10}, kY}, kPerpendicular, kCoreCavity),
+  };
+  return part;
+}
+
 LabelledPart shallow_pocket_0p01_plate30() { return shallow_pocket(30, 0.01); }
 LabelledPart shallow_pocket_0p05_plate30() { return shallow_pocket(30, 0.05); }
 LabelledPart shallow_pocket_0p3_plate30() { return shallow_pocket(30, 0.3); }
@@ -196,5 +244,9 @@ LabelledPart neck_under_collar_10() { return neck_under_collar(10); }
 LabelledPart neck_under_collar_280() { return neck_under_collar(280); }
 LabelledPart flat_cone_pocket_plate30() { return flat_cone_pocket(30); }
 LabelledPart flat_cone_pocket_plate300() { return flat_cone_pocket(300); }
+LabelledPart wall_over_leaning_face_20() { return wall_over_leaning_face(20); }
+LabelledPart wall_over_leaning_face_300() {
+  return wall_over_leaning_face(300);
+}
 
 }  // namespace demold::datasets::detail

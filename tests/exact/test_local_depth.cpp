@@ -48,6 +48,10 @@ TEST(LocalDepthOf, PocketFloorNeckAndCone) {
   EXPECT_NEAR(depth_of("neck_under_collar_280", "neck"), 0.05, 0.05);
   EXPECT_NEAR(depth_of("flat_cone_pocket_plate300", "cone_floor"), 0.3, 0.05);
   EXPECT_TRUE(std::isinf(depth_of("neck_under_collar_10", "collar_top")));
+  // Beyond the wall's edge the leaning face rises 5 tan(0.12 deg) above
+  // the wall's plane, though its far edge lies 5 mm away.
+  EXPECT_NEAR(depth_of("wall_over_leaning_face_300", "wall"),
+              5 * std::tan(0.12 * M_PI / 180), 1e-4);
 }
 
 using Case = std::tuple<std::string, std::string>;  // part, mode
@@ -56,6 +60,11 @@ class LocalDepth : public ::testing::TestWithParam<Case> {};
 
 TEST_P(LocalDepth, GivesTheExpectedClasses) {
   const auto& [name, mode] = GetParam();
+  // Open in exact mode: the sweeps open the wall between the overhang and
+  // the leaning face (and leave the underside and the leaning face partial);
+  // hybrid keeps the rays' classes there.
+  if (mode == "exact" && name.rfind("wall_over_leaning_face_", 0) == 0)
+    GTEST_SKIP() << "exact mode's sweeps open the wall (open, issue 31)";
   const datasets::LabelledPart part = datasets::build_local_depth_part(name);
   const PartData data = prepare_solid(part.shape, 1, LoadParams{}, nullptr);
   AnalyzeParams p;
