@@ -122,11 +122,11 @@ inline void add_reason(FaceAccess& f, const std::string& why) {
 /// Everything classify_accessibility produces for one solid.
 struct AccessResult {
   Vec3 direction;                 ///< unit
-  /// The band the faces were classified with
-  /// (AccessParams::perpendicular_band_deg, degrees): the exact path
-  /// (apply_exact) and the features take it from here, so that one band
-  /// reaches every stage.
-  double perpendicular_band_deg = 0.5;
+  /// The parameters it was classified with. The exact path (apply_exact),
+  /// the features and the release checks take the band and the ray origins
+  /// (src/classify/ray_origin.hpp) from here, so that one parameter set
+  /// reaches every stage (tests/hybrid/test_one_band.cpp).
+  AccessParams params;
   std::vector<FaceAccess> faces;  ///< faces[i].id == i + 1
   size_t ray_count = 0;
   double rays_ms = 0;      ///< tracing

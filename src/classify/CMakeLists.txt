@@ -4,6 +4,7 @@ add_library(demold_classify STATIC
   classify_accessibility.cpp
   draft.cpp
   inaccessible_type.cpp
+  ray_origin.cpp
   split_regions.cpp
   summary.cpp)
 add_library(demold::classify ALIAS demold_classify)

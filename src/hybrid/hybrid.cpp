@@ -599,7 +599,7 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
     if (task_of[s] == solids.size()) continue;
     const auto start = std::chrono::steady_clock::now();
     merge_results(*solids[s].part, solids[s].access->direction,
-                  solids[s].access->perpendicular_band_deg, mode, params,
+                  solids[s].access->params.perpendicular_band_deg, mode, params,
                   sent[s], results[task_of[s]], stats[s]);
     stats[s].killed = run[task_of[s]].killed;
     stats[s].crashed = run[task_of[s]].crashed;

@@ -43,7 +43,7 @@ Orientation wall_orientation(const PartData& part, Mode mode, double band) {
   p.exact.face_timeout_s = 30;
   p.exact.part_timeout_s = 60;
   const SolidReport r = analyze_solid(part, {0, 0, 1}, p);
-  EXPECT_EQ(r.access.perpendicular_band_deg, band);
+  EXPECT_EQ(r.access.params.perpendicular_band_deg, band);
   const FaceAccess& wall = r.access.faces.at(leaning_wall(part) - 1);
   if (mode == Mode::kExact) EXPECT_EQ(wall.source, "exact");
   return wall.orientation;
