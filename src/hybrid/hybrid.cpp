@@ -512,7 +512,7 @@ SentFaces select_faces(const PartData& part, AccessResult& access,
   // The lines' time comes out of the part's budget.
   sent.task.params = params;
   // One band: the exact path's perpendicular faces are the rays'.
-  sent.task.params.perpendicular_band_deg = access.perpendicular_band_deg;
+  sent.task.params.perpendicular_band_deg = access.params.perpendicular_band_deg;
   if (params.part_timeout_s > 0)
     sent.task.params.part_timeout_s =
         std::max(1e-3, params.part_timeout_s - 1e-3 * stats.lines_ms);
