@@ -49,10 +49,12 @@ struct ExactRunStats {
 /// that a stuck or crashing OCCT operation costs one face, never the
 /// analysis. Without isolation, or with no budget at all, the checks run in
 /// this process.
-std::vector<ExactFaceResult> run_exact_checks(
-    const PartData& part, const Vec3& direction, const ExactParams& params,
-    const std::vector<ExactJob>& jobs, ExactRunStats* stats = nullptr,
-    const WorkerParams& worker = {});
+std::vector<ExactFaceResult> run_exact_checks(const PartData& part,
+                                              const Vec3& direction,
+                                              const ExactParams& params,
+                                              const std::vector<ExactJob>& jobs,
+                                              ExactRunStats* stats = nullptr,
+                                              const WorkerParams& worker = {});
 
 /// The exact checks of one solid: run_exact_tasks runs those of many
 /// solids in one worker process.

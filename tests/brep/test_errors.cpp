@@ -24,8 +24,9 @@ namespace {
 using test::TempDir;
 
 /// The kind of error load_part fails with, or none when it succeeds.
-std::optional<ErrorKind> load_error(const std::string& path, const LoadParams& params = {},
-                    std::string* message = nullptr) {
+std::optional<ErrorKind> load_error(const std::string& path,
+                                    const LoadParams& params = {},
+                                    std::string* message = nullptr) {
   try {
     load_part(path, params);
   } catch (const Error& e) {

@@ -18,7 +18,8 @@ namespace {
   if (var.empty()) GTEST_SKIP() << "no datasets/real folder"
 
 /// The kind of error load_part fails with, or none.
-std::optional<ErrorKind> load_error(const std::string& path, const LoadParams& params = {}) {
+std::optional<ErrorKind> load_error(const std::string& path,
+                                    const LoadParams& params = {}) {
   try {
     load_part(path, params);
   } catch (const Error& e) {

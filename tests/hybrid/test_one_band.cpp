@@ -5,8 +5,8 @@
 // with the default 0.5.
 #include <gtest/gtest.h>
 
-#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <cmath>
 
@@ -21,8 +21,8 @@ namespace {
 PartData leaning_wall_block() {
   const double lean = 10.0 * std::tan(1.5 * M_PI / 180.0);
   BRepBuilderAPI_MakePolygon outline(gp_Pnt(0, 0, 0), gp_Pnt(20, 0, 0),
-                                     gp_Pnt(20 - lean, 0, 10),
-                                     gp_Pnt(0, 0, 10), true);
+                                     gp_Pnt(20 - lean, 0, 10), gp_Pnt(0, 0, 10),
+                                     true);
   const TopoDS_Face section = BRepBuilderAPI_MakeFace(outline.Wire());
   const TopoDS_Shape solid =
       BRepPrimAPI_MakePrism(section, gp_Vec(0, 10, 0)).Shape();
@@ -45,7 +45,9 @@ Orientation wall_orientation(const PartData& part, Mode mode, double band) {
   const SolidReport r = analyze_solid(part, {0, 0, 1}, p);
   EXPECT_EQ(r.access.perpendicular_band_deg, band);
   const FaceAccess& wall = r.access.faces.at(leaning_wall(part) - 1);
-  if (mode == Mode::kExact) EXPECT_EQ(wall.source, "exact");
+  if (mode == Mode::kExact) {
+    EXPECT_EQ(wall.source, "exact");
+  }
   return wall.orientation;
 }
 
