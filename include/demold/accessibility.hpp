@@ -121,7 +121,7 @@ inline void add_reason(FaceAccess& f, const std::string& why) {
 
 /// Everything classify_accessibility produces for one solid.
 struct AccessResult {
-  Vec3 direction;                 ///< unit
+  Vec3 direction;  ///< unit
   /// The band the faces were classified with
   /// (AccessParams::perpendicular_band_deg, degrees): the exact path
   /// (apply_exact) and the features take it from here, so that one band

@@ -132,8 +132,8 @@ int exact_cost_rank(const FaceAccess& f);
 /// reason "exact_type_timeout". Parts without a B-rep solid
 /// (procedural test data) are left as they are.
 /// The checks run under `worker`'s hard budgets (run_exact_tasks).
-ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       Mode mode, const ExactParams& params,
+ExactStats apply_exact(const PartData& part, AccessResult& access, Mode mode,
+                       const ExactParams& params,
                        const WorkerParams& worker = {});
 
 /// One solid for apply_exact on many.
@@ -146,8 +146,7 @@ struct ExactSolid {
 /// process (run_exact_tasks); each solid keeps its own budgets and gets its
 /// own stats (its ms: its marks, lines, checks and merge).
 std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
-                                    Mode mode,
-                                    const ExactParams& params,
+                                    Mode mode, const ExactParams& params,
                                     const WorkerParams& worker = {});
 
 /// Copies one exact result onto a face (the policy of apply_exact).
@@ -169,11 +168,11 @@ inline constexpr int kOverruleLines = 3;
 /// exact lines from up to about `max_lines` of the face's interior samples,
 /// spread over it (along the side of d each faces, both ways from a
 /// perpendicular one, within perpendicular_band_deg of perpendicular; none
-/// within 3 degrees of perpendicular but outside the band). True, the sweeps overruled and the rays' class kept, when no
-/// line agrees with the sweeps (a free line where they open the face, a
-/// blocked one where they close it) and at least kOverruleLines agree with
-/// the rays. Lines cast are added to `cast` (optional). Pinned by
-/// tests/exact/test_sweep_overrule.cpp.
+/// within 3 degrees of perpendicular but outside the band). True, the sweeps
+/// overruled and the rays' class kept, when no line agrees with the sweeps (a
+/// free line where they open the face, a blocked one where they close it) and
+/// at least kOverruleLines agree with the rays. Lines cast are added to `cast`
+/// (optional). Pinned by tests/hybrid/test_sweep_overrule.cpp.
 bool sweeps_overruled(const PartData& part, ExactLines& lines,
                       const FaceAccess& rays, SweepChange change,
                       const Vec3& direction, int max_lines, int* cast,

@@ -9,6 +9,8 @@
 // face goes to a fresh child, forked again from the parent (its caches of
 // silhouette pieces and sweeps start empty). A child that crashes in OCCT
 // costs its face, which keeps the rays' result.
+#include "demold/exact_worker.hpp"
+
 #include <poll.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -22,8 +24,6 @@
 #include <cstring>
 #include <new>
 #include <string>
-
-#include "demold/exact_worker.hpp"
 
 namespace demold {
 namespace {
@@ -247,8 +247,7 @@ std::string death_of(int status) {
     return std::string("the exact worker died of signal ") +
            std::to_string(WTERMSIG(status)) + " (" +
            strsignal(WTERMSIG(status)) + ")";
-  if (WIFEXITED(status) &&
-      WEXITSTATUS(status) == kWorkerOutOfMemory)
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kWorkerOutOfMemory)
     return "the exact worker ran out of memory";
   return "the exact worker exited with code " +
          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
@@ -386,11 +385,10 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
               ? after(task_start, p.part_timeout_s + worker.overrun_s)
               : Clock::time_point::max();
       const Clock::time_point deadline =
-          face_bound
-              ? std::min(part_end,
-                         after(face_start,
-                               p.face_timeout_s + margin(p.face_timeout_s)))
-              : part_end;
+          face_bound ? std::min(part_end,
+                                after(face_start, p.face_timeout_s +
+                                                      margin(p.face_timeout_s)))
+                     : part_end;
       const double wait_s = seconds_between(Clock::now(), deadline);
       pollfd pf{fds[0], POLLIN, 0};
       const int ready =
@@ -448,7 +446,8 @@ std::vector<std::vector<ExactFaceResult>> run_exact_tasks(
         out[t][job] = std::move(r);
         step_past({t, job}, now);
         face_start = now;
-        if (next.t < tasks.size() && !needs_worker(tasks[next.t].params, worker)) {
+        if (next.t < tasks.size() &&
+            !needs_worker(tasks[next.t].params, worker)) {
           // The worker stops at a task that needs none; this one runs here.
           done = true;
           break;

@@ -476,9 +476,8 @@ struct SentFaces {
 
 // Before the checks: the marks, hybrid's lines, and the faces to send, in
 // the order they are checked.
-SentFaces select_faces(const PartData& part, AccessResult& access,
-                       Mode mode, const ExactParams& params,
-                       ExactStats& stats) {
+SentFaces select_faces(const PartData& part, AccessResult& access, Mode mode,
+                       const ExactParams& params, ExactStats& stats) {
   SentFaces sent;
   mark_thin_occluders(part, access);
   mark_edge_partials(access);
@@ -529,8 +528,7 @@ constexpr int kOverruleMaxLines = 24;
 // the rays (sweeps_overruled).
 void merge_results(const PartData& part, const Vec3& direction,
                    double perpendicular_band_deg, Mode mode,
-                   const ExactParams& params,
-                   const SentFaces& sent,
+                   const ExactParams& params, const SentFaces& sent,
                    const std::vector<ExactFaceResult>& results,
                    ExactStats& stats) {
   std::unique_ptr<ExactLines> lines;
@@ -574,8 +572,7 @@ void merge_results(const PartData& part, const Vec3& direction,
 }  // namespace
 
 std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
-                                    Mode mode,
-                                    const ExactParams& params,
+                                    Mode mode, const ExactParams& params,
                                     const WorkerParams& worker) {
   std::vector<ExactStats> stats(solids.size());
   if (mode == Mode::kFast) return stats;
@@ -608,9 +605,8 @@ std::vector<ExactStats> apply_exact(const std::vector<ExactSolid>& solids,
   return stats;
 }
 
-ExactStats apply_exact(const PartData& part, AccessResult& access,
-                       Mode mode, const ExactParams& params,
-                       const WorkerParams& worker) {
+ExactStats apply_exact(const PartData& part, AccessResult& access, Mode mode,
+                       const ExactParams& params, const WorkerParams& worker) {
   return apply_exact({{&part, &access}}, mode, params, worker)[0];
 }
 

@@ -209,8 +209,8 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
   const ExactParams hybrid_exact =
       with_budgets(params.exact, hybrid_budgets.face_timeout_s,
                    hybrid_budgets.part_timeout_s);
-  for (const ExactStats& s :
-       run_mode(&SolidRun::hybrid, Mode::kHybrid, hybrid_exact, report.hybrid_ms))
+  for (const ExactStats& s : run_mode(&SolidRun::hybrid, Mode::kHybrid,
+                                      hybrid_exact, report.hybrid_ms))
     report.hybrid_sent += s.sent;
   // Exact: every face (the rays are its orientation hints and fall-back).
   run_mode(&SolidRun::exact, Mode::kExact, params.exact, report.exact_ms);
@@ -254,7 +254,8 @@ CompareReport compare_file(const std::string& path, const Vec3& direction,
       if (!task.jobs.empty()) tasks.push_back(std::move(task));
     }
     const auto start = Clock::now();
-    for (const std::vector<ExactFaceResult>& results : run_exact_tasks(tasks, nullptr, nullptr, params.exact_worker))
+    for (const std::vector<ExactFaceResult>& results :
+         run_exact_tasks(tasks, nullptr, nullptr, params.exact_worker))
       for (const ExactFaceResult& r : results)
         report.naive_unresolved += r.timed_out || r.failed;
     report.naive_ms = ms_since(start);

@@ -250,8 +250,8 @@ void print_report_warnings(std::ostream& err, const AnalysisReport& r) {
 void print_report_table(std::ostream& out, const AnalysisReport& r) {
   out << "demold: " << r.input << "  direction (" << r.direction.x << ", "
       << r.direction.y << ", " << r.direction.z << ")"
-      << (r.auto_direction.used ? " (auto)" : "") << "  mode " << mode_name(r.mode)
-      << "\n";
+      << (r.auto_direction.used ? " (auto)" : "") << "  mode "
+      << mode_name(r.mode) << "\n";
   if (r.auto_direction.used) {
     // The ranking's top candidates with their scores.
     out << "direction auto: cost in sliders (bump_off 0, slider 1, lifter 2, "
