@@ -19,7 +19,7 @@ namespace demold {
 /// nothing over it): the depth of a pocket for its floor, the overhang of a
 /// collar for the neck under it. +infinity when nothing rises beside the
 /// face, when it has no samples, or no face graph.
-/// Pinned by tests/exact/test_local_depth.cpp (LocalDepthOf.*).
+/// Pinned by tests/hybrid/test_local_depth.cpp (LocalDepthOf.*).
 double local_depth(const PartData& part, FaceId id);
 
 /// Of a face's local depth, the share an offset off it may take: a probe

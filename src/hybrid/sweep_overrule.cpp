@@ -12,9 +12,9 @@ namespace demold {
 SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact) {
   // Only a change to the other extreme is checked. A thin strip, free or
   // blocked, is what the sweeps see and spread samples miss: the shadow of
-  // a beam 0.01 mm wide (tests/exact/test_hybrid.cpp), and on a real tray
-  // a 2 % free strip along a wall that 1009 hand-cast lines confirm (20
-  // free), which 24 lines missed. Such a face stays partial, and side core.
+  // a beam 0.01 mm wide (tests/hybrid/test_hybrid.cpp), or a free strip of
+  // a few % along a wall, which a few dozen spread lines miss. Such a face
+  // stays partial, and side core.
   if (rays.access == Access::kFullyInaccessible &&
       exact.access == Access::kFullyAccessible)
     return SweepChange::kOpens;
