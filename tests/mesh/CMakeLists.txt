@@ -8,8 +8,8 @@ target_link_libraries(test_mesh PRIVATE demold_pipeline demold_brep_internals de
 target_compile_options(test_mesh PRIVATE ${DEMOLD_WARNINGS})
 # GCC 12's false positive in OpenMesh's PropertyT<VectorT>::push_back (its
 # new_allocator.h construct, "<anonymous> may be used uninitialized"), as in
-# mesh/: only the translation unit that builds OpenMesh meshes.
-set_source_files_properties(test_mesh_read.cpp PROPERTIES
+# mesh/: only the translation units that build OpenMesh meshes.
+set_source_files_properties(test_mesh_read.cpp test_mesh_cli.cpp PROPERTIES
                             COMPILE_OPTIONS -Wno-maybe-uninitialized)
 gtest_discover_tests(test_mesh DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
