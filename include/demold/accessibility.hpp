@@ -124,7 +124,7 @@ struct AccessResult {
   Vec3 direction;                 ///< unit
   /// The parameters it was classified with. The exact path (apply_exact),
   /// the features and the release checks take the band and the ray origins
-  /// (src/classify/ray_origin.hpp) from here, so that one parameter set
+  /// (include/demold/ray_origin.hpp) from here, so that one parameter set
   /// reaches every stage (tests/hybrid/test_one_band.cpp).
   AccessParams params;
   std::vector<FaceAccess> faces;  ///< faces[i].id == i + 1
