@@ -2,8 +2,12 @@
 # dual-face regions, the Eq. 2 type of inaccessible faces, and draft.
 add_library(demold_classify STATIC
   classify_accessibility.cpp
+  doubtful_samples.cpp
   draft.cpp
   inaccessible_type.cpp
+  ray_bundles.cpp
+  ray_tallies.cpp
+  region_classes.cpp
   split_regions.cpp)
 add_library(demold::classify ALIAS demold_classify)
 target_include_directories(demold_classify PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
