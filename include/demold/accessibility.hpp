@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,10 +45,41 @@ enum class Element {
   kUnknown  ///< the face could not be sampled: null
 };
 
+/// Why the rays alone do not settle a face (FaceAccess::ambiguity); each
+/// one's JSON name is reason_name's (README, "Classes").
+enum class Reason : uint8_t {
+  // The rays' (src/classify/):
+  kNearHit,             ///< "near_hit": a blocking hit within the error
+  kGrazingHit,          ///< "grazing_hit"
+  kInsideHit,           ///< "inside_hit": a ray started inside the mesh
+  kOffsetSensitive,     ///< "offset_sensitive": a closer cast disagrees
+  kNearPerpendicular,   ///< "near_perpendicular"
+  kFewSamples,          ///< "few_samples"
+  kNoSamples,           ///< "no_samples": a region or face without any
+  kNoWireSamples,       ///< "no_wire_samples"
+  kWireOnly,            ///< "wire_only": the interior overrode the wire
+  kWireStrip,           ///< "wire_strip": the shadow reaches the twins
+  kSmallFace,           ///< "small_face"
+  kCurvedInBand,        ///< "curved_in_band"
+  kUnsampledPiece,      ///< "unsampled_piece"
+  kBesideUnsampledPiece,  ///< "beside_unsampled_piece"
+  // Hybrid's (src/hybrid/):
+  kThinOccluder,       ///< "thin_occluder"
+  kEdgePartial,        ///< "edge_partial"
+  kLinesBlocked,       ///< "lines_blocked"
+  kSweepOverruled,     ///< "sweep_overruled"
+  kExactTimeout,       ///< "exact_timeout"
+  kExactFailed,        ///< "exact_failed"
+  kExactTypeTimeout,   ///< "exact_type_timeout"
+  kExactTypeFailed,    ///< "exact_type_failed"
+  kExactTypeFromRays,  ///< "exact_type_from_rays"
+};
+
 const char* orientation_name(Orientation o);
 const char* access_name(Access a);
 const char* boundary_name(Boundary b);  ///< "" for kNone
 const char* element_name(Element e);
+const char* reason_name(Reason r);
 
 /// Parameters of classify_accessibility. Lengths are relative to the part.
 struct AccessParams {
@@ -156,7 +188,7 @@ struct FaceAccess {
   Element element = Element::kSideCore;
   std::string source = "rays";
   bool ambiguous = false;
-  std::vector<std::string> ambiguity;  ///< reasons, each once
+  std::vector<Reason> ambiguity;  ///< reasons, each once, in order found
   /// Faces first hit by the rays of blocked samples, ascending. A hit on an
   /// edge shared by two faces may carry either id.
   std::vector<FaceId> occluders;
@@ -174,13 +206,13 @@ struct FaceAccess {
 };
 
 /// Whether `why` is among the face's ambiguity reasons.
-inline bool has_reason(const FaceAccess& f, const std::string& why) {
+inline bool has_reason(const FaceAccess& f, Reason why) {
   return std::find(f.ambiguity.begin(), f.ambiguity.end(), why) !=
          f.ambiguity.end();
 }
 
 /// Marks the face ambiguous for `why` (each reason once).
-inline void add_reason(FaceAccess& f, const std::string& why) {
+inline void add_reason(FaceAccess& f, Reason why) {
   if (!has_reason(f, why)) f.ambiguity.push_back(why);
   f.ambiguous = true;
 }

@@ -77,7 +77,7 @@ void mark_doubts(const ClassifyContext& ctx, const RecordView& view,
     if (!q.perpendicular && !q.held &&
         std::abs(dot(view.sample(q).normal, view.direction(q))) <
             ctx.sin_near &&
-        has_reason(f, "near_perpendicular"))
+        has_reason(f, Reason::kNearPerpendicular))
       q.doubt = true;
   }
   for (SampleRecord& q : records) {

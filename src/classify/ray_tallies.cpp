@@ -36,15 +36,15 @@ HitDoubts doubts_of(const ClassifyContext& ctx, const RayHit& h,
 }
 
 void note(FaceAccess& f, const HitDoubts& doubt) {
-  if (doubt.near) add_reason(f, "near_hit");
-  if (doubt.grazing) add_reason(f, "grazing_hit");
-  if (doubt.inside) add_reason(f, "inside_hit");
+  if (doubt.near) add_reason(f, Reason::kNearHit);
+  if (doubt.grazing) add_reason(f, Reason::kGrazingHit);
+  if (doubt.inside) add_reason(f, Reason::kInsideHit);
 }
 
 // A sample decided by a cast from closer keeps its face marked.
 void note_recast(FaceAccess& fa, char why) {
-  if (why == kFromInside) add_reason(fa, "inside_hit");
-  if (why == kFromGrazing) add_reason(fa, "grazing_hit");
+  if (why == kFromInside) add_reason(fa, Reason::kInsideHit);
+  if (why == kFromGrazing) add_reason(fa, Reason::kGrazingHit);
 }
 
 // A sample whose every cast started inside the part (within the
@@ -53,7 +53,7 @@ void note_recast(FaceAccess& fa, char why) {
 // samples decide. Only where a region has no other sample do the held ones
 // count, as blocked (Fast.RaysThatStartInsideTheNextWallDoNotBlockAFace).
 void hold(FaceAccess& fa, Tally& t, const Probe& p) {
-  add_reason(fa, "inside_hit");
+  add_reason(fa, Reason::kInsideHit);
   if (p.wire) {
     ++t.held_wire;
   } else {
@@ -146,7 +146,7 @@ Verdict tally_directed(const ClassifyContext& ctx, const RayBundle& b,
   const Probe& p = b.probes[i];
   const RayHit& h = b.hits[i];
   const bool free_sample = !h.hit();
-  if (b.offset_sensitive[i]) add_reason(fa, "offset_sensitive");
+  if (b.offset_sensitive[i]) add_reason(fa, Reason::kOffsetSensitive);
   note_recast(fa, b.recast[i]);
   const uint32_t probe = static_cast<uint32_t>(i);
   if (ctx.starts_inside(b.rays[i], h)) {

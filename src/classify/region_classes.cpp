@@ -44,9 +44,9 @@ Counted counted_samples(const Tally& t, const RegionAccess& reg,
   const int wire_blocked = t.wire - t.wire_free;
   if (t.interior > 0 && ((t.interior_free == 0 && t.wire_free > 0) ||
                          (interior_blocked == 0 && wire_blocked > 0))) {
-    add_reason(fa, "wire_only");
+    add_reason(fa, Reason::kWireOnly);
     if (interior_blocked == 0 && t.twin_blocked > 0 && reg.area > 0) {
-      add_reason(fa, "wire_strip");
+      add_reason(fa, Reason::kWireStrip);
       c.strip_fraction =
           std::min(0.5, t.twin_blocked_inset * wire_spacing / reg.area);
     } else {
@@ -73,15 +73,15 @@ void note_region_geometry(const ClassifyContext& ctx, const FaceData& face,
   if (reg.orientation != Orientation::kPerpendicular) {
     if (2 * t.near_perpendicular >= t.probes && t.probes > 0 &&
         face.surface != SurfaceType::kPlane)
-      add_reason(fa, "near_perpendicular");
+      add_reason(fa, Reason::kNearPerpendicular);
     return;
   }
   if (face.surface == SurfaceType::kPlane) return;
   if (ctx.curved_perp_offset(static_cast<uint32_t>(face.id - 1)) >
       0.1 * std::sqrt(std::max(face.area, 0.0)))
-    add_reason(fa, "small_face");
+    add_reason(fa, Reason::kSmallFace);
   if (t.max_abs_nd >= 0.5 * ctx.sin_band && 2 * reg.area >= face_region_area)
-    add_reason(fa, "curved_in_band");
+    add_reason(fa, Reason::kCurvedInBand);
 }
 
 // Region r of face fi from its tally. A free part resting on fewer than
@@ -110,7 +110,7 @@ void classify_region(const ClassifyContext& ctx, size_t fi, size_t r,
   if (total == 0) {
     reg.access = Access::kUnknown;
     reg.element = Element::kSideCore;
-    add_reason(fa, "no_samples");
+    add_reason(fa, Reason::kNoSamples);
     return;
   }
   ++totals.n_known;
@@ -123,7 +123,7 @@ void classify_region(const ClassifyContext& ctx, size_t fi, size_t r,
     c.counted_free = 0;
     t.free_weight = t.free_plus_weight = t.free_minus_weight = 0;
     t.plus_free = t.minus_free = 0;
-    add_reason(fa, "few_samples");
+    add_reason(fa, Reason::kFewSamples);
     notes.few_free_taken[fi][r] = 1;
   }
   if (c.counted_free == c.counted) {
@@ -136,7 +136,7 @@ void classify_region(const ClassifyContext& ctx, size_t fi, size_t r,
     reg.access = Access::kPartiallyAccessible;
     if (std::min(total_free, total - total_free) <
         ctx.params.min_partial_samples)
-      add_reason(fa, "few_samples");
+      add_reason(fa, Reason::kFewSamples);
   }
   reg.accessible_fraction = few_free ? 0.0
                             : t.weight > 0
@@ -151,7 +151,7 @@ void classify_region(const ClassifyContext& ctx, size_t fi, size_t r,
   if (reg.access == Access::kPartiallyAccessible &&
       reg.orientation != Orientation::kPerpendicular) {
     if (t.wire == 0) {
-      add_reason(fa, "no_wire_samples");
+      add_reason(fa, Reason::kNoWireSamples);
     } else {
       reg.boundary = t.wire_free == 0
                          ? Boundary::kOuterBoundaryInaccessible
@@ -226,7 +226,7 @@ void classify_face(const ClassifyContext& ctx, size_t fi,
     fa.orientation = Orientation::kUnknown;
     fa.access = Access::kUnknown;
     fa.element = Element::kUnknown;
-    add_reason(fa, "no_samples");
+    add_reason(fa, Reason::kNoSamples);
     return;
   }
   // The length of outer wire each wire sample stands for, mm.
@@ -246,7 +246,7 @@ void classify_face(const ClassifyContext& ctx, size_t fi,
                                    ? Orientation::kNegative
                                    : Orientation::kPositive;
     if (!totals.orientations.count(across)) {
-      add_reason(fa, "unsampled_piece");
+      add_reason(fa, Reason::kUnsampledPiece);
       notes.unsampled_pieces.push_back({face.id, across});
     }
   }
@@ -296,7 +296,7 @@ void mark_beside_unsampled_pieces(
       for (const RegionAccess& r : f.regions)
         meets = meets || r.orientation == facing ||
                 r.orientation == Orientation::kPerpendicular;
-      if (meets) add_reason(f, "beside_unsampled_piece");
+      if (meets) add_reason(f, Reason::kBesideUnsampledPiece);
     }
 }
 

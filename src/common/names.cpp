@@ -1,4 +1,4 @@
-// Report names of the classification enums. These strings are part of the
+// Report names of the classification enums and the ambiguity reasons. These strings are part of the
 // JSON schema (README, "Classes").
 #include "demold/accessibility.hpp"
 
@@ -60,6 +60,58 @@ const char* element_name(Element e) {
       return "additional";
     case Element::kUnknown:
       break;
+  }
+  return "unknown";
+}
+
+const char* reason_name(Reason r) {
+  switch (r) {
+    case Reason::kNearHit:
+      return "near_hit";
+    case Reason::kGrazingHit:
+      return "grazing_hit";
+    case Reason::kInsideHit:
+      return "inside_hit";
+    case Reason::kOffsetSensitive:
+      return "offset_sensitive";
+    case Reason::kNearPerpendicular:
+      return "near_perpendicular";
+    case Reason::kFewSamples:
+      return "few_samples";
+    case Reason::kNoSamples:
+      return "no_samples";
+    case Reason::kNoWireSamples:
+      return "no_wire_samples";
+    case Reason::kWireOnly:
+      return "wire_only";
+    case Reason::kWireStrip:
+      return "wire_strip";
+    case Reason::kSmallFace:
+      return "small_face";
+    case Reason::kCurvedInBand:
+      return "curved_in_band";
+    case Reason::kUnsampledPiece:
+      return "unsampled_piece";
+    case Reason::kBesideUnsampledPiece:
+      return "beside_unsampled_piece";
+    case Reason::kThinOccluder:
+      return "thin_occluder";
+    case Reason::kEdgePartial:
+      return "edge_partial";
+    case Reason::kLinesBlocked:
+      return "lines_blocked";
+    case Reason::kSweepOverruled:
+      return "sweep_overruled";
+    case Reason::kExactTimeout:
+      return "exact_timeout";
+    case Reason::kExactFailed:
+      return "exact_failed";
+    case Reason::kExactTypeTimeout:
+      return "exact_type_timeout";
+    case Reason::kExactTypeFailed:
+      return "exact_type_failed";
+    case Reason::kExactTypeFromRays:
+      return "exact_type_from_rays";
   }
   return "unknown";
 }

@@ -154,7 +154,7 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       }
     }
     if (!thin) continue;
-    add_reason(f, "thin_occluder");
+    add_reason(f, Reason::kThinOccluder);
     // A face with an occluder that gave no probe (its triangles facing
     // away from the sweep) goes to the sweeps as it is.
     if (unprobed) continue;
@@ -168,7 +168,7 @@ void mark_edge_partials(AccessResult& access) {
   for (FaceAccess& f : access.faces)
     if (f.access == Access::kPartiallyAccessible &&
         (f.accessible_fraction < 0.05 || f.accessible_fraction > 0.95))
-      add_reason(f, "edge_partial");
+      add_reason(f, Reason::kEdgePartial);
 }
 
 void check_mode(const std::string& mode) {
@@ -188,9 +188,9 @@ bool hybrid_sends(const FaceAccess& f) {
   // probes or the sweeps decide it). Sending them cost 5 % of the
   // exact time, spent on faces that need every cut.
   const bool free = f.access == Access::kFullyAccessible;
-  for (const std::string& why : f.ambiguity) {
-    if (why == "small_face") continue;
-    if (why == "inside_hit" && free) continue;
+  for (const Reason why : f.ambiguity) {
+    if (why == Reason::kSmallFace) continue;
+    if (why == Reason::kInsideHit && free) continue;
     return true;
   }
   return false;
@@ -210,13 +210,13 @@ namespace {
 // on a face fully inaccessible: the few free samples taken as none must be
 // blocked (overridden, as wire samples are).
 bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
-  for (const std::string& why : f.ambiguity)
-    if (why != "near_hit" && why != "grazing_hit" && why != "inside_hit" &&
-        why != "offset_sensitive" && why != "near_perpendicular" &&
-        why != "small_face" &&
-        !(why == "wire_only" && f.access != Access::kPartiallyAccessible) &&
-        !(why == "few_samples" && f.access == Access::kFullyInaccessible) &&
-        !(why == "thin_occluder" && shadow_probes))
+  for (const Reason why : f.ambiguity)
+    if (why != Reason::kNearHit && why != Reason::kGrazingHit && why != Reason::kInsideHit &&
+        why != Reason::kOffsetSensitive && why != Reason::kNearPerpendicular &&
+        why != Reason::kSmallFace &&
+        !(why == Reason::kWireOnly && f.access != Access::kPartiallyAccessible) &&
+        !(why == Reason::kFewSamples && f.access == Access::kFullyInaccessible) &&
+        !(why == Reason::kThinOccluder && shadow_probes))
       return false;
   return true;
 }
@@ -390,7 +390,7 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // faces exact kept partial, none. Not on a face with a piece no ray
     // probes, nor one that curves into its own rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
-        !has_reason(f, "unsampled_piece") && !has_reason(f, "curved_in_band")) {
+        !has_reason(f, Reason::kUnsampledPiece) && !has_reason(f, Reason::kCurvedInBand)) {
       int blocked = 0;
       bool all = true;
       for (size_t i : mine) {
@@ -404,7 +404,7 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
       }
       if (all && blocked > 0) {
         set_fully_inaccessible(f, f.type_if_blocked);
-        add_reason(f, "lines_blocked");
+        add_reason(f, Reason::kLinesBlocked);
         ++stats.lines_blocked;
         // The rays' type 1 stands as on any face (exact_type_from_rays);
         // type 2 is theirs to doubt: the face still goes to the sweeps for
@@ -551,10 +551,10 @@ void merge_results(const PartData& part, const Vec3& direction,
     ++stats.sent;
     if (r.timed_out) {
       ++stats.timed_out;
-      add_reason(f, "exact_timeout");
+      add_reason(f, Reason::kExactTimeout);
     } else if (r.failed || r.access == Access::kUnknown) {
       ++stats.failed;
-      add_reason(f, "exact_failed");
+      add_reason(f, Reason::kExactFailed);
     } else {
       const SweepChange change = mode == "hybrid" && part.solid
                                      ? sweep_change(f, r)
@@ -568,15 +568,15 @@ void merge_results(const PartData& part, const Vec3& direction,
         if (sweeps_overruled(part, *lines, f, change, direction,
                              kOverruleMaxLines, &stats.lines_cast)) {
           ++stats.overruled;
-          add_reason(f, "sweep_overruled");
+          add_reason(f, Reason::kSweepOverruled);
           continue;
         }
       }
       ++stats.replaced;
       merge_exact(r, f);
-      if (r.type_timed_out) add_reason(f, "exact_type_timeout");
-      if (r.type_failed) add_reason(f, "exact_type_failed");
-      if (r.type_from_rays) add_reason(f, "exact_type_from_rays");
+      if (r.type_timed_out) add_reason(f, Reason::kExactTypeTimeout);
+      if (r.type_failed) add_reason(f, Reason::kExactTypeFailed);
+      if (r.type_from_rays) add_reason(f, Reason::kExactTypeFromRays);
     }
   }
 }

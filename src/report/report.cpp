@@ -41,6 +41,13 @@ json timings_json(const StageTimings& t) {
           {"total", t.total}};
 }
 
+// The JSON names of a face's reasons, in order.
+json reason_names(const std::vector<Reason>& reasons) {
+  json out = json::array();
+  for (const Reason r : reasons) out.push_back(reason_name(r));
+  return out;
+}
+
 json face_json(const FaceAccess& f) {
   json j = {
       {"id", f.id},
@@ -61,7 +68,7 @@ json face_json(const FaceAccess& f) {
                       : json(element_name(f.element))},
       {"source", f.source},
       {"ambiguous", f.ambiguous},
-      {"ambiguity", f.ambiguity},
+      {"ambiguity", reason_names(f.ambiguity)},
       {"occluders", f.occluders},
       {"samples", f.samples},
       {"wire_samples", f.wire_samples},
@@ -292,8 +299,8 @@ void print_report_table(std::ostream& out, const AnalysisReport& r) {
       if (f.boundary == Boundary::kPartialOuterBoundaryAccessible)
         access += " POBA";
       std::string why;
-      for (const std::string& a : f.ambiguity)
-        why += (why.empty() ? "" : ",") + a;
+      for (const Reason a : f.ambiguity)
+        why += (why.empty() ? "" : ",") + std::string(reason_name(a));
       std::ostringstream area;
       area << std::fixed << std::setprecision(2) << f.area;
       std::ostringstream frac;

@@ -178,8 +178,8 @@ TEST(ClassifyAccessibility, WireSamplesTheInteriorOverridesAreDoubtful) {
   constexpr FaceId kFloorUnderLip = 6;
   const FaceAccess& floor = face(r, kFloorUnderLip);
   EXPECT_EQ(floor.access, Access::kFullyInaccessible);
-  EXPECT_TRUE(has_reason(floor, "wire_only"));
-  EXPECT_FALSE(has_reason(floor, "wire_strip"));
+  EXPECT_TRUE(has_reason(floor, Reason::kWireOnly));
+  EXPECT_FALSE(has_reason(floor, Reason::kWireStrip));
   int on_floor = 0;
   for (const DoubtfulSample& s : r.doubtful_samples) {
     if (!s.overridden) continue;
@@ -188,7 +188,7 @@ TEST(ClassifyAccessibility, WireSamplesTheInteriorOverridesAreDoubtful) {
     // An overridden sample is a doubt the face's class contradicts.
     EXPECT_TRUE(s.doubt);
     EXPECT_FALSE(s.held);
-    EXPECT_TRUE(has_reason(f, "wire_only"));
+    EXPECT_TRUE(has_reason(f, Reason::kWireOnly));
     if (f.access == Access::kFullyInaccessible) {
       EXPECT_TRUE(s.free);
     }
@@ -290,7 +290,7 @@ TEST(ClassifyAccessibility, PerpendicularBandIsExplicit) {
   const AccessResult r = classify(part, {0, 0, 1}, narrow);
   EXPECT_EQ(face(r, 3).orientation, Orientation::kNegative);
   EXPECT_EQ(face(r, 3).access, Access::kFullyAccessible);
-  EXPECT_FALSE(has_reason(face(r, 3), "near_perpendicular"));
+  EXPECT_FALSE(has_reason(face(r, 3), Reason::kNearPerpendicular));
 }
 
 TEST(ClassifyAccessibility, SampleCountsAndFractionsAreConsistent) {

@@ -258,7 +258,7 @@ TEST(ExactLines, AStripSampleOfADualCylinderIsDecidedAsItsPiece) {
 // An AccessResult for the lid block where face `id` has the given class,
 // reasons and doubtful samples, and every other face is sure.
 AccessResult one_doubtful_face(const PartData& part, FaceId id, Access access,
-                               std::vector<std::string> reasons,
+                               std::vector<Reason> reasons,
                                std::vector<DoubtfulSample> samples) {
   AccessResult r;
   r.direction = {0, 0, 1};
@@ -286,7 +286,7 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
   struct Case {
     const char* what;
     Access access;
-    std::vector<std::string> reasons;
+    std::vector<Reason> reasons;
     std::vector<DoubtfulSample> samples;
     bool confirmed;
   };
@@ -309,72 +309,72 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
   const std::vector<Case> cases = {
       {"blocked as the rays say",
        Access::kFullyInaccessible,
-       {"near_hit", "inside_hit"},
+       {Reason::kNearHit, Reason::kInsideHit},
        under,
        true},
       {"a sample the rays block is free",
        Access::kFullyInaccessible,
-       {"near_hit"},
+       {Reason::kNearHit},
        one_open,
        false},
       {"a held sample of a blocked face is free",
        Access::kFullyInaccessible,
-       {"inside_hit"},
+       {Reason::kInsideHit},
        held_open,
        false},
       {"a held sample of a blocked face is blocked",
        Access::kFullyInaccessible,
-       {"inside_hit"},
+       {Reason::kInsideHit},
        held_under,
        true},
       {"near perpendicular: its samples in the band are blocked",
        Access::kFullyInaccessible,
-       {"near_perpendicular"},
+       {Reason::kNearPerpendicular},
        under,
        true},
       {"wire only: the overridden free wire sample is blocked",
        Access::kFullyInaccessible,
-       {"wire_only"},
+       {Reason::kWireOnly},
        wire_under,
        true},
       {"wire only: the overridden free wire sample is free",
        Access::kFullyInaccessible,
-       {"wire_only", "near_hit"},
+       {Reason::kWireOnly, Reason::kNearHit},
        wire_open,
        false},
       {"wire only on a partial face: no line settles it",
        Access::kPartiallyAccessible,
-       {"wire_only"},
+       {Reason::kWireOnly},
        wire_under,
        false},
       {"wire strip: no line settles it",
        Access::kFullyInaccessible,
-       {"wire_only", "wire_strip"},
+       {Reason::kWireOnly, Reason::kWireStrip},
        wire_under,
        false},
       {"few samples: the free samples taken as none are blocked",
        Access::kFullyInaccessible,
-       {"near_hit", "few_samples"},
+       {Reason::kNearHit, Reason::kFewSamples},
        wire_under,
        true},
       {"few samples: a free sample taken as none is free",
        Access::kFullyInaccessible,
-       {"few_samples"},
+       {Reason::kFewSamples},
        wire_open,
        false},
       {"few samples on a partial face: no line settles it",
        Access::kPartiallyAccessible,
-       {"near_hit", "few_samples"},
+       {Reason::kNearHit, Reason::kFewSamples},
        under,
        false},
       {"a reason no line can settle",
        Access::kFullyInaccessible,
-       {"near_hit", "beside_unsampled_piece"},
+       {Reason::kNearHit, Reason::kBesideUnsampledPiece},
        under,
        false},
       {"no doubtful sample recorded",
        Access::kFullyInaccessible,
-       {"near_hit"},
+       {Reason::kNearHit},
        {},
        false},
   };
@@ -399,7 +399,7 @@ TEST(ConfirmByLines, KeepsAFaceFromTheSweepsOnlyWhenEveryLineAgrees) {
   ExactParams off;
   off.confirm_by_lines = false;
   AccessResult r = one_doubtful_face(b.part, b.top, Access::kFullyInaccessible,
-                                     {"near_hit"}, under);
+                                     {Reason::kNearHit}, under);
   ExactStats stats;
   confirm_by_lines(b.part, r, off, stats);
   EXPECT_EQ(r.faces[static_cast<size_t>(b.top - 1)].lines_confirmed, 0);
@@ -423,7 +423,7 @@ TEST(ConfirmByLines, AFreeLineBesideFreeOnesSendsTheFace) {
   for (const double spread : {1e-4, 0.0}) {
     SCOPED_TRACE("spread " + std::to_string(spread));
     AccessResult r = one_doubtful_face(
-        b.part, b.top, Access::kFullyInaccessible, {"near_hit"},
+        b.part, b.top, Access::kFullyInaccessible, {Reason::kNearHit},
         {sample(b.top, {x, 10, 5}, up, up, false)});
     ExactParams params;
     params.free_line_spread_relative = spread;
@@ -463,7 +463,7 @@ TEST(ConfirmByLines, AFreeLineAloneOnARealPartSendsNoFace) {
       SCOPED_TRACE("face " + std::to_string(id));
       const FaceAccess& f = access.faces[id - 1];
       EXPECT_EQ(f.access, Access::kFullyInaccessible);
-      EXPECT_TRUE(has_reason(f, "wire_only"));
+      EXPECT_TRUE(has_reason(f, Reason::kWireOnly));
       EXPECT_EQ(hybrid_sends(f), spread == 0);
     }
   }
@@ -493,7 +493,7 @@ TEST(ConfirmByLines, AFewFreeSamplesTakenAsNoneAreSettledByLines) {
   AccessResult access = classify_accessibility(part, scene, d);
   const FaceAccess& f = access.faces[id - 1];
   ASSERT_EQ(f.access, Access::kFullyInaccessible);
-  ASSERT_TRUE(has_reason(f, "few_samples"));
+  ASSERT_TRUE(has_reason(f, Reason::kFewSamples));
   int taken = 0;
   for (const DoubtfulSample& s : access.doubtful_samples)
     taken += s.face == id && s.free && s.overridden;
@@ -548,7 +548,7 @@ TEST(ConfirmByLines, APartialFaceIsKeptByWitnessesOfBothSides) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);
     AccessResult r = one_doubtful_face(b.part, b.top, c.access,
-                                       {"near_hit", "few_samples"}, c.samples);
+                                       {Reason::kNearHit, Reason::kFewSamples}, c.samples);
     const FaceAccess& f = r.faces[static_cast<size_t>(b.top - 1)];
     ASSERT_TRUE(hybrid_sends(f));
     ExactParams params;
@@ -613,14 +613,14 @@ TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
     const char* part;
     Vec3 d;
     FaceId face;
-    const char* reason;
+    Reason reason;
   };
   for (const Case& c :
        {Case{"sparkfun/Tactal_Switch_THRU_12mmx12mmx8mm_Black.stp",
              {1, 0, 0},
              88,
-             "near_perpendicular"},
-        Case{"occt/Bottom.brep", {0, 1, 0}, 289, "wire_only"}}) {
+             Reason::kNearPerpendicular},
+        Case{"occt/Bottom.brep", {0, 1, 0}, 289, Reason::kWireOnly}}) {
     SCOPED_TRACE(std::string(c.part) + " face " + std::to_string(c.face));
     const std::string path = real_part_or_empty(c.part);
     if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
@@ -638,7 +638,7 @@ TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
       mesh_points += !s.exact_point;
       overridden += s.overridden;
     }
-    EXPECT_GT(std::string(c.reason) == "wire_only" ? overridden : mesh_points,
+    EXPECT_GT(c.reason == Reason::kWireOnly ? overridden : mesh_points,
               0);
     ASSERT_TRUE(hybrid_sends(f));
     ExactStats stats;
@@ -681,7 +681,7 @@ TEST(ConfirmByLines, APartialFaceWhoseFreeSamplesLinesBlockIsType1) {
     ASSERT_EQ(rays.access, Access::kPartiallyAccessible);
     EXPECT_EQ(rays.type_if_blocked, 1);
     const FaceAccess& h = hybrid.access.faces[id - 1];
-    EXPECT_TRUE(has_reason(h, "lines_blocked"));
+    EXPECT_TRUE(has_reason(h, Reason::kLinesBlocked));
     EXPECT_GT(h.lines_confirmed, 0);
     EXPECT_EQ(h.source, "rays");
     EXPECT_EQ(h.access, Access::kFullyInaccessible);
@@ -759,7 +759,7 @@ TEST(ConfirmByLines, StripSamplesOfDualBSplinesAreDecidedAsTheirPieces) {
     SCOPED_TRACE("face " + std::to_string(id));
     const FaceAccess& f = access.faces[static_cast<size_t>(id - 1)];
     EXPECT_EQ(f.access, Access::kFullyInaccessible);
-    EXPECT_TRUE(has_reason(f, "lines_blocked"));
+    EXPECT_TRUE(has_reason(f, Reason::kLinesBlocked));
     EXPECT_EQ(f.inaccessible_type, 1);
     EXPECT_FALSE(hybrid_sends(f));
   }

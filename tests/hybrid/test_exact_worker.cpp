@@ -265,11 +265,11 @@ TEST(ExactWorker, HybridSendsAmbiguousFacesButSmallOnes) {
   FaceAccess f;
   EXPECT_FALSE(hybrid_sends(f));
   f.ambiguous = true;
-  f.ambiguity = {"small_face"};
+  f.ambiguity = {Reason::kSmallFace};
   EXPECT_FALSE(hybrid_sends(f));
-  f.ambiguity = {"small_face", "near_hit"};
+  f.ambiguity = {Reason::kSmallFace, Reason::kNearHit};
   EXPECT_TRUE(hybrid_sends(f));
-  f.ambiguity = {"thin_occluder"};
+  f.ambiguity = {Reason::kThinOccluder};
   EXPECT_TRUE(hybrid_sends(f));
 }
 

@@ -100,7 +100,7 @@ TEST(Hybrid, EqualsExactUnderAShadowThinnerThanTheSampling) {
   EXPECT_EQ(fast.access.faces[top - 1].access, Access::kFullyAccessible);
   const FaceAccess& h = hybrid.access.faces[top - 1];
   EXPECT_EQ(h.source, "exact");
-  EXPECT_TRUE(has_reason(h, "thin_occluder"));
+  EXPECT_TRUE(has_reason(h, Reason::kThinOccluder));
   for (size_t i = 0; i < exact.access.faces.size(); ++i) {
     SCOPED_TRACE("face " + std::to_string(i + 1));
     EXPECT_EQ(hybrid.access.faces[i].access, exact.access.faces[i].access);
@@ -139,7 +139,7 @@ TEST(Hybrid, ThinOccluderOnlyWhereItsTrianglesHangOverTheFace) {
   AccessResult marked = fast.access;
   mark_thin_occluders(part, marked);
   auto has_thin = [](const FaceAccess& f) {
-    return has_reason(f, "thin_occluder");
+    return has_reason(f, Reason::kThinOccluder);
   };
   EXPECT_FALSE(has_thin(marked.faces[block_top - 1]));
   EXPECT_TRUE(has_thin(marked.faces[plate_top - 1]));
@@ -235,7 +235,7 @@ TEST(Hybrid, LinesClearAThinFaceThatIsNoShadow) {
   const auto [fast, hybrid, exact] = analyze_three_ways(part, d);
   ASSERT_EQ(fast.access.faces[ramp - 1].access, Access::kFullyAccessible);
   const FaceAccess& h = hybrid.access.faces[ramp - 1];
-  EXPECT_TRUE(has_reason(h, "thin_occluder"));
+  EXPECT_TRUE(has_reason(h, Reason::kThinOccluder));
   EXPECT_EQ(h.source, "rays");
   EXPECT_GT(h.lines_confirmed, 0);
   EXPECT_EQ(exact.access.faces[ramp - 1].source, "exact");
@@ -270,12 +270,12 @@ TEST(Hybrid, ShadowProbesSettleThinOccludersOfARealPart) {
     const FaceAccess& f = access.faces[id - 1];
     SCOPED_TRACE("face " + std::to_string(id));
     EXPECT_EQ(f.access, Access::kFullyAccessible);
-    EXPECT_TRUE(has_reason(f, "thin_occluder"));
+    EXPECT_TRUE(has_reason(f, Reason::kThinOccluder));
     EXPECT_GT(f.lines_confirmed, 0);
     EXPECT_FALSE(hybrid_sends(f));
   }
   const FaceAccess& f45 = access.faces[45 - 1];
-  EXPECT_TRUE(has_reason(f45, "thin_occluder"));
+  EXPECT_TRUE(has_reason(f45, Reason::kThinOccluder));
   EXPECT_EQ(f45.lines_confirmed, 0);
   EXPECT_TRUE(hybrid_sends(f45));
 }
@@ -320,7 +320,7 @@ TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
     EXPECT_EQ(exact.access.faces[id - 1].access, Access::kFullyAccessible)
         << id;
     EXPECT_EQ(f.access, Access::kFullyAccessible) << id;
-    EXPECT_TRUE(has_reason(f, "inside_hit")) << id;
+    EXPECT_TRUE(has_reason(f, Reason::kInsideHit)) << id;
   }
 }
 
@@ -328,21 +328,21 @@ TEST(Fast, RaysThatStartInsideTheNextWallDoNotBlockAFace) {
 // (its other samples are all free); on any other face, or beside another
 // reason, it does.
 TEST(Hybrid, InsideHitAloneSendsOnlyFacesNotFullyAccessible) {
-  auto face = [](Access access, std::vector<std::string> why) {
+  auto face = [](Access access, std::vector<Reason> why) {
     FaceAccess f;
     f.access = access;
     f.ambiguity = std::move(why);
     f.ambiguous = !f.ambiguity.empty();
     return f;
   };
-  EXPECT_FALSE(hybrid_sends(face(Access::kFullyAccessible, {"inside_hit"})));
+  EXPECT_FALSE(hybrid_sends(face(Access::kFullyAccessible, {Reason::kInsideHit})));
   EXPECT_FALSE(hybrid_sends(
-      face(Access::kFullyAccessible, {"inside_hit", "small_face"})));
+      face(Access::kFullyAccessible, {Reason::kInsideHit, Reason::kSmallFace})));
   EXPECT_TRUE(
-      hybrid_sends(face(Access::kFullyAccessible, {"inside_hit", "near_hit"})));
-  EXPECT_TRUE(hybrid_sends(face(Access::kPartiallyAccessible, {"inside_hit"})));
-  EXPECT_TRUE(hybrid_sends(face(Access::kFullyInaccessible, {"inside_hit"})));
-  EXPECT_TRUE(hybrid_sends(face(Access::kFullyAccessible, {"thin_occluder"})));
+      hybrid_sends(face(Access::kFullyAccessible, {Reason::kInsideHit, Reason::kNearHit})));
+  EXPECT_TRUE(hybrid_sends(face(Access::kPartiallyAccessible, {Reason::kInsideHit})));
+  EXPECT_TRUE(hybrid_sends(face(Access::kFullyInaccessible, {Reason::kInsideHit})));
+  EXPECT_TRUE(hybrid_sends(face(Access::kFullyAccessible, {Reason::kThinOccluder})));
 }
 
 // occt/trj10_b2-oc-214.stp along +z: face 128, a horizontal cylinder,
@@ -364,7 +364,7 @@ TEST(Fast, RaysThatGrazeTheNextWallAreCastAgainFromCloser) {
   const AccessResult rays = classify_accessibility(part, scene, d);
   const FaceAccess& f = rays.faces[128 - 1];
   EXPECT_EQ(f.access, Access::kFullyAccessible);
-  EXPECT_TRUE(has_reason(f, "grazing_hit"));
+  EXPECT_TRUE(has_reason(f, Reason::kGrazingHit));
   EXPECT_TRUE(hybrid_sends(f));
   const ExactParams params = patient_exact();
   const ExactFaceResult e = exact_face_access(part, 128, d, params);
@@ -432,7 +432,7 @@ TEST(Fast, AFreePartOnFewerThanThreeSamplesIsNone) {
   const FaceAccess& f = rays.faces[0];
   EXPECT_EQ(f.access, Access::kFullyInaccessible);
   EXPECT_EQ(f.accessible_fraction, 0);
-  EXPECT_TRUE(has_reason(f, "few_samples"));
+  EXPECT_TRUE(has_reason(f, Reason::kFewSamples));
   EXPECT_TRUE(hybrid_sends(f));
   const ExactParams params = patient_exact();
   const ExactFaceResult e = exact_face_access(part, 1, d, params);
@@ -498,9 +498,9 @@ TEST(Hybrid, SendsTheRimFilletOfAHoleAcrossD) {
       EXPECT_LE(g.type_if_blocked, 2) << "face " << g.id;
     }
     const FaceAccess& h = hybrid.access.faces[torus - 1];
-    EXPECT_TRUE(has_reason(h, "offset_sensitive"));
+    EXPECT_TRUE(has_reason(h, Reason::kOffsetSensitive));
     EXPECT_EQ(h.access, Access::kFullyInaccessible);
-    if (has_reason(h, "lines_blocked")) {
+    if (has_reason(h, Reason::kLinesBlocked)) {
       // Only a partial face whose free side is the smaller one, and then
       // fully inaccessible in every region, of the type its sweeps gave.
       EXPECT_EQ(fast.access, Access::kPartiallyAccessible);
@@ -623,12 +623,12 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
     EXPECT_EQ(f.access,
               strip ? Access::kPartiallyAccessible : Access::kFullyAccessible)
         << id;
-    EXPECT_EQ(has_reason(f, "wire_strip"), strip) << id;
+    EXPECT_EQ(has_reason(f, Reason::kWireStrip), strip) << id;
     if (strip) {
       EXPECT_GT(f.accessible_fraction, 0.95) << id;
     }
     EXPECT_TRUE(hybrid_sends(f)) << id;
-    EXPECT_TRUE(has_reason(f, "wire_only") || has_reason(f, "offset_sensitive"))
+    EXPECT_TRUE(has_reason(f, Reason::kWireOnly) || has_reason(f, Reason::kOffsetSensitive))
         << id;
   }
   const ExactParams params = patient_exact();
@@ -698,7 +698,7 @@ TEST(Hybrid, SendsAFaceWhosePiecePastTheSilhouetteNoRegionHolds) {
   const RayScene scene(part.mesh);
   const FaceAccess fast =
       classify_accessibility(part, scene, d).faces[wall - 1];
-  EXPECT_TRUE(has_reason(fast, "unsampled_piece"));
+  EXPECT_TRUE(has_reason(fast, Reason::kUnsampledPiece));
   EXPECT_TRUE(hybrid_sends(fast));
   AnalyzeParams p;
   p.recognize_features = false;
@@ -733,9 +733,9 @@ TEST(Hybrid, SendsTheFacesBesideAnUnsampledPiece) {
   const AccessResult rays = classify_accessibility(part, scene, d);
   ExactAnalyzer exact(part, d);
   for (const auto& [id, why] :
-       {std::pair<FaceId, const char*>{80, "unsampled_piece"},
-        {246, "beside_unsampled_piece"},
-        {348, "beside_unsampled_piece"}}) {
+       {std::pair<FaceId, Reason>{80, Reason::kUnsampledPiece},
+        {246, Reason::kBesideUnsampledPiece},
+        {348, Reason::kBesideUnsampledPiece}}) {
     SCOPED_TRACE("face " + std::to_string(id));
     const FaceAccess& f = rays.faces[id - 1];
     EXPECT_TRUE(has_reason(f, why));
@@ -768,11 +768,11 @@ TEST(Hybrid, CurvedWallWithinTheBandIsSentOnlyWhenNotRuledAlongD) {
     EXPECT_EQ(r.faces[wall - 1].orientation, Orientation::kPerpendicular);
     return r.faces[wall - 1].ambiguity;
   };
-  const std::vector<std::string> along_y = reasons({0, 1, 0});
-  EXPECT_NE(std::find(along_y.begin(), along_y.end(), "curved_in_band"),
+  const std::vector<Reason> along_y = reasons({0, 1, 0});
+  EXPECT_NE(std::find(along_y.begin(), along_y.end(), Reason::kCurvedInBand),
             along_y.end());
-  const std::vector<std::string> along_z = reasons({0, 0, 1});
-  EXPECT_EQ(std::find(along_z.begin(), along_z.end(), "curved_in_band"),
+  const std::vector<Reason> along_z = reasons({0, 0, 1});
+  EXPECT_EQ(std::find(along_z.begin(), along_z.end(), Reason::kCurvedInBand),
             along_z.end());
 }
 
@@ -799,7 +799,7 @@ TEST(Hybrid, SilhouetteStripsOfADualFaceAreNotCurvedInBand) {
     const AccessResult r = classify_accessibility(part, scene, d, ap);
     const FaceAccess& f = r.faces[side - 1];
     EXPECT_EQ(f.orientation, Orientation::kDual);
-    EXPECT_FALSE(has_reason(f, "curved_in_band"));
+    EXPECT_FALSE(has_reason(f, Reason::kCurvedInBand));
     if (ap.perpendicular_band_deg > 1) {
       int strips = 0;
       for (const RegionAccess& g : f.regions)
@@ -839,7 +839,7 @@ TEST(Hybrid, TypeTimeoutKeepsTheExactClassAndTheRaysType) {
     apply_exact(part, access, "exact", eq2_starved());
     for (size_t i = 0; i < access.faces.size(); ++i) {
       const FaceAccess& f = access.faces[i];
-      const bool flagged = has_reason(f, "exact_type_timeout");
+      const bool flagged = has_reason(f, Reason::kExactTypeTimeout);
       SCOPED_TRACE(name + " face " + std::to_string(i + 1));
       if (f.access != Access::kFullyInaccessible ||
           f.orientation == Orientation::kPerpendicular) {
@@ -869,7 +869,7 @@ TEST(Hybrid, ConfirmedType1OfTheRaysSkipsEq2) {
     const PartData part = prepare_solid(lp.shape, 1, LoadParams{}, nullptr);
     const SolidReport fast = fast_report(part, lp.direction);
     AccessResult access = fast.access;
-    for (FaceAccess& f : access.faces) add_reason(f, "thin_occluder");
+    for (FaceAccess& f : access.faces) add_reason(f, Reason::kThinOccluder);
     ExactParams starved = eq2_starved();
     starved.confirm_by_lines = false;  // no face is settled before the sweeps
     apply_exact(part, access, "hybrid", starved);
@@ -878,7 +878,7 @@ TEST(Hybrid, ConfirmedType1OfTheRaysSkipsEq2) {
       const FaceAccess& ray = fast.access.faces[i];
       SCOPED_TRACE(name + " face " + std::to_string(i + 1));
       ASSERT_EQ(f.source, "exact");
-      const bool taken = has_reason(f, "exact_type_from_rays");
+      const bool taken = has_reason(f, Reason::kExactTypeFromRays);
       if (f.access != Access::kFullyInaccessible ||
           f.orientation == Orientation::kPerpendicular) {
         EXPECT_FALSE(taken);
@@ -887,7 +887,7 @@ TEST(Hybrid, ConfirmedType1OfTheRaysSkipsEq2) {
       const bool ray1 = ray.access == Access::kFullyInaccessible &&
                         ray.inaccessible_type == 1;
       EXPECT_EQ(taken, ray1);
-      EXPECT_EQ(has_reason(f, "exact_type_timeout"), !ray1);
+      EXPECT_EQ(has_reason(f, Reason::kExactTypeTimeout), !ray1);
       if (ray1) {
         EXPECT_EQ(f.inaccessible_type, 1);
         ++from_rays;

@@ -80,8 +80,8 @@ TEST(WireStrip, AShadowWiderThanTheTwinsInsetMakesTheFacePartial) {
   const FaceAccess rays =
       classify_accessibility(f.part, scene, d).faces[f.id - 1];
   EXPECT_EQ(rays.access, Access::kPartiallyAccessible);
-  EXPECT_TRUE(has_reason(rays, "wire_only"));
-  EXPECT_TRUE(has_reason(rays, "wire_strip"));
+  EXPECT_TRUE(has_reason(rays, Reason::kWireOnly));
+  EXPECT_TRUE(has_reason(rays, Reason::kWireStrip));
   // The exact path agrees; the twins see the strip at least their inset
   // wide, so the rays' free fraction is at most 1 and at least exact's.
   const ExactFaceResult exact =
@@ -101,7 +101,7 @@ TEST(WireStrip, AShadowWiderThanTheTwinsInsetMakesTheFacePartial) {
   const FaceAccess plain =
       classify_accessibility(g.part, scene_g, d).faces[g.id - 1];
   EXPECT_EQ(plain.access, Access::kFullyAccessible);
-  EXPECT_TRUE(has_reason(plain, "wire_only"));
+  EXPECT_TRUE(has_reason(plain, Reason::kWireOnly));
   EXPECT_TRUE(hybrid_sends(plain));
 }
 
@@ -114,8 +114,8 @@ TEST(WireStrip, AShadowNarrowerThanTheTwinsInsetIsLeftToHybrid) {
   const FaceAccess rays =
       classify_accessibility(f.part, scene, {0, 0, 1}).faces[f.id - 1];
   EXPECT_EQ(rays.access, Access::kFullyAccessible);
-  EXPECT_TRUE(has_reason(rays, "wire_only"));
-  EXPECT_FALSE(has_reason(rays, "wire_strip"));
+  EXPECT_TRUE(has_reason(rays, Reason::kWireOnly));
+  EXPECT_FALSE(has_reason(rays, Reason::kWireStrip));
   EXPECT_TRUE(hybrid_sends(rays));
   // A wall that rises straight from the floor's edge shadows nothing.
   const Floor flush = floor_of(0, sparse_samples());
@@ -124,7 +124,7 @@ TEST(WireStrip, AShadowNarrowerThanTheTwinsInsetIsLeftToHybrid) {
       classify_accessibility(flush.part, scene_flush, {0, 0, 1})
           .faces[flush.id - 1];
   EXPECT_EQ(none.access, Access::kFullyAccessible);
-  EXPECT_FALSE(has_reason(none, "wire_strip"));
+  EXPECT_FALSE(has_reason(none, Reason::kWireStrip));
 }
 
 }  // namespace
