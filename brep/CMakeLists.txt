@@ -5,6 +5,7 @@
 add_library(demold_brep STATIC
   face_data.cpp
   face_graph.cpp
+  exact_cut.cpp
   exact_face.cpp
   local_depth.cpp
   exact_lines.cpp

@@ -351,6 +351,21 @@ class ExactContext {
                              const TopoDS_Shape& faces,
                              const TopoDS_Shape& tool, const Bnd_Box& tool_box,
                              SweepSource& source);
+  /// boolean_cut's state, and one tool's cut (exact_cut.cpp), and the
+  /// steps of a tool's cut of faces: the cut (or a split where it fails),
+  /// its checks against lines (false: the tool is skipped), the result
+  /// checked, and the outer edges kept.
+  struct CutState;
+  struct ToolCut;
+  void cut_or_split(CutState& s, ToolCut& c);
+  bool open_wire_stands(CutState& s, ToolCut& c,
+                        const TopTools_ListOfShape& objects);
+  void check_own_piece_cut(CutState& s, ToolCut& c);
+  void check_cut_within_cover(CutState& s, ToolCut& c);
+  TopoDS_Shape checked_cut(CutState& s, ToolCut& c,
+                           std::vector<CutStep>* steps);
+  TopTools_ListOfShape kept_edges(const CutState& s, ToolCut& c,
+                                  const TopoDS_Shape& result);
   double deflection_ = 0;
   Clock::time_point deadline_ = Clock::time_point::max();
   Counters counters_;
