@@ -3,6 +3,8 @@
 # Tests that use ../shared/datasets/real skip cleanly when it is absent.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# No function over 250 lines and no file over 800 in src/, brep/, rays/, mesh/.
+python3 "$root/scripts/check-sizes.py" "$root"
 "$root/scripts/build.sh"
 build="${DEMOLD_BUILD_DIR:-$root/build}"
 cd "$build"
