@@ -159,11 +159,10 @@ bool ExactContext::in_sweep(SweepSource& src, const Vec3& p) {
   if (!src.intersector->IsDone()) return false;
   // Inside the piece, not on its boundary: a face kept beside the sweep
   // has points whose lines graze the piece's edge. The intersector's ON
-  // takes the 3D tolerance in the surface's parameters: on a B-spline of
-  // occt/bug33398.step (solid 3, face 269 along +x) a line 0.0011 in u off
-  // an edge, well inside its own piece, came out ON, and the face 31 %
-  // free where every line is blocked. Such hits are classified again with
-  // the tolerance in parameters.
+  // takes the 3D tolerance in the surface's parameters, so on a B-spline a
+  // line well inside the piece can come out ON: such hits are classified
+  // again with the tolerance turned into parameters
+  // (ExactCuts.LinesThatMeetAPieceWellInsideItsEdgeAreInIt).
   for (int k = 1; k <= src.intersector->NbPnt(); ++k) {
     const TopAbs_State state = src.intersector->State(k);
     if (state == TopAbs_IN) return true;
@@ -255,11 +254,11 @@ TopoDS_Shape ExactContext::drop_faces_inside(const TopoDS_Shape& tool,
   auto source = sweep_sources_.find(tool.TShape().get());
   if (source == sweep_sources_.end()) return result;
   // A face the cut kept is outside its tool, or OCCT missed part of the
-  // tool: a point of the face tells which. OCCT's cut keeps a face the tool
-  // holds but only touches along its boundary (half of a hole across d,
-  // whose edges lie on the walls of the other half's sweep: Bottom.brep
-  // face 313 came out free), or cuts a sliver off it and keeps the rest
-  // (Bottom.brep face 317 along x, a hole across d: 22 % free).
+  // tool: a point of the face tells which. OCCT's cut can keep a face the
+  // tool holds but only touches along its boundary (half of a hole across
+  // d, whose edges lie on the walls of the other half's sweep), or cut a
+  // sliver off it and keep the rest
+  // (ExactTypes.TheFarHalfOfABoreCutsOffTheNearHalfsSweep).
   bool dropped = false;
   const TopoDS_Shape kept =
       faces_outside(result, tool_box, source->second, false, dropped);

@@ -126,8 +126,8 @@ double face_area_of(const TopoDS_Shape& s);
 /// out where OCCT made it inside out; null where MakePrism fails. (MakePrism
 /// orients the solid by the normal at the middle of the face's UV box, which
 /// for a piece cut along a curved silhouette can lie past the silhouette:
-/// occt/Bottom.brep along +y, the negative piece of face 151 swept to a
-/// volume of -3.6 mm3, and a cut by it emptied face 152.)
+/// the sweep then has a negative volume, and a cut by it empties what it
+/// touches.)
 TopoDS_Shape sweep_of(const TopoDS_Face& face, const gp_Vec& v);
 /// The area by OCCT's adaptive integration, to a relative 1e-5: slower
 /// than face_area_of, whose fixed Gauss points can be off by 0.3 % on

@@ -296,11 +296,10 @@ const TopoDS_Shape& ExactContext::prism(FaceId id, size_t k) {
       if (!shape.IsNull()) {
         // A piece bounded by its face's seam edge (which keeps both
         // p-curves) sweeps to an unorientable solid, and cuts by it go wrong
-        // (Bottom.brep: the sweep of half of the cone, face 93, emptied a
-        // small cylinder, face 15, that nothing lies under). The sweep of a
+        // (they can empty a face that nothing lies under). The sweep of a
         // mended copy of the piece is valid. Mended on a copy: ShapeFix
         // changes tolerances in place, and the piece shares its edges with
-        // the part (a fix in place made a later cut of Power_Jack_PTH hang).
+        // the part, whose later cuts a fix in place can break.
         if (has_seam_edge(p.face) && !BRepCheck_Analyzer(shape).IsValid()) {
           ShapeFix_Shape fix(BRepBuilderAPI_Copy(p.face).Shape());
           fix.Perform();
@@ -445,8 +444,8 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
     out.error = "no face " + std::to_string(id);
     return finish();
   }
-  // Once the part's budget is spent, not even the silhouette split (up to
-  // 0.6 s a face on occt/Bottom.brep, and no deadline inside) is started.
+  // Once the part's budget is spent, not even the silhouette split (which
+  // has no deadline inside) is started.
   if (part_budget_spent()) {
     out.timed_out = true;
     return finish();
@@ -468,8 +467,7 @@ ExactFaceResult ExactAnalyzer::face(FaceId id,
          type_failed = false;
     bool wire_free = false, any_partial_directed = false;
     // A piece narrower on average than a sliver is none (a split along a
-    // silhouette that runs on the face's seam leaves a strip of no width:
-    // Bottom.brep face 313).
+    // silhouette that runs on the face's seam leaves a strip of no width).
     auto counts = [&](const brep_detail::SilhouettePiece& p) {
       if (p.area <= 0) return false;
       GProp_GProps lp;

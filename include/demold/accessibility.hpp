@@ -93,10 +93,9 @@ struct AccessParams {
   /// the exact surface (the chordal band) are crossed when met from behind
   /// (max_back_crossings), so the offset only has to clear the face's own
   /// facets seen from the front; every deflection of offset lifts the rays
-  /// of a fillet's top over a blocker level with it (occt/r103ec.stp along
-  /// +x: rib-top fillets 8-19 % free at 2 deflections, fully inaccessible
-  /// exactly). Default 0.5 (over 48 reference runs against 2: 53 faces got
-  /// exact's class, 2 lost it, fast's missed undercuts 42 -> 33).
+  /// of a fillet's top over a blocker level with it
+  /// (Fast.RaysFromCurvedFacesStartCloseEnoughToSeeBlockersLevelWithThem).
+  /// Default 0.5.
   double origin_offset_deflections = 0.5;
   /// Perpendicular faces are probed from points this far outside them (the
   /// ray version of the paper's offset body, §3.3), as a fraction of the
@@ -224,10 +223,9 @@ inline void add_reason(FaceAccess& f, Reason why) {
 /// because every cast started inside; on a face marked near_perpendicular,
 /// its samples within near_perpendicular_deg of perpendicular are doubtful
 /// too (their rays run almost along the surface). On a partially accessible
-/// face with
-/// doubtful samples, the samples of its smaller side (free or blocked) are
-/// kept too: its class rests on them (occt/r103ec.stp face 49 along +x:
-/// 2 free rays of 24, every exact line from them blocked).
+/// face with doubtful samples, the samples of its smaller side (free or
+/// blocked) are kept too: its class rests on them
+/// (ConfirmByLines.APartialFaceWhoseFreeSamplesLinesBlockIsType1).
 struct DoubtfulSample {
   FaceId face = 0;
   /// The sample's point on the exact surface, shifted sideways by the rays'

@@ -115,10 +115,9 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       // Boxes overlap far more often than faces do: a narrow face standing
       // beside f, or its box's corner over f, casts no shadow on it. Only a
       // face whose triangles overlap f's, seen along d, and lie in front of
-      // them, can. By any depth: the shadows the rays miss are thinner than
-      // the deflection (0.04 mm along an edge of r0901_ec.stp face 45, +y,
-      // cast by a torus 10 mm away), and of 429 faces sent for boxes alone,
-      // exact changed 4.
+      // them, can (Hybrid.ThinOccluderOnlyWhereItsTrianglesHangOverTheFace).
+      // By any depth: the shadows the rays miss are thinner than the
+      // deflection, whatever the distance to the face casting them.
       const FaceId gid = static_cast<FaceId>(j + 1);
       const double depth = 1e-7 * size;
       for (const int toward : {+1, -1}) {
@@ -181,12 +180,11 @@ bool hybrid_sends(const FaceAccess& f) {
   if (!f.ambiguous || f.lines_confirmed > 0) return false;
   // On a face the rays find fully accessible, inside_hit means only that
   // some samples started inside the part and were held back, or decided by
-  // a cast from closer: every other sample is free. Over 48 reference runs
-  // exact agreed on all 229 such faces it resolved (a shadow hidden in the
-  // held samples alone would be thinner than a deflection: thin_occluder
-  // still marks the face under such a lip, and the lines from its shadow
-  // probes or the sweeps decide it). Sending them cost 5 % of the
-  // exact time, spent on faces that need every cut.
+  // a cast from closer: every other sample is free, and it is not sent (a
+  // shadow hidden in the held samples alone would be thinner than a
+  // deflection: thin_occluder still marks the face under such a lip, and the
+  // lines from its shadow probes or the sweeps decide it)
+  // (Hybrid.InsideHitAloneSendsOnlyFacesNotFullyAccessible).
   const bool free = f.access == Access::kFullyAccessible;
   for (const Reason why : f.ambiguity) {
     if (why == Reason::kSmallFace) continue;
@@ -202,9 +200,8 @@ namespace {
 // wire_only too, on a face fully (in)accessible: the wire samples the
 // interior overrode must be wrong (DoubtfulSample::overridden). Not on a
 // partial face: there the lines of its free side may start by the
-// silhouette or a rim, where a free line proves no free area (occt/r103ec
-// along +x and +y, faces 61 and 48, cylinders in holes: every line agreed
-// with the rays, and exact finds them fully inaccessible).
+// silhouette or a rim, where a free line proves no free area
+// (ConfirmByLines.AFreeLineAloneOnARealPartSendsNoFace).
 // thin_occluder too, on a face with shadow probes (mark_thin_occluders):
 // the points where a thin face overlaps it, seen along d. few_samples too,
 // on a face fully inaccessible: the few free samples taken as none must be
@@ -228,12 +225,11 @@ bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
 // unsure: nothing tells). A free line with only blocked ones or ones off
 // the face around it stands alone: it runs along a face of the part and
 // slips past it (OCCT's intersector finds no point on a line that lies in
-// a face: sparkfun/MagJack_PoE_RJ45.step along +x, slot walls whose edge
-// lies on the side plane), or it is tangent to its own face at the
-// silhouette. Over the 54 reference runs such lines sent 41 fully
-// inaccessible faces to the sweeps, and exact found all 41 fully
-// inaccessible. Where the rays miss a real free patch, lines beside the
-// free one are free too (it is wider than 2 spread).
+// a face, as along a slot wall whose edge lies on a side plane), or it is
+// tangent to its own face at the silhouette: the face is sent to the sweeps
+// (ConfirmByLines.AFreeLineBesideFreeOnesSendsTheFace). Where the rays miss
+// a real free patch, lines beside the free one are free too (it is wider
+// than 2 spread).
 bool free_around(ExactLines& lines, const DoubtfulSample& s, double spread,
                  int& cast) {
   const Vec3 d = normalized(s.direction);
@@ -281,24 +277,18 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
 // piece, never a perpendicular one: a sample of the rays' perpendicular
 // strip along its silhouette lies on one of them, and is decided, as there,
 // along that piece's way (+d or -d), from the face itself
-// (DoubtfulSample::by_normal). As a perpendicular one, its line ignored the
-// face and was not followed past it: on occt/r0901_ec.stp along +y, lines
-// from such samples of 8 cylinders and spheres came out free where the
-// face curves into them, and exact finds all 8 fully inaccessible. Other
-// dual surfaces (B-splines) are split numerically into directed pieces, a
-// piece left straddling labelled by its majority: their strip samples too.
-// On occt/Bottom.brep along +x and -x, five fillet patches partial only by
-// their strips (free either way) had every free line blocked so, and exact
-// finds all five fully inaccessible. Over 42 runs (7 parts x 6
-// directions) 68 fewer faces went to the sweeps (534 -> 466); 13 faces
-// moved to exact's class, none away from it but by the part budget.
+// (DoubtfulSample::by_normal). As a perpendicular one, its line would ignore
+// the face and not be followed past it, and come out free where the face
+// curves into it (ConfirmByLines.StripSamplesOfDualCylindersAndSpheresConfirmThem).
+// Other dual surfaces (B-splines) are split numerically into directed
+// pieces, a piece left straddling labelled by its majority: their strip
+// samples too (ConfirmByLines.StripSamplesOfDualBSplinesAreDecidedAsTheirPieces).
 DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   DoubtfulSample q = s;
   q.by_normal = s.both_ways && f.orientation == Orientation::kDual;
   // A shadow probe of a dual face (B-spline ones too) is a mesh point: by
-  // the silhouette its exact foot can lie on the piece swept the other way.
-  // On r0901_ec.stp +y, faces 181 and 338 were sent for such probes alone
-  // ("faces away", unsure), and exact finds both fully accessible.
+  // the silhouette its exact foot can lie on the piece swept the other way
+  // (ExactLines.AShadowProbeIsDecidedAsTheExactPathSeesIt).
   if (s.shadow_probe && f.orientation == Orientation::kDual) q.by_normal = true;
   return q;
 }
@@ -383,12 +373,10 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // A partial face whose free side is its smaller one (type_if_blocked):
     // where a line blocks every free sample, no sample of it is free, and
     // it is fully inaccessible, of the type its sweeps give (type 2 still
-    // goes to the sweeps, below). Six runs that sent 96 partial faces
-    // (Bottom.brep +y, r0901_ec.stp +y, r103ec.stp +x, bug33398.step +y,
-    // MagJack_PoE_RJ45.step +x, Tactal_Switch +x): 28 had their free sides
-    // blocked so, and exact found all 28 fully inaccessible; of the partial
-    // faces exact kept partial, none. Not on a face with a piece no ray
-    // probes, nor one that curves into its own rays.
+    // goes to the sweeps, below)
+    // (ConfirmByLines.APartialFaceWhoseFreeSamplesLinesBlockIsType1). Not on
+    // a face with a piece no ray probes, nor one that curves into its own
+    // rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
         !has_reason(f, Reason::kUnsampledPiece) && !has_reason(f, Reason::kCurvedInBand)) {
       int blocked = 0;
