@@ -403,7 +403,8 @@ bool ExactContext::open_wire_stands(CutState& s, ToolCut& c,
 // sweep instead; where that split disagrees grossly with the lines too (by
 // 20 %: the grid misses thin shadows along the silhouette), neither stands.
 // A split that leaves a face with no inner point keeps the cut, whose faces
-// drop_faces_inside tests (ExactCuts.ASweepOfTheFacesOwnPieceTakesOnlyItsShadow,
+// drop_faces_inside tests
+// (ExactCuts.ASweepOfTheFacesOwnPieceTakesOnlyItsShadow,
 // ExactCuts.ACutAndSplitThatLinesBelieNeitherStand).
 void ExactContext::check_own_piece_cut(CutState& s, ToolCut& c) {
   const double current_area = s.area();
@@ -424,8 +425,7 @@ void ExactContext::check_own_piece_cut(CutState& s, ToolCut& c) {
     c.cut_area = face_area_of(c.cut);
   } catch (const ExactFailure&) {
   }
-  if (c.was_split &&
-      std::abs((1 - c.cut_area / current_area) - shadow) > 0.2)
+  if (c.was_split && std::abs((1 - c.cut_area / current_area) - shadow) > 0.2)
     throw ExactFailure{
         "the cuts by the sweep of the face's own piece disagree "
         "with its lines"};
@@ -484,9 +484,8 @@ TopTools_ListOfShape ExactContext::kept_edges(const CutState& s, ToolCut& c,
   TopTools_ListOfShape next;
   for (TopTools_ListOfShape::Iterator it(s.current_edges); it.More();
        it.Next()) {
-    const TopTools_ListOfShape& images = c.was_split
-                                             ? c.split.Modified(it.Value())
-                                             : c.op.Modified(it.Value());
+    const TopTools_ListOfShape& images =
+        c.was_split ? c.split.Modified(it.Value()) : c.op.Modified(it.Value());
     if (images.IsEmpty()) {
       if (present.Contains(it.Value())) next.Append(it.Value());
     } else {
@@ -545,8 +544,7 @@ TopoDS_Shape ExactContext::boolean_cut(const TopTools_ListOfShape& objects,
     if (s.of_faces && !c.was_split && face_ > 0 && c.source &&
         c.source->owner == face_)
       check_own_piece_cut(s, c);
-    if (s.facing > 0 && !c.was_split && c.source)
-      check_cut_within_cover(s, c);
+    if (s.facing > 0 && !c.was_split && c.source) check_cut_within_cover(s, c);
     const TopoDS_Shape result = checked_cut(s, c, steps);
     if (kept && edges) s.current_edges = kept_edges(s, c, result);
     s.current = result;

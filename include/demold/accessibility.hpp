@@ -49,19 +49,19 @@ enum class Element {
 /// one's JSON name is reason_name's (README, "Classes").
 enum class Reason : uint8_t {
   // The rays' (src/classify/):
-  kNearHit,             ///< "near_hit": a blocking hit within the error
-  kGrazingHit,          ///< "grazing_hit"
-  kInsideHit,           ///< "inside_hit": a ray started inside the mesh
-  kOffsetSensitive,     ///< "offset_sensitive": a closer cast disagrees
-  kNearPerpendicular,   ///< "near_perpendicular"
-  kFewSamples,          ///< "few_samples"
-  kNoSamples,           ///< "no_samples": a region or face without any
-  kNoWireSamples,       ///< "no_wire_samples"
-  kWireOnly,            ///< "wire_only": the interior overrode the wire
-  kWireStrip,           ///< "wire_strip": the shadow reaches the twins
-  kSmallFace,           ///< "small_face"
-  kCurvedInBand,        ///< "curved_in_band"
-  kUnsampledPiece,      ///< "unsampled_piece"
+  kNearHit,               ///< "near_hit": a blocking hit within the error
+  kGrazingHit,            ///< "grazing_hit"
+  kInsideHit,             ///< "inside_hit": a ray started inside the mesh
+  kOffsetSensitive,       ///< "offset_sensitive": a closer cast disagrees
+  kNearPerpendicular,     ///< "near_perpendicular"
+  kFewSamples,            ///< "few_samples"
+  kNoSamples,             ///< "no_samples": a region or face without any
+  kNoWireSamples,         ///< "no_wire_samples"
+  kWireOnly,              ///< "wire_only": the interior overrode the wire
+  kWireStrip,             ///< "wire_strip": the shadow reaches the twins
+  kSmallFace,             ///< "small_face"
+  kCurvedInBand,          ///< "curved_in_band"
+  kUnsampledPiece,        ///< "unsampled_piece"
   kBesideUnsampledPiece,  ///< "beside_unsampled_piece"
   // Hybrid's (src/hybrid/):
   kThinOccluder,       ///< "thin_occluder"

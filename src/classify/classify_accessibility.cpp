@@ -41,19 +41,20 @@ double ClassifyContext::curved_perp_offset(uint32_t fi) const {
   double& o = curved_offsets_[fi];
   if (o >= 0) return o;
   const FaceData& face = part.faces[fi];
-  o = std::min(perp_offset,
-               std::max(deflection, 0.05 * std::sqrt(std::max(face.area, 0.0))));
+  o = std::min(
+      perp_offset,
+      std::max(deflection, 0.05 * std::sqrt(std::max(face.area, 0.0))));
   const double depth = local_depth(part, face.id);
   if (kDepthShare * depth < o) {
     double chord = 0;
     for (const FaceSample& s : face.samples) {
       if (s.triangle >= part.mesh.triangle_count()) continue;
       const Vec3& v0 = part.mesh.vertices[part.mesh.triangles[s.triangle][0]];
-      chord = std::max(chord,
-                       dot(part.mesh.triangle_normal(s.triangle), v0 - s.point));
+      chord = std::max(
+          chord, dot(part.mesh.triangle_normal(s.triangle), v0 - s.point));
     }
-    o = std::min(o, std::max({offset_within_depth(o, depth), 2 * chord,
-                              planar_offset}));
+    o = std::min(
+        o, std::max({offset_within_depth(o, depth), 2 * chord, planar_offset}));
   }
   return o;
 }
@@ -164,8 +165,7 @@ AccessResult classify_accessibility(const PartData& part, const RayScene& scene,
   mark_beside_unsampled_pieces(part, notes.unsampled_pieces, result.faces);
   result.doubtful_samples = select_doubtful_samples(
       ctx, samples, bundle, seen.records, notes, result.faces);
-  assign_sweep_types(ctx, bundle, result.doubtful_samples, notes,
-                     result.faces);
+  assign_sweep_types(ctx, bundle, result.doubtful_samples, notes, result.faces);
   result.classify_ms = ms_since(start) - result.rays_ms;
   return result;
 }

@@ -201,7 +201,7 @@ struct SampleRecord {
 
 /// What interpret_rays gathers beside the tallies.
 struct Interpretation {
-  std::vector<SampleRecord> records;  ///< every sample but strip twins
+  std::vector<SampleRecord> records;        ///< every sample but strip twins
   std::vector<std::set<FaceId>> occluders;  ///< per face, first-hit faces
 };
 

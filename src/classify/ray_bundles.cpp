@@ -231,10 +231,11 @@ void recast_doubtful_starts(const ClassifyContext& ctx,
 // plane, outside the part, or above a fillet smaller than the offset. A
 // free ray is cast again from a quarter, a sixteenth, and last from the
 // sample's own point (a fillet tangent to a plane sees a land of that plane
-// only from its own point: Rays.AFilletTangentToTheTopSeesTheWallAcrossTheGroove);
-// wire samples too, as a shadow along an edge thinner than the offset may
-// hold only them. When a closer cast meets a face from the front, farther
-// than a near hit, the face's result depends on the offset: offset_sensitive
+// only from its own point:
+// Rays.AFilletTangentToTheTopSeesTheWallAcrossTheGroove); wire samples too, as
+// a shadow along an edge thinner than the offset may hold only them. When a
+// closer cast meets a face from the front, farther than a near hit, the face's
+// result depends on the offset: offset_sensitive
 // (Hybrid.SendsTheRimFilletOfAHoleAcrossD). Where the face met faces the ray
 // by more than close_hit_deg by its exact normal (the triangulation tilts a
 // wall along d by degrees, so not by the facet's), it is a sure blocker and

@@ -26,9 +26,9 @@ HitDoubts doubts_of(const ClassifyContext& ctx, const RayHit& h,
   HitDoubts doubt;
   if (!h.hit()) return doubt;
   const double cn = dot(ctx.part.mesh.triangle_normal(h.triangle), dir);
-  doubt.near = h.t < ctx.near_hit &&
-               !(ctx.planar(static_cast<FaceId>(source + 1)) &&
-                 ctx.planar(h.face));
+  doubt.near =
+      h.t < ctx.near_hit &&
+      !(ctx.planar(static_cast<FaceId>(source + 1)) && ctx.planar(h.face));
   doubt.grazing = std::abs(cn) < ctx.sin_grazing &&
                   (!ctx.planar(h.face) || h.edge_closeness < 1e-2f);
   doubt.inside = cn > ctx.sin_grazing;
@@ -135,13 +135,14 @@ Verdict tally_perpendicular(const ClassifyContext& ctx, const RayBundle& b,
     if (up.hit()) seen.occluders[p.face].insert(up.face);
     if (down.hit()) seen.occluders[p.face].insert(down.face);
   }
-  seen.records.push_back({probe, probe, true, free_sample, false, doubt, false});
+  seen.records.push_back(
+      {probe, probe, true, free_sample, false, doubt, false});
   return {free_sample, false};
 }
 
 // A directed sample's ray i.
-Verdict tally_directed(const ClassifyContext& ctx, const RayBundle& b,
-                       size_t i, Orientation o, FaceAccess& fa, Tally& t,
+Verdict tally_directed(const ClassifyContext& ctx, const RayBundle& b, size_t i,
+                       Orientation o, FaceAccess& fa, Tally& t,
                        Interpretation& seen) {
   const Probe& p = b.probes[i];
   const RayHit& h = b.hits[i];
@@ -185,10 +186,9 @@ Interpretation interpret_rays(const ClassifyContext& ctx,
       i = tally_twin(ctx, samples, b, i, o, t);
       continue;
     }
-    const Verdict v =
-        o == Orientation::kPerpendicular
-            ? tally_perpendicular(ctx, b, i, fa, t, seen)
-            : tally_directed(ctx, b, i, o, fa, t, seen);
+    const Verdict v = o == Orientation::kPerpendicular
+                          ? tally_perpendicular(ctx, b, i, fa, t, seen)
+                          : tally_directed(ctx, b, i, o, fa, t, seen);
     if (o == Orientation::kPerpendicular) ++i;
     if (v.held) continue;
     if (p.wire) {

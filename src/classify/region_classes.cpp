@@ -90,10 +90,10 @@ void note_region_geometry(const ClassifyContext& ctx, const FaceData& face,
 // as none, marked few_samples, and left to hybrid's lines
 // (Fast.AFreePartOnFewerThanThreeSamplesIsNone). Never the other way: a few
 // blocked samples make no region fully accessible.
-void classify_region(const ClassifyContext& ctx, size_t fi, size_t r,
-                     Tally t, double face_region_area, double wire_spacing,
-                     FaceAccess& fa, FaceClassNotes& notes,
-                     FaceTotals& totals, RegionAccess& reg) {
+void classify_region(const ClassifyContext& ctx, size_t fi, size_t r, Tally t,
+                     double face_region_area, double wire_spacing,
+                     FaceAccess& fa, FaceClassNotes& notes, FaceTotals& totals,
+                     RegionAccess& reg) {
   const FaceData& face = ctx.part.faces[fi];
   if (t.interior + t.wire == 0) {
     // Only held samples: blocked, as they were hit.
@@ -163,8 +163,8 @@ void classify_region(const ClassifyContext& ctx, size_t fi, size_t r,
     totals.nonperp_wire_free += t.wire_free;
   }
   note_region_geometry(ctx, face, reg, t, face_region_area, fa);
-  reg.element = region_element(reg, t.plus_free == t.probes,
-                               t.minus_free == t.probes);
+  reg.element =
+      region_element(reg, t.plus_free == t.probes, t.minus_free == t.probes);
   totals.elements.insert(reg.element);
   totals.weight += t.weight;
   totals.free_weight +=
@@ -190,9 +190,8 @@ void face_from_regions(const FaceTotals& totals, FaceAccess& fa) {
     fa.access = Access::kPartiallyAccessible;
   }
   fa.accessible_fraction =
-      totals.weight > 0
-          ? totals.free_weight / totals.weight
-          : (fa.access == Access::kFullyAccessible ? 1.0 : 0.0);
+      totals.weight > 0 ? totals.free_weight / totals.weight
+                        : (fa.access == Access::kFullyAccessible ? 1.0 : 0.0);
   if (fa.access == Access::kPartiallyAccessible && totals.nonperp_wire > 0 &&
       fa.orientation != Orientation::kPerpendicular)
     fa.boundary = totals.nonperp_wire_free == 0
@@ -271,8 +270,7 @@ FaceClassNotes classify_faces(const ClassifyContext& ctx, SampleSet& samples,
   notes.wire_override.resize(ctx.part.faces.size());
   notes.few_free_taken.resize(ctx.part.faces.size());
   for (size_t fi = 0; fi < ctx.part.faces.size(); ++fi)
-    classify_face(ctx, fi, bundle, seen, samples.regions[fi], faces[fi],
-                  notes);
+    classify_face(ctx, fi, bundle, seen, samples.regions[fi], faces[fi], notes);
   return notes;
 }
 

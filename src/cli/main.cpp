@@ -12,7 +12,6 @@
 #include <thread>
 
 #include "cli_checks.hpp"
-#include "parse_direction.hpp"
 #include "cli_reference.hpp"
 #include "cli_render.hpp"
 #include "cli_screen.hpp"
@@ -20,6 +19,7 @@
 #include "demold/compare.hpp"
 #include "demold/error.hpp"
 #include "demold/stage.hpp"
+#include "parse_direction.hpp"
 #include "supervisor.hpp"
 
 namespace {
@@ -89,7 +89,8 @@ struct AnalyzeCommand {
 
 void add_analyze_command(CLI::App& app, AnalyzeCommand& a,
                          demold::AnalyzeParams& params, RunLimits& limits) {
-  a.cmd = app.add_subcommand("analyze", "classify every face of a part along ±d");
+  a.cmd =
+      app.add_subcommand("analyze", "classify every face of a part along ±d");
   CLI::App* analyze = a.cmd;
   analyze
       ->add_option("part", a.part_path,
@@ -229,8 +230,8 @@ int guarded(const std::function<int()>& body) {
 
 int run_compare(const CompareCommand& c, const demold::AnalyzeParams& params) {
   const demold::Vec3 d = demold::parse_direction(c.direction);
-  const demold::CompareReport report = demold::compare_file(
-      c.path, d, params, c.naive, c.hybrid_budgets);
+  const demold::CompareReport report =
+      demold::compare_file(c.path, d, params, c.naive, c.hybrid_budgets);
   demold::enter_stage(demold::Stage::kWrite);
   const bool json_to_stdout = c.json == "-";
   if (!c.quiet && !json_to_stdout) demold::print_compare(std::cout, report);

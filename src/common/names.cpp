@@ -1,5 +1,5 @@
-// Report names of the classification enums and the ambiguity reasons. These strings are part of the
-// JSON schema (README, "Classes").
+// Report names of the classification enums and the ambiguity reasons. These
+// strings are part of the JSON schema (README, "Classes").
 #include "demold/accessibility.hpp"
 
 namespace demold {

@@ -384,12 +384,13 @@ void recognize_depressions(const Context& ctx,
     if (used[seed] || !inaccessible(ctx.fa(seed))) continue;
     const FaceSet U = grow_depression(ctx, seed, hull, owner, used);
     const int depression_id = static_cast<int>(out.size()) + 1;
-    DepressionLoops L = depression_loops(ctx, U, protrusions, prot, hull,
-                                         owner, used, depression_id);
+    DepressionLoops L = depression_loops(ctx, U, protrusions, prot, hull, owner,
+                                         used, depression_id);
     Feature dep;
     dep.id = depression_id;
     dep.faces = as_vector(U);
-    for (const auto& loop : L.kept) dep.loops.push_back(loop_ids(part.graph, loop));
+    for (const auto& loop : L.kept)
+      dep.loops.push_back(loop_ids(part.graph, loop));
     dep.loop_directions = L.dirs;
     for (FaceId f : U)
       if (ctx.split[f - 1]) dep.split_faces.push_back(f);

@@ -208,11 +208,13 @@ namespace {
 // blocked (overridden, as wire samples are).
 bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
   for (const Reason why : f.ambiguity)
-    if (why != Reason::kNearHit && why != Reason::kGrazingHit && why != Reason::kInsideHit &&
-        why != Reason::kOffsetSensitive && why != Reason::kNearPerpendicular &&
-        why != Reason::kSmallFace &&
-        !(why == Reason::kWireOnly && f.access != Access::kPartiallyAccessible) &&
-        !(why == Reason::kFewSamples && f.access == Access::kFullyInaccessible) &&
+    if (why != Reason::kNearHit && why != Reason::kGrazingHit &&
+        why != Reason::kInsideHit && why != Reason::kOffsetSensitive &&
+        why != Reason::kNearPerpendicular && why != Reason::kSmallFace &&
+        !(why == Reason::kWireOnly &&
+          f.access != Access::kPartiallyAccessible) &&
+        !(why == Reason::kFewSamples &&
+          f.access == Access::kFullyInaccessible) &&
         !(why == Reason::kThinOccluder && shadow_probes))
       return false;
   return true;
@@ -279,10 +281,11 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
 // along that piece's way (+d or -d), from the face itself
 // (DoubtfulSample::by_normal). As a perpendicular one, its line would ignore
 // the face and not be followed past it, and come out free where the face
-// curves into it (ConfirmByLines.StripSamplesOfDualCylindersAndSpheresConfirmThem).
-// Other dual surfaces (B-splines) are split numerically into directed
-// pieces, a piece left straddling labelled by its majority: their strip
-// samples too (ConfirmByLines.StripSamplesOfDualBSplinesAreDecidedAsTheirPieces).
+// curves into it
+// (ConfirmByLines.StripSamplesOfDualCylindersAndSpheresConfirmThem). Other dual
+// surfaces (B-splines) are split numerically into directed pieces, a piece left
+// straddling labelled by its majority: their strip samples too
+// (ConfirmByLines.StripSamplesOfDualBSplinesAreDecidedAsTheirPieces).
 DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   DoubtfulSample q = s;
   q.by_normal = s.both_ways && f.orientation == Orientation::kDual;
@@ -378,7 +381,8 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // a face with a piece no ray probes, nor one that curves into its own
     // rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
-        !has_reason(f, Reason::kUnsampledPiece) && !has_reason(f, Reason::kCurvedInBand)) {
+        !has_reason(f, Reason::kUnsampledPiece) &&
+        !has_reason(f, Reason::kCurvedInBand)) {
       int blocked = 0;
       bool all = true;
       for (size_t i : mine) {

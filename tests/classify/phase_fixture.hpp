@@ -20,8 +20,14 @@ namespace demold::testing {
 //   z=0  |_______2_____|3   faces 9, 10: the caps at y=0, y=20
 //        x=0  x=3     x=10
 inline std::vector<Point2> c_profile(double upper_arm_end = 10) {
-  return {{0, 0},           {10, 0}, {10, 3}, {3, 3}, {3, 7},
-          {upper_arm_end, 7}, {upper_arm_end, 10}, {0, 10}};
+  return {{0, 0},
+          {10, 0},
+          {10, 3},
+          {3, 3},
+          {3, 7},
+          {upper_arm_end, 7},
+          {upper_arm_end, 10},
+          {0, 10}};
 }
 
 // The part, its scene and a context along `d`; the phases' state is built
@@ -37,7 +43,7 @@ struct PhaseFixture {
       : part(std::move(p)), params(ps) {
     scene = std::make_unique<RayScene>(part.mesh);
     ctx = std::make_unique<access_phases::ClassifyContext>(part, *scene, d,
-                                                          params);
+                                                           params);
   }
 };
 

@@ -58,9 +58,9 @@ TEST(SelectDoubtfulSamples, WireSamplesTheInteriorOverrodeAreDoubtful) {
   }
   ASSERT_GT(blocked_wire, 0);
   run.notes.wire_override[7][0] = 1;  // the interior says free
-  const std::vector<DoubtfulSample> q = select_doubtful_samples(
-      *run.f.ctx, run.samples, run.bundle, run.seen.records, run.notes,
-      run.faces);
+  const std::vector<DoubtfulSample> q =
+      select_doubtful_samples(*run.f.ctx, run.samples, run.bundle,
+                              run.seen.records, run.notes, run.faces);
   ASSERT_EQ(q.size(), static_cast<size_t>(blocked_wire));
   for (const DoubtfulSample& s : q) {
     EXPECT_EQ(s.face, 8);
@@ -80,9 +80,9 @@ TEST(SelectDoubtfulSamples, WitnessesOfBothSidesOfAPartialFace) {
   params.witnesses_per_side = 2;
   Classified run(extruded_part(c_profile(6), 20), params);
   ASSERT_EQ(run.faces[3].access, Access::kPartiallyAccessible);
-  const std::vector<DoubtfulSample> q = select_doubtful_samples(
-      *run.f.ctx, run.samples, run.bundle, run.seen.records, run.notes,
-      run.faces);
+  const std::vector<DoubtfulSample> q =
+      select_doubtful_samples(*run.f.ctx, run.samples, run.bundle,
+                              run.seen.records, run.notes, run.faces);
   int free_witnesses = 0, blocked_witnesses = 0;
   for (const DoubtfulSample& s : q) {
     if (!s.witness) continue;
@@ -131,8 +131,7 @@ TEST(AssignSweepTypes, TheSlotIsType1AndAPartialFaceGetsItsTypeIfBlocked) {
   free_side.face = 4;
   free_side.side = true;
   free_side.free = true;
-  assign_sweep_types(*run.f.ctx, run.bundle, {free_side}, run.notes,
-                     run.faces);
+  assign_sweep_types(*run.f.ctx, run.bundle, {free_side}, run.notes, run.faces);
   EXPECT_EQ(run.faces[3].type_if_blocked, 1);  // the arm cuts it off
   EXPECT_EQ(run.faces[3].inaccessible_type, 0);
   for (FaceId id : {5, 6}) {

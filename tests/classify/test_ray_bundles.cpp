@@ -80,7 +80,8 @@ TEST(BuildRayBundles, DirectedFacesCastOneRayPerpendicularOnesTwo) {
     }
   }
   // Every sample of the top face was cast, none across the silhouette.
-  EXPECT_EQ(b.probe_begin[8] - b.probe_begin[7], f.part.faces[7].samples.size());
+  EXPECT_EQ(b.probe_begin[8] - b.probe_begin[7],
+            f.part.faces[7].samples.size());
   EXPECT_EQ(b.tallies[7][0].skipped_across_silhouette, 0);
   EXPECT_DOUBLE_EQ(b.tallies[7][0].max_abs_nd, 1.0);
 }
@@ -124,7 +125,7 @@ TEST(RecastDoubtfulStarts, ARayStartedInsideTakesTheCastFromCloser) {
   RayBundle b = build_ray_bundles(*f.ctx, s);
   const size_t i = b.probe_begin[3];  // the floor's first ray
   const FaceSample& sample = s.at(f.part, 3, b.probes[i].sample);
-  ASSERT_GT(sample.point.x, 3.5);  // under the upper arm
+  ASSERT_GT(sample.point.x, 3.5);                         // under the upper arm
   b.rays[i].origin = sample.point + sample.normal * 5.0;  // z = 8
   trace_ray_bundles(*f.ctx, b);
   ASSERT_TRUE(f.ctx->starts_inside(b.rays[i], b.hits[i]));

@@ -69,9 +69,8 @@ TEST(InterpretRays, TalliesEachSampleOnceWithItsOccluders) {
     const uint32_t fi = run.bundle.probes[r.probe].face;
     const bool slot = fi == 3 || fi == 4 || fi == 5;  // faces 4, 5, 6
     EXPECT_EQ(r.free, !slot) << fi;
-    EXPECT_EQ(r.perpendicular,
-              run.samples.regions[fi][0].orientation ==
-                  Orientation::kPerpendicular);
+    EXPECT_EQ(r.perpendicular, run.samples.regions[fi][0].orientation ==
+                                   Orientation::kPerpendicular);
   }
   for (const FaceAccess& f : run.faces) EXPECT_FALSE(f.ambiguous);
 }
@@ -184,8 +183,7 @@ TEST(ReasonName, EveryReasonHasItsOwnName) {
     EXPECT_NE(name, "unknown") << r;
     names.insert(name);
   }
-  EXPECT_EQ(names.size(),
-            static_cast<size_t>(Reason::kExactTypeFromRays) + 1);
+  EXPECT_EQ(names.size(), static_cast<size_t>(Reason::kExactTypeFromRays) + 1);
   EXPECT_STREQ(reason_name(Reason::kExactTimeout), "exact_timeout");
   EXPECT_STREQ(reason_name(Reason::kNearHit), "near_hit");
 }

@@ -17,9 +17,9 @@
 #include "demold/exact.hpp"
 #include "demold/hybrid.hpp"
 #include "demold/rays.hpp"
+#include "exact_real_parts.hpp"
 #include "labelled_parts.hpp"
 #include "part_builders.hpp"
-#include "exact_real_parts.hpp"
 
 namespace demold {
 namespace {
@@ -547,8 +547,9 @@ TEST(ConfirmByLines, APartialFaceIsKeptByWitnessesOfBothSides) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.what);
-    AccessResult r = one_doubtful_face(b.part, b.top, c.access,
-                                       {Reason::kNearHit, Reason::kFewSamples}, c.samples);
+    AccessResult r =
+        one_doubtful_face(b.part, b.top, c.access,
+                          {Reason::kNearHit, Reason::kFewSamples}, c.samples);
     const FaceAccess& f = r.faces[static_cast<size_t>(b.top - 1)];
     ASSERT_TRUE(hybrid_sends(f));
     ExactParams params;
@@ -638,8 +639,7 @@ TEST(ConfirmByLines, MeshPointsAndOverriddenWireSamplesSettleRealFaces) {
       mesh_points += !s.exact_point;
       overridden += s.overridden;
     }
-    EXPECT_GT(c.reason == Reason::kWireOnly ? overridden : mesh_points,
-              0);
+    EXPECT_GT(c.reason == Reason::kWireOnly ? overridden : mesh_points, 0);
     ASSERT_TRUE(hybrid_sends(f));
     ExactStats stats;
     confirm_by_lines(part, rays, patient_exact(), stats);

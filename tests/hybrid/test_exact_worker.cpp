@@ -11,8 +11,8 @@
 #include "brep/prepare.hpp"
 #include "demold/brep.hpp"
 #include "demold/hybrid.hpp"
-#include "labelled_parts.hpp"
 #include "exact_real_parts.hpp"
+#include "labelled_parts.hpp"
 
 namespace demold {
 namespace {

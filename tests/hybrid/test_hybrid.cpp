@@ -32,8 +32,8 @@
 #include "demold/hybrid.hpp"
 #include "demold/projected_faces.hpp"
 #include "demold/rays.hpp"
-#include "labelled_parts.hpp"
 #include "exact_real_parts.hpp"
+#include "labelled_parts.hpp"
 
 namespace demold {
 namespace {
@@ -335,14 +335,18 @@ TEST(Hybrid, InsideHitAloneSendsOnlyFacesNotFullyAccessible) {
     f.ambiguous = !f.ambiguity.empty();
     return f;
   };
-  EXPECT_FALSE(hybrid_sends(face(Access::kFullyAccessible, {Reason::kInsideHit})));
-  EXPECT_FALSE(hybrid_sends(
-      face(Access::kFullyAccessible, {Reason::kInsideHit, Reason::kSmallFace})));
+  EXPECT_FALSE(
+      hybrid_sends(face(Access::kFullyAccessible, {Reason::kInsideHit})));
+  EXPECT_FALSE(hybrid_sends(face(Access::kFullyAccessible,
+                                 {Reason::kInsideHit, Reason::kSmallFace})));
+  EXPECT_TRUE(hybrid_sends(
+      face(Access::kFullyAccessible, {Reason::kInsideHit, Reason::kNearHit})));
   EXPECT_TRUE(
-      hybrid_sends(face(Access::kFullyAccessible, {Reason::kInsideHit, Reason::kNearHit})));
-  EXPECT_TRUE(hybrid_sends(face(Access::kPartiallyAccessible, {Reason::kInsideHit})));
-  EXPECT_TRUE(hybrid_sends(face(Access::kFullyInaccessible, {Reason::kInsideHit})));
-  EXPECT_TRUE(hybrid_sends(face(Access::kFullyAccessible, {Reason::kThinOccluder})));
+      hybrid_sends(face(Access::kPartiallyAccessible, {Reason::kInsideHit})));
+  EXPECT_TRUE(
+      hybrid_sends(face(Access::kFullyInaccessible, {Reason::kInsideHit})));
+  EXPECT_TRUE(
+      hybrid_sends(face(Access::kFullyAccessible, {Reason::kThinOccluder})));
 }
 
 // occt/trj10_b2-oc-214.stp along +z: face 128, a horizontal cylinder,
@@ -628,7 +632,8 @@ TEST(Hybrid, FilletsUnderAStripShadowOfBug33398AreSent) {
       EXPECT_GT(f.accessible_fraction, 0.95) << id;
     }
     EXPECT_TRUE(hybrid_sends(f)) << id;
-    EXPECT_TRUE(has_reason(f, Reason::kWireOnly) || has_reason(f, Reason::kOffsetSensitive))
+    EXPECT_TRUE(has_reason(f, Reason::kWireOnly) ||
+                has_reason(f, Reason::kOffsetSensitive))
         << id;
   }
   const ExactParams params = patient_exact();

@@ -20,9 +20,9 @@
 #include "demold/exact.hpp"
 #include "demold/hybrid.hpp"
 #include "demold/rays.hpp"
+#include "exact_real_parts.hpp"
 #include "labelled_parts.hpp"
 #include "part_builders.hpp"
-#include "exact_real_parts.hpp"
 
 namespace demold {
 namespace {
