@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,9 @@ struct AccessParams {
   /// the exact surface (the chordal band) are crossed when met from behind
   /// (max_back_crossings), so the offset only has to clear the face's own
   /// facets seen from the front; every deflection of offset lifts the rays
-  /// of a fillet's top over a blocker level with it (tests/hybrid/
-  /// test_hybrid.cpp, RaysFromCurvedFacesStartCloseEnoughToSeeBlockersLevel
-  /// WithThem). Default 0.5.
+  /// of a fillet's top over a blocker level with it
+  /// (Fast.RaysFromCurvedFacesStartCloseEnoughToSeeBlockersLevelWithThem).
+  /// Default 0.5.
   double origin_offset_deflections = 0.5;
   /// Perpendicular faces are probed from points this far outside them (the
   /// ray version of the paper's offset body, §3.3), as a fraction of the
@@ -90,7 +91,7 @@ struct FaceAccess {
   Element element = Element::kSideCore;
   std::string source = "rays";
   bool ambiguous = false;
-  std::vector<std::string> ambiguity;  ///< reasons, each once
+  std::vector<Reason> ambiguity;  ///< reasons, each once, in order found
   /// Faces first hit by the rays of blocked samples, ascending. A hit on an
   /// edge shared by two faces may carry either id.
   std::vector<FaceId> occluders;
@@ -108,13 +109,13 @@ struct FaceAccess {
 };
 
 /// Whether `why` is among the face's ambiguity reasons.
-inline bool has_reason(const FaceAccess& f, const std::string& why) {
+inline bool has_reason(const FaceAccess& f, Reason why) {
   return std::find(f.ambiguity.begin(), f.ambiguity.end(), why) !=
          f.ambiguity.end();
 }
 
 /// Marks the face ambiguous for `why` (each reason once).
-inline void add_reason(FaceAccess& f, const std::string& why) {
+inline void add_reason(FaceAccess& f, Reason why) {
   if (!has_reason(f, why)) f.ambiguity.push_back(why);
   f.ambiguous = true;
 }

@@ -43,10 +43,41 @@ enum class Element {
   kUnknown  ///< the face could not be sampled: null
 };
 
+/// Why the rays alone do not settle a face (FaceAccess::ambiguity); each
+/// one's JSON name is reason_name's (README, "Classes").
+enum class Reason : uint8_t {
+  // The rays' (src/classify/):
+  kNearHit,               ///< "near_hit": a blocking hit within the error
+  kGrazingHit,            ///< "grazing_hit"
+  kInsideHit,             ///< "inside_hit": a ray started inside the mesh
+  kOffsetSensitive,       ///< "offset_sensitive": a closer cast disagrees
+  kNearPerpendicular,     ///< "near_perpendicular"
+  kFewSamples,            ///< "few_samples"
+  kNoSamples,             ///< "no_samples": a region or face without any
+  kNoWireSamples,         ///< "no_wire_samples"
+  kWireOnly,              ///< "wire_only": the interior overrode the wire
+  kWireStrip,             ///< "wire_strip": the shadow reaches the twins
+  kSmallFace,             ///< "small_face"
+  kCurvedInBand,          ///< "curved_in_band"
+  kUnsampledPiece,        ///< "unsampled_piece"
+  kBesideUnsampledPiece,  ///< "beside_unsampled_piece"
+  // Hybrid's (src/hybrid/):
+  kThinOccluder,       ///< "thin_occluder"
+  kEdgePartial,        ///< "edge_partial"
+  kLinesBlocked,       ///< "lines_blocked"
+  kSweepOverruled,     ///< "sweep_overruled"
+  kExactTimeout,       ///< "exact_timeout"
+  kExactFailed,        ///< "exact_failed"
+  kExactTypeTimeout,   ///< "exact_type_timeout"
+  kExactTypeFailed,    ///< "exact_type_failed"
+  kExactTypeFromRays,  ///< "exact_type_from_rays"
+};
+
 const char* orientation_name(Orientation o);
 const char* access_name(Access a);
 const char* boundary_name(Boundary b);  ///< "" for kNone
 const char* element_name(Element e);
+const char* reason_name(Reason r);
 
 /// One single-orientation region of a face (a dual face has several).
 struct RegionAccess {

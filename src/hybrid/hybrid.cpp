@@ -115,9 +115,9 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       // Boxes overlap far more often than faces do: a narrow face standing
       // beside f, or its box's corner over f, casts no shadow on it. Only a
       // face whose triangles overlap f's, seen along d, and lie in front of
-      // them, can. By any depth: the shadows the rays miss are thinner than
-      // the deflection (tests/hybrid/test_hybrid.cpp,
-      // ThinOccluderOnlyWhereItsTrianglesHangOverTheFace).
+      // them, can (Hybrid.ThinOccluderOnlyWhereItsTrianglesHangOverTheFace).
+      // By any depth: the shadows the rays miss are thinner than the
+      // deflection, whatever the distance to the face casting them.
       const FaceId gid = static_cast<FaceId>(j + 1);
       const double depth = 1e-7 * size;
       for (const int toward : {+1, -1}) {
@@ -153,7 +153,7 @@ void mark_thin_occluders(const PartData& part, AccessResult& access) {
       }
     }
     if (!thin) continue;
-    add_reason(f, "thin_occluder");
+    add_reason(f, Reason::kThinOccluder);
     // A face with an occluder that gave no probe (its triangles facing
     // away from the sweep) goes to the sweeps as it is.
     if (unprobed) continue;
@@ -167,22 +167,22 @@ void mark_edge_partials(AccessResult& access) {
   for (FaceAccess& f : access.faces)
     if (f.access == Access::kPartiallyAccessible &&
         (f.accessible_fraction < 0.05 || f.accessible_fraction > 0.95))
-      add_reason(f, "edge_partial");
+      add_reason(f, Reason::kEdgePartial);
 }
 
 bool hybrid_sends(const FaceAccess& f) {
   if (!f.ambiguous || f.lines_confirmed > 0) return false;
   // On a face the rays find fully accessible, inside_hit means only that
   // some samples started inside the part and were held back, or decided by
-  // a cast from closer: every other sample is free. A shadow hidden in the
-  // held samples alone would be thinner than a deflection: thin_occluder
-  // still marks the face under such a lip, and the lines from its shadow
-  // probes or the sweeps decide it (tests/hybrid/test_hybrid.cpp,
-  // InsideHitAloneSendsOnlyFacesNotFullyAccessible).
+  // a cast from closer: every other sample is free, and it is not sent (a
+  // shadow hidden in the held samples alone would be thinner than a
+  // deflection: thin_occluder still marks the face under such a lip, and the
+  // lines from its shadow probes or the sweeps decide it)
+  // (Hybrid.InsideHitAloneSendsOnlyFacesNotFullyAccessible).
   const bool free = f.access == Access::kFullyAccessible;
-  for (const std::string& why : f.ambiguity) {
-    if (why == "small_face") continue;
-    if (why == "inside_hit" && free) continue;
+  for (const Reason why : f.ambiguity) {
+    if (why == Reason::kSmallFace) continue;
+    if (why == Reason::kInsideHit && free) continue;
     return true;
   }
   return false;
@@ -194,21 +194,22 @@ namespace {
 // wire_only too, on a face fully (in)accessible: the wire samples the
 // interior overrode must be wrong (DoubtfulSample::overridden). Not on a
 // partial face: there the lines of its free side may start by the
-// silhouette or a rim, where a free line proves no free area (a cylinder
-// in a hole: every line agrees with the rays, and exact finds it fully
-// inaccessible).
+// silhouette or a rim, where a free line proves no free area
+// (ConfirmByLines.AFreeLineAloneOnARealPartSendsNoFace).
 // thin_occluder too, on a face with shadow probes (mark_thin_occluders):
 // the points where a thin face overlaps it, seen along d. few_samples too,
 // on a face fully inaccessible: the few free samples taken as none must be
 // blocked (overridden, as wire samples are).
 bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
-  for (const std::string& why : f.ambiguity)
-    if (why != "near_hit" && why != "grazing_hit" && why != "inside_hit" &&
-        why != "offset_sensitive" && why != "near_perpendicular" &&
-        why != "small_face" &&
-        !(why == "wire_only" && f.access != Access::kPartiallyAccessible) &&
-        !(why == "few_samples" && f.access == Access::kFullyInaccessible) &&
-        !(why == "thin_occluder" && shadow_probes))
+  for (const Reason why : f.ambiguity)
+    if (why != Reason::kNearHit && why != Reason::kGrazingHit &&
+        why != Reason::kInsideHit && why != Reason::kOffsetSensitive &&
+        why != Reason::kNearPerpendicular && why != Reason::kSmallFace &&
+        !(why == Reason::kWireOnly &&
+          f.access != Access::kPartiallyAccessible) &&
+        !(why == Reason::kFewSamples &&
+          f.access == Access::kFullyInaccessible) &&
+        !(why == Reason::kThinOccluder && shadow_probes))
       return false;
   return true;
 }
@@ -220,11 +221,11 @@ bool about_single_samples(const FaceAccess& f, bool shadow_probes) {
 // unsure: nothing tells). A free line with only blocked ones or ones off
 // the face around it stands alone: it runs along a face of the part and
 // slips past it (OCCT's intersector finds no point on a line that lies in
-// a face, such as a slot wall whose edge lies on the side plane), or it is
-// tangent to its own face at the silhouette. Where the rays miss a real
-// free patch, lines beside the free one are free too (it is wider than 2
-// spread). Pinned by tests/hybrid/test_exact_lines.cpp
-// (AFreeLineBesideFreeOnesSendsTheFace, AFreeLineAloneOnARealPartSendsNoFace).
+// a face, as along a slot wall whose edge lies on a side plane), or it is
+// tangent to its own face at the silhouette: the face is sent to the sweeps
+// (ConfirmByLines.AFreeLineBesideFreeOnesSendsTheFace). Where the rays miss
+// a real free patch, lines beside the free one are free too (it is wider
+// than 2 spread).
 bool free_around(ExactLines& lines, const DoubtfulSample& s, double spread,
                  int& cast) {
   const Vec3 d = normalized(s.direction);
@@ -272,22 +273,19 @@ bool agrees(const DoubtfulSample& s, LineVerdict v, Access face) {
 // piece, never a perpendicular one: a sample of the rays' perpendicular
 // strip along its silhouette lies on one of them, and is decided, as there,
 // along that piece's way (+d or -d), from the face itself
-// (DoubtfulSample::by_normal). As a perpendicular one, its line ignored the
-// face and was not followed past it, and came out free where the face
-// curves into the line, where exact finds the face fully inaccessible.
-// Other dual surfaces (B-splines) are split numerically into directed
-// pieces, a piece left straddling labelled by its majority: their strip
-// samples too. Pinned by tests/hybrid/test_exact_lines.cpp
-// (AStripSampleOfADualCylinderIsDecidedAsItsPiece,
-// StripSamplesOfDualCylindersAndSpheresConfirmThem,
-// StripSamplesOfDualBSplinesAreDecidedAsTheirPieces).
+// (DoubtfulSample::by_normal). As a perpendicular one, its line would ignore
+// the face and not be followed past it, and come out free where the face
+// curves into it
+// (ConfirmByLines.StripSamplesOfDualCylindersAndSpheresConfirmThem). Other dual
+// surfaces (B-splines) are split numerically into directed pieces, a piece left
+// straddling labelled by its majority: their strip samples too
+// (ConfirmByLines.StripSamplesOfDualBSplinesAreDecidedAsTheirPieces).
 DoubtfulSample as_exact_sees(const DoubtfulSample& s, const FaceAccess& f) {
   DoubtfulSample q = s;
   q.by_normal = s.both_ways && f.orientation == Orientation::kDual;
   // A shadow probe of a dual face (B-spline ones too) is a mesh point: by
-  // the silhouette its exact foot can lie on the piece swept the other way,
-  // where its line would face away from the face (unsure) and send a face
-  // exact finds fully accessible.
+  // the silhouette its exact foot can lie on the piece swept the other way
+  // (ExactLines.AShadowProbeIsDecidedAsTheExactPathSeesIt).
   if (s.shadow_probe && f.orientation == Orientation::kDual) q.by_normal = true;
   return q;
 }
@@ -372,11 +370,13 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
     // A partial face whose free side is its smaller one (type_if_blocked):
     // where a line blocks every free sample, no sample of it is free, and
     // it is fully inaccessible, of the type its sweeps give (type 2 still
-    // goes to the sweeps, below; tests/hybrid/test_exact_lines.cpp,
-    // APartialFaceWhoseFreeSamplesLinesBlockIsType1). Not on a face with a
-    // piece no ray probes, nor one that curves into its own rays.
+    // goes to the sweeps, below)
+    // (ConfirmByLines.APartialFaceWhoseFreeSamplesLinesBlockIsType1). Not on
+    // a face with a piece no ray probes, nor one that curves into its own
+    // rays.
     if (f.access == Access::kPartiallyAccessible && f.type_if_blocked > 0 &&
-        !has_reason(f, "unsampled_piece") && !has_reason(f, "curved_in_band")) {
+        !has_reason(f, Reason::kUnsampledPiece) &&
+        !has_reason(f, Reason::kCurvedInBand)) {
       int blocked = 0;
       bool all = true;
       for (size_t i : mine) {
@@ -390,7 +390,7 @@ void confirm_by_lines(const PartData& part, AccessResult& access,
       }
       if (all && blocked > 0) {
         set_fully_inaccessible(f, f.type_if_blocked);
-        add_reason(f, "lines_blocked");
+        add_reason(f, Reason::kLinesBlocked);
         ++stats.lines_blocked;
         // The rays' type 1 stands as on any face (exact_type_from_rays);
         // type 2 is theirs to doubt: the face still goes to the sweeps for
@@ -538,10 +538,10 @@ void merge_results(const PartData& part, const Vec3& direction,
     ++stats.sent;
     if (r.timed_out) {
       ++stats.timed_out;
-      add_reason(f, "exact_timeout");
+      add_reason(f, Reason::kExactTimeout);
     } else if (r.failed || r.access == Access::kUnknown) {
       ++stats.failed;
-      add_reason(f, "exact_failed");
+      add_reason(f, Reason::kExactFailed);
     } else {
       const SweepChange change = mode == Mode::kHybrid && part.solid
                                      ? sweep_change(f, r)
@@ -556,15 +556,15 @@ void merge_results(const PartData& part, const Vec3& direction,
                              kOverruleMaxLines, &stats.lines_cast,
                              perpendicular_band_deg)) {
           ++stats.overruled;
-          add_reason(f, "sweep_overruled");
+          add_reason(f, Reason::kSweepOverruled);
           continue;
         }
       }
       ++stats.replaced;
       merge_exact(r, f);
-      if (r.type_timed_out) add_reason(f, "exact_type_timeout");
-      if (r.type_failed) add_reason(f, "exact_type_failed");
-      if (r.type_from_rays) add_reason(f, "exact_type_from_rays");
+      if (r.type_timed_out) add_reason(f, Reason::kExactTypeTimeout);
+      if (r.type_failed) add_reason(f, Reason::kExactTypeFailed);
+      if (r.type_from_rays) add_reason(f, Reason::kExactTypeFromRays);
     }
   }
 }
