@@ -64,9 +64,9 @@ TEST(BuildRayBundles, DirectedFacesCastOneRayPerpendicularOnesTwo) {
       const Vec3 off = r.origin - sample.point;
       // Planar faces start planar_offset out (plus the plane's lean over
       // its height, none here), shifted sideways by at most the jitter.
-      EXPECT_NEAR(dot(off, sample.normal), f.ctx->planar_offset, 1e-9) << fi;
+      EXPECT_NEAR(dot(off, sample.normal), (f.ctx->params.planar_offset_relative * f.ctx->size), 1e-9) << fi;
       const Vec3 across = off - sample.normal * dot(off, sample.normal);
-      EXPECT_LE(norm(across), f.ctx->jitter_length * (1 + 1e-9)) << fi;
+      EXPECT_LE(norm(across), (f.ctx->params.sideways_jitter_relative * f.ctx->size) * (1 + 1e-9)) << fi;
       if (o == Orientation::kPerpendicular) {
         ASSERT_LT(i + 1, b.probe_begin[fi + 1]);
         EXPECT_DOUBLE_EQ(r.direction.z, 1.0);
@@ -88,7 +88,7 @@ TEST(BuildRayBundles, DirectedFacesCastOneRayPerpendicularOnesTwo) {
 
 TEST(CrossBackFacets, CrossesAFacetWithinTheBandOnly) {
   PhaseFixture f(extruded_part(c_profile(), 20));
-  const double band = f.ctx->band;
+  const double band = ((f.ctx->params.origin_offset_deflections + 1) * f.ctx->deflection);
   // Just under the top (z = 10) inside the upper arm, and deep inside it.
   std::vector<Ray> cast = {Ray{{1, 10, 10 - 0.5 * band}, {0, 0, 1}},
                            Ray{{1, 10, 8.5}, {0, 0, 1}}};
@@ -109,7 +109,7 @@ TEST(CrossBackFacets, NoneWhenCrossingsAreOff) {
   AccessParams params;
   params.max_back_crossings = 0;
   PhaseFixture f(extruded_part(c_profile(), 20), {0, 0, 1}, params);
-  std::vector<Ray> cast = {Ray{{1, 10, 10 - 0.5 * f.ctx->band}, {0, 0, 1}}};
+  std::vector<Ray> cast = {Ray{{1, 10, 10 - 0.5 * ((f.ctx->params.origin_offset_deflections + 1) * f.ctx->deflection)}, {0, 0, 1}}};
   std::vector<RayHit> hits;
   f.scene->intersect(cast, hits);
   EXPECT_EQ(cross_back_facets(*f.ctx, cast, hits, nullptr), 0u);
