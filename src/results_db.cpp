@@ -71,6 +71,16 @@ constexpr AddedColumn kAddedColumns[] = {
     {"face", "draft_class", "TEXT"},
     {"feature", "side_action", "TEXT"},
     {"feature", "side_action_stroke", "REAL"},
+    // Every stage of the report's timings_ms (the file's, like read_ms to
+    // total_ms), and the solid's own total (bvh to features of this row).
+    {"part", "sample_ms", "REAL"},
+    {"part", "graph_ms", "REAL"},
+    {"part", "direction_ms", "REAL"},
+    {"part", "bvh_ms", "REAL"},
+    {"part", "classify_ms", "REAL"},
+    {"part", "exact_ms", "REAL"},
+    {"part", "features_ms", "REAL"},
+    {"part", "solid_ms", "REAL"},
 };
 
 }  // namespace
@@ -259,8 +269,10 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
       "undercut_faces, undercut_area_share, side_core_area_share, side_cores, "
       "release_directions, ambiguous_faces, read_ms, heal_ms, tessellate_ms, "
       "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at, side_actions, "
-      "parting_loops) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+      "parting_loops, sample_ms, graph_ms, direction_ms, bvh_ms, classify_ms, "
+      "exact_ms, features_ms, solid_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "?)");
   auto common = [&](int64_t solid_index, const std::string& status) {
     part.reset();
     part.bind(1, run_id).bind(2, o.path).bind(3, o.hash).bind(4, o.options_key);
@@ -310,6 +322,24 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
         .bind(20, num(t, "tessellate"))
         .bind(21, num(t, "rays"))
         .bind(22, num(t, "total"));
+    // Columns 28 to 34 in kAddedColumns' order; reports without a stage
+    // (older ones) leave it NULL.
+    const char* const kStages[] = {"sample",   "graph", "direction", "bvh",
+                                   "classify", "exact", "features"};
+    int column = 28;
+    for (const char* stage : kStages) {
+      if (t.contains(stage) && t[stage].is_number())
+        part.bind(column, t[stage].get<double>());
+      else
+        part.bind_null(column);
+      ++column;
+    }
+    const nlohmann::json solid_t =
+        solid.contains("timings_ms") ? solid["timings_ms"] : nlohmann::json();
+    if (solid_t.is_object() && solid_t.contains("total"))
+      part.bind(35, num(solid_t, "total"));
+    else
+      part.bind_null(35);
     if (solid.contains("feature_summary") &&
         solid["feature_summary"].contains("side_actions"))
       part.bind(26, solid["feature_summary"]["side_actions"].dump());

@@ -23,8 +23,9 @@ const char* kPartColumns =
     "undercut_area_share, side_core_area_share, side_cores, "
     "release_directions, ambiguous_faces, read_ms, heal_ms, tessellate_ms, "
     "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at, side_actions, "
-    "parting_loops";
-constexpr int kPartColumnCount = 27;
+    "parting_loops, sample_ms, graph_ms, direction_ms, bvh_ms, classify_ms, "
+    "exact_ms, features_ms, solid_ms";
+constexpr int kPartColumnCount = 35;
 
 // The part columns of an attached database, NULL for those it lacks.
 std::string src_part_columns(SqliteDb& db) {

@@ -207,6 +207,64 @@ TEST_F(Screen, ManifestWithDirectionsAndExport) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3
 }
 
+// A database made before the stage columns gains them (NULL in its old
+// rows); new rows hold every stage of the report's timings_ms, which add up
+// to no more than its total, and a one-solid part's solid_ms is the sum of
+// its solid stages (bvh to features).
+TEST_F(Screen, EveryStageIsStoredAndOldDatabasesGainTheColumns) {
+  const fs::path db = dir_ / "old.db";
+  {
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    const char* v1 =
+        "CREATE TABLE part (id INTEGER PRIMARY KEY, run_id INTEGER, "
+        "path TEXT NOT NULL, content_hash TEXT NOT NULL, options_key TEXT "
+        "NOT NULL, solid_index INTEGER, status TEXT NOT NULL, error_code "
+        "INTEGER, error TEXT, direction TEXT, mode TEXT, faces INTEGER, "
+        "undercut_faces INTEGER, undercut_area_share REAL, "
+        "side_core_area_share REAL, side_cores INTEGER, release_directions "
+        "TEXT, ambiguous_faces INTEGER, read_ms REAL, heal_ms REAL, "
+        "tessellate_ms REAL, rays_ms REAL, total_ms REAL, wall_ms REAL, "
+        "peak_rss_mb REAL, finished_at TEXT);"
+        "INSERT INTO part (path, content_hash, options_key, status, total_ms) "
+        "VALUES ('old.step', 'h', 'k', 'ok', 12.5);";
+    ASSERT_EQ(sqlite3_exec(h, v1, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(h);
+  }
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in);
+  for (const char* part : {"plain_box.step", "free_rod.step"})
+    fs::copy(root_ / "parts" / part, in / part);
+  std::string out;
+  ASSERT_EQ(run("screen " + in.string() + " -o " + db.string(), &out), 0)
+      << out;
+  EXPECT_EQ(query(db,
+                  "SELECT features_ms IS NULL, solid_ms IS NULL, total_ms "
+                  "FROM part WHERE path = 'old.step'"),
+            std::vector<std::string>{"1|1|12.5"});
+  const std::string stages =
+      "read_ms + heal_ms + tessellate_ms + sample_ms + graph_ms + "
+      "direction_ms + bvh_ms + rays_ms + classify_ms + exact_ms + features_ms";
+  const auto rows = query(
+      db, "SELECT path, " + stages +
+              ", total_ms, solid_ms, features_ms, bvh_ms + rays_ms + "
+              "classify_ms + exact_ms + features_ms FROM part WHERE path != "
+              "'old.step' AND status = 'ok'");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const std::string& row : rows) {
+    std::vector<double> v;
+    std::stringstream cells(row.substr(row.find('|') + 1));
+    for (std::string c; std::getline(cells, c, '|');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 5u) << row;
+    const double sum = v[0], total = v[1], solid = v[2], features = v[3],
+                 solid_stages = v[4];
+    EXPECT_LE(sum, total + 0.01) << row;
+    EXPECT_GT(sum, 0.5 * total) << row;
+    EXPECT_GT(features, 0) << row;
+    EXPECT_NEAR(solid, solid_stages, 0.01) << row;
+  }
+}
+
 TEST_F(Screen, ShardsMergeToTheUnshardedRun) {
   const std::string in = (root_ / "parts").string();
   ASSERT_EQ(run("screen " + in + " -o " + (dir_ / "all.db").string()), 0);
