@@ -100,6 +100,17 @@ TopoDS_Shape read_step(const std::string& path,
   return shape;
 }
 
+}  // namespace
+
+void warm_up_readers() {
+  silence_occt_messages();
+  STEPControl_Reader step;
+  IGESControl_Reader iges;
+  use_millimetres();
+}
+
+namespace {
+
 TopoDS_Shape read_iges(const std::string& path,
                        std::vector<std::string>& warnings) {
   IGESControl_Reader reader;

@@ -43,6 +43,7 @@ void add_screen_commands(CLI::App& app, ScreenCommands& c) {
                    "address-space limit per worker, MB (0: none)")
       ->check(finite_number(0));
   c.screen->add_flag("--force", p.force, "redo parts already in the database");
+  c.screen->add_flag("--exec-workers", c.exec_workers)->group("");
   c.screen->add_option(
       "--scratch", c.scratch_text,
       "node-local folder for the working database, published to --out as "

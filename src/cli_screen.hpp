@@ -20,6 +20,9 @@ struct ScreenCommands {
   std::vector<std::string> merge_inputs;
   std::string report_db;
   std::string report_html;  ///< --html DIR
+  /// --exec-workers (hidden): every worker execs the executable, as before
+  /// ScreenParams::run_worker, for measuring what the fork saves.
+  bool exec_workers = false;
 };
 
 /// Registers the subcommands on `app`; `c` must outlive parsing.

@@ -36,7 +36,9 @@ constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// The whole command line; a screener's forked workers run it too
+// (ScreenParams::run_worker).
+int run_cli(int argc, char** argv) {
   CLI::App app{
       "demold: which faces of a part the core and cavity of a two-piece mold "
       "can form along a parting direction, and which need side cores."};
@@ -231,6 +233,13 @@ int main(int argc, char** argv) {
 
   // Commands that read no part: screen (its workers are analyze runs),
   // merge, report.
+  if (!catalogue_commands.exec_workers)
+    catalogue_commands.params.run_worker = [](std::vector<std::string> args) {
+      std::vector<char*> worker_argv;
+      for (std::string& a : args) worker_argv.push_back(a.data());
+      worker_argv.push_back(nullptr);
+      return run_cli(static_cast<int>(args.size()), worker_argv.data());
+    };
   try {
     char self[4096];
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -347,3 +356,5 @@ int main(int argc, char** argv) {
         return 0;
       });
 }
+
+int main(int argc, char** argv) { return run_cli(argc, argv); }

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "address_space.hpp"
+#include "demold/brep.hpp"
 #include "demold/error.hpp"
 #include "results_db.hpp"
 #include "results_images.hpp"
@@ -109,6 +110,14 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   if (devnull) dup2(fileno(devnull), STDOUT_FILENO);
   FILE* err = std::fopen(r.err_path.c_str(), "w");
   if (err) dup2(fileno(err), STDERR_FILENO);
+  if (p.run_worker) {
+    // The screener's handlers stop the screen; a worker dies on them.
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    const int code = p.run_worker(args);
+    std::fflush(nullptr);
+    _exit(code);  // none of the screener's destructors or atexit handlers
+  }
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -238,6 +247,8 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     return a.bytes > b.bytes;
   });
 
+  // Once here rather than in every worker (ScreenParams::run_worker).
+  if (p.run_worker && !queue.empty()) warm_up_readers();
   remove_dead_screeners_folders(fs::temp_directory_path());
   const fs::path tmp =
       fs::temp_directory_path() / ("demold-screen-" + std::to_string(getpid()));

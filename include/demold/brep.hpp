@@ -80,4 +80,10 @@ struct LoadResult {
 /// solid of the file is valid).
 LoadResult load_part(const std::string& path, const LoadParams& params = {});
 
+/// Initialises what every first read of a process sets up (OCCT's message
+/// printers silenced, the STEP and IGES controllers and their units), so
+/// that processes forked afterwards read their first file as fast as later
+/// ones. Reading gives the same shapes with or without it.
+void warm_up_readers();
+
 }  // namespace demold

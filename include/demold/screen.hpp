@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,12 +18,12 @@ struct CatalogueEntry {
 };
 
 /// Collects the inputs: folders are searched recursively for .step/.stp/
-/// .iges/.igs/.brep and meshes .stl/.obj/.ply/.off (any case); any other file is a manifest, one path a
-/// line (relative paths are relative to the manifest's folder), optionally
-/// followed by whitespace and a direction; '#' starts a comment. Sorted by
-/// path, then direction; an entry given twice with the same direction is
-/// kept once, with two directions twice. Throws Error(kUnreadableFile) for an
-/// input that does not exist.
+/// .iges/.igs/.brep and meshes .stl/.obj/.ply/.off (any case); any other file
+/// is a manifest, one path a line (relative paths are relative to the
+/// manifest's folder), optionally followed by whitespace and a direction; '#'
+/// starts a comment. Sorted by path, then direction; an entry given twice with
+/// the same direction is kept once, with two directions twice. Throws
+/// Error(kUnreadableFile) for an input that does not exist.
 std::vector<CatalogueEntry> collect_catalogue(
     const std::vector<std::string>& inputs);
 
@@ -70,6 +71,11 @@ struct ScreenParams {
   std::string scratch;
   int snapshot_every = 25;  ///< parts between snapshots (with `scratch`)
   std::string self_exe;     ///< the demold executable to run as a worker
+  /// Runs a worker's command line (argv[0] first) in a forked copy of the
+  /// screener, whose libraries are loaded and file readers initialised
+  /// once (warm_up_readers), instead of executing self_exe for every part.
+  /// Each part still has a process of its own. Empty: exec self_exe.
+  std::function<int(std::vector<std::string>)> run_worker;
 };
 
 struct ScreenSummary {

@@ -265,6 +265,34 @@ TEST_F(Screen, EveryStageIsStoredAndOldDatabasesGainTheColumns) {
   }
 }
 
+// Workers forked from the screener (the default) and workers that exec
+// `demold analyze` (--exec-workers) store the same faces and features.
+TEST_F(Screen, ForkedWorkersGiveTheRowsOfExecutedOnes) {
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in);
+  for (const char* part : {"plain_box.step", "free_rod.step"})
+    fs::copy(root_ / "parts" / part, in / part);
+  const std::string faces =
+      "SELECT p.path, f.face_id, f.access, f.element, f.accessible_fraction "
+      "FROM face f JOIN part p ON p.id = f.part_id ORDER BY 1, 2";
+  const std::string features =
+      "SELECT p.path, t.feature_id, t.type, t.faces, t.release_direction "
+      "FROM feature t JOIN part p ON p.id = t.part_id ORDER BY 1, 2";
+  std::map<std::string, std::vector<std::string>> rows;
+  for (const char* how : {"", " --exec-workers"}) {
+    const fs::path db = dir_ / ("r" + std::to_string(rows.size()) + ".db");
+    std::string out;
+    ASSERT_EQ(run("screen " + in.string() + " -o " + db.string() + how, &out),
+              0)
+        << out;
+    rows[how] = query(db, faces);
+    const auto f = query(db, features);
+    rows[how].insert(rows[how].end(), f.begin(), f.end());
+  }
+  EXPECT_GT(rows[""].size(), 10u);
+  EXPECT_EQ(rows[""], rows[" --exec-workers"]);
+}
+
 TEST_F(Screen, ShardsMergeToTheUnshardedRun) {
   const std::string in = (root_ / "parts").string();
   ASSERT_EQ(run("screen " + in + " -o " + (dir_ / "all.db").string()), 0);
@@ -323,8 +351,9 @@ std::vector<pid_t> workers_of(pid_t parent) {
     std::string pid, comm, state;
     pid_t ppid = 0;
     stat >> pid >> comm >> state >> ppid;
-    const std::string cmd = slurp(e.path() / "cmdline");
-    if (ppid == parent && cmd.find("analyze") != std::string::npos)
+    // Every child of a screener is a worker (a fork of it, or an exec of
+    // `demold analyze` with --exec-workers).
+    if (ppid == parent && state != "Z" && state != "X")
       out.push_back(std::stoi(pid));
   }
   return out;
@@ -509,20 +538,6 @@ TEST_F(Screen, ReportComparesFastAndExactRunsOfTheSameParts) {
 namespace {
 
 // Live (not zombie) processes whose command line contains `mark`.
-std::vector<pid_t> processes_with(const std::string& mark) {
-  std::vector<pid_t> out;
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (slurp(e.path() / "cmdline").find(mark) == std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    std::string pid, comm, state;
-    stat >> pid >> comm >> state;
-    if (state != "Z" && state != "X") out.push_back(std::stoi(name));
-  }
-  return out;
-}
-
 TEST_F(Screen, ConcurrentScreenersScreenEveryPartOnce) {
   const fs::path db = dir_ / "r.db";
   const std::string args =
@@ -549,18 +564,27 @@ TEST_F(Screen, WorkersDieWithAKilledScreener) {
   const pid_t screen = start_screen(
       "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2",
       30);
-  const std::string mark = "demold-screen-" + std::to_string(screen) + "/";
   std::vector<pid_t> workers;
   // Each worker is a supervisor and its analysing child: wait for both.
   for (int i = 0; i < 500 && workers.size() < 4; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    workers = processes_with(mark);
+    workers.clear();
+    for (pid_t w : workers_of(screen)) {
+      workers.push_back(w);
+      for (pid_t c : workers_of(w)) workers.push_back(c);
+    }
   }
   ASSERT_GE(workers.size(), 2u);
   kill(screen, SIGKILL);
   waitpid(screen, nullptr, 0);
   std::this_thread::sleep_for(std::chrono::seconds(1));
-  EXPECT_TRUE(processes_with(mark).empty());
+  for (pid_t w : workers) {
+    std::ifstream stat("/proc/" + std::to_string(w) + "/stat");
+    std::string pid, comm, state = "gone";
+    stat >> pid >> comm >> state;
+    EXPECT_TRUE(state == "gone" || state == "Z" || state == "X")
+        << "worker " << w << " outlived its screener (" << state << ")";
+  }
 }
 
 TEST_F(Screen, FoldersOfDeadScreenersAreRemoved) {
