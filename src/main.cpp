@@ -339,8 +339,10 @@ int run_cli(int argc, char** argv) {
         if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
           std::this_thread::sleep_for(
               std::chrono::duration<double>(std::atof(delay)));
-        const demold::AnalysisReport report =
-            demold::analyze_file(part_path, d, params);
+        // Never freed: the process ends after writing it, and freeing the
+        // B-rep solids and meshes it holds is work nobody waits for.
+        const demold::AnalysisReport& report = *new demold::AnalysisReport(
+            demold::analyze_file(part_path, d, params));
         demold::enter_stage(demold::Stage::kWrite);
         const bool json_to_stdout = json_path == "-";
         demold::print_report_warnings(std::cerr, report);

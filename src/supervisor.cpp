@@ -79,7 +79,9 @@ void arm_test_fault() {
   arm_test_fault();
   const int code = body();
   std::fflush(nullptr);
-  std::exit(code);
+  // Outputs are written and closed: the child's heap and the libraries'
+  // statics (OCCT, TBB, Embree) end with the process, unfreed.
+  _exit(code);
 }
 
 // A descriptor that polls readable when `pid` ends, or -1 (then the parent
