@@ -211,6 +211,61 @@ FaceSet free_faces_along(const Context& ctx, const FaceSet& faces,
   return out;
 }
 
+bool all_free_along(const Context& ctx, const FaceSet& faces, const Vec3& r,
+                    const FaceSet& ignore, int max_samples) {
+  const double sin_band = std::sin(ctx.params.release_band_deg * kPi / 180.0);
+  const double offset = 2.0 * ctx.deflection;
+  const double perp_offset = std::max(3.0 * ctx.deflection, 1e-3 * ctx.size);
+  // Per face: its probed samples (free_samples_along's stride) and how many
+  // may be blocked or face away with the face still free.
+  struct Probe {
+    const std::vector<FaceSample>* samples;
+    size_t n, take, not_free = 0;
+    double allowed;
+  };
+  std::vector<Probe> probes;
+  for (FaceId f : faces) {
+    const auto& samples = ctx.probe_samples[f - 1];
+    const size_t n = samples.size();
+    const size_t take = max_samples > 0 ? std::min<size_t>(n, max_samples) : n;
+    probes.push_back({&samples, n, take, 0,
+                      take - ctx.params.verify_free_share * take + 1e-9});
+  }
+  // Rounds: every 64th probed sample, then every 16th, 4th, the rest. A
+  // sample's verdict does not depend on the others, so the order only
+  // changes how soon a face that is not free is found.
+  constexpr size_t kStrides[] = {64, 16, 4, 1};
+  std::vector<Ray> rays;
+  std::vector<size_t> ray_probe;
+  std::vector<RayHit> hits;
+  for (size_t round = 0; round < 4; ++round) {
+    rays.clear();
+    ray_probe.clear();
+    for (size_t i = 0; i < probes.size(); ++i) {
+      Probe& p = probes[i];
+      for (size_t k = 0; k < p.take; k += kStrides[round]) {
+        if (round > 0 && k % kStrides[round - 1] == 0) continue;
+        const FaceSample& s = (*p.samples)[k * p.n / p.take];
+        const double c = dot(s.normal, r);
+        if (c < -sin_band) {  // facing away from r: never free
+          ++p.not_free;
+          continue;
+        }
+        const double o = c <= sin_band ? perp_offset : offset;
+        rays.push_back(Ray{s.point + s.normal * o, r});
+        ray_probe.push_back(i);
+      }
+    }
+    ctx.scene.intersect(rays, hits);
+    for (size_t k = 0; k < hits.size(); ++k)
+      if (hits[k].hit() && !ignore.count(hits[k].face))
+        ++probes[ray_probe[k]].not_free;
+    for (const Probe& p : probes)
+      if (p.not_free > p.allowed) return false;
+  }
+  return true;
+}
+
 bool samples_covered(const Context& ctx, const FaceSet& faces,
                      const std::vector<Vec3>& dirs) {
   std::map<FaceId, std::vector<char>> any;
@@ -229,16 +284,14 @@ bool samples_covered(const Context& ctx, const FaceSet& faces,
 
 bool verify_or_search(const Context& ctx, const FaceSet& faces, Vec3& r,
                       const FaceSet& ignore, bool single_opening) {
-  if (free_faces_along(ctx, faces, r, ignore).size() == faces.size())
-    return true;
+  if (all_free_along(ctx, faces, r, ignore)) return true;
   Vec3 u, v;
   basis(r, u, v);
   // A candidate frees the faces: first on 12 samples a face (cheap
   // rejection), then on all of them.
   auto frees = [&](const Vec3& c) {
-    return free_faces_along(ctx, faces, c, ignore, nullptr, 12).size() ==
-               faces.size() &&
-           free_faces_along(ctx, faces, c, ignore).size() == faces.size();
+    return all_free_along(ctx, faces, c, ignore, 12) &&
+           all_free_along(ctx, faces, c, ignore);
   };
   for (double deg : ctx.params.search_angles_deg) {
     const double a = deg * kPi / 180.0;
