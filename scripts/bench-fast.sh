@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Per-stage benchmark of `demold analyze` over the real corpora, features on.
-# Per part: every stage of timings_ms, its total, the wall time and CPU time
-# of the whole process, ratio = total / (read + tessellate) (what the
-# analysis adds to the unavoidable read and mesh) and accounted =
-# total / wall (the share of the process's wall time that timings_ms
-# explains). Then the median and p90 of ratio, the smallest accounted share,
-# and hybrid / fast on a bounded subset of the parts.
+# Per part: every stage of timings_ms, its total and startup (the process's
+# start-up before the analysis, outside total), the wall and CPU time of the
+# whole process, ratio = total / (read + tessellate) (what the analysis adds
+# to the unavoidable read and mesh) and accounted = (total + startup) / wall
+# (the share of the process's wall time that timings_ms explains). Then the
+# median and p90 of ratio, the smallest accounted share, and hybrid / fast
+# on a bounded subset of the parts.
 # Targets (issue 34): fast ratio <= 1.25 at the median and <= 2 at p90;
 # hybrid <= 2 x fast at the median; accounted >= 95 % on every part.
 #
@@ -66,7 +67,7 @@ list_parts() {
   done
 }
 
-header="corpus	part	mode	exit	solids	faces	read	heal	tessellate	sample	graph	direction	bvh	rays	classify	exact	features	total	wall_ms	cpu_ms	peak_mb	ratio	accounted"
+header="corpus	part	mode	exit	solids	faces	read	heal	tessellate	sample	graph	direction	bvh	rays	classify	exact	features	total	startup	wall_ms	cpu_ms	peak_mb	ratio	accounted"
 
 # One analyze run: a row of the table on stdout.
 run_part() {
@@ -87,7 +88,7 @@ run_part() {
   cpu_ms=$(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.0f", (u + s) * 1000 }')
   if [ "$code" -ne 0 ] || [ ! -s "$tmp/r.json" ]; then
     printf '%s\t%s\t%s\t%s%s\n' "$corpus" "$name" "$mode" "$code" \
-      "$(printf '\t-%.0s' {1..14})	$wall_ms	$cpu_ms	$((mem_kb / 1024))	-	-"
+      "$(printf '\t-%.0s' {1..15})	$wall_ms	$cpu_ms	$((mem_kb / 1024))	-	-"
     rm -f "$tmp/r.json"
     return
   fi
@@ -95,25 +96,27 @@ run_part() {
     --argjson wall "$wall_ms" --argjson cpu "$cpu_ms" --argjson mem "$mem_kb" '
     .timings_ms as $t
     | (($t.read + $t.tessellate) | if . > 0 then . else 1 end) as $floor
+    | ([$t.read, $t.heal, $t.tessellate, $t.sample, $t.graph, $t.direction,
+        $t.bvh, $t.rays, $t.classify, $t.exact, $t.features, $t.total,
+        ($t.startup // 0)]
+       | map(. * 10 | round / 10)) as $stages
     | [$c, $n, $m, $code, (.solids | length),
-       ([.solids[].faces | length] | add // 0),
-       $t.read, $t.heal, $t.tessellate, $t.sample, $t.graph, $t.direction,
-       $t.bvh, $t.rays, $t.classify, $t.exact, $t.features, $t.total,
-       $wall, $cpu, ($mem / 1024 | floor),
+       ([.solids[].faces | length] | add // 0)] + $stages +
+      [$wall, $cpu, ($mem / 1024 | floor),
        ($t.total / $floor * 1000 | round / 1000),
-       ($t.total / $wall * 1000 | round / 1000)]
-    | map(if type == "number" and . != floor then (. * 10 | round / 10) else . end)
+       (($t.total + ($t.startup // 0)) / $wall * 1000 | round / 1000)]
     | map(tostring) | join("\t")' "$tmp/r.json"
   rm -f "$tmp/r.json"
 }
 
 list_parts > "$tmp/parts"
+load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 echo "$header" > "$tmp/fast.tsv"
 echo "$header" > "$tmp/hybrid.tsv"
 i=0
 while IFS=$'\t' read -r corpus path; do
   run_part "$corpus" "$path" fast | tee -a "$tmp/fast.tsv" |
-    cut -f2,4,7,9,17,18,19,22,23 | tr '\t' ' '
+    cut -f2,4,7,9,17,18,19,20,23,24 | tr '\t' ' '
   if [ "$hybrid_every" -gt 0 ] && [ $((i % hybrid_every)) -eq 0 ]; then
     run_part "$corpus" "$path" hybrid >> "$tmp/hybrid.tsv"
   fi
@@ -123,7 +126,8 @@ cp "$tmp/fast.tsv" "$out/fast-stages.tsv"
 [ "$hybrid_every" -gt 0 ] && cp "$tmp/hybrid.tsv" "$out/hybrid-stages.tsv"
 
 python3 - "$out/fast-stages.tsv" "$out/hybrid-stages.tsv" "$hybrid_every" \
-  "$direction" <<'EOF' | tee "$out/fast-stages-summary.txt"
+  "$direction" "$load_before" "$(cut -d' ' -f1-3 /proc/loadavg)" \
+  "$(nproc)" <<'EOF' | tee "$out/fast-stages-summary.txt"
 import csv, sys
 
 def rows(path):
@@ -146,7 +150,9 @@ fast = rows(sys.argv[1])
 hybrid = rows(sys.argv[2]) if sys.argv[3] != "0" else []
 ok = [r for r in fast if r["exit"] == "0"]
 print(f"bench-fast: direction {sys.argv[4]}, features on, parts {len(fast)}, "
-      f"analyzed {len(ok)}, failed {len(fast) - len(ok)}")
+      f"analyzed {len(ok)}, failed {len(fast) - len(ok)}; load average "
+      f"{sys.argv[5]} at the start, {sys.argv[6]} at the end, "
+      f"{sys.argv[7]} cores")
 for corpus in sorted({r["corpus"] for r in ok}) + ["all"]:
     sel = [r for r in ok if corpus == "all" or r["corpus"] == corpus]
     ratio = [float(r["ratio"]) for r in sel]
@@ -158,15 +164,17 @@ for corpus in sorted({r["corpus"] for r in ok}) + ["all"]:
           f"wall median {quantile([float(r['wall_ms']) for r in sel], .5):.0f} ms  "
           f"cpu median {quantile([float(r['cpu_ms']) for r in sel], .5):.0f} ms")
 stages = ["read", "heal", "tessellate", "sample", "graph", "direction", "bvh",
-          "rays", "classify", "exact", "features"]
-total = sum(float(r["total"]) for r in ok)
+          "rays", "classify", "exact", "features", "startup"]
+total = sum(float(r["total"]) + float(r["startup"]) for r in ok)
 wall = sum(float(r["wall_ms"]) for r in ok)
-print("share of the summed total per stage: " + ", ".join(
+print("share of the summed total + startup per stage: " + ", ".join(
     f"{s} {sum(float(r[s]) for r in ok) / total:.3f}" for s in stages) +
-    f"; outside timings_ms (wall - total) / wall {(wall - total) / wall:.3f}")
+    f"; outside timings_ms (wall - total - startup) / wall "
+    f"{(wall - total) / wall:.3f}")
 below = [r for r in ok if float(r["accounted"]) < 0.95]
 print(f"parts below 95 % accounted: {len(below)}" + "".join(
-    f"\n  {r['part']}: total {r['total']} ms, wall {r['wall_ms']} ms"
+    f"\n  {r['part']}: total {r['total']} ms, startup {r['startup']} ms, "
+    f"wall {r['wall_ms']} ms"
     for r in below))
 if hybrid:
     by_part = {r["part"]: r for r in ok}

@@ -19,6 +19,7 @@
 #include "demold/compare.hpp"
 #include "demold/error.hpp"
 #include "demold/stage.hpp"
+#include "stopwatch.hpp"
 #include "supervisor.hpp"
 
 namespace {
@@ -39,6 +40,11 @@ constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 // The whole command line; a screener's forked workers run it too
 // (ScreenParams::run_worker).
 int run_cli(int argc, char** argv) {
+  const auto process_start =
+      std::chrono::steady_clock::now() -
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double, std::milli>(
+              demold::ms_since_process_start()));
   CLI::App app{
       "demold: which faces of a part the core and cavity of a two-piece mold "
       "can form along a parting direction, and which need side cores."};
@@ -341,8 +347,10 @@ int run_cli(int argc, char** argv) {
               std::chrono::duration<double>(std::atof(delay)));
         // Never freed: the process ends after writing it, and freeing the
         // B-rep solids and meshes it holds is work nobody waits for.
-        const demold::AnalysisReport& report = *new demold::AnalysisReport(
+        const double startup_ms = demold::ms_since(process_start);
+        demold::AnalysisReport& report = *new demold::AnalysisReport(
             demold::analyze_file(part_path, d, params));
+        report.timings.startup = startup_ms;
         demold::enter_stage(demold::Stage::kWrite);
         const bool json_to_stdout = json_path == "-";
         demold::print_report_warnings(std::cerr, report);

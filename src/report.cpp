@@ -38,7 +38,8 @@ json timings_json(const StageTimings& t) {
           {"classify", t.classify},
           {"exact", t.exact},
           {"features", t.features},
-          {"total", t.total}};
+          {"total", t.total},
+          {"startup", t.startup}};
 }
 
 json face_json(const FaceAccess& f) {

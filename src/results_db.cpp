@@ -81,6 +81,7 @@ constexpr AddedColumn kAddedColumns[] = {
     {"part", "exact_ms", "REAL"},
     {"part", "features_ms", "REAL"},
     {"part", "solid_ms", "REAL"},
+    {"part", "startup_ms", "REAL"},
 };
 
 }  // namespace
@@ -270,9 +271,10 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
       "release_directions, ambiguous_faces, read_ms, heal_ms, tessellate_ms, "
       "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at, side_actions, "
       "parting_loops, sample_ms, graph_ms, direction_ms, bvh_ms, classify_ms, "
-      "exact_ms, features_ms, solid_ms) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+      "exact_ms, features_ms, solid_ms, startup_ms) VALUES (?, ?, ?, ?, ?, ?, "
+      "?, ?, ?, ?, "
       "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-      "?)");
+      "?, ?)");
   auto common = [&](int64_t solid_index, const std::string& status) {
     part.reset();
     part.bind(1, run_id).bind(2, o.path).bind(3, o.hash).bind(4, o.options_key);
@@ -340,6 +342,10 @@ void record_part(SqliteDb& db, int64_t run_id, const PartOutcome& o,
       part.bind(35, num(solid_t, "total"));
     else
       part.bind_null(35);
+    if (t.contains("startup") && t["startup"].is_number())
+      part.bind(36, t["startup"].get<double>());
+    else
+      part.bind_null(36);
     if (solid.contains("feature_summary") &&
         solid["feature_summary"].contains("side_actions"))
       part.bind(26, solid["feature_summary"]["side_actions"].dump());

@@ -24,8 +24,8 @@ const char* kPartColumns =
     "release_directions, ambiguous_faces, read_ms, heal_ms, tessellate_ms, "
     "rays_ms, total_ms, wall_ms, peak_rss_mb, finished_at, side_actions, "
     "parting_loops, sample_ms, graph_ms, direction_ms, bvh_ms, classify_ms, "
-    "exact_ms, features_ms, solid_ms";
-constexpr int kPartColumnCount = 35;
+    "exact_ms, features_ms, solid_ms, startup_ms";
+constexpr int kPartColumnCount = 36;
 
 // The part columns of an attached database, NULL for those it lacks.
 std::string src_part_columns(SqliteDb& db) {

@@ -58,6 +58,11 @@ struct StageTimings {
   /// A file: from the start of analyze_file to its end. A solid: the sum of
   /// its own stages (bvh to features; reading is the file's).
   double total = 0;
+  /// Before the analysis, outside `total`: from the start of the process
+  /// (loading the libraries, parsing the command line, forking the
+  /// supervised child) to analyze_file's start; set by the CLI, 0 elsewhere
+  /// and per solid. Resolution: the kernel's clock tick (usually 10 ms).
+  double startup = 0;
 };
 
 /// Counts and shares that summarise one solid.

@@ -239,29 +239,32 @@ TEST_F(Screen, EveryStageIsStoredAndOldDatabasesGainTheColumns) {
   ASSERT_EQ(run("screen " + in.string() + " -o " + db.string(), &out), 0)
       << out;
   EXPECT_EQ(query(db,
-                  "SELECT features_ms IS NULL, solid_ms IS NULL, total_ms "
+                  "SELECT features_ms IS NULL, solid_ms IS NULL, startup_ms IS "
+                  "NULL, total_ms "
                   "FROM part WHERE path = 'old.step'"),
-            std::vector<std::string>{"1|1|12.5"});
+            std::vector<std::string>{"1|1|1|12.5"});
   const std::string stages =
       "read_ms + heal_ms + tessellate_ms + sample_ms + graph_ms + "
       "direction_ms + bvh_ms + rays_ms + classify_ms + exact_ms + features_ms";
   const auto rows = query(
       db, "SELECT path, " + stages +
               ", total_ms, solid_ms, features_ms, bvh_ms + rays_ms + "
-              "classify_ms + exact_ms + features_ms FROM part WHERE path != "
+              "classify_ms + exact_ms + features_ms, startup_ms FROM part "
+              "WHERE path != "
               "'old.step' AND status = 'ok'");
   ASSERT_EQ(rows.size(), 2u);
   for (const std::string& row : rows) {
     std::vector<double> v;
     std::stringstream cells(row.substr(row.find('|') + 1));
     for (std::string c; std::getline(cells, c, '|');) v.push_back(std::stod(c));
-    ASSERT_EQ(v.size(), 5u) << row;
+    ASSERT_EQ(v.size(), 6u) << row;
     const double sum = v[0], total = v[1], solid = v[2], features = v[3],
                  solid_stages = v[4];
     EXPECT_LE(sum, total + 0.01) << row;
     EXPECT_GT(sum, 0.5 * total) << row;
     EXPECT_GT(features, 0) << row;
     EXPECT_NEAR(solid, solid_stages, 0.01) << row;
+    EXPECT_GE(v[5], 0) << row;  // startup, outside the total
   }
 }
 
