@@ -130,6 +130,8 @@ TEST_F(Cli, WritesTheTableAndAJsonFile) {
   EXPECT_NE(r.out.find("timings ms:"), std::string::npos);
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   EXPECT_EQ(j["input"], part(0));
+  // The CLI times its own start-up (the process began before analyze_file).
+  EXPECT_GT(j["timings_ms"]["startup"].get<double>(), 0);
 }
 
 TEST_F(Cli, EachKindOfBadInputHasItsExitCode) {

@@ -33,7 +33,9 @@ TEST(ReportJson, HasTheDocumentedSchema) {
   const auto& s = j["solids"][0];
   EXPECT_EQ(s["index"], 1);
   ASSERT_EQ(s["faces"].size(), 10u);
-  for (const char* key : {"read", "tessellate", "rays", "total"})
+  for (const char* key :
+       {"read", "heal", "tessellate", "sample", "graph", "direction", "bvh",
+        "rays", "classify", "exact", "features", "total", "startup"})
     EXPECT_TRUE(j["timings_ms"].contains(key)) << key;
   int side_cores = 0;
   for (size_t i = 0; i < s["faces"].size(); ++i) {
