@@ -107,11 +107,13 @@ bool alive(pid_t pid) {
 }
 
 TEST(Supervisor, NoChildOutlivesAKilledCommand) {
+  // Made here: the first test_parts() runs demold-datasets, which in the
+  // forked child would be the child this test finds and expects to die.
+  const std::string part = (test_parts() / "box_top_pocket.step").string();
   const pid_t pid = fork();
   if (pid == 0) {
     setenv("DEMOLD_TEST_DELAY_S", "30", 1);
-    execl(DEMOLD_EXE, DEMOLD_EXE, "analyze",
-          (test_parts() / "box_top_pocket.step").c_str(), "-d", "+z", "-q",
+    execl(DEMOLD_EXE, DEMOLD_EXE, "analyze", part.c_str(), "-d", "+z", "-q",
           static_cast<char*>(nullptr));
     _exit(127);
   }
