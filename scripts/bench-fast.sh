@@ -171,6 +171,10 @@ print("share of the summed total + startup per stage: " + ", ".join(
     f"{s} {sum(float(r[s]) for r in ok) / total:.3f}" for s in stages) +
     f"; outside timings_ms (wall - total - startup) / wall "
     f"{(wall - total) / wall:.3f}")
+cls = [float(r["features"]) / max(1e-9, float(r["bvh"]) + float(r["rays"]) +
+                                  float(r["classify"])) for r in ok]
+print(f"features / (bvh + rays + classify): median {quantile(cls, .5):.3f} "
+      f"p90 {quantile(cls, .9):.3f} max {max(cls):.3f} (target <= 1)")
 below = [r for r in ok if float(r["accounted"]) < 0.95]
 print(f"parts below 95 % accounted: {len(below)}" + "".join(
     f"\n  {r['part']}: total {r['total']} ms, startup {r['startup']} ms, "
