@@ -59,6 +59,8 @@ for dir in "${corpora[@]}"; do
         -o "$tmp/s.db" -j "$jobs" --mode "$mode" $flag >/dev/null 2>&1 || true
       read -r wall user sys < <(tail -n 1 "$tmp/time")
       ok=$(sqlite3 "$tmp/s.db" "SELECT COUNT(DISTINCT path) FROM part WHERE status = 'ok'")
+      sqlite3 -separator '	' "$tmp/s.db" "SELECT '$name', '$mode', '$workers', \
+        path, error_code, error FROM part WHERE status != 'ok'" >> "$tmp/errors.tsv"
       awk -v c="$name" -v m="$mode" -v w="$workers" -v n="$n" -v ok="$ok" \
         -v wall="$wall" -v u="$user" -v s="$sys" 'BEGIN {
           core = u + s
@@ -68,6 +70,7 @@ for dir in "${corpora[@]}"; do
   done
 done
 cp "$tmp/cost.tsv" "$out/screen-cost.tsv"
+touch "$tmp/errors.tsv"
 
 version_ms=$(perf stat -x, -e task-clock -r 20 "$exe" --version 2>&1 >/dev/null |
   awk -F, '/task-clock/ { printf "%.1f", $1 }' || true)
@@ -76,7 +79,7 @@ startup_ms=$(jq '.timings_ms.startup' "$tmp/small.json")
 total_ms=$(jq '.timings_ms.total' "$tmp/small.json")
 
 python3 - "$out/screen-cost.tsv" "$version_ms" "$startup_ms" "$total_ms" \
-  "$smallest" "$jobs" "$(cut -d' ' -f1-3 /proc/loadavg)" <<'EOF' |
+  "$smallest" "$jobs" "$(cut -d' ' -f1-3 /proc/loadavg)" "$tmp/errors.tsv" <<'EOF' |
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1]), delimiter="\t"))
 print(f"screen --jobs {sys.argv[6]}, load average at the end {sys.argv[7]}")
@@ -92,5 +95,9 @@ for mode, workers in sorted({(r["mode"], r["workers"]) for r in rows}):
     print(f"{mode:6s} {workers:4s}: {core / parts:.3f} core-s/part over {parts} "
           f"parts ({mix}) -> {core / parts * 1e6 / 3600:.0f} core-hours per "
           f"million parts of this mix (targets: fast 100, hybrid 300)")
+errors = [line.rstrip("\n").split("\t") for line in open(sys.argv[8]) if line.strip()]
+print(f"error rows: {len(errors)}" + "".join(
+    f"\n  {e[0]} {e[1]} {e[2]}: {e[3].split('/datasets/')[-1]}: exit {e[4]}, {e[5]}"
+    for e in errors))
 EOF
   tee "$out/screen-cost-summary.txt"
