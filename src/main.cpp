@@ -345,9 +345,9 @@ int run_cli(int argc, char** argv) {
         if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
           std::this_thread::sleep_for(
               std::chrono::duration<double>(std::atof(delay)));
+        const double startup_ms = demold::ms_since(process_start);
         // Never freed: the process ends after writing it, and freeing the
         // B-rep solids and meshes it holds is work nobody waits for.
-        const double startup_ms = demold::ms_since(process_start);
         demold::AnalysisReport& report = *new demold::AnalysisReport(
             demold::analyze_file(part_path, d, params));
         report.timings.startup = startup_ms;
