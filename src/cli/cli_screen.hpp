@@ -21,6 +21,9 @@ struct ScreenCommands {
   std::string report_db;
   std::string report_html;  ///< --html DIR
   ReportParams report_params;
+  /// --exec-workers (hidden): every worker execs the executable, as before
+  /// ScreenParams::run_worker, for measuring what the fork saves.
+  bool exec_workers = false;
 };
 
 /// Registers the subcommands on `app`; `c` must outlive parsing.

@@ -21,6 +21,7 @@
 #include "exit_codes.hpp"
 #include "demold/stage.hpp"
 #include "parse_direction.hpp"
+#include "stopwatch.hpp"
 #include "supervisor.hpp"
 
 namespace {
@@ -243,7 +244,10 @@ int run_compare(const CompareCommand& c, const demold::AnalyzeParams& params) {
   return 0;
 }
 
-int run_analyze(const AnalyzeCommand& a, demold::AnalyzeParams& params) {
+/// @param process_start when this process started (timings_ms.startup runs
+/// from it to the analysis).
+int run_analyze(const AnalyzeCommand& a, demold::AnalyzeParams& params,
+                std::chrono::steady_clock::time_point process_start) {
   // "auto": analyze_file ranks candidate directions after loading.
   params.auto_direction = a.direction_text == "auto";
   const demold::Vec3 d = params.auto_direction
@@ -254,8 +258,12 @@ int run_analyze(const AnalyzeCommand& a, demold::AnalyzeParams& params) {
   if (const char* delay = std::getenv("DEMOLD_TEST_DELAY_S"))
     std::this_thread::sleep_for(
         std::chrono::duration<double>(std::atof(delay)));
-  const demold::AnalysisReport report =
-      demold::analyze_file(a.part_path, d, params);
+  const double startup_ms = demold::ms_since(process_start);
+  // Never freed: the process ends after writing it, and freeing the B-rep
+  // solids and meshes it holds is work nobody waits for.
+  demold::AnalysisReport& report =
+      *new demold::AnalysisReport(demold::analyze_file(a.part_path, d, params));
+  report.timings.startup = startup_ms;
   demold::enter_stage(demold::Stage::kWrite);
   const bool json_to_stdout = a.json_path == "-";
   demold::print_report_warnings(std::cerr, report);
@@ -273,7 +281,14 @@ int run_analyze(const AnalyzeCommand& a, demold::AnalyzeParams& params) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// The whole command line; a screener's forked workers run it too
+// (ScreenParams::run_worker).
+int run_cli(int argc, char** argv) {
+  const auto process_start =
+      std::chrono::steady_clock::now() -
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double, std::milli>(
+              demold::ms_since_process_start()));
   CLI::App app{
       "demold: which faces of a part the core and cavity of a two-piece mold "
       "can form along a parting direction, and which need side cores."};
@@ -318,6 +333,13 @@ int main(int argc, char** argv) {
 
   // Commands that read no part: screen (its workers are analyze runs),
   // merge, report.
+  if (!catalogue_commands.exec_workers)
+    catalogue_commands.params.run_worker = [](std::vector<std::string> args) {
+      std::vector<char*> worker_argv;
+      for (std::string& a : args) worker_argv.push_back(a.data());
+      worker_argv.push_back(nullptr);
+      return run_cli(static_cast<int>(args.size()), worker_argv.data());
+    };
   {
     char self[4096];
     const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
@@ -374,5 +396,7 @@ int main(int argc, char** argv) {
         demold::check_output_path(analyze.json_path, "JSON report");
         demold::check_render_outputs(analyze.outputs, false);
       },
-      [&] { return run_analyze(analyze, params); });
+      [&] { return run_analyze(analyze, params, process_start); });
 }
+
+int main(int argc, char** argv) { return run_cli(argc, argv); }

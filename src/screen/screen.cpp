@@ -20,6 +20,8 @@
 #include <thread>
 
 #include "address_space.hpp"
+#include "demold/brep.hpp"
+#include "demold/error.hpp"
 #include "demold/exit_code.hpp"
 #include "results_db.hpp"
 #include "results_images.hpp"
@@ -112,6 +114,14 @@ pid_t spawn(const ScreenParams& p, const Running& r) {
   if (devnull) dup2(fileno(devnull), STDOUT_FILENO);
   FILE* err = std::fopen(r.err_path.c_str(), "w");
   if (err) dup2(fileno(err), STDERR_FILENO);
+  if (p.run_worker) {
+    // The screener's handlers stop the screen; a worker dies on them.
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    const int code = p.run_worker(args);
+    std::fflush(nullptr);
+    _exit(code);  // none of the screener's destructors or atexit handlers
+  }
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -268,6 +278,8 @@ ScreenSummary screen_catalogue(const ScreenParams& p) {
     return a.bytes > b.bytes;
   });
 
+  // Once here rather than in every worker (ScreenParams::run_worker).
+  if (p.run_worker && !queue.empty()) warm_up_readers();
   remove_dead_screeners_folders(fs::temp_directory_path());
   const fs::path tmp =
       fs::temp_directory_path() / ("demold-screen-" + std::to_string(getpid()));

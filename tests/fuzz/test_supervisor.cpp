@@ -107,8 +107,8 @@ bool alive(pid_t pid) {
 }
 
 TEST(Supervisor, NoChildOutlivesAKilledCommand) {
-  // The parts are made here, not in the forked child: there, the generator
-  // would be the child the test finds, and it outlives the kill.
+  // Made here: the first test_parts() runs demold-datasets, which in the
+  // forked child would be the child this test finds and expects to die.
   const std::string part = (test_parts() / "box_top_pocket.step").string();
   const pid_t pid = fork();
   if (pid == 0) {

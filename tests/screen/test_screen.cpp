@@ -241,6 +241,95 @@ TEST_F(Screen, ManifestWithDirectionsAndExport) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 4);  // header + 3
 }
 
+// A database made before the stage columns gains them (NULL in its old
+// rows); new rows hold every stage of the report's timings_ms, which add up
+// to no more than its total, and a one-solid part's solid_ms is the sum of
+// its solid stages (bvh to features).
+TEST_F(Screen, EveryStageIsStoredAndOldDatabasesGainTheColumns) {
+  const fs::path db = dir_ / "old.db";
+  {
+    sqlite3* h = nullptr;
+    ASSERT_EQ(sqlite3_open(db.c_str(), &h), SQLITE_OK);
+    const char* v1 =
+        "CREATE TABLE part (id INTEGER PRIMARY KEY, run_id INTEGER, "
+        "path TEXT NOT NULL, content_hash TEXT NOT NULL, options_key TEXT "
+        "NOT NULL, solid_index INTEGER, status TEXT NOT NULL, error_code "
+        "INTEGER, error TEXT, direction TEXT, mode TEXT, faces INTEGER, "
+        "undercut_faces INTEGER, undercut_area_share REAL, "
+        "side_core_area_share REAL, side_cores INTEGER, release_directions "
+        "TEXT, ambiguous_faces INTEGER, read_ms REAL, heal_ms REAL, "
+        "tessellate_ms REAL, rays_ms REAL, total_ms REAL, wall_ms REAL, "
+        "peak_rss_mb REAL, finished_at TEXT);"
+        "INSERT INTO part (path, content_hash, options_key, status, total_ms) "
+        "VALUES ('old.step', 'h', 'k', 'ok', 12.5);";
+    ASSERT_EQ(sqlite3_exec(h, v1, nullptr, nullptr, nullptr), SQLITE_OK);
+    sqlite3_close(h);
+  }
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in);
+  for (const char* part : {"plain_box.step", "free_rod.step"})
+    fs::copy(root_ / "parts" / part, in / part);
+  std::string out;
+  ASSERT_EQ(run("screen " + in.string() + " -o " + db.string(), &out), 0)
+      << out;
+  EXPECT_EQ(query(db,
+                  "SELECT features_ms IS NULL, solid_ms IS NULL, startup_ms IS "
+                  "NULL, total_ms "
+                  "FROM part WHERE path = 'old.step'"),
+            std::vector<std::string>{"1|1|1|12.5"});
+  const std::string stages =
+      "read_ms + heal_ms + tessellate_ms + sample_ms + graph_ms + "
+      "direction_ms + bvh_ms + rays_ms + classify_ms + exact_ms + features_ms";
+  const auto rows = query(
+      db, "SELECT path, " + stages +
+              ", total_ms, solid_ms, features_ms, bvh_ms + rays_ms + "
+              "classify_ms + exact_ms + features_ms, startup_ms FROM part "
+              "WHERE path != "
+              "'old.step' AND status = 'ok'");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const std::string& row : rows) {
+    std::vector<double> v;
+    std::stringstream cells(row.substr(row.find('|') + 1));
+    for (std::string c; std::getline(cells, c, '|');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 6u) << row;
+    const double sum = v[0], total = v[1], solid = v[2], features = v[3],
+                 solid_stages = v[4];
+    EXPECT_LE(sum, total + 0.01) << row;
+    EXPECT_GT(sum, 0.5 * total) << row;
+    EXPECT_GT(features, 0) << row;
+    EXPECT_NEAR(solid, solid_stages, 0.01) << row;
+    EXPECT_GE(v[5], 0) << row;  // startup, outside the total
+  }
+}
+
+// Workers forked from the screener (the default) and workers that exec
+// `demold analyze` (--exec-workers) store the same faces and features.
+TEST_F(Screen, ForkedWorkersGiveTheRowsOfExecutedOnes) {
+  const fs::path in = dir_ / "in";
+  fs::create_directories(in);
+  for (const char* part : {"plain_box.step", "free_rod.step"})
+    fs::copy(root_ / "parts" / part, in / part);
+  const std::string faces =
+      "SELECT p.path, f.face_id, f.access, f.element, f.accessible_fraction "
+      "FROM face f JOIN part p ON p.id = f.part_id ORDER BY 1, 2";
+  const std::string features =
+      "SELECT p.path, t.feature_id, t.type, t.faces, t.release_direction "
+      "FROM feature t JOIN part p ON p.id = t.part_id ORDER BY 1, 2";
+  std::map<std::string, std::vector<std::string>> rows;
+  for (const char* how : {"", " --exec-workers"}) {
+    const fs::path db = dir_ / ("r" + std::to_string(rows.size()) + ".db");
+    std::string out;
+    ASSERT_EQ(run("screen " + in.string() + " -o " + db.string() + how, &out),
+              0)
+        << out;
+    rows[how] = query(db, faces);
+    const auto f = query(db, features);
+    rows[how].insert(rows[how].end(), f.begin(), f.end());
+  }
+  EXPECT_GT(rows[""].size(), 10u);
+  EXPECT_EQ(rows[""], rows[" --exec-workers"]);
+}
+
 TEST_F(Screen, ShardsMergeToTheUnshardedRun) {
   const std::string in = (root_ / "parts").string();
   ASSERT_EQ(run("screen " + in + " -o " + (dir_ / "all.db").string()), 0);
@@ -299,8 +388,9 @@ std::vector<pid_t> workers_of(pid_t parent) {
     std::string pid, comm, state;
     pid_t ppid = 0;
     stat >> pid >> comm >> state >> ppid;
-    const std::string cmd = slurp(e.path() / "cmdline");
-    if (ppid == parent && cmd.find("analyze") != std::string::npos)
+    // Every child of a screener is a worker (a fork of it, or an exec of
+    // `demold analyze` with --exec-workers).
+    if (ppid == parent && state != "Z" && state != "X")
       out.push_back(std::stoi(pid));
   }
   return out;
@@ -620,20 +710,6 @@ TEST_F(Screen, ReportRanksSolidsByTheSortKeyWithTheirMode) {
 namespace {
 
 // Live (not zombie) processes whose command line contains `mark`.
-std::vector<pid_t> processes_with(const std::string& mark) {
-  std::vector<pid_t> out;
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    if (slurp(e.path() / "cmdline").find(mark) == std::string::npos) continue;
-    std::ifstream stat(e.path() / "stat");
-    std::string pid, comm, state;
-    stat >> pid >> comm >> state;
-    if (state != "Z" && state != "X") out.push_back(std::stoi(name));
-  }
-  return out;
-}
-
 TEST_F(Screen, ConcurrentScreenersScreenEveryPartOnce) {
   const fs::path db = dir_ / "r.db";
   const std::string args =
@@ -660,18 +736,27 @@ TEST_F(Screen, WorkersDieWithAKilledScreener) {
   const pid_t screen = start_screen(
       "screen " + (root_ / "parts").string() + " -o " + db.string() + " -j 2",
       30);
-  const std::string mark = "demold-screen-" + std::to_string(screen) + "/";
   std::vector<pid_t> workers;
   // Each worker is a supervisor and its analysing child: wait for both.
   for (int i = 0; i < 500 && workers.size() < 4; ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    workers = processes_with(mark);
+    workers.clear();
+    for (pid_t w : workers_of(screen)) {
+      workers.push_back(w);
+      for (pid_t c : workers_of(w)) workers.push_back(c);
+    }
   }
   ASSERT_GE(workers.size(), 2u);
   kill(screen, SIGKILL);
   waitpid(screen, nullptr, 0);
   std::this_thread::sleep_for(std::chrono::seconds(1));
-  EXPECT_TRUE(processes_with(mark).empty());
+  for (pid_t w : workers) {
+    std::ifstream stat("/proc/" + std::to_string(w) + "/stat");
+    std::string pid, comm, state = "gone";
+    stat >> pid >> comm >> state;
+    EXPECT_TRUE(state == "gone" || state == "Z" || state == "X")
+        << "worker " << w << " outlived its screener (" << state << ")";
+  }
 }
 
 TEST_F(Screen, FoldersOfDeadScreenersAreRemoved) {
