@@ -394,7 +394,7 @@ void classify_perpendicular_piece(ExactContext& ctx, FaceId id, size_t k,
 /// pocket's floor is probed from 0.0125 mm on any part), and no nearer
 /// than twice the largest tolerance of the face's edges (inside that band
 /// the booleans cannot tell the body from the face). Pinned by
-/// tests/exact/test_local_depth.cpp.
+/// tests/hybrid/test_local_depth.cpp.
 double perpendicular_thickness(ExactContext& ctx, FaceId id);
 /// The perpendicular face thickened outward by `thickness` (Boffset of
 /// §3.3). Throws ExactFailure.

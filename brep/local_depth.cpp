@@ -78,7 +78,7 @@ FaceTriangles triangles_of(const PartData& part, const FaceData& face) {
 /// the face that is the distance; beyond its edge it is how far `x` rises
 /// above the face's tangent plane, not how far away it lies: a neighbour
 /// that continues a wall leaning out by 0.12 degree rises 0.01 mm over 5 mm
-/// (wall_over_leaning_face_*, tests/exact/test_local_depth.cpp).
+/// (wall_over_leaning_face_*, tests/hybrid/test_local_depth.cpp).
 double height_above(const PartData& part, const FaceTriangles& tris,
                     const Vec3& x) {
   double best = std::numeric_limits<double>::infinity();

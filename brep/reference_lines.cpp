@@ -3,7 +3,7 @@
 // along +d (n.d > sin band), -d (n.d < -sin band) or both ways (in between:
 // blocked only when both are); a face's accessible fraction is the
 // area-weighted share of its free points and its class is by counts.
-// Releases are checked the same way along +r. Tests: tests/reference/.
+// Releases are checked the same way along +r. Tests: tests/brep/.
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>

@@ -2,7 +2,7 @@
 // grid in the face's UV box, proportioned to its 3D extents so that each
 // point stands for about the same area, each weighted by the area it stands
 // for, and kept only inside the face and clear of its edges by a margin
-// that exceeds the tolerance bands around it. Tests: tests/reference/
+// that exceeds the tolerance bands around it. Tests: tests/brep/
 // test_reference_samples.cpp.
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every build and test dependency of demold from Debian 12 packages.
 # Idempotent: does nothing (and prints nothing) when everything is present.
-# chromium runs the HTML report's browser test (tests/src/test_visual_cli.cpp);
+# chromium runs the HTML report's browser test (tests/report/test_visual_cli.cpp);
 # libjs-three is the 3D viewer the HTML report copies next to its pages.
 set -euo pipefail
 
@@ -12,7 +12,7 @@ PKGS=(
   libembree-dev libopenmesh-dev libeigen3-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libsqlite3-dev libstb-dev libtinygltf-dev
-  jq time sqlite3 slurm-wlm munge
+  jq time sqlite3 slurm-wlm munge python3
   chromium libjs-three
 )
 

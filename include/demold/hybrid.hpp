@@ -164,7 +164,7 @@ SweepChange sweep_change(const FaceAccess& rays, const ExactFaceResult& exact);
 /// Lines that must agree with the rays before they overrule the sweeps.
 inline constexpr int kOverruleLines = 3;
 
-/// Hybrid, before a change of class by the sweeps (src/sweep_overrule.cpp):
+/// Hybrid, before a change of class by the sweeps (src/hybrid/sweep_overrule.cpp):
 /// exact lines from up to about `max_lines` of the face's interior samples,
 /// spread over it (along the side of d each faces, both ways from a
 /// perpendicular one, within perpendicular_band_deg of perpendicular; none

@@ -1,5 +1,5 @@
 // The stage a process is in, published for a supervising process: when OCCT
-// crashes or hangs on a malformed file, the supervisor (src/supervisor.hpp)
+// crashes or hangs on a malformed file, the supervisor (src/cli/supervisor.hpp)
 // names the stage it happened in ("in the STEP reader").
 #pragma once
 

@@ -118,7 +118,7 @@ Vec3 ProbeOrigins::jitter(uint32_t fi, const FaceSample& s) const {
   static const Vec3 kJitterAxis = normalized(Vec3{0.5773, 0.2113, 0.7887});
   const FaceData& face = part_.faces[fi];
   // Well inside the face: a wall 0.01 mm tall on a 300 mm part is sampled
-  // above its rim otherwise (tests/exact/test_local_depth.cpp).
+  // above its rim otherwise (tests/hybrid/test_local_depth.cpp).
   double shift = jitter_length_;
   if (face.outer_wire_length > 0)
     shift = std::min(shift, 0.1 * face.area / face.outer_wire_length);

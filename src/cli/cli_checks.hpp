@@ -1,6 +1,6 @@
 // Checks of the command line that the CLI makes before any work: numbers
 // that must be finite and in range, and output paths that must be writable.
-// Tests: tests/src/test_cli.cpp (CliOptions.*, CliOutputs.*).
+// Tests: tests/cli/test_cli.cpp (CliOptions.*, CliOutputs.*).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -68,7 +68,7 @@ FaceSet free_faces_along(const Context& ctx, const FaceSet& faces,
 /// Whether every face of `faces` is free along r: the same answer as
 /// free_faces_along(...).size() == faces.size(), from rays cast in rounds of
 /// growing density that stop once a face has too many blocked samples to be
-/// free (tests/src/test_features_real_parts.cpp pins the features).
+/// free (tests/features/test_features_real_parts.cpp pins the features).
 bool all_free_along(const Context& ctx, const FaceSet& faces, const Vec3& r,
                     const FaceSet& ignore = {}, int max_samples = 0);
 /// Whether every probe sample of `faces` is free along one of `dirs` (the

@@ -1,7 +1,7 @@
 // Binary glTF of an analysis report through tinygltf (visual.hpp,
 // report_glb): one node per face with its classes as extras, the parting
 // loops as lines. Extras say null by leaving a member out, as the JSON
-// report says null. Tests: tests/src/test_gltf.cpp.
+// report says null. Tests: tests/report/test_gltf.cpp.
 #include <tiny_gltf.h>
 
 #include <algorithm>

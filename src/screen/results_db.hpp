@@ -43,7 +43,7 @@ enum class ClaimResult {
 /// Claims a part for `run_id` in one transaction, so that concurrent
 /// screeners of one database screen each part once. A claim lasts
 /// `lease_s` seconds, or until its process is seen dead on its own host;
-/// record_part drops it. Tests: tests/src/test_screen.cpp
+/// record_part drops it. Tests: tests/screen/test_screen.cpp
 /// (Screen.ConcurrentScreenersScreenEveryPartOnce).
 ClaimResult claim_part(SqliteDb& db, int64_t run_id, const std::string& path,
                        const std::string& hash, const std::string& options_key,
@@ -56,7 +56,7 @@ void release_claims(SqliteDb& db, int64_t run_id);
 /// node-local scratch that is published to `out` as consistent snapshots
 /// (copy_database, then an atomic rename) every `snapshot_every` parts and
 /// at finish(). A new run resumes from the last snapshot. Tests:
-/// tests/src/test_screen.cpp (Screen.ScratchDatabase*).
+/// tests/screen/test_screen.cpp (Screen.ScratchDatabase*).
 class WorkDatabase {
  public:
   /// @param out the results database the user named

@@ -1,4 +1,4 @@
-// The supervisor (src/supervisor.hpp) on faults injected at a named stage
+// The supervisor (src/cli/supervisor.hpp) on faults injected at a named stage
 // (DEMOLD_TEST_FAULT): a crash is exit 9 naming the stage and the reader, a
 // hung reader ends at --read-timeout, a hung analysis at --timeout, and no
 // child outlives a killed command.

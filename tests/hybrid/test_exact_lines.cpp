@@ -1,5 +1,5 @@
 // Exact lines from samples (brep/exact_lines.cpp) and hybrid's use of them
-// (src/hybrid.cpp, confirm_by_lines): a face sent only for doubts about
+// (src/hybrid/hybrid.cpp, confirm_by_lines): a face sent only for doubts about
 // single samples is kept from the sweeps when every line agrees with its
 // rays, and sent when one does not.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Hybrid never worse than the rays (src/sweep_overrule.cpp): a change of
+// Hybrid never worse than the rays (src/hybrid/sweep_overrule.cpp): a change of
 // class by the sweeps against the rays stands only if exact lines from the
 // face's samples do not all side with the rays.
 #include <gtest/gtest.h>
