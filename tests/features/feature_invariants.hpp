@@ -1,8 +1,11 @@
 // Invariants every feature result must satisfy, for the feature tests on
 // labelled and real parts: every face in exactly one feature (the id ranges
 // and links are consistent), and every verified release direction re-checks
-// with all of its faces' samples (not only the strided ones the recognizer
-// probed).
+// with all of its faces' interior samples (not only the strided ones the
+// recognizer probed, and without its early stop), cast from the one
+// ray-origin rule the classification and the recognizer share
+// (include/demold/ray_origin.hpp). Whether those releases are free by exact
+// lines is the reference's to say (scripts/bench-reference.sh).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,6 +15,7 @@
 #include <string>
 
 #include "demold/features.hpp"
+#include "demold/ray_origin.hpp"
 #include "demold/rays.hpp"
 
 namespace demold::testing {
@@ -21,14 +25,19 @@ namespace demold::testing {
 /// their samples blocked along ±d only, as the recognizer does.
 inline std::set<FaceId> blocked_faces(const PartData& part,
                                       const RayScene& scene,
+                                      const ProbeOrigins& origins,
                                       const std::vector<FaceId>& faces,
                                       const Vec3& r, const Vec3& d,
                                       const std::set<FaceId>& split,
                                       const std::set<FaceId>& ignore) {
   const double sin_band = std::sin(1.0 * M_PI / 180.0);
-  const double deflection = part.deflection > 0 ? part.deflection : 1e-3;
-  const double offset = 2.0 * deflection;
-  const double perp = std::max(3.0 * deflection, 1e-3 * part.size());
+  auto hit_along = [&](FaceId f, const FaceSample& s, const Vec3& u,
+                       bool perpendicular) {
+    std::vector<RayHit> hits;
+    origins.trace(scene, {Ray{origins.origin(f - 1, s, u, perpendicular), u}},
+                  hits);
+    return hits[0];
+  };
   std::set<FaceId> out;
   for (FaceId f : faces) {
     for (const FaceSample& s : part.face(f).samples) {
@@ -36,8 +45,7 @@ inline std::set<FaceId> blocked_faces(const PartData& part,
       if (split.count(f)) {
         const double c = dot(s.normal, d);
         if (std::abs(c) < 1e-3) continue;
-        const RayHit h =
-            scene.intersect(Ray{s.point + s.normal * offset, c > 0 ? d : -d});
+        const RayHit h = hit_along(f, s, c > 0 ? d : -d, false);
         if (!h.hit()) continue;  // the accessible part of a split face
       }
       const double c = dot(s.normal, r);
@@ -45,8 +53,7 @@ inline std::set<FaceId> blocked_faces(const PartData& part,
         out.insert(f);
         break;
       }
-      const RayHit h = scene.intersect(
-          Ray{s.point + s.normal * (c <= sin_band ? perp : offset), r});
+      const RayHit h = hit_along(f, s, r, c <= sin_band);
       if (h.hit() && !ignore.count(h.face)) {
         out.insert(f);
         break;
@@ -64,6 +71,7 @@ inline int check_feature_invariants(const PartData& part,
                                     const RayScene& scene,
                                     const FeatureResult& fr,
                                     int* failed = nullptr) {
+  const ProbeOrigins origins(part, access.params);
   const size_t n = part.faces.size();
   EXPECT_EQ(fr.face_feature.size(), n);
   std::vector<int> count(n, 0);
@@ -135,7 +143,7 @@ inline int check_feature_invariants(const PartData& part,
           for (FaceId x : fr.features[c - 1].faces) ignore.insert(x);
     }
     const std::set<FaceId> bad =
-        blocked_faces(part, scene, f.faces, f.release_direction,
+        blocked_faces(part, scene, origins, f.faces, f.release_direction,
                       access.direction, split, ignore);
     if (bad.empty()) {
       ++rechecked;

@@ -436,14 +436,14 @@ TEST(ConfirmByLines, AFreeLineBesideFreeOnesSendsTheFace) {
   }
 }
 
-// sparkfun/MagJack_PoE_RJ45.step along +x: faces 346 and 354, slot walls
-// whose edge lies on the part's side plane (face 189, y = 17.3), are fully
-// inaccessible by the rays, but a wire sample's ray was free (wire_only).
-// The exact line from it runs along face 189 and comes out free too; every
-// line 3 um beside it, on the wall, is blocked or leaves the face. Kept from
-// the sweeps; exact finds both fully inaccessible. Without the lines beside
-// (spread 0), both are sent.
-TEST(ConfirmByLines, AFreeLineAloneOnARealPartSendsNoFace) {
+// MagJack along +x, faces 346 and 354: walls of a slot whose edge lies on
+// the part's side plane (face 189, y = 17.3). A wire sample's ray once ran
+// free along face 189 (wire_only), and only the free line beside it kept the
+// faces from the sweeps. From the one ray-origin rule's starts (the jitter
+// at most a quarter of a sample's distance to the face's boundary) every ray
+// is blocked: the faces are fully inaccessible with no doubt to send, as
+// exact finds them.
+TEST(ConfirmByLines, WireSamplesAlongASidePlaneAreBlockedLikeTheirFace) {
   const std::string path = real_part_or_empty("sparkfun/MagJack_PoE_RJ45.step");
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
   const LoadResult loaded = load_part(path);
@@ -451,35 +451,25 @@ TEST(ConfirmByLines, AFreeLineAloneOnARealPartSendsNoFace) {
   const PartData& part = loaded.solids[0];
   const Vec3 d{1, 0, 0};
   const RayScene scene(part.mesh);
-  for (const double spread : {ExactParams{}.free_line_spread_relative, 0.0}) {
-    SCOPED_TRACE("spread " + std::to_string(spread));
-    AccessResult access = classify_accessibility(part, scene, d);
-    ExactParams params = patient_exact();
-    params.free_line_spread_relative = spread;
-    ExactStats stats;
-    confirm_by_lines(part, access, params, stats);
-    EXPECT_EQ(stats.lines_free_alone > 0, spread > 0);
-    for (const FaceId id : {346, 354}) {
-      SCOPED_TRACE("face " + std::to_string(id));
-      const FaceAccess& f = access.faces[id - 1];
-      EXPECT_EQ(f.access, Access::kFullyInaccessible);
-      EXPECT_TRUE(has_reason(f, Reason::kWireOnly));
-      EXPECT_EQ(hybrid_sends(f), spread == 0);
-    }
-  }
+  const AccessResult access = classify_accessibility(part, scene, d);
   for (const FaceId id : {346, 354}) {
+    SCOPED_TRACE("face " + std::to_string(id));
+    const FaceAccess& f = access.faces[id - 1];
+    EXPECT_EQ(f.access, Access::kFullyInaccessible);
+    EXPECT_FALSE(has_reason(f, Reason::kWireOnly));
+    EXPECT_FALSE(hybrid_sends(f));
     const ExactFaceResult e = exact_face_access(part, id, d, patient_exact());
     ASSERT_FALSE(e.failed || e.timed_out);
     EXPECT_EQ(e.access, Access::kFullyInaccessible);
   }
 }
 
-// A blocked face whose few free samples the rays take as none
-// (few_samples) rests on each of them being wrong: their lines settle it.
 // On the 2x20 socket along +y, face 27 of the second solid (a pin's
-// underside by its shoulder) has such samples, each blocked by its line,
-// and exact finds the face fully inaccessible.
-TEST(ConfirmByLines, AFewFreeSamplesTakenAsNoneAreSettledByLines) {
+// underside by its shoulder): some of its rays once ran free past the
+// shoulder (few_samples, settled by lines). From the one ray-origin rule's
+// starts every ray is blocked: fully inaccessible, as exact finds it, with
+// no few_samples doubt.
+TEST(ConfirmByLines, APinUndersideByItsShoulderIsBlockedByEveryRay) {
   const std::string path =
       real_part_or_empty("sparkfun/2x20_P2.54mm_Socket_SMD_RA.stp");
   if (path.empty()) GTEST_SKIP() << "no datasets/real folder";
@@ -490,21 +480,10 @@ TEST(ConfirmByLines, AFewFreeSamplesTakenAsNoneAreSettledByLines) {
   const Vec3 d{0, 1, 0};
   const FaceId id = 27;
   const RayScene scene(part.mesh);
-  AccessResult access = classify_accessibility(part, scene, d);
+  const AccessResult access = classify_accessibility(part, scene, d);
   const FaceAccess& f = access.faces[id - 1];
-  ASSERT_EQ(f.access, Access::kFullyInaccessible);
-  ASSERT_TRUE(has_reason(f, Reason::kFewSamples));
-  int taken = 0;
-  for (const DoubtfulSample& s : access.doubtful_samples)
-    taken += s.face == id && s.free && s.overridden;
-  EXPECT_GT(taken, 0);
-  EXPECT_LT(taken, AccessParams{}.min_partial_samples);
-  EXPECT_TRUE(hybrid_sends(f));
-  ExactStats stats;
-  confirm_by_lines(part, access, patient_exact(), stats);
-  EXPECT_GT(f.lines_confirmed, taken);
-  EXPECT_FALSE(hybrid_sends(f));
   EXPECT_EQ(f.access, Access::kFullyInaccessible);
+  EXPECT_FALSE(has_reason(f, Reason::kFewSamples));
   const ExactFaceResult e = exact_face_access(part, id, d, patient_exact());
   ASSERT_FALSE(e.failed || e.timed_out);
   EXPECT_EQ(e.access, Access::kFullyInaccessible);
