@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Shows that a change keeps demold's results: the JSON reports of one binary,
-# recorded once, against those of another, byte for byte apart from timings
-# (every "timings_ms" object is dropped before comparing, and at compare every
-# "ms" or "*_ms" key and the directory of "input").
+# recorded once, against those of another, byte for byte apart from what is
+# not a result (every "ms" and "*_ms" key, timings_ms among them, and the
+# directory of "input"), dropped by one rule when each report is stored.
 #
 #   scripts/same-results.sh record DIR [BIN]   write DIR/<run>.json
 #   scripts/same-results.sh compare DIR [BIN]  run BIN again, diff with DIR
@@ -75,10 +75,14 @@ run_one() {
   local code=$?
   if [ $code -eq 0 ] && [ -s "$json" ]; then
     python3 -c '
-import json, sys
+import json, os, sys
+# What is not a result: every "ms" and "*_ms" key (timings_ms among them)
+# and the directory of "input" (a copied DIR, another checkout of ../shared).
 def strip(v):
     if isinstance(v, dict):
-        return {k: strip(x) for k, x in v.items() if k != "timings_ms"}
+        return {k: (os.path.basename(x) if k == "input" and isinstance(x, str)
+                    else strip(x))
+                for k, x in v.items() if k != "ms" and not k.endswith("_ms")}
     if isinstance(v, list):
         return [strip(x) for x in v]
     return v
@@ -101,30 +105,11 @@ awk -F'\t' -v exe="$exe" -v out="$out" -v t="$run_timeout" \
 
 [ "$action" = record ] && { echo "same-results: recorded $total runs in $dir"; exit 0; }
 
-# Two reports are the same when they are equal apart from timings that the
-# record step did not drop (every "ms" and "*_ms" key) and the directory of
-# "input" (a copied DIR, another checkout's ../shared).
-same_report() {
-  cmp -s "$1" "$2" && return 0
-  python3 -c '
-import json, os, sys
-def strip(v):
-    if isinstance(v, dict):
-        return {k: (os.path.basename(x) if k == "input" and isinstance(x, str)
-                    else strip(x))
-                for k, x in v.items() if k != "ms" and not k.endswith("_ms")}
-    if isinstance(v, list):
-        return [strip(x) for x in v]
-    return v
-a, b = (strip(json.load(open(p))) for p in sys.argv[1:3])
-sys.exit(0 if a == b else 1)
-' "$1" "$2"
-}
 differ=0
 budget=0
 : > "$dir/compare.txt"
 while IFS=$'\t' read -r key file d m; do
-  if ! same_report "$dir/$key.json" "$out/$key.json"; then
+  if ! cmp -s "$dir/$key.json" "$out/$key.json"; then
     if grep -q '"timed_out": *[1-9]\|exact_timeout\|exact_type_timeout' \
       "$dir/$key.json" "$out/$key.json" 2>/dev/null; then
       echo "budget	$key" >> "$dir/compare.txt"
